@@ -1,0 +1,12 @@
+add_library(grasp_evaluator
+  contact.cc
+  disturbance.cc
+  evaluate.cc
+  exact_scores.cc
+  object_model.cc
+  surface.cc
+  wrench_hull.cc
+)
+add_library(grasp::evaluator ALIAS grasp_evaluator)
+target_include_directories(grasp_evaluator PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(grasp_evaluator PUBLIC grasp::geometry PRIVATE Qhull::qhull_r)

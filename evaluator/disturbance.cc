@@ -1,0 +1,1 @@
+#include "evaluator/disturbance.h"

@@ -1,0 +1,95 @@
+#pragma once
+/// @file
+/// One grasp evaluation, end to end: UGWS, force closure, epsilon, GWS volume, offset, the
+/// disturbance-force surface S and its scores.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "evaluator/contact.h"
+#include "evaluator/disturbance.h"
+#include "evaluator/exact_scores.h"
+#include "evaluator/object_model.h"
+#include "evaluator/surface.h"
+#include "evaluator/wrench_hull.h"
+#include "geometry/sphere_directions.h"
+
+namespace grasp::evaluator {
+
+/// Evaluation parameters (plain values; the apps turn options into these).
+struct EvalParams {
+  FrictionParams friction;          ///< mu 0.3, 8 edges
+  DisturbanceParams disturbance;    ///< mu_d 1.5, all vertices
+  SurfaceParams surface;            ///< fast algorithm
+  /// Offset wrench acting on the object, [force; torque about R = model.p_OR], in units of the
+  /// total grip normal force (gravity m g at the centroid has zero torque).
+  Vector6d offset_wrench = Vector6d::Zero();
+  bool compute_surface = true;      ///< S on the direction set (min_radius, quadrature volume)
+  bool compute_exact = true;        ///< exact minimum radius
+  bool compute_volume = true;       ///< enclosed volume (exact when unrestricted)
+  bool compute_gws_volume = true;   ///< 6-D volume of P
+};
+
+/// One grasp: its contacts (in O) and the directions to tabulate S on.
+struct EvalRequest {
+  std::vector<Contact> contacts;
+  const geometry::DirectionSet* directions = nullptr;  ///< required when compute_surface
+  EvalParams params;
+};
+
+/// Why the evaluation stopped where it did. Not errors: a grasp that cannot hold is a result.
+enum class EvalStatus {
+  kOk,                  ///< everything requested was computed
+  kWrenchSetFlat,       ///< wrenches span < 6 dimensions: no force closure, nothing resistible
+  kHullFailed,          ///< Qhull failed otherwise (see message)
+  kOffsetNotResistible, ///< some shifted offset <= 0: S is zero everywhere
+};
+
+/// Text for a status: "ok", "wrench_set_flat", "hull_failed", "offset_not_resistible".
+const char* ToString(EvalStatus status);
+
+/// How `volume` was obtained.
+enum class VolumeMethod { kNone, kExact, kQuadrature };
+/// "none", "exact", "quadrature".
+const char* ToString(VolumeMethod method);
+
+/// Everything one evaluation produces. Radii are in units of the total grip normal force.
+struct EvalResult {
+  EvalStatus status = EvalStatus::kHullFailed;
+  std::string message;            ///< detail for non-ok statuses
+  bool force_closure = false;     ///< origin strictly inside P
+  bool offset_resistible = false; ///< -offset strictly inside P (paper section IV-A)
+  int num_hyperplanes = 0;        ///< merged facets of P
+  double epsilon = 0.0;           ///< min_k beta_k, torques scaled by torque_scale (L1 metric)
+  double torque_scale = 0.0;      ///< 1 / r_max used for epsilon and the hull
+  double gws_volume = 0.0;        ///< 6-D volume of P, torques scaled by torque_scale
+  double min_radius = 0.0;        ///< min of S over the direction set (inf when none eligible)
+  double min_radius_exact = 0.0;  ///< exact min over all directions (math note 3.1)
+  Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< minimising u, in O
+  int worst_vertex = -1;          ///< mesh vertex of the exact minimum (-1 when none)
+  bool closed = false;            ///< S is defined for every direction of the set
+  double volume = 0.0;            ///< enclosed by S (0 when method is none)
+  VolumeMethod volume_method = VolumeMethod::kNone;
+  int num_directions = 0;         ///< directions S was tabulated on
+  int num_vertices = 0;           ///< disturbance points (vertices in the task region)
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< torque origin R, in O
+  Surface surface;                ///< S per direction (radius +inf where open)
+};
+
+/// Per-thread scratch.
+struct EvalWorkspace {
+  SurfaceWorkspace surface;
+};
+
+/// Evaluates one grasp of the object. Thread-safe for distinct workspaces.
+/// @throws std::invalid_argument for invalid contacts, friction or disturbance parameters, a
+///         missing direction set, or a non-finite offset wrench (messages name the field).
+EvalResult Evaluate(const ObjectModel& model, EvalWorkspace& workspace, const EvalRequest& request);
+
+/// Builds the disturbance set once and evaluates many grasps with it (same model and params).
+EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWorkspace& workspace,
+                    const EvalRequest& request);
+
+}  // namespace grasp::evaluator

@@ -1,0 +1,1 @@
+#include "evaluator/exact_scores.h"

@@ -1,0 +1,1 @@
+#include "evaluator/object_model.h"

@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// The disturbance-force surface S(u) by three algorithms that agree on every input:
+/// `naive` (the O(D V H) reference), `paper` (Algorithm 1: sorted hyperplane buckets, sorted
+/// vertices, early break) and `fast` (the support-function form, math note 3.2 and 3.4).
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "evaluator/disturbance.h"
+#include "evaluator/wrench_hull.h"
+#include "geometry/types.h"
+
+namespace grasp::evaluator {
+
+/// The shifted UGWS P' = P + w_o in unscaled coordinates about R: a grasp holds the wrench
+/// w (about R) iff a_f.row(k) . f + a_tau.row(k) . tau <= beta(k) for all k, with beta > 0
+/// when the offset is resistible. Also stores the support-function form of math note 3:
+/// g_k(p) = c.row(k) + p x t.row(k), c = -a_f / beta, t = a_tau / beta.
+struct Hyperplanes {
+  Points3 a_f;           ///< H x 3 force parts
+  Points3 a_tau;         ///< H x 3 torque parts (unscaled)
+  Eigen::VectorXd beta;  ///< H shifted offsets beta'_k
+  Points3 c;             ///< H x 3: -a_f / beta
+  Points3 t;             ///< H x 3: a_tau / beta
+  std::vector<std::vector<int>> neighbors;  ///< dual graph of the hyperplanes (from the hull)
+  int size() const { return static_cast<int>(beta.size()); }
+};
+
+/// Shifts the hull by the offset wrench w_RO = [force; torque about R] (unscaled) and
+/// converts it to unscaled coordinates. Hyperplane k is resistible iff beta'(k) > 0.
+Hyperplanes ShiftHyperplanes(const WrenchHull& hull, const Vector6d& w_RO);
+
+/// Which surface algorithm to run.
+enum class SurfaceAlgorithm { kNaive, kPaper, kFast };
+
+/// Parameters of ComputeSurface.
+struct SurfaceParams {
+  SurfaceAlgorithm algorithm = SurfaceAlgorithm::kFast;
+  int buckets = 16;  ///< paper only: number N of hyperplane orderings (0 = no sorting)
+};
+
+/// S on a direction set.
+struct Surface {
+  /// S(u) per direction; +infinity where no disturbance point is eligible (S is open there).
+  Eigen::VectorXd radius;
+  /// Per direction the row of the DisturbanceSet attaining S(u), -1 where none is eligible.
+  std::vector<int> worst_point;
+  bool closed() const;  ///< true when every direction has an eligible point
+};
+
+/// Scratch buffers reused across calls (one per thread).
+struct SurfaceWorkspace {
+  std::vector<int> order;           // paper: sorted hyperplanes per bucket
+  std::vector<double> bounds;       // paper: lower bounds per bucket, in sorted order
+  std::vector<unsigned> keys, tmp_keys;
+  std::vector<int> tmp_order;
+  std::vector<int> points;          // eligible points of a direction
+  std::vector<double> arms;         // |p x u| per eligible point
+  std::vector<int> warm;            // fast: last maximiser per point or per hyperplane
+};
+
+/// Computes S(u) for every row of `directions` (unit vectors in O).
+/// @pre every beta(k) > 0 (the offset is resistible) and `set` is not empty.
+Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
+                       const Eigen::Ref<const Points3>& directions, const SurfaceParams& params,
+                       SurfaceWorkspace& workspace);
+
+/// lambda*(u, p) of paper eq. 11 for one direction and point, by the O(H) loop
+/// (+infinity if no hyperplane bounds the ray). The reference for the other algorithms.
+double ComputeLambda(const Hyperplanes& planes, const Eigen::Vector3d& u,
+                     const Eigen::Vector3d& p_RV);
+
+}  // namespace grasp::evaluator

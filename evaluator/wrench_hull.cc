@@ -1,0 +1,1 @@
+#include "evaluator/wrench_hull.h"

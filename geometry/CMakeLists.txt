@@ -1,0 +1,12 @@
+add_library(grasp_geometry
+  convex_hull.cc
+  mass_properties.cc
+  mesh_check.cc
+  mesh_io.cc
+  shapes.cc
+  sphere_directions.cc
+  vertex_cones.cc
+)
+add_library(grasp::geometry ALIAS grasp_geometry)
+target_include_directories(grasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r assimp::assimp)

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Loading meshes from files (assimp) into a cleaned TriangleMesh.
+
+#include <stdexcept>
+#include <string>
+
+#include "geometry/mesh.h"
+
+namespace grasp::geometry {
+
+/// Thrown for a mesh that cannot be used; what() is one line naming the file and the problem.
+class MeshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Cleaning applied while loading.
+struct MeshLoadParams {
+  /// Vertices closer than this (in file units, relative to the bounding-box diagonal times
+  /// 1e-9 when <= 0) are merged; textured OBJ files repeat positions at UV seams.
+  double merge_distance = 0.0;
+};
+
+/// What the loader found and what it dropped.
+struct MeshLoadReport {
+  int input_vertices = 0;        ///< vertices in the file, over all sub-meshes
+  int input_faces = 0;           ///< faces of any kind in the file
+  int merged_vertices = 0;       ///< vertices removed by merging duplicates by position
+  int dropped_degenerate = 0;    ///< zero-area triangles (after merging) removed
+  int dropped_lines_points = 0;  ///< line and point primitives removed
+  int unused_vertices = 0;       ///< vertices referenced by no kept triangle, removed
+};
+
+/// A loaded mesh and its report.
+struct LoadedMesh {
+  TriangleMesh mesh;
+  MeshLoadReport report;
+};
+
+/// Loads OBJ, STL (ascii and binary), PLY, OFF and the other formats assimp reads, triangulates
+/// polygons, merges duplicate vertices by position, drops zero-area faces, lines and points, and
+/// removes unused vertices. Nothing is printed.
+/// @throws MeshError if the file is missing or unreadable, assimp fails, no triangle is left,
+///         or a coordinate is not finite. Does not check closedness or volume: see mesh_check.h.
+LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params = {});
+
+}  // namespace grasp::geometry

@@ -1,0 +1,1 @@
+#include "geometry/sphere_directions.h"

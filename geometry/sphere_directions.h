@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// Sets of unit directions on the sphere, with quadrature weights and a triangulation.
+
+#include <Eigen/Core>
+
+#include "geometry/types.h"
+
+namespace grasp::geometry {
+
+/// Unit directions with solid-angle weights (summing to 4 pi) and a triangulation of the
+/// sphere over them (outward-oriented), so that values per direction form a closed mesh.
+struct DirectionSet {
+  Points3 directions;       ///< D x 3 unit vectors
+  Eigen::VectorXd weights;  ///< D solid angles (steradians), summing to 4 pi
+  Triangles triangles;      ///< triangulation of the sphere, indices into `directions`
+  int size() const { return static_cast<int>(directions.rows()); }
+};
+
+/// The paper's spherical grid at `step_deg`: polar angle theta = step, 2 step, ... < 180 and
+/// azimuth phi = 0, step, ... < 360, plus the two poles once each. 10 degrees gives
+/// 17 x 36 + 2 = 614 directions.
+/// @pre 0 < step_deg <= 90 and 180 / step_deg is an integer (within 1e-9).
+/// @throws std::invalid_argument otherwise.
+DirectionSet SphericalGrid(double step_deg);
+
+/// Vertices of a geodesic dome: an icosahedron subdivided `level` times (each triangle into 4)
+/// and projected to the sphere: 10 * 4^level + 2 directions (level 0: 12, 2: 162, 4: 2562).
+/// @pre 0 <= level <= 8. @throws std::invalid_argument otherwise.
+DirectionSet GeodesicDome(int level);
+
+}  // namespace grasp::geometry

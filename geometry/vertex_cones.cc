@@ -1,0 +1,1 @@
+#include "geometry/vertex_cones.h"

@@ -1,0 +1,54 @@
+# Catch2 v2 suites, one executable per module, one ctest test per TEST_CASE.
+add_library(grasp_catch_main OBJECT catch_main.cc)
+target_link_libraries(grasp_catch_main PUBLIC Catch2::Catch2)
+
+# Tests that read ../shared print "SKIPPED:" and return when it is absent; ctest shows them
+# as skipped.
+function(grasp_add_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:grasp_catch_main>)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    GRASP_SHARED_DIR="${GRASP_SHARED_DIR}"
+    GRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GRASP_BINARY="$<TARGET_FILE:grasp>")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:"
+    PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300)
+endfunction()
+
+grasp_add_suite(geometry_tests
+  SOURCES
+    geometry/convex_hull_test.cc
+    geometry/mass_properties_test.cc
+    geometry/mesh_check_test.cc
+    geometry/mesh_io_test.cc
+    geometry/shapes_test.cc
+    geometry/sphere_directions_test.cc
+    geometry/vertex_cones_test.cc
+  LIBS grasp::geometry)
+
+grasp_add_suite(evaluator_tests
+  SOURCES
+    evaluator/contact_test.cc
+    evaluator/disturbance_test.cc
+    evaluator/evaluate_test.cc
+    evaluator/exact_scores_test.cc
+    evaluator/paper_examples_test.cc
+    evaluator/surface_test.cc
+    evaluator/wrench_hull_test.cc
+  LIBS grasp::evaluator)
+
+grasp_add_suite(apps_tests
+  SOURCES
+    apps/grasp_eval_test.cc
+  LIBS grasp::evaluator nlohmann_json::nlohmann_json)
+add_dependencies(apps_tests grasp)
+
+# module layering: no upward #include, no third-party header in a public header
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+# the checker itself must reject an upward include
+add_test(NAME layering_rejects_upward_include
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering_rejects_upward_include PROPERTIES PASS_REGULAR_EXPRESSION "geometry/bad.h.*includes evaluator/")

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// Helpers shared by the test suites.
+
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include <Eigen/Core>
+#include <catch2/catch.hpp>
+
+namespace grasp::testing {
+
+/// Path of a file under ../shared, or nullopt when the shared folder (or the file) is absent.
+inline std::optional<std::string> SharedFile(const std::string& relative) {
+  const char* env = std::getenv("GRASP_SHARED_DIR");
+  const std::filesystem::path root = env ? std::filesystem::path(env)
+                                         : std::filesystem::path(GRASP_SHARED_DIR);
+  const std::filesystem::path path = root / relative;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  return path.string();
+}
+
+/// Path of a file in the repository.
+inline std::string SourceFile(const std::string& relative) {
+  return (std::filesystem::path(GRASP_SOURCE_DIR) / relative).string();
+}
+
+/// Prints the Eigen-aware difference of two matrices, naming the first failing index.
+template <typename A, typename B>
+bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
+  if (a.rows() != b.rows() || a.cols() != b.cols()) {
+    if (why) *why = "shape mismatch";
+    return false;
+  }
+  for (Eigen::Index i = 0; i < a.rows(); ++i) {
+    for (Eigen::Index j = 0; j < a.cols(); ++j) {
+      const double x = a(i, j), y = b(i, j);
+      if (!(std::abs(x - y) <= tol * std::max(1.0, std::max(std::abs(x), std::abs(y))))) {
+        if (why) {
+          std::ostringstream out;
+          out << "(" << i << "," << j << "): " << x << " vs " << y;
+          *why = out.str();
+        }
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace grasp::testing
+
+/// Skips the rest of a test case (ctest marks it skipped) when a shared file is absent.
+#define GRASP_REQUIRE_SHARED(var, relative)                                        \
+  const auto var##_opt = ::grasp::testing::SharedFile(relative);                   \
+  if (!var##_opt) {                                                                \
+    WARN("SKIPPED: ../shared/" << (relative) << " is absent");                     \
+    return;                                                                        \
+  }                                                                                \
+  const std::string var = *var##_opt
