@@ -1,1 +1,64 @@
-int main() { return 0; }
+/// @file
+/// `grasp`: the command-line front end of the grasp-evaluation library (subcommands like git).
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "apps/eval_command.h"
+#include "apps/help_formatter.h"
+
+#ifndef GRASP_VERSION
+#define GRASP_VERSION "unknown"
+#endif
+
+namespace {
+
+/// One line for a CLI11 parse error, prefixed with the (sub)command being parsed.
+std::string OneLineFailure(const CLI::App* app, const CLI::Error& e) {
+  std::string command = app->get_name();
+  for (const CLI::App* sub : app->get_subcommands()) command += " " + sub->get_name();
+  std::string message = e.what();
+  for (char& c : message) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  return command + ": error: " + message + " (see '" + command + " --help')\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app(
+      "Grasp evaluation by disturbance-force rejection (Strandberg & Wahlberg, IEEE T-RO "
+      "2006).",
+      "grasp");
+  app.set_version_flag("--version", std::string("grasp ") + GRASP_VERSION,
+                       "Print the version and exit.");
+  app.formatter(std::make_shared<grasp::apps::WrappingFormatter>());
+  app.require_subcommand(1);
+  app.failure_message(OneLineFailure);
+  app.footer("Run 'grasp COMMAND --help' for the options of a command.");
+  grasp::apps::EvalOptions eval_options;
+  CLI::App* eval = grasp::apps::AddEvalCommand(app, &eval_options);
+
+  // an unknown command gets its own message (CLI11 would say a subcommand is required)
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(argv[1]);
+  if (!known) {
+    std::cerr << "grasp: error: unknown command '" << argv[1] << "' (see 'grasp --help')"
+              << std::endl;
+    return 2;
+  }
+
+  // parse; help and version exit 0, every parse error is one line and exit code 2
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (eval->parsed()) return grasp::apps::RunEval(eval_options);
+  return 2;
+}

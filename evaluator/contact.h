@@ -14,6 +14,10 @@ namespace grasp::evaluator {
 struct Contact {
   Eigen::Vector3d p_OC = Eigen::Vector3d::Zero();  ///< contact point, in O
   Eigen::Vector3d n_C = Eigen::Vector3d::UnitZ();  ///< unit normal pointing **into** the object
+  /// First friction-pyramid tangent, in O; zero (the default) picks ComputeContactTangents'.
+  /// Give it to make the pyramid turn with the contact (rigid-motion invariance); it is
+  /// projected onto the tangent plane and normalised.
+  Eigen::Vector3d t_C = Eigen::Vector3d::Zero();
 };
 
 /// Linearised Coulomb friction.
@@ -23,12 +27,15 @@ struct FrictionParams {
 };
 
 /// A deterministic right-handed tangent basis (t1, t2) of the unit normal `n`: t1 lies along
-/// n x e, e the coordinate axis least aligned with n, so axis-aligned normals get axis-aligned
-/// tangents; t2 = n x t1.
+/// n x e, e the coordinate axis of the smallest |n| component (ties to the lowest index), so
+/// axis-aligned normals get axis-aligned tangents; t2 = n x t1, so (t1, t2, n) is right-handed.
+/// The basis follows the coordinate axes, not the contact: rotating contacts does not rotate
+/// their tangents, so it spins each linearised friction pyramid about its normal.
 void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen::Vector3d* t2);
 
 /// Primitive wrenches w_ij = [f_ij ; (p_OC_i - p_OR) x f_ij] with
-/// f_ij = n_i + mu (cos th_j t1_i + sin th_j t2_i), th_j = 2 pi j / edges: rows
+/// f_ij = n_i + mu (cos th_j t1_i + sin th_j t2_i), th_j = 2 pi j / edges (t1_i from t_C when
+/// given, t2_i = n_i x t1_i): rows
 /// i * edges + j. Torques are about the point `p_OR` (in O). Normals are normalised here.
 /// @pre contacts validated by ValidateContacts.
 Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,

@@ -1,1 +1,168 @@
 #include "evaluator/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Offsets (in scaled wrench units) at or below this do not count as strictly inside.
+constexpr double kInsideTolerance = 1e-10;
+
+/// True when every direction has an eligible point (S is closed on the set).
+bool AllDirectionsEligible(const DisturbanceSet& set, const Eigen::Ref<const Points3>& directions) {
+  if (set.unrestricted) return true;
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    bool any = false;
+    for (int i = 0; i < set.size() && !any; ++i) any = set.Eligible(i, u);
+    if (!any) return false;
+  }
+  return true;
+}
+
+void ValidateRequest(const EvalRequest& request) {
+  const EvalParams& params = request.params;
+  ValidateContacts(request.contacts, params.friction);
+  if (!params.offset_wrench.allFinite()) {
+    throw std::invalid_argument("offset wrench (gravity) must be finite");
+  }
+  if (params.surface.buckets < 0) {
+    std::ostringstream out;
+    out << "buckets must be >= 0 (got " << params.surface.buckets << ")";
+    throw std::invalid_argument(out.str());
+  }
+  if (params.compute_surface && request.directions == nullptr) {
+    throw std::invalid_argument("a direction set is required to compute the surface");
+  }
+}
+
+/// Fills the scores of a grasp whose S is zero everywhere (nothing resistible).
+void SetZeroSurface(const DisturbanceSet& set, const EvalRequest& request, EvalResult* result) {
+  result->min_radius = 0.0;
+  result->min_radius_exact = 0.0;
+  result->volume = 0.0;
+  result->volume_method = VolumeMethod::kNone;
+  if (request.directions != nullptr) {
+    const auto& directions = request.directions->directions;
+    result->closed = AllDirectionsEligible(set, directions);
+    result->surface.radius.setZero(directions.rows());
+    result->surface.worst_point.assign(directions.rows(), -1);
+  } else {
+    result->closed = set.unrestricted;
+  }
+}
+
+}  // namespace
+
+const char* ToString(EvalStatus status) {
+  switch (status) {
+    case EvalStatus::kOk: return "ok";
+    case EvalStatus::kWrenchSetFlat: return "wrench_set_flat";
+    case EvalStatus::kHullFailed: return "hull_failed";
+    case EvalStatus::kOffsetNotResistible: return "offset_not_resistible";
+  }
+  return "unknown";
+}
+
+const char* ToString(VolumeMethod method) {
+  switch (method) {
+    case VolumeMethod::kNone: return "none";
+    case VolumeMethod::kExact: return "exact";
+    case VolumeMethod::kQuadrature: return "quadrature";
+  }
+  return "unknown";
+}
+
+EvalResult Evaluate(const ObjectModel& model, EvalWorkspace& workspace, const EvalRequest& request) {
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  return Evaluate(model, set, workspace, request);
+}
+
+EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWorkspace& workspace,
+                    const EvalRequest& request) {
+  ValidateRequest(request);
+  const EvalParams& params = request.params;
+
+  EvalResult result;
+  result.centroid = model.p_OR;
+  result.num_vertices = set.size();
+  result.num_directions = params.compute_surface ? request.directions->size() : 0;
+  result.torque_scale = model.r_max > 0.0 ? 1.0 / model.r_max : 1.0;
+
+  // the unit grasp wrench space, torques scaled by 1 / r_max
+  const Wrenches wrenches = ComputePrimitiveWrenches(request.contacts, params.friction, model.p_OR);
+  WrenchHullParams hull_params;
+  hull_params.torque_scale = result.torque_scale;
+  hull_params.compute_volume = params.compute_gws_volume;
+  const WrenchHull hull = ComputeWrenchHull(wrenches, hull_params);
+  if (hull.status != WrenchHullStatus::kOk) {
+    result.status = hull.status == WrenchHullStatus::kRankDeficient ? EvalStatus::kWrenchSetFlat
+                                                                     : EvalStatus::kHullFailed;
+    result.message = hull.message;
+    SetZeroSurface(set, request, &result);
+    return result;
+  }
+  result.num_hyperplanes = hull.num_hyperplanes();
+  result.gws_volume = hull.volume;
+  const double min_offset = hull.offsets.minCoeff();
+  result.force_closure = min_offset > kInsideTolerance;
+  result.epsilon = result.force_closure ? min_offset : std::min(min_offset, 0.0);
+
+  // the offset wrench shifts the hyperplanes; S exists only when it is resistible
+  const Hyperplanes planes = ShiftHyperplanes(hull, params.offset_wrench);
+  result.offset_resistible = planes.beta.minCoeff() > kInsideTolerance;
+  if (!result.offset_resistible) {
+    result.status = EvalStatus::kOffsetNotResistible;
+    result.message = "the grasp cannot resist the offset wrench: S is zero everywhere";
+    SetZeroSurface(set, request, &result);
+    return result;
+  }
+  result.status = EvalStatus::kOk;
+
+  if (params.compute_surface) {
+    result.surface = ComputeSurface(planes, set, request.directions->directions, params.surface,
+                                    workspace.surface);
+    result.closed = result.surface.closed();
+    result.min_radius = kInf;
+    for (int d = 0; d < result.num_directions; ++d) {
+      if (result.surface.radius(d) < result.min_radius) {
+        result.min_radius = result.surface.radius(d);
+        result.worst_direction = request.directions->directions.row(d).transpose();
+        result.worst_vertex = set.mesh_vertex[result.surface.worst_point[d]];
+      }
+    }
+  } else {
+    result.closed = set.unrestricted;
+  }
+
+  if (params.compute_exact) {
+    const ExactMinRadius exact = ComputeExactMinRadius(planes, set);
+    result.min_radius_exact = exact.radius;
+    if (exact.point >= 0) {
+      result.worst_direction = exact.direction;
+      result.worst_vertex = set.mesh_vertex[exact.point];
+    }
+  }
+
+  if (params.compute_volume) {
+    if (set.unrestricted) {
+      const double volume = ComputeExactVolume(planes, set);
+      if (volume >= 0.0) {
+        result.volume = volume;
+        result.volume_method = VolumeMethod::kExact;
+      }
+    }
+    if (result.volume_method == VolumeMethod::kNone && params.compute_surface && result.closed) {
+      result.volume = ComputeQuadratureVolume(result.surface, request.directions->weights);
+      result.volume_method = VolumeMethod::kQuadrature;
+    }
+  }
+  return result;
+}
+
+}  // namespace grasp::evaluator

@@ -1,1 +1,195 @@
 #include "evaluator/exact_scores.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+#include "geometry/convex_hull.h"
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Positions (into `xy`) of the 2-D convex hull vertices, strict (collinear points dropped):
+/// Andrew's monotone chain.
+std::vector<int> ConvexHull2d(const std::vector<Eigen::Vector2d>& xy) {
+  const int n = static_cast<int>(xy.size());
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return xy[a].x() < xy[b].x() || (xy[a].x() == xy[b].x() && xy[a].y() < xy[b].y());
+  });
+  if (n < 3) return order;
+  auto cross = [&](int o, int a, int b) {
+    return (xy[a] - xy[o]).x() * (xy[b] - xy[o]).y() - (xy[a] - xy[o]).y() * (xy[b] - xy[o]).x();
+  };
+  std::vector<int> chain(2 * n);
+  int size = 0;
+  for (int i = 0; i < n; ++i) {
+    while (size >= 2 && cross(chain[size - 2], chain[size - 1], order[i]) <= 0) --size;
+    chain[size++] = order[i];
+  }
+  for (int i = n - 2, lower = size + 1; i >= 0; --i) {
+    while (size >= lower && cross(chain[size - 2], chain[size - 1], order[i]) <= 0) --size;
+    chain[size++] = order[i];
+  }
+  chain.resize(std::max(1, size - 1));
+  return chain;
+}
+
+}  // namespace
+
+ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const DisturbanceSet& set) {
+  const int num_planes = planes.size();
+  ExactMinRadius result;
+  double best = 0.0;  // largest max_u u . g found so far
+  Eigen::Vector3d best_g = Eigen::Vector3d::Zero();
+  int best_axis = -1;
+
+  if (set.unrestricted) {
+    // max over hull points and hyperplanes of |g_k(p)|
+    for (int row : set.hull) {
+      const Eigen::Vector3d p = set.p_RV.row(row).transpose();
+      for (int k = 0; k < num_planes; ++k) {
+        const Eigen::Vector3d g = planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
+        const double norm2 = g.squaredNorm();
+        if (norm2 > best * best) {
+          best = std::sqrt(norm2);
+          best_g = g;
+          result.point = row;
+        }
+      }
+    }
+    result.radius = best > 0.0 ? 1.0 / best : kInf;
+    if (best > 0.0) result.direction = best_g / best;
+    return result;
+  }
+
+  // with cones: points in decreasing |p|, pruned by |g_k(p)| <= |c_k| + |t_k| |p|
+  std::vector<double> c_norm(num_planes), t_norm(num_planes);
+  for (int k = 0; k < num_planes; ++k) {
+    c_norm[k] = planes.c.row(k).norm();
+    t_norm[k] = planes.t.row(k).norm();
+  }
+  std::vector<std::pair<double, int>> by_distance(set.size());
+  for (int i = 0; i < set.size(); ++i) by_distance[i] = {-set.p_RV.row(i).norm(), i};
+  std::sort(by_distance.begin(), by_distance.end());
+  const double cos_alpha = std::cos(set.half_angle);
+  const double sin_alpha = std::sin(set.half_angle);
+  // the bound is evaluated at distances rounded up to kBoundSteps levels of r_max
+  constexpr int kBoundSteps = 64;
+  const double r_scale = set.r_max > 0.0 ? set.r_max : 1.0;
+  int bound_level = -1;
+  double bound = kInf;
+  for (const auto& [negative_distance, i] : by_distance) {
+    const int level = std::min(
+        kBoundSteps, static_cast<int>(-negative_distance / r_scale * kBoundSteps) + 1);
+    if (level != bound_level) {
+      const double distance = level * r_scale / kBoundSteps;
+      bound = 0.0;
+      for (int k = 0; k < num_planes; ++k) bound = std::max(bound, c_norm[k] + t_norm[k] * distance);
+      bound_level = level;
+    }
+    if (bound <= best) break;
+    const Eigen::Vector3d p = set.p_RV.row(i).transpose();
+    for (int k = 0; k < num_planes; ++k) {
+      const Eigen::Vector3d g = planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
+      for (int a = set.cone_offsets[i]; a < set.cone_offsets[i + 1]; ++a) {
+        const Eigen::Vector3d e = set.cone_axes.row(a).transpose();
+        // max over u in the cone of u . g: |g| inside, the nearest boundary ray outside
+        const double along = g.dot(e);
+        const double across = std::sqrt(std::max(0.0, g.squaredNorm() - along * along));
+        const double value = across * cos_alpha >= along * sin_alpha
+                                 ? along * cos_alpha + across * sin_alpha
+                                 : g.norm();
+        if (value > best) {
+          best = value;
+          best_g = g;
+          best_axis = a;
+          result.point = i;
+        }
+      }
+    }
+  }
+  if (best <= 0.0) {
+    result.radius = kInf;
+    return result;
+  }
+  result.radius = 1.0 / best;
+  const Eigen::Vector3d e = set.cone_axes.row(best_axis).transpose();
+  const double along = best_g.dot(e);
+  const Eigen::Vector3d perpendicular = best_g - along * e;
+  const double across = perpendicular.norm();
+  if (across * cos_alpha >= along * sin_alpha && across > 0.0) {
+    // the worst direction lies on the cone boundary, turned from e towards g
+    result.direction = cos_alpha * e + sin_alpha * perpendicular / across;
+  } else {
+    result.direction = best_g.normalized();
+  }
+  return result;
+}
+
+double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set) {
+  // G = {g_k(p)}: per hyperplane only the points extreme in the plane normal to t_k matter,
+  // since p -> c_k + p x t_k flattens space along t_k
+  std::vector<Eigen::Vector3d> g_points;
+  std::vector<Eigen::Vector2d> xy(set.hull.size());
+  for (int k = 0; k < planes.size(); ++k) {
+    const Eigen::Vector3d c = planes.c.row(k).transpose();
+    const Eigen::Vector3d t = planes.t.row(k).transpose();
+    const double t_norm = t.norm();
+    if (t_norm <= 1e-14 * (1.0 + c.norm()) / std::max(set.r_max, 1e-300)) {
+      g_points.push_back(c);
+      continue;
+    }
+    const Eigen::Vector3d axis = t / t_norm;
+    const Eigen::Vector3d e1 = axis.unitOrthogonal();
+    const Eigen::Vector3d e2 = axis.cross(e1);
+    for (size_t j = 0; j < set.hull.size(); ++j) {
+      const Eigen::Vector3d p = set.p_RV.row(set.hull[j]).transpose();
+      xy[j] = Eigen::Vector2d(p.dot(e1), p.dot(e2));
+    }
+    for (int j : ConvexHull2d(xy)) {
+      const Eigen::Vector3d p = set.p_RV.row(set.hull[j]).transpose();
+      g_points.push_back(c + p.cross(t));
+    }
+  }
+  Points3 g(static_cast<int>(g_points.size()), 3);
+  for (size_t i = 0; i < g_points.size(); ++i) g.row(i) = g_points[i].transpose();
+
+  // the enclosed region is the polar of conv(G): its vertices are n / b for the facets
+  // n . x <= b of conv(G)
+  const auto hull = geometry::ComputeConvexHull(g);
+  if (!hull) return -1.0;
+  Points3 polar(hull->triangles.rows(), 3);
+  int num_polar = 0;
+  for (int f = 0; f < hull->triangles.rows(); ++f) {
+    const Eigen::Vector3d a = g.row(hull->triangles(f, 0)).transpose();
+    const Eigen::Vector3d b = g.row(hull->triangles(f, 1)).transpose();
+    const Eigen::Vector3d c = g.row(hull->triangles(f, 2)).transpose();
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    // slivers of a triangulated facet carry no reliable plane; their siblings do
+    if (normal.norm() <= 1e-12 * (b - a).norm() * (c - a).norm()) continue;
+    const Eigen::Vector3d n = normal.normalized();
+    const double offset = n.dot(a);
+    if (!(offset > 0.0)) return -1.0;  // the origin is not inside conv(G)
+    polar.row(num_polar++) = (n / offset).transpose();
+  }
+  const auto polar_hull = geometry::ComputeConvexHull(polar.topRows(num_polar));
+  return polar_hull ? polar_hull->volume : -1.0;
+}
+
+double ComputeQuadratureVolume(const Surface& surface,
+                               const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  double volume = 0.0;
+  for (Eigen::Index d = 0; d < surface.radius.size(); ++d) {
+    volume += std::pow(surface.radius(d), 3) * weights(d);
+  }
+  return volume / 3.0;
+}
+
+}  // namespace grasp::evaluator

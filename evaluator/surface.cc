@@ -1,1 +1,338 @@
 #include "evaluator/surface.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <numeric>
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Sorts `order` (and `keys` alongside) ascending by the 32-bit keys: LSD radix sort with
+/// four 8-bit passes, linear in the count (paper section IV-B).
+void RadixSort(std::vector<unsigned>& keys, std::vector<int>& order, std::vector<unsigned>& tmp_keys,
+               std::vector<int>& tmp_order) {
+  const size_t n = keys.size();
+  tmp_keys.resize(n);
+  tmp_order.resize(n);
+  for (int shift = 0; shift < 32; shift += 8) {
+    size_t count[257] = {};
+    for (size_t i = 0; i < n; ++i) ++count[((keys[i] >> shift) & 0xff) + 1];
+    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
+    for (size_t i = 0; i < n; ++i) {
+      const size_t dst = count[(keys[i] >> shift) & 0xff]++;
+      tmp_keys[dst] = keys[i];
+      tmp_order[dst] = order[i];
+    }
+    keys.swap(tmp_keys);
+    order.swap(tmp_order);
+  }
+}
+
+/// The bit pattern of the largest float not above the positive double `x`: for positive
+/// floats the IEEE-754 patterns order like the values, so radix-sorting them sorts the bounds.
+unsigned FloorFloatBits(double x, float* rounded) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, 0.0f);
+  *rounded = f;
+  unsigned bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits;
+}
+
+/// Reference: every eligible point, every hyperplane.
+void SurfaceNaive(const Hyperplanes& planes, const DisturbanceSet& set,
+                  const Eigen::Ref<const Points3>& directions, Surface* surface) {
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    double best = kInf;
+    int worst = -1;
+    for (int i = 0; i < set.size(); ++i) {
+      if (!set.Eligible(i, u)) continue;
+      const double lambda = ComputeLambda(planes, u, set.p_RV.row(i).transpose());
+      if (worst < 0 || lambda < best) {
+        best = lambda;
+        worst = i;
+      }
+    }
+    surface->radius(d) = best;
+    surface->worst_point[d] = worst;
+  }
+}
+
+/// Algorithm 1 of the paper: N hyperplane orderings by the bucket lower bounds (eq. 13),
+/// points in decreasing torque arm, break once the running minimum is below the bound.
+void SurfacePaper(const Hyperplanes& planes, const DisturbanceSet& set,
+                  const Eigen::Ref<const Points3>& directions, int buckets, SurfaceWorkspace& ws,
+                  Surface* surface) {
+  const int num_planes = planes.size();
+  const double r_max = set.r_max;
+  const bool sorted = buckets > 0 && r_max > 0.0;
+  const int num_buckets = sorted ? buckets : 1;
+
+  // one sorted ordering and its (rounded-down) bounds per bucket
+  ws.order.resize(static_cast<size_t>(num_buckets) * num_planes);
+  ws.bounds.resize(ws.order.size());
+  std::vector<int> order(num_planes);
+  for (int b = 0; b < num_buckets; ++b) {
+    std::iota(order.begin(), order.end(), 0);
+    int* out_order = ws.order.data() + static_cast<size_t>(b) * num_planes;
+    double* out_bounds = ws.bounds.data() + static_cast<size_t>(b) * num_planes;
+    if (!sorted) {
+      std::copy(order.begin(), order.end(), out_order);
+      std::fill(out_bounds, out_bounds + num_planes, 0.0);
+      continue;
+    }
+    const double arm = (b + 1) * r_max / num_buckets;
+    ws.keys.resize(num_planes);
+    std::vector<float> rounded(num_planes);
+    for (int k = 0; k < num_planes; ++k) {
+      const double denominator = planes.a_f.row(k).norm() + arm * planes.a_tau.row(k).norm();
+      ws.keys[k] = FloorFloatBits(planes.beta(k) / denominator, &rounded[k]);
+    }
+    RadixSort(ws.keys, order, ws.tmp_keys, ws.tmp_order);
+    for (int k = 0; k < num_planes; ++k) {
+      out_order[k] = order[k];
+      out_bounds[k] = rounded[order[k]];
+    }
+  }
+
+  const double* a_f = planes.a_f.data();
+  const double* a_tau = planes.a_tau.data();
+  const double* beta = planes.beta.data();
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+
+    // eligible points, decreasing in |p x u|
+    ws.points.clear();
+    ws.arms.clear();
+    for (int i = 0; i < set.size(); ++i) {
+      if (set.Eligible(i, u)) ws.points.push_back(i);
+    }
+    std::vector<std::pair<double, int>> by_arm(ws.points.size());
+    for (size_t j = 0; j < ws.points.size(); ++j) {
+      const int i = ws.points[j];
+      by_arm[j] = {-set.p_RV.row(i).transpose().cross(u).norm(), i};
+    }
+    std::sort(by_arm.begin(), by_arm.end());
+
+    double best = kInf;
+    int worst = by_arm.empty() ? -1 : by_arm.front().second;
+    for (const auto& [negative_arm, i] : by_arm) {
+      const Eigen::Vector3d pxu = set.p_RV.row(i).transpose().cross(u);
+      int b = 0;
+      if (sorted) {
+        b = std::min(num_buckets - 1, static_cast<int>(-negative_arm * num_buckets / r_max));
+      }
+      const int* bucket_order = ws.order.data() + static_cast<size_t>(b) * num_planes;
+      const double* bucket_bounds = ws.bounds.data() + static_cast<size_t>(b) * num_planes;
+      for (int j = 0; j < num_planes; ++j) {
+        if (sorted && best < bucket_bounds[j]) break;
+        const int k = bucket_order[j];
+        const double* af = a_f + 3 * k;
+        const double* at = a_tau + 3 * k;
+        const double denominator = -(af[0] * u.x() + af[1] * u.y() + af[2] * u.z() +
+                                     at[0] * pxu.x() + at[1] * pxu.y() + at[2] * pxu.z());
+        if (denominator > 0.0 && beta[k] < best * denominator) {
+          best = beta[k] / denominator;
+          worst = i;
+        }
+      }
+    }
+    surface->radius(d) = best;
+    surface->worst_point[d] = worst;
+  }
+}
+
+/// Steepest-ascent walk on a convex polytope's vertex graph: returns the position (into
+/// `rows`) maximising rows(pos) . v, starting from `start`. A vertex no neighbour improves is
+/// a global maximum of a linear function on a convex polytope.
+int ClimbHull(const Points3& points, const std::vector<int>& rows,
+              const std::vector<std::vector<int>>& neighbors, const Eigen::Vector3d& v, int start,
+              double* value) {
+  int current = start;
+  double best = points.row(rows[current]).dot(v);
+  for (;;) {
+    int next = -1;
+    for (int nb : neighbors[current]) {
+      const double value_nb = points.row(rows[nb]).dot(v);
+      if (value_nb > best) {
+        best = value_nb;
+        next = nb;
+      }
+    }
+    if (next < 0) break;
+    current = next;
+  }
+  *value = best;
+  return current;
+}
+
+/// Fast form with every point eligible: h(u) = max_k [u . c_k + h_V(t_k x u)], h_V the
+/// support function of the hull of the points, walked from each hyperplane's last maximiser.
+void SurfaceFastUnrestricted(const Hyperplanes& planes, const DisturbanceSet& set,
+                             const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
+                             Surface* surface) {
+  const int num_planes = planes.size();
+  const bool climb = !set.hull_neighbors.empty();
+  ws.warm.assign(num_planes, 0);
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    double h = -kInf;
+    int worst = -1;
+    for (int k = 0; k < num_planes; ++k) {
+      const Eigen::Vector3d v = planes.t.row(k).transpose().cross(u);
+      double support;
+      int position;
+      if (climb) {
+        position = ClimbHull(set.p_RV, set.hull, set.hull_neighbors, v, ws.warm[k], &support);
+        ws.warm[k] = position;
+      } else {
+        position = 0;
+        support = -kInf;
+        for (int j = 0; j < static_cast<int>(set.hull.size()); ++j) {
+          const double value = set.p_RV.row(set.hull[j]).dot(v);
+          if (value > support) {
+            support = value;
+            position = j;
+          }
+        }
+      }
+      const double value = planes.c.row(k).dot(u) + support;
+      if (value > h) {
+        h = value;
+        worst = set.hull[position];
+      }
+    }
+    surface->radius(d) = h > 0.0 ? 1.0 / h : kInf;
+    surface->worst_point[d] = worst;
+  }
+}
+
+/// Fast form with cones: per eligible point, h_p(u) = max_k q_k . (-u, u x p)... walked on
+/// the dual graph of the hyperplanes (the polar polytope's edges) from the point's last
+/// maximiser.
+void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
+                      const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
+                      Surface* surface) {
+  const int num_planes = planes.size();
+  const double* c = planes.c.data();
+  const double* t = planes.t.data();
+  ws.warm.assign(set.size(), -1);
+  std::vector<double> uc(num_planes);
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    for (int k = 0; k < num_planes; ++k) {
+      uc[k] = c[3 * k] * u.x() + c[3 * k + 1] * u.y() + c[3 * k + 2] * u.z();
+    }
+    double h = -kInf;
+    int worst = -1;
+    for (int i = 0; i < set.size(); ++i) {
+      if (!set.Eligible(i, u)) continue;
+      const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
+      auto objective = [&](int k) {
+        return uc[k] + t[3 * k] * w.x() + t[3 * k + 1] * w.y() + t[3 * k + 2] * w.z();
+      };
+      int current = ws.warm[i];
+      double best;
+      if (current < 0) {
+        // first visit: a full scan
+        current = 0;
+        best = objective(0);
+        for (int k = 1; k < num_planes; ++k) {
+          const double value = objective(k);
+          if (value > best) {
+            best = value;
+            current = k;
+          }
+        }
+      } else {
+        best = objective(current);
+        for (;;) {
+          int next = -1;
+          for (int nb : planes.neighbors[current]) {
+            const double value = objective(nb);
+            if (value > best) {
+              best = value;
+              next = nb;
+            }
+          }
+          if (next < 0) break;
+          current = next;
+        }
+      }
+      ws.warm[i] = current;
+      if (worst < 0 || best > h) {
+        h = best;
+        worst = i;
+      }
+    }
+    surface->radius(d) = worst < 0 ? kInf : (h > 0.0 ? 1.0 / h : kInf);
+    surface->worst_point[d] = worst;
+  }
+}
+
+}  // namespace
+
+Hyperplanes ShiftHyperplanes(const WrenchHull& hull, const Vector6d& w_RO) {
+  const int num_planes = hull.num_hyperplanes();
+  Hyperplanes planes;
+  planes.a_f = hull.normals.leftCols<3>();
+  planes.a_tau = hull.torque_scale * hull.normals.rightCols<3>();
+  planes.beta = hull.offsets;
+  planes.c.resize(num_planes, 3);
+  planes.t.resize(num_planes, 3);
+  for (int k = 0; k < num_planes; ++k) {
+    planes.beta(k) += planes.a_f.row(k).dot(w_RO.head<3>()) + planes.a_tau.row(k).dot(w_RO.tail<3>());
+    planes.c.row(k) = -planes.a_f.row(k) / planes.beta(k);
+    planes.t.row(k) = planes.a_tau.row(k) / planes.beta(k);
+  }
+  planes.neighbors = hull.neighbors;
+  return planes;
+}
+
+bool Surface::closed() const {
+  return std::all_of(worst_point.begin(), worst_point.end(), [](int i) { return i >= 0; });
+}
+
+double ComputeLambda(const Hyperplanes& planes, const Eigen::Vector3d& u,
+                     const Eigen::Vector3d& p_RV) {
+  const Eigen::Vector3d pxu = p_RV.cross(u);
+  double best = kInf;
+  for (int k = 0; k < planes.size(); ++k) {
+    const double denominator = -(planes.a_f.row(k).dot(u) + planes.a_tau.row(k).dot(pxu));
+    if (denominator > 0.0) best = std::min(best, planes.beta(k) / denominator);
+  }
+  return best;
+}
+
+Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
+                       const Eigen::Ref<const Points3>& directions, const SurfaceParams& params,
+                       SurfaceWorkspace& workspace) {
+  Surface surface;
+  surface.radius.setConstant(directions.rows(), kInf);
+  surface.worst_point.assign(directions.rows(), -1);
+  switch (params.algorithm) {
+    case SurfaceAlgorithm::kNaive:
+      SurfaceNaive(planes, set, directions, &surface);
+      break;
+    case SurfaceAlgorithm::kPaper:
+      SurfacePaper(planes, set, directions, params.buckets, workspace, &surface);
+      break;
+    case SurfaceAlgorithm::kFast:
+      if (set.unrestricted) {
+        SurfaceFastUnrestricted(planes, set, directions, workspace, &surface);
+      } else {
+        SurfaceFastCones(planes, set, directions, workspace, &surface);
+      }
+      break;
+  }
+  return surface;
+}
+
+}  // namespace grasp::evaluator

@@ -23,8 +23,10 @@ struct WrenchHullParams {
   /// Torque coordinates are multiplied by this before hulling (conditioning; epsilon uses
   /// 1 / r_max). Hyperplanes are reported in these scaled coordinates.
   double torque_scale = 1.0;
-  /// Facets whose unit normals differ by less than this (Euclidean) and whose offsets differ by
-  /// less than this times the largest offset are merged into one hyperplane.
+  /// Neighbouring facets whose unit normals differ by less than this (Euclidean) and whose
+  /// offsets differ by less than this times the largest |offset| are merged into one
+  /// hyperplane. Absolute on the normals: input thinner than about this in some direction gets
+  /// nearly coplanar facets merged.
   double merge_tolerance = 1e-7;
   bool compute_volume = true;  ///< also compute the 6-D volume
 };
@@ -33,7 +35,8 @@ struct WrenchHullParams {
 /// normals.row(k) . ws <= offsets(k) for every k. Normals are unit and outward.
 struct WrenchHull {
   WrenchHullStatus status = WrenchHullStatus::kFailed;
-  std::string message;        ///< why, when status != kOk (Qhull's text is never printed)
+  std::string message;        ///< why, when status != kOk; Qhull's warnings, if any, when kOk
+                              ///< (Qhull's text is never printed)
   double torque_scale = 1.0;  ///< the scale the hull was built with
   Wrenches normals;           ///< H x 6 unit outward normals a_k (scaled coordinates)
   Eigen::VectorXd offsets;    ///< H offsets beta_k (> 0 for all k iff force closure)
@@ -45,9 +48,22 @@ struct WrenchHull {
 };
 
 /// Computes the merged facet hyperplanes of conv(wrenches) with a fresh Qhull context
-/// (thread-safe), Qhull's own coplanar-facet merging, and a final merge of facets that share a
-/// hyperplane within `merge_tolerance`. Never prints; never throws for degenerate input.
+/// (thread-safe), Qhull's own coplanar-facet merging (options 'Qx C-0', its 6-D defaults, no
+/// 'Qt'; 'FA' for the volume), and a final merge of neighbouring facets that share a hyperplane
+/// within `merge_tolerance`. Input whose centred matrix has rank < 6 (relative threshold 1e-10)
+/// or fewer than 7 rows gives kRankDeficient before Qhull runs; Qhull's own flat-input errors
+/// (QH6154, QH6013, QH6214) also give kRankDeficient; non-finite input or parameters give
+/// kFailed. Never prints; never throws for degenerate input.
 WrenchHull ComputeWrenchHull(const Eigen::Ref<const Wrenches>& wrenches,
                              const WrenchHullParams& params = {});
+
+namespace internal {
+
+/// ComputeWrenchHull without the rank check that runs before Qhull, so that tests reach Qhull's
+/// own handling of flat input (also reported as kRankDeficient). Not for production use.
+WrenchHull ComputeWrenchHullWithoutRankCheck(const Eigen::Ref<const Wrenches>& wrenches,
+                                             const WrenchHullParams& params = {});
+
+}  // namespace internal
 
 }  // namespace grasp::evaluator

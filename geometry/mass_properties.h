@@ -16,9 +16,9 @@ Points3 ComputeVertexNormals(const TriangleMesh& mesh);
 
 /// Volume, area and reference point of a mesh.
 struct MassProperties {
-  double area = 0.0;          ///< surface area
-  double volume = 0.0;        ///< enclosed volume (divergence theorem; meaningful when closed)
-  Eigen::Vector3d centroid;   ///< volume centroid when closed, area centroid when open
+  double area = 0.0;    ///< surface area
+  double volume = 0.0;  ///< signed enclosed volume (divergence theorem; meaningful when closed)
+  Eigen::Vector3d centroid;      ///< volume centroid when closed, area centroid when open
   bool volume_centroid = false;  ///< true when `centroid` is the volume centroid
 };
 

@@ -1,1 +1,426 @@
 #include "geometry/mesh_io.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <new>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace grasp::geometry {
+namespace {
+
+/// Relative merge distance used when MeshLoadParams::merge_distance <= 0.
+constexpr double kRelativeMergeDistance = 1e-9;
+
+/// The triangles, positions and primitive counts gathered from an assimp scene.
+struct RawMesh {
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<std::array<int, 3>> triangles;
+  int points = 0;
+  int lines = 0;
+};
+
+/// Collapses an assimp error string onto one line.
+std::string OneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  const auto first = text.find_first_not_of(' ');
+  if (first == std::string::npos) return "unknown error";
+  const auto last = text.find_last_not_of(' ');
+  return text.substr(first, last - first + 1);
+}
+
+/// Adds the vertices and faces of every mesh instance reachable from `node` to the counts,
+/// the way aiProcess_PreTransformVertices will expand them.
+void CountInstances(const aiScene& scene, const aiNode& node, int depth, int* vertices,
+                    int* faces) {
+  // a corrupt file could make the hierarchy arbitrarily deep
+  if (depth > 1000) return;
+  for (unsigned int i = 0; i < node.mNumMeshes; ++i) {
+    const unsigned int index = node.mMeshes[i];
+    if (index >= scene.mNumMeshes || scene.mMeshes[index] == nullptr) continue;
+    *vertices += static_cast<int>(scene.mMeshes[index]->mNumVertices);
+    *faces += static_cast<int>(scene.mMeshes[index]->mNumFaces);
+  }
+  for (unsigned int i = 0; i < node.mNumChildren; ++i) {
+    if (node.mChildren[i] != nullptr) {
+      CountInstances(scene, *node.mChildren[i], depth + 1, vertices, faces);
+    }
+  }
+}
+
+/// Parses a decimal count, saturating instead of wrapping; nullopt when `token` is not one.
+std::optional<std::uint64_t> ParseCount(const std::string& token) {
+  if (token.empty() || token.size() > 40) return std::nullopt;
+  std::uint64_t value = 0;
+  for (char c : token) {
+    if (c < '0' || c > '9') return std::nullopt;
+    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
+    value = value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10
+                ? std::numeric_limits<std::uint64_t>::max()
+                : value * 10 + digit;
+  }
+  return value;
+}
+
+/// Lower-case copy of `text`.
+std::string Lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+/// Compares the element counts that an OFF or PLY header declares with the file size. assimp
+/// allocates (and zeroes) the declared count before reading, so a corrupt count would exhaust
+/// the memory instead of failing. Every element takes at least one byte. Returns the problem,
+/// or "" when the counts fit or the file is neither OFF nor PLY.
+std::string CheckDeclaredCounts(const std::string& path, std::uintmax_t file_size) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string extension = Lower(std::filesystem::path(path).extension().string());
+  std::istringstream lines(head);
+  std::string line;
+
+  // ply: "element <name> <count>" lines up to end_header
+  if (extension == ".ply" || Lower(head.substr(0, 3)) == "ply") {
+    std::uint64_t total = 0;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::string keyword, name, count;
+      words >> keyword;
+      if (keyword == "end_header") break;
+      if (keyword != "element" || !(words >> name >> count)) continue;
+      const auto value = ParseCount(count);
+      if (value) total = *value > file_size ? file_size + 1 : total + *value;
+      if (total > file_size) {
+        return "PLY header declares " + count + " " + name + " elements, more than a " +
+               std::to_string(file_size) + "-byte file can hold";
+      }
+    }
+    return "";
+  }
+
+  // off: an optional [ST][C][N][4][n]OFF keyword, an optional dimension, then the counts
+  std::vector<std::string> tokens;
+  while (tokens.size() < 4 && std::getline(lines, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string word;
+    while (tokens.size() < 4 && words >> word) tokens.push_back(word);
+  }
+  if (tokens.empty()) return "";
+  const std::string& first = tokens[0];
+  const bool keyword = first.size() >= 3 && first.compare(first.size() - 3, 3, "OFF") == 0;
+  if (extension != ".off" && !keyword) return "";
+  std::size_t at = keyword ? 1 : 0;
+  if (keyword && first.size() >= 4 && first[first.size() - 4] == 'n') ++at;
+  if (at + 1 >= tokens.size()) return "";
+  const auto vertices = ParseCount(tokens[at]);
+  const auto faces = ParseCount(tokens[at + 1]);
+  if (!vertices || !faces) return "";
+  if (*vertices > file_size || *faces > file_size - *vertices) {
+    return "OFF header declares " + tokens[at] + " vertices and " + tokens[at + 1] +
+           " faces, more than a " + std::to_string(file_size) + "-byte file can hold";
+  }
+  return "";
+}
+
+/// Checks what assimp's post-processing steps dereference: mesh, vertex, face and index
+/// pointers and index ranges. Returns "" when the scene is safe to post-process.
+/// (aiProcess_ValidateDataStructure is not used: it also rejects harmless empty sub-meshes,
+/// such as the empty second solid of a multi-solid STL.)
+std::string CheckScene(const aiScene& scene) {
+  if (scene.mNumMeshes > 0 && scene.mMeshes == nullptr) return "invalid data (no mesh array)";
+  for (unsigned int m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    const std::string where = "mesh " + std::to_string(m);
+    if (mesh == nullptr) return "invalid data (" + where + " is missing)";
+    if (mesh->mNumVertices > 0 && mesh->mVertices == nullptr) {
+      return "invalid data (" + where + " has no vertex array)";
+    }
+    if (mesh->mNumFaces > 0 && mesh->mFaces == nullptr) {
+      return "invalid data (" + where + " has no face array)";
+    }
+    for (unsigned int f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+        return "invalid data (face " + std::to_string(f) + " of " + where + " has no indices)";
+      }
+      for (unsigned int k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          return "invalid data (face " + std::to_string(f) + " of " + where +
+                 " has a vertex index out of range)";
+        }
+      }
+    }
+  }
+  return "";
+}
+
+/// Reads `path` with assimp into a RawMesh (node transforms applied) and fills the input
+/// counts of `report`. Returns false with `error` set when assimp fails.
+bool ImportWithAssimp(const std::string& path, RawMesh* raw, MeshLoadReport* report,
+                      std::string* error) {
+  Assimp::Importer importer;
+  // keep lines and points: they are counted, then dropped
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
+  const aiScene* scene = importer.ReadFile(path.c_str(), 0);
+  if (scene == nullptr) {
+    *error = OneLine(importer.GetErrorString());
+    return false;
+  }
+  *error = CheckScene(*scene);
+  if (!error->empty()) return false;
+
+  // count the input before post-processing joins anything
+  if (scene->mRootNode != nullptr) {
+    CountInstances(*scene, *scene->mRootNode, 0, &report->input_vertices, &report->input_faces);
+  }
+
+  // a file of points and lines only is refused before post-processing, which would fail on it
+  int points = 0, lines = 0, polygons = 0;
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene->mMeshes[m];
+    // a mesh without faces is a point cloud
+    if (mesh.mNumFaces == 0) points += static_cast<int>(mesh.mNumVertices);
+    for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned int n = mesh.mFaces[f].mNumIndices;
+      (n == 1 ? points : n == 2 ? lines : polygons) += 1;
+    }
+  }
+  if (polygons == 0) {
+    raw->points = points;
+    raw->lines = lines;
+    return true;
+  }
+
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                       aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  if (scene == nullptr) {
+    *error = OneLine(importer.GetErrorString());
+    return false;
+  }
+  *error = CheckScene(*scene);
+  if (!error->empty()) return false;
+
+  // combine all sub-meshes into one vertex list
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (mesh == nullptr || mesh->mVertices == nullptr) continue;
+    const int base = static_cast<int>(raw->positions.size());
+    if (mesh->mNumFaces == 0) raw->points += static_cast<int>(mesh->mNumVertices);
+    for (unsigned int v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      raw->positions.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned int f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 1) {
+        ++raw->points;
+      } else if (face.mNumIndices == 2) {
+        ++raw->lines;
+      } else if (face.mNumIndices == 3) {
+        raw->triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                  base + static_cast<int>(face.mIndices[1]),
+                                  base + static_cast<int>(face.mIndices[2])});
+      }
+    }
+  }
+  return true;
+}
+
+/// Merges positions closer than `tolerance` (greedy, in input order, on a hash grid of cell
+/// size >= tolerance). Returns the representative index of every position, the representatives
+/// being the first position of each cluster.
+std::vector<int> MergeByPosition(const std::vector<Eigen::Vector3d>& positions, double tolerance,
+                                 double diagonal, const Eigen::Vector3d& lower) {
+  const int n = static_cast<int>(positions.size());
+  std::vector<int> representative(n);
+  // a cell never smaller than the floating-point resolution keeps the cell indices in range
+  const double cell = std::max({tolerance, diagonal * 1e-15, 1e-300});
+  using Key = std::array<std::int64_t, 3>;
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const {
+      std::size_t h = 0;
+      for (std::int64_t k : key) {
+        h ^= std::hash<std::int64_t>()(k) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+      }
+      return h;
+    }
+  };
+  std::unordered_map<Key, std::vector<int>, KeyHash> grid;
+  grid.reserve(positions.size());
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d q = (positions[i] - lower) / cell;
+    const Key key = {static_cast<std::int64_t>(std::floor(q.x())),
+                     static_cast<std::int64_t>(std::floor(q.y())),
+                     static_cast<std::int64_t>(std::floor(q.z()))};
+    // look for an earlier representative in the 27 neighbouring cells
+    int found = -1;
+    for (int dx = -1; dx <= 1 && found < 0; ++dx) {
+      for (int dy = -1; dy <= 1 && found < 0; ++dy) {
+        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
+          const auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
+          if (it == grid.end()) continue;
+          for (int r : it->second) {
+            if ((positions[r] - positions[i]).norm() <= tolerance) {
+              found = r;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (found >= 0) {
+      representative[i] = found;
+    } else {
+      representative[i] = i;
+      grid[key].push_back(i);
+    }
+  }
+  return representative;
+}
+
+}  // namespace
+
+LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
+  namespace fs = std::filesystem;
+  LoadedMesh result;
+  MeshLoadReport& report = result.report;
+
+  // check the path before assimp sees it
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw MeshError(path + ": file not found");
+  if (fs::is_directory(status)) throw MeshError(path + ": is a directory, not a mesh file");
+  if (!std::ifstream(path, std::ios::binary).is_open()) {
+    throw MeshError(path + ": cannot read: permission denied or not a regular file");
+  }
+  const std::uintmax_t file_size = fs::file_size(path, ec);
+  if (ec) throw MeshError(path + ": cannot read: " + ec.message());
+  if (const std::string problem = CheckDeclaredCounts(path, file_size); !problem.empty()) {
+    throw MeshError(path + ": cannot read: " + problem);
+  }
+
+  // import; assimp catches most loader exceptions itself, the rest are caught here
+  RawMesh raw;
+  std::string error;
+  bool imported = false;
+  try {
+    imported = ImportWithAssimp(path, &raw, &report, &error);
+  } catch (const std::bad_alloc&) {
+    error = "out of memory";
+  } catch (const std::exception& e) {
+    error = OneLine(e.what());
+  } catch (...) {
+    error = "unknown error";
+  }
+  if (!imported) throw MeshError(path + ": cannot read: " + error);
+  report.dropped_lines_points = raw.points + raw.lines;
+  if (raw.triangles.empty()) {
+    throw MeshError(path + ": no triangles (" + std::to_string(raw.points) + " points, " +
+                    std::to_string(raw.lines) + " lines dropped)");
+  }
+
+  // every vertex of a triangle must be finite
+  std::vector<char> referenced(raw.positions.size(), 0);
+  for (const auto& t : raw.triangles) {
+    for (int k : t) referenced[k] = 1;
+  }
+  for (std::size_t i = 0; i < raw.positions.size(); ++i) {
+    if (referenced[i] && !raw.positions[i].allFinite()) {
+      throw MeshError(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+  }
+
+  // bounding box of the finite positions sets the default merge distance
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d upper = -lower;
+  for (std::size_t i = 0; i < raw.positions.size(); ++i) {
+    if (!raw.positions[i].allFinite()) continue;
+    lower = lower.cwiseMin(raw.positions[i]);
+    upper = upper.cwiseMax(raw.positions[i]);
+  }
+  const double diagonal = (upper - lower).norm();
+  const double tolerance =
+      params.merge_distance > 0.0 ? params.merge_distance : kRelativeMergeDistance * diagonal;
+
+  // merge by position; non-finite positions are unreferenced and merged with nothing
+  std::vector<Eigen::Vector3d> finite = raw.positions;
+  for (auto& p : finite) {
+    if (!p.allFinite()) p = lower;
+  }
+  std::vector<int> representative = MergeByPosition(finite, tolerance, diagonal, lower);
+  for (std::size_t i = 0; i < raw.positions.size(); ++i) {
+    if (!raw.positions[i].allFinite()) representative[i] = static_cast<int>(i);
+  }
+  int distinct = 0;
+  for (std::size_t i = 0; i < representative.size(); ++i) {
+    if (representative[i] == static_cast<int>(i)) ++distinct;
+  }
+  report.merged_vertices = std::max(0, report.input_vertices - distinct);
+
+  // drop triangles that became degenerate: repeated indices or a zero cross product
+  std::vector<std::array<int, 3>> kept;
+  kept.reserve(raw.triangles.size());
+  for (const auto& t : raw.triangles) {
+    const std::array<int, 3> m = {representative[t[0]], representative[t[1]], representative[t[2]]};
+    if (m[0] == m[1] || m[1] == m[2] || m[2] == m[0]) {
+      ++report.dropped_degenerate;
+      continue;
+    }
+    const Eigen::Vector3d cross = (raw.positions[m[1]] - raw.positions[m[0]])
+                                      .cross(raw.positions[m[2]] - raw.positions[m[0]]);
+    if (cross.squaredNorm() == 0.0) {
+      ++report.dropped_degenerate;
+      continue;
+    }
+    kept.push_back(m);
+  }
+  if (kept.empty()) {
+    throw MeshError(path + ": no triangles (all " + std::to_string(raw.triangles.size()) +
+                    " triangles have zero area)");
+  }
+
+  // keep the referenced representatives, in input order
+  std::vector<char> used(raw.positions.size(), 0);
+  for (const auto& t : kept) {
+    for (int k : t) used[k] = 1;
+  }
+  std::vector<int> new_index(raw.positions.size(), -1);
+  int count = 0;
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (used[i]) new_index[i] = count++;
+  }
+  report.unused_vertices = distinct - count;
+
+  TriangleMesh& mesh = result.mesh;
+  mesh.vertices.resize(count, 3);
+  for (std::size_t i = 0; i < new_index.size(); ++i) {
+    if (new_index[i] >= 0) mesh.vertices.row(new_index[i]) = raw.positions[i].transpose();
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (std::size_t f = 0; f < kept.size(); ++f) {
+    for (int k = 0; k < 3; ++k) mesh.triangles(f, k) = new_index[kept[f][k]];
+  }
+  return result;
+}
+
+}  // namespace grasp::geometry

@@ -24,7 +24,10 @@ struct MeshLoadParams {
 
 /// What the loader found and what it dropped.
 struct MeshLoadReport {
-  int input_vertices = 0;        ///< vertices in the file, over all sub-meshes
+  /// Vertices as assimp reads them, over all sub-meshes and node instances (OBJ and STL give
+  /// one per face corner). input_vertices - merged_vertices - unused_vertices is the number of
+  /// vertices of the loaded mesh.
+  int input_vertices = 0;
   int input_faces = 0;           ///< faces of any kind in the file
   int merged_vertices = 0;       ///< vertices removed by merging duplicates by position
   int dropped_degenerate = 0;    ///< zero-area triangles (after merging) removed
@@ -41,8 +44,9 @@ struct LoadedMesh {
 /// Loads OBJ, STL (ascii and binary), PLY, OFF and the other formats assimp reads, triangulates
 /// polygons, merges duplicate vertices by position, drops zero-area faces, lines and points, and
 /// removes unused vertices. Nothing is printed.
-/// @throws MeshError if the file is missing or unreadable, assimp fails, no triangle is left,
-///         or a coordinate is not finite. Does not check closedness or volume: see mesh_check.h.
+/// @throws MeshError if the file is missing or unreadable, assimp fails, an OFF or PLY header
+///         declares more elements than the file can hold, no triangle is left, or a coordinate
+///         of a triangle is not finite. Does not check closedness or volume: see mesh_check.h.
 LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params = {});
 
 }  // namespace grasp::geometry

@@ -9,6 +9,7 @@
 namespace grasp::geometry {
 
 /// Axis-aligned box with the given edge lengths, centred at the origin: 8 vertices, 12 triangles.
+/// @throws std::invalid_argument unless every size is positive and finite (likewise below).
 TriangleMesh MakeBox(const Eigen::Vector3d& size);
 
 /// The paper's L-shape (Fig. 8): a box of `size` (x, y, z) centred at the origin, plus an
@@ -17,7 +18,8 @@ TriangleMesh MakeBox(const Eigen::Vector3d& size);
 /// 3 x 10 x 2.
 TriangleMesh MakeLShape(const Eigen::Vector3d& size = Eigen::Vector3d(3.0, 10.0, 2.0));
 
-/// Closed cylinder about z, centred at the origin, with `segments` sides (>= 3).
+/// Closed cylinder about z, centred at the origin, with `segments` sides (>= 3): two rings and
+/// a centre vertex on each cap.
 TriangleMesh MakeCylinder(double radius, double height, int segments);
 
 }  // namespace grasp::geometry

@@ -19,13 +19,16 @@ struct DirectionSet {
 
 /// The paper's spherical grid at `step_deg`: polar angle theta = step, 2 step, ... < 180 and
 /// azimuth phi = 0, step, ... < 360, plus the two poles once each. 10 degrees gives
-/// 17 x 36 + 2 = 614 directions.
+/// 17 x 36 + 2 = 614 directions, ordered +z pole, rings by increasing theta (each by
+/// increasing phi), -z pole. A ring direction weighs its share of the band theta +- step / 2,
+/// a pole the cap of half-angle step / 2.
 /// @pre 0 < step_deg <= 90 and 180 / step_deg is an integer (within 1e-9).
 /// @throws std::invalid_argument otherwise.
 DirectionSet SphericalGrid(double step_deg);
 
 /// Vertices of a geodesic dome: an icosahedron subdivided `level` times (each triangle into 4)
 /// and projected to the sphere: 10 * 4^level + 2 directions (level 0: 12, 2: 162, 4: 2562).
+/// A direction weighs a third of the solid angle of its incident spherical triangles.
 /// @pre 0 <= level <= 8. @throws std::invalid_argument otherwise.
 DirectionSet GeodesicDome(int level);
 

@@ -27,7 +27,8 @@ inline std::string SourceFile(const std::string& relative) {
   return (std::filesystem::path(GRASP_SOURCE_DIR) / relative).string();
 }
 
-/// Prints the Eigen-aware difference of two matrices, naming the first failing index.
+/// Relative comparison of two matrices (equal infinities match); `why` names the first
+/// failing index and values.
 template <typename A, typename B>
 bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) {
@@ -37,6 +38,7 @@ bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
   for (Eigen::Index i = 0; i < a.rows(); ++i) {
     for (Eigen::Index j = 0; j < a.cols(); ++j) {
       const double x = a(i, j), y = b(i, j);
+      if (x == y) continue;  // equal infinities too
       if (!(std::abs(x - y) <= tol * std::max(1.0, std::max(std::abs(x), std::abs(y))))) {
         if (why) {
           std::ostringstream out;
@@ -60,3 +62,12 @@ bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
     return;                                                                        \
   }                                                                                \
   const std::string var = *var##_opt
+
+/// CHECK that two matrices agree within a relative tolerance, printing the first mismatch.
+#define CHECK_ALL_CLOSE(a, b, tol)                                    \
+  do {                                                                \
+    std::string why_;                                                 \
+    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
+    INFO(why_);                                                       \
+    CHECK(close_);                                                    \
+  } while (false)

@@ -1,1 +1,113 @@
+// Exact minimum radius and exact volume against dense direction sets.
+
+#include "evaluator/exact_scores.h"
+
+#include "evaluator/evaluate.h"
+#include "evaluator_fixtures.h"
+#include "geometry/sphere_directions.h"
 #include "test_common.h"
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Case {
+  const char* name;
+  ObjectModel model;
+  std::vector<Contact> contacts;
+  double mu_d;
+  double gravity;
+};
+
+std::vector<Case> Cases() {
+  const ObjectModel box = testing::PaperBox();
+  const ObjectModel ell = BuildObjectModel(geometry::MakeLShape(), "lshape");
+  return {{"box, cones", box, testing::PaperBoxContacts(), 1.5, 0.0},
+          {"box, cones, gravity", box, testing::PaperBoxContacts(), 1.5, -0.1},
+          {"box, unrestricted", box, testing::PaperBoxContacts(), kInf, 0.0},
+          {"box, five, unrestricted, gravity", box, testing::PaperBoxFiveContacts(), kInf, -0.1},
+          {"L, cones", ell, testing::ParallelJawContacts(1.5, 0.5), 1.5, 0.0},
+          {"L, narrow cones", ell, testing::ParallelJawContacts(1.5, 0.5), 0.3, 0.0},
+          {"L, unrestricted", ell, testing::ParallelJawContacts(1.5, 0.5), kInf, -0.05}};
+}
+
+TEST_CASE("a dense direction set agrees with the exact minimum from above", "[exact]") {
+  const geometry::DirectionSet coarse = geometry::GeodesicDome(3);
+  const geometry::DirectionSet dense = geometry::GeodesicDome(6);
+  for (const Case& c : Cases()) {
+    INFO(c.name);
+    EvalRequest request = testing::PaperRequest(c.contacts, coarse);
+    request.params.disturbance.mu_d = c.mu_d;
+    request.params.offset_wrench(2) = c.gravity;
+    EvalWorkspace workspace;
+    const EvalResult on_coarse = Evaluate(c.model, workspace, request);
+    request.directions = &dense;
+    const EvalResult on_dense = Evaluate(c.model, workspace, request);
+    REQUIRE(on_dense.status == EvalStatus::kOk);
+    const double exact = on_dense.min_radius_exact;
+    CHECK(on_coarse.min_radius >= exact * (1.0 - 1e-12));
+    CHECK(on_dense.min_radius >= exact * (1.0 - 1e-12));
+    CHECK(on_dense.min_radius <= on_coarse.min_radius * (1.0 + 1e-12));
+    CHECK(on_dense.min_radius <= exact * 1.005);
+
+    // the worst direction and vertex attain the exact minimum
+    const DisturbanceSet set = BuildDisturbanceSet(c.model, request.params.disturbance);
+    WrenchHullParams hull_params;
+    hull_params.torque_scale = on_dense.torque_scale;
+    const Hyperplanes planes = ShiftHyperplanes(
+        ComputeWrenchHull(
+            ComputePrimitiveWrenches(c.contacts, request.params.friction, c.model.p_OR),
+            hull_params),
+        request.params.offset_wrench);
+    const Eigen::Vector3d p = c.model.mesh.vertices.row(on_dense.worst_vertex).transpose() -
+                              c.model.p_OR;
+    CHECK(ComputeLambda(planes, on_dense.worst_direction, p) == Approx(exact).epsilon(1e-9));
+    CHECK(on_dense.worst_direction.norm() == Approx(1.0));
+  }
+}
+
+TEST_CASE("exact volume agrees with quadrature on a dense dome", "[exact]") {
+  const geometry::DirectionSet dense = geometry::GeodesicDome(6);
+  for (const Case& c : Cases()) {
+    if (!std::isinf(c.mu_d)) continue;
+    INFO(c.name);
+    EvalRequest request = testing::PaperRequest(c.contacts, dense);
+    request.params.disturbance.mu_d = c.mu_d;
+    request.params.offset_wrench(2) = c.gravity;
+    EvalWorkspace workspace;
+    const EvalResult result = Evaluate(c.model, workspace, request);
+    REQUIRE(result.volume_method == VolumeMethod::kExact);
+    const double quadrature = ComputeQuadratureVolume(result.surface, dense.weights);
+    CHECK(quadrature == Approx(result.volume).epsilon(0.005));
+  }
+}
+
+TEST_CASE("exact volume of a known polytope", "[exact]") {
+  // one hyperplane family that makes S the unit cube's... use a direct construction:
+  // planes with zero torque part give G = {c_k}, the region {f : c_k . f <= 1}.
+  Hyperplanes planes;
+  const int n = 6;
+  planes.a_f.resize(n, 3);
+  planes.a_tau = Points3::Zero(n, 3);
+  planes.beta = Eigen::VectorXd::Constant(n, 1.0);
+  // -a_f / beta = c: c = +-e_i / 2 gives the cube [-2, 2]^3 of volume 64
+  for (int i = 0; i < 3; ++i) {
+    planes.a_f.row(2 * i) = -0.5 * Eigen::RowVector3d::Unit(i);
+    planes.a_f.row(2 * i + 1) = 0.5 * Eigen::RowVector3d::Unit(i);
+  }
+  planes.c = -planes.a_f;
+  planes.t = planes.a_tau;
+  DisturbanceSet set;
+  set.p_RV = Points3::Zero(1, 3);
+  set.mesh_vertex = {0};
+  set.cone_offsets = {0, 0};
+  set.unrestricted = true;
+  set.hull = {0};
+  CHECK(ComputeExactVolume(planes, set) == Approx(64.0).epsilon(1e-12));
+  const ExactMinRadius min = ComputeExactMinRadius(planes, set);
+  CHECK(min.radius == Approx(2.0));
+}
+
+}  // namespace
+}  // namespace grasp::evaluator

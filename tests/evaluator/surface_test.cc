@@ -1,1 +1,175 @@
+// The three surface algorithms agree on every input; lambda* matches its definition.
+
+#include "evaluator/surface.h"
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "evaluator/evaluate.h"
+#include "evaluator_fixtures.h"
+#include "geometry/mass_properties.h"
+#include "geometry/sphere_directions.h"
 #include "test_common.h"
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kAgreeTol = 1e-9;
+
+/// Random contacts on the surface of `model` with inward normals (area-uniform by triangle).
+std::vector<Contact> RandomContacts(const ObjectModel& model, int count, std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> pick(0, model.mesh.num_triangles() - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Contact> contacts;
+  while (static_cast<int>(contacts.size()) < count) {
+    const int f = pick(rng);
+    if (model.face_normals.row(f).squaredNorm() == 0.0) continue;
+    double a = unit(rng), b = unit(rng);
+    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+    const auto& tri = model.mesh.triangles.row(f);
+    const Eigen::Vector3d p = model.mesh.vertices.row(tri(0)).transpose() * (1.0 - a - b) +
+                              model.mesh.vertices.row(tri(1)).transpose() * a +
+                              model.mesh.vertices.row(tri(2)).transpose() * b;
+    contacts.push_back({p, -model.face_normals.row(f).transpose()});
+  }
+  return contacts;
+}
+
+/// Evaluates with each algorithm and checks the radii agree direction by direction.
+int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
+  EvalWorkspace workspace;
+  EvalRequest request = base;
+  request.params.compute_exact = false;
+  request.params.compute_volume = false;
+  request.params.surface.algorithm = SurfaceAlgorithm::kNaive;
+  const EvalResult naive = Evaluate(model, workspace, request);
+  if (naive.status != EvalStatus::kOk) return 0;
+  for (int buckets : {0, 1, 5, 16, 100}) {
+    request.params.surface.algorithm = SurfaceAlgorithm::kPaper;
+    request.params.surface.buckets = buckets;
+    const EvalResult paper = Evaluate(model, workspace, request);
+    INFO("paper, buckets " << buckets);
+    CHECK_ALL_CLOSE(paper.surface.radius, naive.surface.radius, kAgreeTol);
+  }
+  request.params.surface.algorithm = SurfaceAlgorithm::kFast;
+  const EvalResult fast = Evaluate(model, workspace, request);
+  INFO("fast");
+  CHECK_ALL_CLOSE(fast.surface.radius, naive.surface.radius, kAgreeTol);
+  // the reported worst point attains S(u)
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const Points3& directions = request.directions->directions;
+  for (int d = 0; d < directions.rows(); d += 7) {
+    if (fast.surface.worst_point[d] < 0) continue;
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    const int i = fast.surface.worst_point[d];
+    CHECK(set.Eligible(i, u));
+    WrenchHullParams hull_params;
+    hull_params.torque_scale = fast.torque_scale;
+    const WrenchHull hull = ComputeWrenchHull(
+        ComputePrimitiveWrenches(request.contacts, request.params.friction, model.p_OR),
+        hull_params);
+    const Hyperplanes planes = ShiftHyperplanes(hull, request.params.offset_wrench);
+    CHECK(ComputeLambda(planes, u, set.p_RV.row(i).transpose()) ==
+          Approx(fast.surface.radius(d)).epsilon(kAgreeTol));
+  }
+  return 1;
+}
+
+TEST_CASE("naive, paper and fast agree on the paper's box grasps", "[surface]") {
+  const ObjectModel box = testing::PaperBox();
+  const geometry::DirectionSet grid = geometry::SphericalGrid(10.0);
+  for (double mu_d : {1.5, 0.5, std::numeric_limits<double>::infinity()}) {
+    for (double gravity : {0.0, -0.1, -0.25}) {
+      for (bool five : {false, true}) {
+        INFO("mu_d " << mu_d << " gravity " << gravity << " five contacts " << five);
+        EvalRequest request = testing::PaperRequest(
+            five ? testing::PaperBoxFiveContacts() : testing::PaperBoxContacts(), grid);
+        request.params.disturbance.mu_d = mu_d;
+        request.params.offset_wrench(2) = gravity;
+        CHECK(CheckAgreement(box, request) == 1);
+      }
+    }
+  }
+}
+
+TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[surface]") {
+  std::mt19937_64 rng(20061206);
+  const geometry::DirectionSet dome = geometry::GeodesicDome(2);
+  const std::vector<ObjectModel> models = {
+      BuildObjectModel(geometry::MakeLShape(), "lshape"),
+      BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 12), "cylinder"),
+      testing::PaperBox()};
+  int evaluated = 0;
+  for (const ObjectModel& model : models) {
+    for (int trial = 0; trial < 24; ++trial) {
+      EvalRequest request = testing::PaperRequest(RandomContacts(model, 3 + trial % 3, rng), dome);
+      request.params.friction.mu = 0.2 + 0.1 * (trial % 4);
+      request.params.disturbance.mu_d =
+          trial % 3 == 0 ? std::numeric_limits<double>::infinity() : 0.8 + 0.2 * (trial % 5);
+      request.params.offset_wrench(2) = -0.05 * (trial % 2);
+      if (trial % 4 == 1) {
+        // a task region: a sphere about a random vertex
+        request.params.disturbance.region.kind = TaskRegion::Kind::kSphere;
+        request.params.disturbance.region.center = model.mesh.vertices.row(trial % model.mesh.num_vertices()).transpose();
+        request.params.disturbance.region.radius = 2.0;
+      }
+      evaluated += CheckAgreement(model, request);
+    }
+  }
+  // most random grasps with 3 to 5 contacts on these shapes are force closure
+  CHECK(evaluated >= 12);
+}
+
+TEST_CASE("S is bounded by sqrt(1 + mu^2) without an offset", "[surface]") {
+  std::mt19937_64 rng(7);
+  const ObjectModel model = BuildObjectModel(geometry::MakeCylinder(1.0, 2.0, 10), "cylinder");
+  const geometry::DirectionSet dome = geometry::GeodesicDome(2);
+  int checked = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    EvalRequest request = testing::PaperRequest(RandomContacts(model, 4 + trial % 2, rng), dome);
+    request.params.friction.mu = 0.1 * (1 + trial % 6);
+    EvalWorkspace workspace;
+    const EvalResult result = Evaluate(model, workspace, request);
+    if (result.status != EvalStatus::kOk) continue;
+    ++checked;
+    const double bound = std::sqrt(1.0 + std::pow(request.params.friction.mu, 2));
+    CHECK(result.surface.radius.maxCoeff() <= bound * (1.0 + 1e-12));
+    CHECK(result.min_radius_exact <= bound * (1.0 + 1e-12));
+  }
+  CHECK(checked >= 5);
+}
+
+TEST_CASE("lambda* puts the disturbed wrench on the boundary of P", "[surface]") {
+  const ObjectModel box = testing::PaperBox();
+  const auto contacts = testing::PaperBoxContacts();
+  FrictionParams friction;
+  const Wrenches wrenches = ComputePrimitiveWrenches(contacts, friction, box.p_OR);
+  const WrenchHull hull = ComputeWrenchHull(wrenches);
+  REQUIRE(hull.status == WrenchHullStatus::kOk);
+  Vector6d offset = Vector6d::Zero();
+  offset(2) = -0.1;
+  const Hyperplanes planes = ShiftHyperplanes(hull, offset);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Vector3d u = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+    const Eigen::Vector3d p = box.mesh.vertices.row(trial % 8).transpose() - box.p_OR;
+    const double lambda = ComputeLambda(planes, u, p);
+    REQUIRE(std::isfinite(lambda));
+    Vector6d d;
+    d << u, p.cross(u);
+    // -(w_o + lambda d) lies on the boundary: max_k (a_k . w - beta_k) = 0
+    const Vector6d w = -(offset + lambda * d);
+    Vector6d w_scaled = w;
+    w_scaled.tail<3>() *= hull.torque_scale;
+    const Eigen::VectorXd slack = hull.normals * w_scaled - hull.offsets;
+    CHECK(std::abs(slack.maxCoeff()) < 1e-12);
+    // a slightly smaller disturbance is strictly inside
+    Vector6d inside = -(offset + 0.999 * lambda * d);
+    inside.tail<3>() *= hull.torque_scale;
+    CHECK((hull.normals * inside - hull.offsets).maxCoeff() < 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace grasp::evaluator

@@ -1,1 +1,429 @@
+#include "geometry/mesh_io.h"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "geometry/mass_properties.h"
+#include "geometry/mesh_check.h"
 #include "test_common.h"
+
+namespace grasp::geometry {
+namespace {
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+constexpr double kTol = 1e-12;
+
+/// CHECKs testing::AllClose and prints the first failing index.
+#define CHECK_ALL_CLOSE(a, b, tol)                                    \
+  do {                                                                \
+    std::string why_;                                                 \
+    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
+    INFO(why_);                                                       \
+    CHECK(close_);                                                    \
+  } while (false)
+
+/// Runs `f` with file descriptors 1 and 2 redirected to a temporary file; returns what was
+/// written to them.
+std::string CaptureOutput(const std::function<void()>& f) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  char path[] = "/tmp/grasp_capture_XXXXXX";
+  const int fd = mkstemp(path);
+  REQUIRE(fd >= 0);
+  const int saved_out = dup(1), saved_err = dup(2);
+  dup2(fd, 1);
+  dup2(fd, 2);
+  f();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(saved_out, 1);
+  dup2(saved_err, 2);
+  close(saved_out);
+  close(saved_err);
+  close(fd);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path);
+  return text.str();
+}
+
+/// Loads `path` and requires that nothing is printed; returns the mesh or the error message.
+struct Attempt {
+  std::optional<LoadedMesh> loaded;
+  std::string error;
+};
+Attempt LoadQuietly(const std::string& path, const MeshLoadParams& params = {}) {
+  Attempt attempt;
+  const std::string printed = CaptureOutput([&] {
+    try {
+      attempt.loaded = LoadMesh(path, params);
+    } catch (const MeshError& e) {
+      attempt.error = e.what();
+    }
+  });
+  INFO(path);
+  CHECK(printed.empty());
+  return attempt;
+}
+
+/// A temporary directory removed with the object.
+class TempDir {
+ public:
+  TempDir() {
+    char pattern[] = "/tmp/grasp_mesh_io_XXXXXX";
+    path_ = mkdtemp(pattern);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  /// Writes `text` to `name` in the directory and returns its path.
+  std::string Write(const std::string& name, const std::string& text) const {
+    const std::string path = (fs::path(path_) / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+/// The report's counts add up: every input vertex is kept, merged away or unused.
+void CheckReportBalance(const LoadedMesh& loaded) {
+  const MeshLoadReport& r = loaded.report;
+  CHECK(r.input_vertices - r.merged_vertices - r.unused_vertices == loaded.mesh.num_vertices());
+  CHECK(r.merged_vertices >= 0);
+  CHECK(r.unused_vertices >= 0);
+}
+
+/// Counts the lines of a text file that start with `prefix` after leading blanks.
+int CountLines(const std::string& path, const std::string& prefix) {
+  std::ifstream in(path);
+  std::string line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, prefix.size(), prefix) == 0) ++count;
+  }
+  return count;
+}
+
+TEST_CASE("the unit cubes of every format load as closed 8-vertex meshes", "[mesh_io][shared]") {
+  for (const char* name :
+       {"Cube.off", "cube.ply", "cube_binary.ply", "box_without_lineending.obj"}) {
+    GRASP_REQUIRE_SHARED(path, std::string("meshes/formats/") + name);
+    INFO(name);
+    const Attempt attempt = LoadQuietly(path);
+    REQUIRE(attempt.loaded);
+    const TriangleMesh& mesh = attempt.loaded->mesh;
+    // six quads become twelve triangles over the eight corners
+    CHECK(mesh.num_vertices() == 8);
+    CHECK(mesh.num_triangles() == 12);
+    CHECK(AnalyzeTopology(mesh).closed());
+    const Eigen::RowVector3d extent =
+        mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff();
+    CHECK_ALL_CLOSE(extent, Eigen::RowVector3d(1, 1, 1), kTol);
+    CHECK(ComputeMassProperties(mesh, true).volume == Approx(1.0).epsilon(1e-6));
+    CheckReportBalance(*attempt.loaded);
+    CHECK(attempt.loaded->report.dropped_degenerate == 0);
+  }
+}
+
+TEST_CASE("single-triangle STL files load, including the one with an empty solid",
+          "[mesh_io][shared]") {
+  for (const char* name : {"triangle.stl", "triangle_with_empty_solid.stl"}) {
+    GRASP_REQUIRE_SHARED(path, std::string("meshes/formats/") + name);
+    INFO(name);
+    const Attempt attempt = LoadQuietly(path);
+    REQUIRE(attempt.loaded);
+    CHECK(attempt.loaded->mesh.num_vertices() == 3);
+    CHECK(attempt.loaded->mesh.num_triangles() == 1);
+    // (1, 1, 0), (-1, 1, 0), (0, -1, 0)
+    CHECK(ComputeMassProperties(attempt.loaded->mesh, false).area == Approx(2.0));
+  }
+}
+
+TEST_CASE("ascii and binary STL of the spider agree", "[mesh_io][shared]") {
+  GRASP_REQUIRE_SHARED(ascii_path, "meshes/formats/Spider_ascii.stl");
+  GRASP_REQUIRE_SHARED(binary_path, "meshes/formats/Spider_binary.stl");
+  const Attempt ascii = LoadQuietly(ascii_path);
+  const Attempt binary = LoadQuietly(binary_path);
+  REQUIRE(ascii.loaded);
+  REQUIRE(binary.loaded);
+  const int facets = CountLines(ascii_path, "endfacet");
+  CHECK(ascii.loaded->report.input_faces == facets);
+  CHECK(binary.loaded->report.input_faces == facets);
+  CHECK(ascii.loaded->mesh.num_triangles() + ascii.loaded->report.dropped_degenerate == facets);
+  CHECK(ascii.loaded->mesh.num_vertices() == binary.loaded->mesh.num_vertices());
+  CHECK(ascii.loaded->mesh.num_triangles() == binary.loaded->mesh.num_triangles());
+  CHECK(ascii.loaded->mesh.triangles == binary.loaded->mesh.triangles);
+  CHECK_ALL_CLOSE(ascii.loaded->mesh.vertices, binary.loaded->mesh.vertices, 1e-6);
+  CHECK(ascii.loaded->report.merged_vertices == binary.loaded->report.merged_vertices);
+  CHECK(ascii.loaded->report.dropped_degenerate == binary.loaded->report.dropped_degenerate);
+  CheckReportBalance(*ascii.loaded);
+}
+
+TEST_CASE("the sphere with a hole loads as an open mesh", "[mesh_io][shared]") {
+  GRASP_REQUIRE_SHARED(path, "meshes/formats/sphereWithHole.stl");
+  const Attempt attempt = LoadQuietly(path);
+  REQUIRE(attempt.loaded);
+  CHECK(attempt.loaded->mesh.num_triangles() == CountLines(path, "endfacet"));
+  // an STL repeats every vertex per facet: merging makes it a connected surface
+  CHECK(attempt.loaded->report.merged_vertices > 0);
+  const MeshTopology topology = AnalyzeTopology(attempt.loaded->mesh);
+  CHECK(topology.boundary_edges > 0);
+  CHECK(topology.non_manifold_edges == 0);
+  CheckReportBalance(*attempt.loaded);
+}
+
+TEST_CASE("point-only and zero-area files are refused", "[mesh_io][shared]") {
+  SECTION("point clouds") {
+    GRASP_REQUIRE_SHARED(obj, "meshes/formats/point_cloud.obj");
+    CHECK(LoadQuietly(obj).error == obj + ": no triangles (3 points, 0 lines dropped)");
+    GRASP_REQUIRE_SHARED(ply, "meshes/formats/points.ply");
+    CHECK(LoadQuietly(ply).error == ply + ": no triangles (4 points, 0 lines dropped)");
+  }
+  SECTION("invalid.off: three vertices, garbage faces") {
+    GRASP_REQUIRE_SHARED(path, "meshes/formats/invalid.off");
+    CHECK_THAT(LoadQuietly(path).error, StartsWith(path + ": "));
+  }
+  SECTION("number_formats.obj: its one face (0,0,0) (1,2,3) (-1,-2,-3) is collinear") {
+    GRASP_REQUIRE_SHARED(path, "meshes/formats/number_formats.obj");
+    CHECK_THAT(LoadQuietly(path).error,
+               StartsWith(path + ": no triangles") && Contains("zero area"));
+  }
+}
+
+TEST_CASE("every malformed fixture fails with one line and prints nothing", "[mesh_io][shared]") {
+  GRASP_REQUIRE_SHARED(readme, "meshes/malformed/invalid/readme.txt");
+  const fs::path dir = fs::path(readme).parent_path();
+  int refused = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string path = entry.path().string();
+    INFO(path);
+    const Attempt attempt = LoadQuietly(path);
+    if (entry.path().filename() == "malformed2.obj") {
+      // a box with an empty "f" line and a missing material: five good quads, one hole
+      REQUIRE(attempt.loaded);
+      CHECK(attempt.loaded->mesh.num_triangles() == 10);
+      CHECK(AnalyzeTopology(attempt.loaded->mesh).boundary_edges == 4);
+      continue;
+    }
+    CHECK_FALSE(attempt.loaded);
+    CHECK_THAT(attempt.error, StartsWith(path + ": "));
+    CHECK(attempt.error.find('\n') == std::string::npos);
+    ++refused;
+  }
+  CHECK(refused >= 14);
+}
+
+TEST_CASE("OutOfMemory.off is refused before assimp allocates its vertices", "[mesh_io][shared]") {
+  // its header declares 353535235358 vertices in 309 bytes
+  GRASP_REQUIRE_SHARED(path, "meshes/malformed/invalid/OutOfMemory.off");
+  CHECK_THAT(LoadQuietly(path).error,
+             StartsWith(path + ": cannot read: ") && Contains("declares 353535235358 vertices"));
+}
+
+TEST_CASE("a header count larger than the file is refused before allocating", "[mesh_io]") {
+  TempDir dir;
+  const std::string ply = dir.Write("huge.ply",
+                                    "ply\nformat binary_little_endian 1.0\n"
+                                    "element vertex 1000000000\nproperty float x\n"
+                                    "property float y\nproperty float z\nend_header\n");
+  CHECK_THAT(LoadQuietly(ply).error, Contains("declares 1000000000 vertex"));
+  const std::string off = dir.Write("huge.off", "OFF\n3 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n");
+  CHECK_THAT(LoadQuietly(off).error, Contains("declares 3 vertices and 4000000000 faces"));
+  // a header-less OFF is recognised by its extension
+  const std::string bare = dir.Write("bare.off", "3000000000 1 0\n0 0 0\n");
+  CHECK_THAT(LoadQuietly(bare).error, Contains("declares 3000000000 vertices"));
+}
+
+TEST_CASE("missing files and directories are refused before assimp", "[mesh_io]") {
+  TempDir dir;
+  const std::string missing = dir.path() + "/mesh.obj";
+  CHECK(LoadQuietly(missing).error == missing + ": file not found");
+  CHECK_THAT(LoadQuietly(dir.path()).error, StartsWith(dir.path() + ": ") && Contains("directory"));
+  const std::string text = dir.Write("notes.txt", "hello\n");
+  CHECK_THAT(LoadQuietly(text).error, StartsWith(text + ": cannot read: "));
+  const std::string empty = dir.Write("empty.stl", "");
+  CHECK_THAT(LoadQuietly(empty).error, StartsWith(empty + ": cannot read: "));
+}
+
+TEST_CASE("a non-finite coordinate is named", "[mesh_io]") {
+  TempDir dir;
+  const std::string path = dir.Write("nan.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 inf\n"
+                                     "f 1 2 3\nf 1 2 4\n");
+  CHECK_THAT(LoadQuietly(path).error,
+             StartsWith(path + ": vertex ") && Contains("has a non-finite coordinate"));
+}
+
+TEST_CASE("vertices are merged by position, degenerate faces and lines dropped", "[mesh_io]") {
+  TempDir dir;
+  SECTION("a quad split into two triangles that share no vertex index") {
+    const std::string path = dir.Write("split.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 1 1 0\n"
+                                       "v 0 0 0\nv 1 1 0\nv 0 1 0\n"
+                                       "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 0.5\nvt 1 0.5\nvt 0 1\n"
+                                       "f 1/1 2/2 3/3\nf 4/4 5/5 6/6\n");
+    const Attempt attempt = LoadQuietly(path);
+    REQUIRE(attempt.loaded);
+    CHECK(attempt.loaded->mesh.num_vertices() == 4);
+    CHECK(attempt.loaded->mesh.num_triangles() == 2);
+    CHECK(attempt.loaded->report.input_vertices == 6);
+    CHECK(attempt.loaded->report.merged_vertices == 2);
+    CHECK(AnalyzeTopology(attempt.loaded->mesh).boundary_edges == 4);
+  }
+  SECTION("a distance above the default tolerance is kept unless merge_distance allows it") {
+    const std::string path = dir.Write("near.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 1 1 0\n"
+                                       "v 0.00001 0 0\nv 1 1 0\nv 0 1 0\n"
+                                       "f 1 2 3\nf 4 5 6\n");
+    const Attempt exact = LoadQuietly(path);
+    REQUIRE(exact.loaded);
+    CHECK(exact.loaded->mesh.num_vertices() == 5);
+    MeshLoadParams params;
+    params.merge_distance = 1e-4;
+    const Attempt merged = LoadQuietly(path, params);
+    REQUIRE(merged.loaded);
+    CHECK(merged.loaded->mesh.num_vertices() == 4);
+  }
+  SECTION("a face collapsed by merging, a collinear face and a line") {
+    const std::string path = dir.Write("degenerate.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nv 2 0 0\nv 5 5 5\n"
+                                       "f 1 2 3\nf 1 2 4\nf 1 2 5\nl 3 6\n");
+    const Attempt attempt = LoadQuietly(path);
+    REQUIRE(attempt.loaded);
+    CHECK(attempt.loaded->mesh.num_triangles() == 1);
+    CHECK(attempt.loaded->mesh.num_vertices() == 3);
+    CHECK(attempt.loaded->report.dropped_degenerate == 2);
+    CHECK(attempt.loaded->report.dropped_lines_points == 1);
+    // (2, 0, 0) and (5, 5, 5) are used by no kept triangle
+    CHECK(attempt.loaded->report.unused_vertices == 2);
+    CheckReportBalance(*attempt.loaded);
+  }
+  SECTION("only lines") {
+    const std::string path = dir.Write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n");
+    CHECK(LoadQuietly(path).error == path + ": no triangles (0 points, 2 lines dropped)");
+  }
+}
+
+TEST_CASE("sub-meshes are combined with their node transforms", "[mesh_io]") {
+  // one triangle instanced by two nodes, translated by +10 x and +20 y
+  const std::string dae = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/></asset>
+  <library_geometries>
+    <geometry id="tri">
+      <mesh>
+        <source id="pos">
+          <float_array id="pos-array" count="9">0 0 0 1 0 0 0 1 0</float_array>
+          <technique_common>
+            <accessor source="#pos-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/>
+              <param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="vtx"><input semantic="POSITION" source="#pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#vtx" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene">
+      <node id="a"><matrix>1 0 0 10 0 1 0 0 0 0 1 0 0 0 0 1</matrix><instance_geometry url="#tri"/></node>
+      <node id="b"><matrix>1 0 0 0 0 1 0 20 0 0 1 0 0 0 0 1</matrix><instance_geometry url="#tri"/></node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+  TempDir dir;
+  const Attempt attempt = LoadQuietly(dir.Write("two.dae", dae));
+  REQUIRE(attempt.loaded);
+  const TriangleMesh& mesh = attempt.loaded->mesh;
+  REQUIRE(mesh.num_triangles() == 2);
+  CHECK(attempt.loaded->report.input_vertices == 6);
+  std::set<std::array<double, 3>> positions;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    positions.insert({mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2)});
+  }
+  const std::set<std::array<double, 3>> expected = {{10, 0, 0}, {11, 0, 0}, {10, 1, 0},
+                                                    {0, 20, 0}, {1, 20, 0}, {0, 21, 0}};
+  CHECK(positions == expected);
+}
+
+TEST_CASE("the textured YCB mug is merged across its UV seams", "[mesh_io][shared]") {
+  GRASP_REQUIRE_SHARED(path, "meshes/ycb/025_mug/textured.obj");
+  // count independently: distinct positions referenced by faces, faces with 3 distinct ones
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<int, 3>> f;
+  {
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      std::istringstream words(line);
+      std::string tag;
+      words >> tag;
+      if (tag == "v") {
+        std::array<double, 3> p;
+        words >> p[0] >> p[1] >> p[2];
+        v.push_back(p);
+      } else if (tag == "f") {
+        std::array<int, 3> t;
+        std::string corner;
+        for (int k = 0; k < 3 && words >> corner; ++k) t[k] = std::stoi(corner) - 1;
+        f.push_back(t);
+      }
+    }
+  }
+  std::map<std::array<double, 3>, int> distinct;
+  std::vector<int> id(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    id[i] = distinct.emplace(v[i], static_cast<int>(distinct.size())).first->second;
+  }
+  std::set<int> used;
+  int kept = 0;
+  for (const auto& t : f) {
+    if (id[t[0]] == id[t[1]] || id[t[1]] == id[t[2]] || id[t[2]] == id[t[0]]) continue;
+    ++kept;
+    for (int k : t) used.insert(id[k]);
+  }
+  REQUIRE(used.size() < v.size());
+
+  const Attempt attempt = LoadQuietly(path);
+  REQUIRE(attempt.loaded);
+  const LoadedMesh& mug = *attempt.loaded;
+  CHECK(mug.report.merged_vertices > 0);
+  CHECK(mug.mesh.num_vertices() == static_cast<int>(used.size()));
+  CHECK(mug.mesh.num_triangles() == kept);
+  CHECK(mug.report.dropped_degenerate == static_cast<int>(f.size()) - kept);
+  CheckReportBalance(mug);
+
+  // watertight, but the collapsed slivers leave three non-manifold edges
+  const MeshTopology topology = AnalyzeTopology(mug.mesh);
+  CHECK(topology.boundary_edges == 0);
+  CHECK(topology.inconsistent_edges == 0);
+  CHECK(topology.non_manifold_edges == 3);
+  CHECK_NOTHROW(ValidateMesh(mug.mesh, path));
+}
+
+}  // namespace
+}  // namespace grasp::geometry

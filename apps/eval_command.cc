@@ -1,0 +1,351 @@
+#include "apps/eval_command.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <new>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "apps/json_io.h"
+#include "apps/option_parsing.h"
+#include "apps/ply_writer.h"
+#include "apps/staged_outputs.h"
+#include "evaluator/disturbance.h"
+#include "evaluator/evaluate.h"
+#include "evaluator/object_model.h"
+#include "geometry/mesh_check.h"
+#include "geometry/mesh_io.h"
+#include "geometry/sphere_directions.h"
+
+#ifndef GRASP_VERSION
+#define GRASP_VERSION "unknown"
+#endif
+
+namespace grasp::apps {
+namespace {
+
+constexpr const char* kCommand = "grasp eval";
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Everything the options turn into, checked before any file is read.
+struct EvalSettings {
+  evaluator::EvalParams params;
+  double mu_d = 1.5;
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  Vector6d offset = Vector6d::Zero();
+  DirectionSpec directions;
+};
+
+/// Replaces line breaks so that every message stays on one line.
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+/// Turns the option values into parameters.
+/// @throws InputError naming the option and value.
+EvalSettings ParseSettings(const EvalOptions& o) {
+  EvalSettings s;
+  if (!std::isfinite(o.mu) || o.mu < 0.0) {
+    throw InputError("--mu " + FormatNumber(o.mu) + ": must be a finite number >= 0");
+  }
+  if (o.edges < 3) throw InputError("--edges " + std::to_string(o.edges) + ": must be >= 3");
+  if (o.buckets < 0) {
+    throw InputError("--buckets " + std::to_string(o.buckets) + ": must be >= 0");
+  }
+  s.params.friction.mu = o.mu;
+  s.params.friction.edges = o.edges;
+  s.mu_d = ParseMuDisturbance(o.mu_disturbance, "--mu-disturbance");
+  s.params.disturbance.mu_d = s.mu_d;
+  s.params.disturbance.region = ParseTaskRegion(o.task_region, "--task-region");
+  s.gravity = ParseVector3(o.gravity, "--gravity");
+  s.offset = ParseWrench(o.offset_wrench, "--offset-wrench");
+  s.params.offset_wrench = s.offset;
+  s.params.offset_wrench.head<3>() += s.gravity;
+  s.directions = ParseDirections(o.directions, "--directions");
+  s.params.surface.algorithm = ParseAlgorithm(o.algorithm, "--algorithm");
+  s.params.surface.buckets = o.buckets;
+  return s;
+}
+
+/// `path` for grasp `index` of `count`: unchanged for one grasp, else "stem_INDEX.ext".
+std::string IndexedPath(const std::string& path, std::size_t index, std::size_t count) {
+  if (path.empty() || count <= 1) return path;
+  const std::filesystem::path p(path);
+  const std::string name = p.stem().string() + "_" + std::to_string(index) + p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+/// The `params` block: every value the run used.
+Json ParamsToJson(const EvalOptions& o, const EvalSettings& s, int num_directions) {
+  Json params;
+  params["mesh"] = o.mesh;
+  params["contacts"] = o.contacts;
+  params["mu"] = s.params.friction.mu;
+  params["edges"] = s.params.friction.edges;
+  params["mu_disturbance"] = std::isinf(s.mu_d) ? Json("inf") : Json(s.mu_d);
+  params["gravity"] = Vector(s.gravity);
+  params["offset_wrench"] = Vector(s.offset);
+  params["total_offset_wrench"] = Vector(s.params.offset_wrench);
+  params["torque_origin"] = "centroid";
+  params["directions"] = ToString(s.directions);
+  params["num_directions"] = num_directions;
+  params["task_region"] = ToString(s.params.disturbance.region);
+  params["algorithm"] = ToString(s.params.surface.algorithm);
+  params["buckets"] = s.params.surface.buckets;
+  params["json"] = o.json_out.empty() ? Json(nullptr) : Json(o.json_out);
+  params["surface_out"] = o.surface_out.empty() ? Json(nullptr) : Json(o.surface_out);
+  params["scene_out"] = o.scene_out.empty() ? Json(nullptr) : Json(o.scene_out);
+  return params;
+}
+
+/// Checks that an input file exists and is not a directory.
+void CheckInputFile(const std::string& path, const std::string& what) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) {
+    throw InputError(what + " '" + path + "' does not exist");
+  }
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(what + " '" + path + "' is a directory");
+  }
+}
+
+/// The run itself; errors propagate as exceptions, warnings are collected.
+void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
+  // options, then output paths, before any expensive work
+  const EvalSettings settings = ParseSettings(o);
+  if (!o.json_out.empty()) CheckOutputPath(o.json_out, "--json");
+  if (!o.surface_out.empty()) CheckOutputPath(o.surface_out, "--surface-out");
+  if (!o.scene_out.empty()) CheckOutputPath(o.scene_out, "--scene-out");
+  {
+    std::vector<std::string> outputs;
+    for (const std::string* path : {&o.json_out, &o.surface_out, &o.scene_out}) {
+      if (path->empty()) continue;
+      for (const std::string& other : outputs) {
+        std::error_code error;
+        if (std::filesystem::weakly_canonical(*path, error) ==
+            std::filesystem::weakly_canonical(other, error)) {
+          throw InputError("output file '" + *path + "' is named by two options");
+        }
+      }
+      outputs.push_back(*path);
+    }
+  }
+  const geometry::DirectionSet directions = BuildDirections(settings.directions, "--directions");
+
+  // inputs
+  const ContactsFile contacts = ReadContactsFile(o.contacts);
+  CheckInputFile(o.mesh, "mesh file");
+  geometry::LoadedMesh loaded = geometry::LoadMesh(o.mesh);
+  const geometry::MeshLoadReport report = loaded.report;
+  const evaluator::ObjectModel model = evaluator::BuildObjectModel(std::move(loaded.mesh), o.mesh);
+  const std::string topology = geometry::TopologyWarning(model.topology);
+  if (!topology.empty()) warnings->push_back("mesh '" + o.mesh + "': " + topology);
+
+  // the disturbance set once, then every grasp
+  evaluator::DisturbanceSet set;
+  try {
+    set = evaluator::BuildDisturbanceSet(model, settings.params.disturbance);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--task-region '" + o.task_region + "': " + e.what());
+  }
+  evaluator::EvalWorkspace workspace;
+  const std::size_t count = contacts.grasps.size();
+  StagedOutputs outputs;
+  Json results = Json::array();
+  for (std::size_t g = 0; g < count; ++g) {
+    const GraspInput& grasp = contacts.grasps[g];
+    evaluator::EvalRequest request;
+    request.contacts = grasp.contacts;
+    request.directions = &directions;
+    request.params = settings.params;
+    evaluator::EvalResult result;
+    try {
+      result = evaluator::Evaluate(model, set, workspace, request);
+    } catch (const std::invalid_argument& e) {
+      const std::string where = contacts.many ? ", grasps[" + std::to_string(g) + "]" : "";
+      throw InputError("contacts file '" + o.contacts + "'" + where + ": " + e.what());
+    }
+    const Eigen::VectorXd radius = SurfaceRadius(result, directions);
+    Json json = ResultToJson(result, grasp, directions, radius);
+    const std::string label = contacts.many ? "grasp " + std::to_string(g) + ": " : "";
+
+    // the surface as PLY
+    if (!o.surface_out.empty()) {
+      const std::string path = IndexedPath(o.surface_out, g, count);
+      std::ostringstream ply;
+      if (radius.size() == directions.size()) {
+        const SurfacePlyStats stats = WriteSurfacePly(ply, directions, radius);
+        if (stats.open_directions > 0) {
+          warnings->push_back(label + "S is open: " + std::to_string(stats.open_directions) +
+                              " of " + std::to_string(directions.size()) +
+                              " directions have no eligible vertex; the " +
+                              std::to_string(stats.omitted_faces) +
+                              " faces touching them are omitted from '" + path + "'");
+        }
+        if (result.status != evaluator::EvalStatus::kOk) {
+          warnings->push_back(label + "status " + ToString(result.status) +
+                              ": S is zero everywhere; '" + path + "' is degenerate");
+        }
+      } else {
+        WriteSurfacePly(ply, directions, Eigen::VectorXd::Constant(directions.size(), kInfinity));
+        warnings->push_back(label + "status " + ToString(result.status) +
+                            ": no surface was computed; '" + path + "' is empty");
+      }
+      outputs.Stage(path, ply.str());
+      json["surface_file"] = path;
+    }
+
+    // the object and the contacts as PLY
+    if (!o.scene_out.empty()) {
+      const std::string path = IndexedPath(o.scene_out, g, count);
+      std::ostringstream ply;
+      WriteScenePly(ply, model.mesh, grasp.contacts, DefaultArrowLength(model.mesh));
+      outputs.Stage(path, ply.str());
+      json["scene_file"] = path;
+    }
+    results.push_back(std::move(json));
+  }
+
+  // the document: shared blocks, then one result or the list
+  Json doc;
+  doc["grasp_version"] = GRASP_VERSION;
+  doc["mesh"] = MeshToJson(o.mesh, report, model);
+  doc["params"] = ParamsToJson(o, settings, directions.size());
+  if (contacts.many) {
+    doc["num_grasps"] = static_cast<int>(count);
+    doc["results"] = std::move(results);
+  } else {
+    for (auto& [key, value] : results[0].items()) doc[key] = value;
+  }
+  const std::string text = DumpJson(doc);
+  if (!o.json_out.empty()) outputs.Stage(o.json_out, text);
+  outputs.Commit();
+  if (o.json_out.empty()) std::cout << text << std::flush;
+}
+
+}  // namespace
+
+CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
+  CLI::App* eval = app.add_subcommand(
+      "eval",
+      "Evaluate grasps of an object: force closure, epsilon, GWS volume and the disturbance-force "
+      "surface S (per direction, the largest pushing force the grasp resists).");
+  eval->add_option("--mesh", o->mesh,
+                   "Object mesh (OBJ, STL, PLY, OFF or any format assimp reads). Its frame is "
+                   "the object frame O; lengths are in its units.")
+      ->type_name("FILE")
+      ->required();
+  eval->add_option("--contacts", o->contacts,
+                   "Contacts JSON: {\"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z]}, "
+                   "...]} or {\"grasps\": [{\"contacts\": [...]}, ...]}; positions in O, "
+                   "normals pointing into the object.")
+      ->type_name("FILE")
+      ->required();
+  eval->add_option("--mu", o->mu, "Contact friction coefficient, >= 0. Default 0.3.")
+      ->type_name("X");
+  eval->add_option("--edges", o->edges,
+                   "Edges of each contact's friction pyramid, >= 3. Default 8.")
+      ->type_name("N");
+  eval->add_option("--mu-disturbance", o->mu_disturbance,
+                   "Disturbance friction coefficient mu_d >= 0: a force may push at a vertex "
+                   "along u when u is within atan(mu_d) of one of the vertex's inward cone axes; "
+                   "'inf' makes every vertex eligible for every direction. Default 1.5.")
+      ->type_name("X|inf");
+  eval->add_option("--gravity", o->gravity,
+                   "Force acting on the object at its centroid (e.g. its weight 0,0,-0.1), in "
+                   "units of the total grip normal force. Default 0,0,0.")
+      ->type_name("FX,FY,FZ");
+  eval->add_option("--offset-wrench", o->offset_wrench,
+                   "Further wrench acting on the object, added to --gravity: force in units of "
+                   "the total grip normal force, torque about the centroid in those units times "
+                   "mesh length units. Default 0,0,0,0,0,0.")
+      ->type_name("FX,FY,FZ,TX,TY,TZ");
+  eval->add_option("--directions", o->directions,
+                   "Directions S is computed on. grid:DEG: polar angles DEG, 2 DEG, ... < 180 "
+                   "times azimuths 0, DEG, ... < 360, plus both poles (DEG must divide 180; "
+                   "grid:10 gives 614). geodesic:LEVEL: icosahedron subdivided LEVEL (0..8) "
+                   "times, 10*4^LEVEL+2 directions. Default grid:10.")
+      ->type_name("grid:DEG|geodesic:LEVEL");
+  eval->add_option("--task-region", o->task_region,
+                   "Where disturbances may push: the mesh vertices inside the region (in O, mesh "
+                   "units). all, box:X0,Y0,Z0,X1,Y1,Z1 (corners), sphere:X,Y,Z,R or "
+                   "vertices:I,J,... (0-based mesh vertex indices after loading). An empty "
+                   "region is an error. Default all.")
+      ->type_name("SPEC");
+  eval->add_option("--algorithm", o->algorithm,
+                   "Surface algorithm: fast (support functions), paper (the paper's Algorithm 1) "
+                   "or naive (every hyperplane); all give the same S. Default fast.")
+      ->type_name("fast|paper|naive");
+  eval->add_option("--buckets", o->buckets,
+                   "paper algorithm only: number N of sorted hyperplane orderings, >= 0 (0 = no "
+                   "sorting). Default 16.")
+      ->type_name("N");
+  eval->add_option("--json", o->json_out,
+                   "Write the results (JSON) to FILE instead of standard output.")
+      ->type_name("FILE");
+  eval->add_option("--surface-out", o->surface_out,
+                   "Write S as an ascii PLY triangle mesh in force space: vertex radius(u)*u, "
+                   "vertex property radius. Directions without an eligible vertex are left out. "
+                   "With several grasps: FILE_0.ply, FILE_1.ply, ...")
+      ->type_name("FILE.ply");
+  eval->add_option("--scene-out", o->scene_out,
+                   "Write the object mesh (grey) and the contacts (red arrows along the inward "
+                   "normal, tip at the contact) as an ascii PLY in O. With several grasps: "
+                   "FILE_0.ply, FILE_1.ply, ...")
+      ->type_name("FILE.ply");
+  eval->add_flag("--quiet", o->quiet, "Do not print warnings (open or non-manifold mesh, open S).");
+  eval->footer(
+      "Output files are written to temporaries in the same directory and renamed into place only "
+      "when everything succeeded.\n"
+      "Exit codes: 0 success (also when a grasp is not force closure), 2 bad input or option, 1 "
+      "internal error.\n"
+      "Example: grasp eval --mesh data/box_2x2x5.obj --contacts data/box_4contacts.json "
+      "--gravity 0,0,-0.1 --surface-out box_surface.ply --json box_result.json");
+  return eval;
+}
+
+int RunEval(const EvalOptions& options) {
+  std::vector<std::string> warnings;
+  std::string error;
+  int code = 0;
+  try {
+    Run(options, &warnings);
+  } catch (const InputError& e) {
+    error = e.what();
+    code = 2;
+  } catch (const geometry::MeshError& e) {
+    error = e.what();
+    code = 2;
+  } catch (const std::invalid_argument& e) {
+    error = e.what();
+    code = 2;
+  } catch (const std::bad_alloc&) {
+    error = "out of memory: the problem is too large (fewer --edges, contacts or directions?)";
+    code = 2;
+  } catch (const std::exception& e) {
+    error = std::string("internal error: ") + e.what();
+    code = 1;
+  } catch (...) {
+    error = "internal error: unknown exception";
+    code = 1;
+  }
+  if (code != 0) {
+    std::cerr << kCommand << ": error: " << OneLine(error) << std::endl;
+    return code;
+  }
+  if (!options.quiet) {
+    for (const std::string& warning : warnings) {
+      std::cerr << kCommand << ": warning: " << OneLine(warning) << std::endl;
+    }
+  }
+  return 0;
+}
+
+}  // namespace grasp::apps

@@ -1,0 +1,66 @@
+#include "apps/staged_outputs.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+#include "apps/option_parsing.h"
+
+namespace grasp::apps {
+namespace fs = std::filesystem;
+
+StagedOutputs::~StagedOutputs() {
+  for (const Entry& entry : entries_) {
+    std::error_code ignored;
+    fs::remove(entry.temporary, ignored);
+  }
+}
+
+void StagedOutputs::Stage(const std::string& path, const std::string& contents) {
+  // a hidden name in the target's directory, unique per process and file
+  const fs::path target(path);
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const std::string name = "." + target.filename().string() + ".tmp." + std::to_string(::getpid()) +
+                           "." + std::to_string(entries_.size());
+  const std::string temporary = (directory / name).string();
+  entries_.push_back({path, temporary});
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    throw InputError("cannot write output file '" + path + "': " + std::strerror(errno));
+  }
+  out << contents;
+  out.close();
+  if (!out) throw InputError("cannot write output file '" + path + "' (disk full?)");
+}
+
+void StagedOutputs::Commit() {
+  while (!entries_.empty()) {
+    const Entry entry = entries_.front();
+    std::error_code error;
+    fs::rename(entry.temporary, entry.target, error);
+    if (error) {
+      throw InputError("cannot create output file '" + entry.target + "': " + error.message());
+    }
+    entries_.erase(entries_.begin());
+  }
+}
+
+void CheckOutputPath(const std::string& path, const std::string& option) {
+  if (path.empty()) throw InputError(option + ": the file name is empty");
+  std::error_code error;
+  const fs::path target(path);
+  if (fs::is_directory(target, error)) {
+    throw InputError(option + " '" + path + "' is a directory");
+  }
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  if (!fs::is_directory(directory, error)) {
+    throw InputError(option + " '" + path + "': directory '" + directory.string() +
+                     "' does not exist");
+  }
+}
+
+}  // namespace grasp::apps

@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// Output files that appear together or not at all.
+
+#include <string>
+#include <vector>
+
+namespace grasp::apps {
+
+/// Output files written to temporaries beside their targets (same directory, so the rename is
+/// atomic) and renamed into place together by Commit. Temporaries not committed are removed
+/// when the object is destroyed, so a failed run leaves no partial file.
+class StagedOutputs {
+ public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  /// Writes `contents` to a temporary file beside `path`.
+  /// @throws InputError naming `path` if the temporary cannot be written.
+  void Stage(const std::string& path, const std::string& contents);
+
+  /// Renames every staged temporary onto its target, in the order staged.
+  /// @throws InputError naming the target if a rename fails (the rest are removed).
+  void Commit();
+
+ private:
+  struct Entry {
+    std::string target;
+    std::string temporary;
+  };
+  std::vector<Entry> entries_;
+};
+
+/// Checks, before any work, that `path` can be an output file: not empty, not a directory, and
+/// its directory exists.
+/// @throws InputError naming `option` and the path.
+void CheckOutputPath(const std::string& path, const std::string& option);
+
+}  // namespace grasp::apps
