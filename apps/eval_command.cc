@@ -116,6 +116,33 @@ void CheckInputFile(const std::string& path, const std::string& what) {
   }
 }
 
+/// The surface PLY of one result; warns (prefixed with `label`) when S is open or degenerate.
+std::string SurfacePlyText(const evaluator::EvalResult& result,
+                           const geometry::DirectionSet& directions, const Eigen::VectorXd& radius,
+                           const std::string& path, const std::string& label,
+                           std::vector<std::string>* warnings) {
+  std::ostringstream ply;
+  if (radius.size() != directions.size()) {
+    WriteSurfacePly(ply, directions, Eigen::VectorXd::Constant(directions.size(), kInfinity));
+    warnings->push_back(label + "status " + ToString(result.status) +
+                        ": no surface was computed; '" + path + "' is empty");
+    return ply.str();
+  }
+  const SurfacePlyStats stats = WriteSurfacePly(ply, directions, radius);
+  if (stats.open_directions > 0) {
+    warnings->push_back(label + "S is open: " + std::to_string(stats.open_directions) + " of " +
+                        std::to_string(directions.size()) +
+                        " directions have no eligible vertex; the " +
+                        std::to_string(stats.omitted_faces) +
+                        " faces touching them are omitted from '" + path + "'");
+  }
+  if (result.status != evaluator::EvalStatus::kOk) {
+    warnings->push_back(label + "status " + ToString(result.status) + ": S is zero everywhere; '" +
+                        path + "' is degenerate");
+  }
+  return ply.str();
+}
+
 /// The run itself; errors propagate as exceptions, warnings are collected.
 void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   // options, then output paths, before any expensive work
@@ -179,26 +206,7 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
     // the surface as PLY
     if (!o.surface_out.empty()) {
       const std::string path = IndexedPath(o.surface_out, g, count);
-      std::ostringstream ply;
-      if (radius.size() == directions.size()) {
-        const SurfacePlyStats stats = WriteSurfacePly(ply, directions, radius);
-        if (stats.open_directions > 0) {
-          warnings->push_back(label + "S is open: " + std::to_string(stats.open_directions) +
-                              " of " + std::to_string(directions.size()) +
-                              " directions have no eligible vertex; the " +
-                              std::to_string(stats.omitted_faces) +
-                              " faces touching them are omitted from '" + path + "'");
-        }
-        if (result.status != evaluator::EvalStatus::kOk) {
-          warnings->push_back(label + "status " + ToString(result.status) +
-                              ": S is zero everywhere; '" + path + "' is degenerate");
-        }
-      } else {
-        WriteSurfacePly(ply, directions, Eigen::VectorXd::Constant(directions.size(), kInfinity));
-        warnings->push_back(label + "status " + ToString(result.status) +
-                            ": no surface was computed; '" + path + "' is empty");
-      }
-      outputs.Stage(path, ply.str());
+      outputs.Stage(path, SurfacePlyText(result, directions, radius, path, label, warnings));
       json["surface_file"] = path;
     }
 
@@ -245,7 +253,8 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
   eval->add_option("--contacts", o->contacts,
                    "Contacts JSON: {\"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z]}, "
                    "...]} or {\"grasps\": [{\"contacts\": [...]}, ...]}; positions in O, "
-                   "normals pointing into the object.")
+                   "normals pointing into the object; an optional \"tangent\": [x,y,z] sets the "
+                   "first friction-pyramid edge.")
       ->type_name("FILE")
       ->required();
   eval->add_option("--mu", o->mu, "Contact friction coefficient, >= 0. Default 0.3.")

@@ -73,6 +73,9 @@ std::vector<evaluator::Contact> ParseContactList(const nlohmann::json& list,
     evaluator::Contact contact;
     contact.p_OC = ParseVector3Field(list[i], "position", at, file);
     contact.n_C = ParseVector3Field(list[i], "normal", at, file);
+    if (list[i].contains("tangent")) {
+      contact.t_C = ParseVector3Field(list[i], "tangent", at, file);
+    }
     contacts.push_back(contact);
   }
   return contacts;

@@ -31,8 +31,9 @@ struct ContactsFile {
 };
 
 /// Parses the text of a contacts file. Each contact is `{"position": [x, y, z], "normal":
-/// [x, y, z]}` with finite numbers; other keys are ignored. Zero normals are left to
-/// evaluator::ValidateContacts.
+/// [x, y, z]}` with finite numbers, optionally with `"tangent": [x, y, z]` (the first
+/// friction-pyramid edge direction, evaluator::Contact::t_C); other keys are ignored. Zero
+/// normals are left to evaluator::ValidateContacts.
 /// @throws InputError naming `name` (the file), the field (e.g. grasps[1].contacts[0].normal[2])
 ///         and the value, for malformed JSON, a missing or mistyped key, a non-finite number
 ///         or an empty list.

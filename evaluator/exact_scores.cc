@@ -98,14 +98,16 @@ ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const Disturbanc
     const Eigen::Vector3d p = set.p_RV.row(i).transpose();
     for (int k = 0; k < num_planes; ++k) {
       const Eigen::Vector3d g = planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
+      const double norm2 = g.squaredNorm();
+      if (norm2 <= best * best) continue;  // no cone gives more than |g|
       for (int a = set.cone_offsets[i]; a < set.cone_offsets[i + 1]; ++a) {
         const Eigen::Vector3d e = set.cone_axes.row(a).transpose();
         // max over u in the cone of u . g: |g| inside, the nearest boundary ray outside
         const double along = g.dot(e);
-        const double across = std::sqrt(std::max(0.0, g.squaredNorm() - along * along));
+        const double across = std::sqrt(std::max(0.0, norm2 - along * along));
         const double value = across * cos_alpha >= along * sin_alpha
                                  ? along * cos_alpha + across * sin_alpha
-                                 : g.norm();
+                                 : std::sqrt(norm2);
         if (value > best) {
           best = value;
           best_g = g;

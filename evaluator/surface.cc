@@ -48,16 +48,27 @@ unsigned FloorFloatBits(double x, float* rounded) {
 /// Reference: every eligible point, every hyperplane.
 void SurfaceNaive(const Hyperplanes& planes, const DisturbanceSet& set,
                   const Eigen::Ref<const Points3>& directions, Surface* surface) {
+  const int num_planes = planes.size();
+  const double* a_f = planes.a_f.data();
+  const double* a_tau = planes.a_tau.data();
+  const double* beta = planes.beta.data();
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
     double best = kInf;
     int worst = -1;
     for (int i = 0; i < set.size(); ++i) {
       if (!set.Eligible(i, u)) continue;
-      const double lambda = ComputeLambda(planes, u, set.p_RV.row(i).transpose());
-      if (worst < 0 || lambda < best) {
-        best = lambda;
-        worst = i;
+      if (worst < 0) worst = i;
+      const Eigen::Vector3d pxu = set.p_RV.row(i).transpose().cross(u);
+      for (int k = 0; k < num_planes; ++k) {
+        const double* af = a_f + 3 * k;
+        const double* at = a_tau + 3 * k;
+        const double denominator = -(af[0] * u.x() + af[1] * u.y() + af[2] * u.z() +
+                                     at[0] * pxu.x() + at[1] * pxu.y() + at[2] * pxu.z());
+        if (denominator > 0.0 && beta[k] < best * denominator) {
+          best = beta[k] / denominator;
+          worst = i;
+        }
       }
     }
     surface->radius(d) = best;
@@ -70,76 +81,64 @@ void SurfaceNaive(const Hyperplanes& planes, const DisturbanceSet& set,
 void SurfacePaper(const Hyperplanes& planes, const DisturbanceSet& set,
                   const Eigen::Ref<const Points3>& directions, int buckets, SurfaceWorkspace& ws,
                   Surface* surface) {
+  if (buckets <= 0 || set.r_max <= 0.0) {
+    SurfaceNaive(planes, set, directions, surface);  // N = 0: no sorting, no early break
+    return;
+  }
   const int num_planes = planes.size();
   const double r_max = set.r_max;
-  const bool sorted = buckets > 0 && r_max > 0.0;
-  const int num_buckets = sorted ? buckets : 1;
+  const int num_buckets = buckets;
 
-  // one sorted ordering and its (rounded-down) bounds per bucket
-  ws.order.resize(static_cast<size_t>(num_buckets) * num_planes);
-  ws.bounds.resize(ws.order.size());
-  std::vector<int> order(num_planes);
+  // bucket b holds torque arms up to (b + 1) r_max / N; its hyperplanes are stored in
+  // increasing order of their lower bound there, rounded down to float for the radix sort
+  ws.sorted.resize(static_cast<size_t>(num_buckets) * num_planes);
+  ws.keys.resize(num_planes);
+  ws.order.resize(num_planes);
+  std::vector<float> rounded(num_planes);
   for (int b = 0; b < num_buckets; ++b) {
-    std::iota(order.begin(), order.end(), 0);
-    int* out_order = ws.order.data() + static_cast<size_t>(b) * num_planes;
-    double* out_bounds = ws.bounds.data() + static_cast<size_t>(b) * num_planes;
-    if (!sorted) {
-      std::copy(order.begin(), order.end(), out_order);
-      std::fill(out_bounds, out_bounds + num_planes, 0.0);
-      continue;
-    }
     const double arm = (b + 1) * r_max / num_buckets;
-    ws.keys.resize(num_planes);
-    std::vector<float> rounded(num_planes);
     for (int k = 0; k < num_planes; ++k) {
       const double denominator = planes.a_f.row(k).norm() + arm * planes.a_tau.row(k).norm();
       ws.keys[k] = FloorFloatBits(planes.beta(k) / denominator, &rounded[k]);
+      ws.order[k] = k;
     }
-    RadixSort(ws.keys, order, ws.tmp_keys, ws.tmp_order);
-    for (int k = 0; k < num_planes; ++k) {
-      out_order[k] = order[k];
-      out_bounds[k] = rounded[order[k]];
+    RadixSort(ws.keys, ws.order, ws.tmp_keys, ws.tmp_order);
+    SurfaceWorkspace::SortedPlane* out = ws.sorted.data() + static_cast<size_t>(b) * num_planes;
+    for (int j = 0; j < num_planes; ++j) {
+      const int k = ws.order[j];
+      for (int c = 0; c < 3; ++c) {
+        out[j].a_f[c] = planes.a_f(k, c);
+        out[j].a_tau[c] = planes.a_tau(k, c);
+      }
+      out[j].beta = planes.beta(k);
+      out[j].bound = rounded[k];
     }
   }
 
-  const double* a_f = planes.a_f.data();
-  const double* a_tau = planes.a_tau.data();
-  const double* beta = planes.beta.data();
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
 
     // eligible points, decreasing in |p x u|
-    ws.points.clear();
-    ws.arms.clear();
+    ws.by_arm.clear();
     for (int i = 0; i < set.size(); ++i) {
-      if (set.Eligible(i, u)) ws.points.push_back(i);
+      if (set.Eligible(i, u)) ws.by_arm.push_back({-set.p_RV.row(i).transpose().cross(u).norm(), i});
     }
-    std::vector<std::pair<double, int>> by_arm(ws.points.size());
-    for (size_t j = 0; j < ws.points.size(); ++j) {
-      const int i = ws.points[j];
-      by_arm[j] = {-set.p_RV.row(i).transpose().cross(u).norm(), i};
-    }
-    std::sort(by_arm.begin(), by_arm.end());
+    std::sort(ws.by_arm.begin(), ws.by_arm.end());
 
     double best = kInf;
-    int worst = by_arm.empty() ? -1 : by_arm.front().second;
-    for (const auto& [negative_arm, i] : by_arm) {
+    int worst = ws.by_arm.empty() ? -1 : ws.by_arm.front().second;
+    for (const auto& [negative_arm, i] : ws.by_arm) {
       const Eigen::Vector3d pxu = set.p_RV.row(i).transpose().cross(u);
-      int b = 0;
-      if (sorted) {
-        b = std::min(num_buckets - 1, static_cast<int>(-negative_arm * num_buckets / r_max));
-      }
-      const int* bucket_order = ws.order.data() + static_cast<size_t>(b) * num_planes;
-      const double* bucket_bounds = ws.bounds.data() + static_cast<size_t>(b) * num_planes;
-      for (int j = 0; j < num_planes; ++j) {
-        if (sorted && best < bucket_bounds[j]) break;
-        const int k = bucket_order[j];
-        const double* af = a_f + 3 * k;
-        const double* at = a_tau + 3 * k;
-        const double denominator = -(af[0] * u.x() + af[1] * u.y() + af[2] * u.z() +
-                                     at[0] * pxu.x() + at[1] * pxu.y() + at[2] * pxu.z());
-        if (denominator > 0.0 && beta[k] < best * denominator) {
-          best = beta[k] / denominator;
+      const int b = std::min(num_buckets - 1, static_cast<int>(-negative_arm * num_buckets / r_max));
+      const SurfaceWorkspace::SortedPlane* plane =
+          ws.sorted.data() + static_cast<size_t>(b) * num_planes;
+      const SurfaceWorkspace::SortedPlane* const end = plane + num_planes;
+      for (; plane != end && !(best < plane->bound); ++plane) {
+        const double denominator =
+            -(plane->a_f[0] * u.x() + plane->a_f[1] * u.y() + plane->a_f[2] * u.z() +
+              plane->a_tau[0] * pxu.x() + plane->a_tau[1] * pxu.y() + plane->a_tau[2] * pxu.z());
+        if (denominator > 0.0 && plane->beta < best * denominator) {
+          best = plane->beta / denominator;
           worst = i;
         }
       }
@@ -173,60 +172,94 @@ int ClimbHull(const Points3& points, const std::vector<int>& rows,
   return current;
 }
 
-/// Fast form with every point eligible: h(u) = max_k [u . c_k + h_V(t_k x u)], h_V the
-/// support function of the hull of the points, walked from each hyperplane's last maximiser.
+/// max over every point of h_p(u), as max_k [u . c_k + h_V(t_k x u)] with h_V the support
+/// function of the hull points, each walked from the hyperplane's last maximiser
+/// (ws.warm). *plane is tried first (the previous direction's maximiser) and updated;
+/// hyperplanes whose bound u . c_k + |t_k x u| r_max cannot beat the running maximum are
+/// skipped. *row receives the maximising point.
+double SupportOverAllPoints(const Hyperplanes& planes, const DisturbanceSet& set,
+                            const Eigen::Vector3d& u, SurfaceWorkspace& ws, int* plane, int* row) {
+  const bool climb = !set.hull_neighbors.empty();
+  const int num_planes = planes.size();
+  double h = -kInf;
+  auto visit = [&](int k) {
+    const Eigen::Vector3d v = planes.t.row(k).transpose().cross(u);
+    const double uc = planes.c.row(k).dot(u);
+    if (uc + v.norm() * set.r_max <= h) return;
+    double support = -kInf;
+    int position = 0;
+    if (climb) {
+      position = ClimbHull(set.p_RV, set.hull, set.hull_neighbors, v, ws.warm[k], &support);
+      ws.warm[k] = position;
+    } else {
+      for (int j = 0; j < static_cast<int>(set.hull.size()); ++j) {
+        const double value = set.p_RV.row(set.hull[j]).dot(v);
+        if (value > support) {
+          support = value;
+          position = j;
+        }
+      }
+    }
+    if (uc + support > h) {
+      h = uc + support;
+      *plane = k;
+      *row = set.hull[position];
+    }
+  };
+  const int first = *plane;
+  visit(first);
+  for (int k = 0; k < num_planes; ++k) {
+    if (k != first) visit(k);
+  }
+  return h;
+}
+
+/// Fast form with every point eligible (math note 3.2): only the hull points matter.
 void SurfaceFastUnrestricted(const Hyperplanes& planes, const DisturbanceSet& set,
                              const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
                              Surface* surface) {
-  const int num_planes = planes.size();
-  const bool climb = !set.hull_neighbors.empty();
-  ws.warm.assign(num_planes, 0);
+  ws.warm.assign(planes.size(), 0);
+  int plane = 0;
   for (int d = 0; d < directions.rows(); ++d) {
-    const Eigen::Vector3d u = directions.row(d).transpose();
-    double h = -kInf;
     int worst = -1;
-    for (int k = 0; k < num_planes; ++k) {
-      const Eigen::Vector3d v = planes.t.row(k).transpose().cross(u);
-      double support;
-      int position;
-      if (climb) {
-        position = ClimbHull(set.p_RV, set.hull, set.hull_neighbors, v, ws.warm[k], &support);
-        ws.warm[k] = position;
-      } else {
-        position = 0;
-        support = -kInf;
-        for (int j = 0; j < static_cast<int>(set.hull.size()); ++j) {
-          const double value = set.p_RV.row(set.hull[j]).dot(v);
-          if (value > support) {
-            support = value;
-            position = j;
-          }
-        }
-      }
-      const double value = planes.c.row(k).dot(u) + support;
-      if (value > h) {
-        h = value;
-        worst = set.hull[position];
-      }
-    }
+    const double h = SupportOverAllPoints(planes, set, directions.row(d).transpose(), ws, &plane,
+                                          &worst);
     surface->radius(d) = h > 0.0 ? 1.0 / h : kInf;
     surface->worst_point[d] = worst;
   }
 }
 
-/// Fast form with cones: per eligible point, h_p(u) = max_k q_k . (-u, u x p)... walked on
-/// the dual graph of the hyperplanes (the polar polytope's edges) from the point's last
-/// maximiser.
+/// Sets with more points than this first try the unrestricted maximiser (see below).
+constexpr int kShortcutPoints = 64;
+
+/// Fast form with cones: per eligible point, h_p(u) = max_k [u . c_k + t_k . (u x p)], a
+/// linear function of the polar vertices (a_k / beta_k), walked on the hyperplanes' dual graph
+/// (the polar polytope's edges) from the point's last maximiser. Large sets first take the
+/// maximiser over all points: when it is eligible, it is the answer.
 void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
                       const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
                       Surface* surface) {
   const int num_planes = planes.size();
   const double* c = planes.c.data();
   const double* t = planes.t.data();
-  ws.warm.assign(set.size(), -1);
-  std::vector<double> uc(num_planes);
+  const bool shortcut = set.size() > kShortcutPoints && !set.hull_neighbors.empty();
+  ws.point_warm.assign(set.size(), -1);
+  std::vector<int>& point_warm = ws.point_warm;
+  ws.warm.assign(num_planes, 0);
+  ws.uc.resize(num_planes);
+  double* uc = ws.uc.data();
+  int plane = 0;
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
+    if (shortcut) {
+      int row = -1;
+      const double h_all = SupportOverAllPoints(planes, set, u, ws, &plane, &row);
+      if (row >= 0 && set.Eligible(row, u)) {
+        surface->radius(d) = h_all > 0.0 ? 1.0 / h_all : kInf;
+        surface->worst_point[d] = row;
+        continue;
+      }
+    }
     for (int k = 0; k < num_planes; ++k) {
       uc[k] = c[3 * k] * u.x() + c[3 * k + 1] * u.y() + c[3 * k + 2] * u.z();
     }
@@ -238,7 +271,7 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
       auto objective = [&](int k) {
         return uc[k] + t[3 * k] * w.x() + t[3 * k + 1] * w.y() + t[3 * k + 2] * w.z();
       };
-      int current = ws.warm[i];
+      int current = point_warm[i];
       double best;
       if (current < 0) {
         // first visit: a full scan
@@ -266,7 +299,7 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
           current = next;
         }
       }
-      ws.warm[i] = current;
+      point_warm[i] = current;
       if (worst < 0 || best > h) {
         h = best;
         worst = i;

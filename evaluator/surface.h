@@ -52,13 +52,17 @@ struct Surface {
 
 /// Scratch buffers reused across calls (one per thread).
 struct SurfaceWorkspace {
-  std::vector<int> order;           // paper: sorted hyperplanes per bucket
-  std::vector<double> bounds;       // paper: lower bounds per bucket, in sorted order
+  /// paper: one hyperplane in a bucket's sorted order, with its bucket lower bound
+  struct SortedPlane {
+    double a_f[3], a_tau[3], beta, bound;
+  };
+  std::vector<SortedPlane> sorted;  // paper: N orderings of H hyperplanes
   std::vector<unsigned> keys, tmp_keys;
-  std::vector<int> tmp_order;
-  std::vector<int> points;          // eligible points of a direction
-  std::vector<double> arms;         // |p x u| per eligible point
-  std::vector<int> warm;            // fast: last maximiser per point or per hyperplane
+  std::vector<int> order, tmp_order;
+  std::vector<std::pair<double, int>> by_arm;  // paper: eligible points by -|p x u|
+  std::vector<double> uc;           // fast: u . c_k per hyperplane
+  std::vector<int> warm;            // fast: last maximiser per hyperplane (support on the hull)
+  std::vector<int> point_warm;      // fast: last maximising hyperplane per point
 };
 
 /// Computes S(u) for every row of `directions` (unit vectors in O).

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "test_common.h"
@@ -163,6 +164,9 @@ void CheckRejected(const Scratch& scratch, const std::string& args, const std::s
   CHECK(lines[0].rfind("grasp eval: error: ", 0) == 0);
   CHECK(lines[0].find(expected) != std::string::npos);
   CHECK(run.out.empty());
+  CHECK_FALSE(fs::exists(scratch.out("result.json")));
+  CHECK_FALSE(fs::exists(scratch.out("surface.ply")));
+  // nor any temporary
   CHECK(scratch.OutFiles().empty());
 }
 
@@ -349,6 +353,23 @@ TEST_CASE("grasp eval: an open surface leaves out faces and says so", "[apps][ev
   CHECK(quiet.err.empty());
 }
 
+TEST_CASE("grasp eval: a contact tangent turns the friction pyramid", "[apps][eval]") {
+  Scratch scratch;
+  // the box grasp with each 4-edge pyramid turned by 45 degrees about its normal
+  const std::string turned = scratch.Write("turned.json", R"({"contacts": [
+      {"position": [1, 0, 0], "normal": [-1, 0, 0], "tangent": [0, 1, 1]},
+      {"position": [-1, 0, 0], "normal": [1, 0, 0], "tangent": [0, 1, 1]},
+      {"position": [0, 1, 0], "normal": [0, -1, 0], "tangent": [1, 0, 1]},
+      {"position": [0, -1, 0], "normal": [0, 1, 0], "tangent": [1, 0, 1]}]})");
+  const std::string base = "eval --edges 4 --mesh " + BoxMesh() + " --contacts ";
+  const Run plain = RunGrasp(scratch, base + Box4());
+  const Run rotated = RunGrasp(scratch, base + Quote(turned));
+  REQUIRE(plain.code == 0);
+  REQUIRE(rotated.code == 0);
+  CHECK(json::parse(plain.out).at("num_hyperplanes") !=
+        json::parse(rotated.out).at("num_hyperplanes"));
+}
+
 TEST_CASE("grasp eval: the scene PLY holds the object and the contacts", "[apps][eval][ply]") {
   Scratch scratch;
   const std::string scene = scratch.out("scene.ply");
@@ -436,6 +457,46 @@ TEST_CASE("grasp eval: an open mesh gives one warning", "[apps][eval]") {
   CHECK(quiet.err.empty());
 }
 
+TEST_CASE("grasp eval: an existing output is replaced whole or left alone", "[apps][eval]") {
+  Scratch scratch;
+  const std::string result = scratch.out("r.json");
+  std::ofstream(result) << "old";
+  const std::string base = "eval --mesh " + BoxMesh() + " --contacts " + Box4();
+  const Run bad = RunGrasp(scratch, base + " --mu -1 --json " + Quote(result));
+  CHECK(bad.code == 2);
+  CHECK(ReadFile(result) == "old");
+  const Run good = RunGrasp(scratch, base + " --json " + Quote(result));
+  CHECK(good.code == 0);
+  CHECK(json::parse(ReadFile(result)).at("num_hyperplanes") == kBoxHyperplanes);
+  CHECK(scratch.OutFiles() == std::vector<std::string>{"r.json"});
+}
+
+TEST_CASE("grasp eval: the demo data", "[apps][eval][data]") {
+  Scratch scratch;
+  for (const auto& [mesh, contacts, vertices, triangles] :
+       std::vector<std::tuple<const char*, const char*, int, int>>{
+           {"data/box_2x2x5.obj", "data/box_5contacts.json", 8, 12},
+           {"data/box_2x2x5.obj", "data/box_grasps.json", 8, 12},
+           {"data/lshape.obj", "data/lshape_contacts.json", 12, 20}}) {
+    INFO(mesh << " " << contacts);
+    const Run run =
+        RunGrasp(scratch, "eval --mesh " + Quote(grasp::testing::SourceFile(mesh)) +
+                              " --contacts " + Quote(grasp::testing::SourceFile(contacts)));
+    REQUIRE(run.code == 0);
+    CHECK(run.err.empty());
+    const json doc = json::parse(run.out);
+    CHECK(doc.at("mesh").at("closed") == true);
+    CHECK(doc.at("mesh").at("vertices") == vertices);
+    CHECK(doc.at("mesh").at("triangles") == triangles);
+    const json results = doc.contains("results") ? doc.at("results") : json::array({doc});
+    for (const json& result : results) {
+      CHECK(result.at("status") == "ok");
+      CHECK(result.at("force_closure") == true);
+      CHECK(result.at("closed") == true);
+    }
+  }
+}
+
 TEST_CASE("grasp eval: bad files are rejected with one line", "[apps][eval][errors]") {
   Scratch scratch;
   const std::string contacts = " --contacts " + Box4();
@@ -475,6 +536,12 @@ TEST_CASE("grasp eval: bad files are rejected with one line", "[apps][eval][erro
     const std::string file = scratch.Write(
         "inf.json", R"({"contacts": [{"position": [1e999, 0, 0], "normal": [-1, 0, 0]}]})");
     CheckRejected(scratch, "eval" + mesh + " --contacts " + Quote(file), "1e999");
+  }
+  SECTION("a string in a tangent") {
+    const std::string file = scratch.Write(
+        "tangent.json",
+        R"({"contacts": [{"position": [1, 0, 0], "normal": [-1, 0, 0], "tangent": [0, "y", 0]}]})");
+    CheckRejected(scratch, "eval" + mesh + " --contacts " + Quote(file), "contacts[0].tangent[1]");
   }
   SECTION("a missing key") {
     const std::string file =
