@@ -115,9 +115,11 @@ DisturbanceSet BuildDisturbanceSet(const ObjectModel& model, const DisturbancePa
   if (params.region.kind == TaskRegion::Kind::kAll) {
     set.hull = model.hull_vertices;
     set.hull_neighbors = model.hull_neighbors;
+    set.hull_triangles = model.hull_triangles;
   } else if (auto hull = geometry::ComputeConvexHull(set.p_RV)) {
     set.hull = std::move(hull->vertex_indices);
     set.hull_neighbors = std::move(hull->neighbors);
+    set.hull_triangles = std::move(hull->triangles);
   } else {
     set.hull.resize(num_points);
     std::iota(set.hull.begin(), set.hull.end(), 0);

@@ -46,6 +46,7 @@ struct DisturbanceSet {
   /// adjacency (positions in `hull`) for hill climbing; empty adjacency when degenerate.
   std::vector<int> hull;
   std::vector<std::vector<int>> hull_neighbors;
+  Triangles hull_triangles;  ///< outward hull triangles as rows of p_RV (empty when degenerate)
   int size() const { return static_cast<int>(p_RV.rows()); }
   /// True when direction u may push at point i.
   bool Eligible(int i, const Eigen::Vector3d& u) const;

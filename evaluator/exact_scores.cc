@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -135,17 +136,69 @@ ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const Disturbanc
   return result;
 }
 
+/// The hull's edges with their two faces, and the faces' normals, for silhouettes.
+struct HullEdges {
+  std::vector<std::array<int, 4>> edges;  // vertex a, vertex b, face 1, face 2
+  Points3 face_normals;
+};
+
+HullEdges CollectHullEdges(const DisturbanceSet& set) {
+  HullEdges out;
+  const Triangles& triangles = set.hull_triangles;
+  out.face_normals.resize(triangles.rows(), 3);
+  std::vector<std::array<int, 3>> directed;  // min vertex, max vertex, face
+  directed.reserve(3 * triangles.rows());
+  for (int f = 0; f < triangles.rows(); ++f) {
+    const Eigen::Vector3d a = set.p_RV.row(triangles(f, 0)).transpose();
+    const Eigen::Vector3d b = set.p_RV.row(triangles(f, 1)).transpose();
+    const Eigen::Vector3d c = set.p_RV.row(triangles(f, 2)).transpose();
+    out.face_normals.row(f) = (b - a).cross(c - a).transpose();
+    for (int e = 0; e < 3; ++e) {
+      const int v0 = triangles(f, e), v1 = triangles(f, (e + 1) % 3);
+      directed.push_back({std::min(v0, v1), std::max(v0, v1), f});
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  for (size_t i = 0; i + 1 < directed.size(); ++i) {
+    if (directed[i][0] == directed[i + 1][0] && directed[i][1] == directed[i + 1][1]) {
+      out.edges.push_back({directed[i][0], directed[i][1], directed[i][2], directed[i + 1][2]});
+      ++i;
+    }
+  }
+  return out;
+}
+
 double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set) {
-  // G = {g_k(p)}: per hyperplane only the points extreme in the plane normal to t_k matter,
-  // since p -> c_k + p x t_k flattens space along t_k
+  // G = {g_k(p)}: p -> c_k + p x t_k flattens space along t_k, so per hyperplane only the
+  // points on the hull's silhouette seen along t_k can be extreme (with no hull: the
+  // extreme points of the projection, by a 2-D hull)
   std::vector<Eigen::Vector3d> g_points;
+  const bool silhouettes = set.hull_triangles.rows() > 0;
+  const HullEdges hull_edges = silhouettes ? CollectHullEdges(set) : HullEdges{};
   std::vector<Eigen::Vector2d> xy(set.hull.size());
+  std::vector<double> face_side(set.hull_triangles.rows());
+  std::vector<int> mark(set.size(), -1);
   for (int k = 0; k < planes.size(); ++k) {
     const Eigen::Vector3d c = planes.c.row(k).transpose();
     const Eigen::Vector3d t = planes.t.row(k).transpose();
     const double t_norm = t.norm();
-    if (t_norm <= 1e-14 * (1.0 + c.norm()) / std::max(set.r_max, 1e-300)) {
+    if (t_norm * set.r_max <= 1e-14 * c.norm()) {
       g_points.push_back(c);
+      continue;
+    }
+    if (silhouettes) {
+      for (size_t f = 0; f < face_side.size(); ++f) face_side[f] = hull_edges.face_normals.row(f).dot(t);
+      for (const auto& [a, b, f1, f2] : hull_edges.edges) {
+        if ((face_side[f1] > 0.0) == (face_side[f2] > 0.0) && face_side[f1] != 0.0 &&
+            face_side[f2] != 0.0) {
+          continue;
+        }
+        for (int row : {a, b}) {
+          if (mark[row] == k) continue;
+          mark[row] = k;
+          g_points.push_back(c + set.p_RV.row(row).transpose().cross(t));
+        }
+      }
       continue;
     }
     const Eigen::Vector3d axis = t / t_norm;

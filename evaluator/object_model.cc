@@ -23,6 +23,7 @@ ObjectModel BuildObjectModel(geometry::TriangleMesh mesh, const std::string& nam
   if (auto hull = geometry::ComputeConvexHull(mesh.vertices)) {
     model.hull_vertices = std::move(hull->vertex_indices);
     model.hull_neighbors = std::move(hull->neighbors);
+    model.hull_triangles = std::move(hull->triangles);
   } else {
     model.hull_vertices.resize(mesh.num_vertices());
     std::iota(model.hull_vertices.begin(), model.hull_vertices.end(), 0);

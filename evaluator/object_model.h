@@ -33,6 +33,8 @@ struct ObjectModel {
   std::vector<int> hull_vertices;
   /// Hull adjacency: hull_neighbors[i] lists positions in hull_vertices adjacent to i.
   std::vector<std::vector<int>> hull_neighbors;
+  /// Outward hull triangles, as mesh vertex indices (empty when the mesh is flat).
+  Triangles hull_triangles;
   bool closed() const { return topology.closed(); }
 };
 
