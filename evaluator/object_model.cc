@@ -13,7 +13,7 @@ ObjectModel BuildObjectModel(geometry::TriangleMesh mesh, const std::string& nam
 
   ObjectModel model;
   model.topology = geometry::AnalyzeTopology(mesh);
-  model.mass = geometry::ComputeMassProperties(mesh, model.topology.closed());
+  model.mass = geometry::ComputeMassProperties(mesh, model.topology.watertight());
   model.p_OR = model.mass.centroid;
   model.face_normals = geometry::ComputeFaceNormals(mesh);
   model.cones = geometry::ComputeVertexCones(mesh, params.cones);

@@ -23,7 +23,7 @@ struct ObjectModelParams {
 struct ObjectModel {
   geometry::TriangleMesh mesh;      ///< in O (the mesh file's frame)
   geometry::MeshTopology topology;  ///< boundary / non-manifold edge counts
-  geometry::MassProperties mass;    ///< volume (closed) or area centroid (open)
+  geometry::MassProperties mass;    ///< volume centroid (watertight) or area centroid (open)
   /// Torque origin R, in O: the centroid. Every disturbance-force result is independent of it.
   Eigen::Vector3d p_OR = Eigen::Vector3d::Zero();
   Points3 face_normals;             ///< outward unit normals per triangle

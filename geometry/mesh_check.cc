@@ -160,7 +160,8 @@ std::string TopologyWarning(const MeshTopology& topology) {
   if (topology.inconsistent_edges > 0) {
     out << ", " << topology.inconsistent_edges << " inconsistently oriented edges";
   }
-  out << "; centroid is the area centroid";
+  out << (topology.watertight() ? "; the volume centroid is still used"
+                                 : "; centroid is the area centroid");
   return out.str();
 }
 

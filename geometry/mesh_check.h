@@ -18,6 +18,10 @@ struct MeshTopology {
   bool closed() const {
     return boundary_edges == 0 && non_manifold_edges == 0 && inconsistent_edges == 0;
   }
+  /// True when the mesh bounds a volume the divergence theorem measures: no boundary and no
+  /// inconsistently oriented edges (non-manifold edges, e.g. two sheets touching along an edge as
+  /// in several YCB scans, are allowed).
+  bool watertight() const { return boundary_edges == 0 && inconsistent_edges == 0; }
 };
 
 /// Counts boundary, non-manifold and inconsistently oriented edges.
