@@ -55,7 +55,10 @@ EvalSettings ParseSettings(const EvalOptions& o) {
   if (!std::isfinite(o.mu) || o.mu < 0.0) {
     throw InputError("--mu " + FormatNumber(o.mu) + ": must be a finite number >= 0");
   }
-  if (o.edges < 3) throw InputError("--edges " + std::to_string(o.edges) + ": must be >= 3");
+  if (o.edges < 3 || o.edges > evaluator::kMaxEdges) {
+    throw InputError("--edges " + std::to_string(o.edges) + ": must be between 3 and " +
+                     std::to_string(evaluator::kMaxEdges));
+  }
   if (o.buckets < 0) {
     throw InputError("--buckets " + std::to_string(o.buckets) + ": must be >= 0");
   }
@@ -260,7 +263,7 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
   eval->add_option("--mu", o->mu, "Contact friction coefficient, >= 0. Default 0.3.")
       ->type_name("X");
   eval->add_option("--edges", o->edges,
-                   "Edges of each contact's friction pyramid, >= 3. Default 8.")
+                   "Edges of each contact's friction pyramid, 3 to 64. Default 8.")
       ->type_name("N");
   eval->add_option("--mu-disturbance", o->mu_disturbance,
                    "Disturbance friction coefficient mu_d >= 0: a force may push at a vertex "

@@ -8,7 +8,7 @@
 namespace grasp::apps {
 
 /// The options of `grasp eval` as given on the command line (text where the syntax is ours).
-/// Defaults here are the defaults documented in `grasp eval --help` and docs/cli.md.
+/// Defaults here are the defaults documented in `grasp eval --help` and README.md.
 struct EvalOptions {
   std::string mesh;                           ///< object mesh file
   std::string contacts;                       ///< contacts JSON file

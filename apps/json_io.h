@@ -57,7 +57,7 @@ Json Vector(const Eigen::Ref<const Eigen::VectorXd>& v);
 Json MeshToJson(const std::string& path, const geometry::MeshLoadReport& report,
                 const evaluator::ObjectModel& model);
 
-/// One result object (every field of EvalResult; docs/cli.md lists them). `radius` is the
+/// One result object (every field of EvalResult; README.md lists them). `radius` is the
 /// surface radius per direction of `directions` as written (see SurfaceRadius).
 Json ResultToJson(const evaluator::EvalResult& result, const GraspInput& grasp,
                   const geometry::DirectionSet& directions, const Eigen::VectorXd& radius);

@@ -75,7 +75,8 @@ BENCHMARK(BM_BoxFullEvaluate)->Arg(0)->Arg(10)->Unit(benchmark::kMicrosecond);
 // a 16k-triangle YCB mesh (../shared/meshes/ycb/006_mustard_bottle), every vertex eligible
 // (mu_d = inf) or with the paper's cones (mu_d = 1.5)
 const PreparedGrasp* Ycb(bool cones) {
-  static auto unrestricted = YcbGrasp("006_mustard_bottle", std::numeric_limits<double>::infinity());
+  static auto unrestricted =
+      YcbGrasp("006_mustard_bottle", std::numeric_limits<double>::infinity());
   static auto restricted = YcbGrasp("006_mustard_bottle", 1.5);
   return cones ? restricted.get() : unrestricted.get();
 }
@@ -127,9 +128,7 @@ void BM_YcbFullEvaluate(benchmark::State& state) {
   state.counters["hull_vertices"] = grasp->set.hull.size();
   state.counters["hyperplanes"] = grasp->planes.size();
 }
-BENCHMARK(BM_YcbFullEvaluate)
-    ->ArgsProduct({{0, 1}, {0, 1}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_YcbFullEvaluate)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace grasp::benchmarks

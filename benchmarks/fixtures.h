@@ -29,8 +29,8 @@ struct PreparedGrasp {
 
 /// Builds the hull and hyperplanes for contacts on a model.
 inline std::unique_ptr<PreparedGrasp> Prepare(evaluator::ObjectModel model,
-                                              std::vector<evaluator::Contact> contacts,
-                                              double mu_d, double gravity) {
+                                              std::vector<evaluator::Contact> contacts, double mu_d,
+                                              double gravity) {
   auto grasp = std::make_unique<PreparedGrasp>();
   grasp->model = std::move(model);
   grasp->contacts = std::move(contacts);
@@ -38,10 +38,10 @@ inline std::unique_ptr<PreparedGrasp> Prepare(evaluator::ObjectModel model,
   grasp->params.offset_wrench(2) = -gravity;
   evaluator::WrenchHullParams hull_params;
   hull_params.torque_scale = 1.0 / grasp->model.r_max;
-  grasp->hull = evaluator::ComputeWrenchHull(
-      evaluator::ComputePrimitiveWrenches(grasp->contacts, grasp->params.friction,
-                                          grasp->model.p_OR),
-      hull_params);
+  grasp->hull =
+      evaluator::ComputeWrenchHull(evaluator::ComputePrimitiveWrenches(
+                                       grasp->contacts, grasp->params.friction, grasp->model.p_OR),
+                                   hull_params);
   grasp->planes = evaluator::ShiftHyperplanes(grasp->hull, grasp->params.offset_wrench);
   grasp->set = evaluator::BuildDisturbanceSet(grasp->model, grasp->params.disturbance);
   return grasp;
@@ -54,9 +54,8 @@ inline std::unique_ptr<PreparedGrasp> PaperBox(double gravity, double mu_d = 1.5
       {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)},
       {Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0)},
       {Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 1, 0)}};
-  return Prepare(
-      evaluator::BuildObjectModel(geometry::MakeBox(Eigen::Vector3d(2, 2, 5)), "box"),
-      std::move(contacts), mu_d, gravity);
+  return Prepare(evaluator::BuildObjectModel(geometry::MakeBox(Eigen::Vector3d(2, 2, 5)), "box"),
+                 std::move(contacts), mu_d, gravity);
 }
 
 /// Path of a YCB mesh under ../shared, or "" when absent.
@@ -72,14 +71,15 @@ inline std::string YcbMesh(const std::string& name) {
 inline std::unique_ptr<PreparedGrasp> YcbGrasp(const std::string& name, double mu_d) {
   const std::string path = YcbMesh(name);
   if (path.empty()) return nullptr;
-  evaluator::ObjectModel model =
-      evaluator::BuildObjectModel(geometry::LoadMesh(path).mesh, path);
+  evaluator::ObjectModel model = evaluator::BuildObjectModel(geometry::LoadMesh(path).mesh, path);
   std::mt19937_64 rng(42);
   std::uniform_int_distribution<int> pick(0, model.mesh.num_triangles() - 1);
   auto contact = [&](int f) {
     const auto tri = model.mesh.triangles.row(f);
     const Eigen::Vector3d p = (model.mesh.vertices.row(tri(0)) + model.mesh.vertices.row(tri(1)) +
-                               model.mesh.vertices.row(tri(2))).transpose() / 3.0;
+                               model.mesh.vertices.row(tri(2)))
+                                  .transpose() /
+                              3.0;
     return evaluator::Contact{p, -model.face_normals.row(f).transpose()};
   };
   for (int attempt = 0; attempt < 100000; ++attempt) {

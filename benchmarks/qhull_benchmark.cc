@@ -27,11 +27,11 @@ const std::vector<double>& BoxWrenches() {
 }
 
 const char* const kOptionSets[] = {
-    "qhull",          // default: pre-merging of coplanar facets (Qx, C-0 for 6-D)
-    "qhull FA",       // plus total volume
-    "qhull Qt",       // triangulated output
-    "qhull QJ",       // joggled input: simplicial facets, no merging
-    "qhull Qx C-0 Qs" // search all points for the initial simplex
+    "qhull",           // default: pre-merging of coplanar facets (Qx, C-0 for 6-D)
+    "qhull FA",        // plus total volume
+    "qhull Qt",        // triangulated output
+    "qhull QJ",        // joggled input: simplicial facets, no merging
+    "qhull Qx C-0 Qs"  // search all points for the initial simplex
 };
 
 void BM_QhullOptions(benchmark::State& state) {

@@ -81,9 +81,9 @@ void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams
     out << "mu must be >= 0 (got " << friction.mu << ")";
     Fail(out.str());
   }
-  if (friction.edges < 3) {
+  if (friction.edges < 3 || friction.edges > kMaxEdges) {
     std::ostringstream out;
-    out << "edges must be >= 3 (got " << friction.edges << ")";
+    out << "edges must be between 3 and " << kMaxEdges << " (got " << friction.edges << ")";
     Fail(out.str());
   }
   // contacts

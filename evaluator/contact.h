@@ -20,10 +20,14 @@ struct Contact {
   Eigen::Vector3d t_C = Eigen::Vector3d::Zero();
 };
 
+/// Most pyramid edges accepted: the hull of P grows steeply with them (8: 416 hyperplanes for
+/// the paper's box grasp, 16: about 5,000, 64: about 220,000 and seconds per grasp).
+constexpr int kMaxEdges = 64;
+
 /// Linearised Coulomb friction.
 struct FrictionParams {
   double mu = 0.3;  ///< friction coefficient (>= 0)
-  int edges = 8;    ///< pyramid edges per contact (>= 3)
+  int edges = 8;    ///< pyramid edges per contact (3 to kMaxEdges)
 };
 
 /// A deterministic right-handed tangent basis (t1, t2) of the unit normal `n`: t1 lies along
@@ -43,7 +47,7 @@ Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
 
 /// @throws std::invalid_argument naming the contact and field if a point or normal is not
 ///         finite, a normal is (near) zero, or the list is empty; or if mu < 0 or not finite,
-///         or edges < 3.
+///         or edges is outside [3, kMaxEdges].
 void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams& friction);
 
 }  // namespace grasp::evaluator

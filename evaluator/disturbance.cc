@@ -55,8 +55,8 @@ std::vector<int> SelectVertices(const ObjectModel& model, const TaskRegion& regi
       for (int v : region.vertices) {
         if (v < 0 || v >= num_vertices) {
           std::ostringstream out;
-          out << "task region: vertex index " << v << " is out of range (mesh has "
-              << num_vertices << " vertices)";
+          out << "task region: vertex index " << v << " is out of range (mesh has " << num_vertices
+              << " vertices)";
           throw std::invalid_argument(out.str());
         }
       }

@@ -34,14 +34,14 @@ struct DisturbanceParams {
 
 /// The disturbance points with their cones, relative to the torque origin R.
 struct DisturbanceSet {
-  Points3 p_RV;                  ///< V x 3 points, relative to R
-  std::vector<int> mesh_vertex;  ///< mesh vertex index of each row
-  std::vector<int> cone_offsets; ///< V + 1 offsets into cone_axes (compressed rows)
-  Points3 cone_axes;             ///< inward unit cone axes
-  bool unrestricted = false;     ///< mu_d = inf: every point eligible for every direction
-  double cos_half_angle = -1.0;  ///< cos(atan(mu_d))
-  double half_angle = 0.0;       ///< atan(mu_d), radians
-  double r_max = 0.0;            ///< largest |p_RV| (>= every torque arm |p x u|)
+  Points3 p_RV;                   ///< V x 3 points, relative to R
+  std::vector<int> mesh_vertex;   ///< mesh vertex index of each row
+  std::vector<int> cone_offsets;  ///< V + 1 offsets into cone_axes (compressed rows)
+  Points3 cone_axes;              ///< inward unit cone axes
+  bool unrestricted = false;      ///< mu_d = inf: every point eligible for every direction
+  double cos_half_angle = -1.0;   ///< cos(atan(mu_d))
+  double half_angle = 0.0;        ///< atan(mu_d), radians
+  double r_max = 0.0;             ///< largest |p_RV| (>= every torque arm |p x u|)
   /// Rows of p_RV that are vertices of conv(p_RV) (all rows when it is degenerate), with
   /// adjacency (positions in `hull`) for hill climbing; empty adjacency when degenerate.
   std::vector<int> hull;

@@ -61,24 +61,32 @@ void SetZeroSurface(const DisturbanceSet& set, const EvalRequest& request, EvalR
 
 const char* ToString(EvalStatus status) {
   switch (status) {
-    case EvalStatus::kOk: return "ok";
-    case EvalStatus::kWrenchSetFlat: return "wrench_set_flat";
-    case EvalStatus::kHullFailed: return "hull_failed";
-    case EvalStatus::kOffsetNotResistible: return "offset_not_resistible";
+    case EvalStatus::kOk:
+      return "ok";
+    case EvalStatus::kWrenchSetFlat:
+      return "wrench_set_flat";
+    case EvalStatus::kHullFailed:
+      return "hull_failed";
+    case EvalStatus::kOffsetNotResistible:
+      return "offset_not_resistible";
   }
   return "unknown";
 }
 
 const char* ToString(VolumeMethod method) {
   switch (method) {
-    case VolumeMethod::kNone: return "none";
-    case VolumeMethod::kExact: return "exact";
-    case VolumeMethod::kQuadrature: return "quadrature";
+    case VolumeMethod::kNone:
+      return "none";
+    case VolumeMethod::kExact:
+      return "exact";
+    case VolumeMethod::kQuadrature:
+      return "quadrature";
   }
   return "unknown";
 }
 
-EvalResult Evaluate(const ObjectModel& model, EvalWorkspace& workspace, const EvalRequest& request) {
+EvalResult Evaluate(const ObjectModel& model, EvalWorkspace& workspace,
+                    const EvalRequest& request) {
   const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
   return Evaluate(model, set, workspace, request);
 }
@@ -102,7 +110,7 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   const WrenchHull hull = ComputeWrenchHull(wrenches, hull_params);
   if (hull.status != WrenchHullStatus::kOk) {
     result.status = hull.status == WrenchHullStatus::kRankDeficient ? EvalStatus::kWrenchSetFlat
-                                                                     : EvalStatus::kHullFailed;
+                                                                    : EvalStatus::kHullFailed;
     result.message = hull.message;
     SetZeroSurface(set, request, &result);
     return result;

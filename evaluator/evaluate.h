@@ -20,16 +20,16 @@ namespace grasp::evaluator {
 
 /// Evaluation parameters (plain values; the apps turn options into these).
 struct EvalParams {
-  FrictionParams friction;          ///< mu 0.3, 8 edges
-  DisturbanceParams disturbance;    ///< mu_d 1.5, all vertices
-  SurfaceParams surface;            ///< fast algorithm
+  FrictionParams friction;        ///< mu 0.3, 8 edges
+  DisturbanceParams disturbance;  ///< mu_d 1.5, all vertices
+  SurfaceParams surface;          ///< fast algorithm
   /// Offset wrench acting on the object, [force; torque about R = model.p_OR], in units of the
   /// total grip normal force (gravity m g at the centroid has zero torque).
   Vector6d offset_wrench = Vector6d::Zero();
-  bool compute_surface = true;      ///< S on the direction set (min_radius, quadrature volume)
-  bool compute_exact = true;        ///< exact minimum radius
-  bool compute_volume = true;       ///< enclosed volume (exact when unrestricted)
-  bool compute_gws_volume = true;   ///< 6-D volume of P
+  bool compute_surface = true;     ///< S on the direction set (min_radius, quadrature volume)
+  bool compute_exact = true;       ///< exact minimum radius
+  bool compute_volume = true;      ///< enclosed volume (exact when unrestricted)
+  bool compute_gws_volume = true;  ///< 6-D volume of P
 };
 
 /// One grasp: its contacts (in O) and the directions to tabulate S on.
@@ -41,10 +41,10 @@ struct EvalRequest {
 
 /// Why the evaluation stopped where it did. Not errors: a grasp that cannot hold is a result.
 enum class EvalStatus {
-  kOk,                  ///< everything requested was computed
-  kWrenchSetFlat,       ///< wrenches span < 6 dimensions: no force closure, nothing resistible
-  kHullFailed,          ///< Qhull failed otherwise (see message)
-  kOffsetNotResistible, ///< some shifted offset <= 0: S is zero everywhere
+  kOk,                   ///< everything requested was computed
+  kWrenchSetFlat,        ///< wrenches span < 6 dimensions: no force closure, nothing resistible
+  kHullFailed,           ///< Qhull failed otherwise (see message)
+  kOffsetNotResistible,  ///< some shifted offset <= 0: S is zero everywhere
 };
 
 /// Text for a status: "ok", "wrench_set_flat", "hull_failed", "offset_not_resistible".
@@ -58,24 +58,24 @@ const char* ToString(VolumeMethod method);
 /// Everything one evaluation produces. Radii are in units of the total grip normal force.
 struct EvalResult {
   EvalStatus status = EvalStatus::kHullFailed;
-  std::string message;            ///< detail for non-ok statuses
-  bool force_closure = false;     ///< origin strictly inside P
-  bool offset_resistible = false; ///< -offset strictly inside P (paper section IV-A)
-  int num_hyperplanes = 0;        ///< merged facets of P
-  double epsilon = 0.0;           ///< min_k beta_k, torques scaled by torque_scale (L1 metric)
-  double torque_scale = 0.0;      ///< 1 / r_max used for epsilon and the hull
-  double gws_volume = 0.0;        ///< 6-D volume of P, torques scaled by torque_scale
-  double min_radius = 0.0;        ///< min of S over the direction set (inf when none eligible)
-  double min_radius_exact = 0.0;  ///< exact min over all directions (math note 3.1)
+  std::string message;             ///< detail for non-ok statuses
+  bool force_closure = false;      ///< origin strictly inside P
+  bool offset_resistible = false;  ///< -offset strictly inside P (paper section IV-A)
+  int num_hyperplanes = 0;         ///< merged facets of P
+  double epsilon = 0.0;            ///< min_k beta_k, torques scaled by torque_scale (L1 metric)
+  double torque_scale = 0.0;       ///< 1 / r_max used for epsilon and the hull
+  double gws_volume = 0.0;         ///< 6-D volume of P, torques scaled by torque_scale
+  double min_radius = 0.0;         ///< min of S over the direction set (inf when none eligible)
+  double min_radius_exact = 0.0;   ///< exact min over all directions (math note 3.1)
   Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< minimising u, in O
-  int worst_vertex = -1;          ///< mesh vertex of the exact minimum (-1 when none)
-  bool closed = false;            ///< S is defined for every direction of the set
-  double volume = 0.0;            ///< enclosed by S (0 when method is none)
+  int worst_vertex = -1;  ///< mesh vertex of the exact minimum (-1 when none)
+  bool closed = false;    ///< S is defined for every direction of the set
+  double volume = 0.0;    ///< enclosed by S (0 when method is none)
   VolumeMethod volume_method = VolumeMethod::kNone;
-  int num_directions = 0;         ///< directions S was tabulated on
-  int num_vertices = 0;           ///< disturbance points (vertices in the task region)
+  int num_directions = 0;  ///< directions S was tabulated on
+  int num_vertices = 0;    ///< disturbance points (vertices in the task region)
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< torque origin R, in O
-  Surface surface;                ///< S per direction (radius +inf where open)
+  Surface surface;                                     ///< S per direction (radius +inf where open)
 };
 
 /// Per-thread scratch.

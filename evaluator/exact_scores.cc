@@ -56,7 +56,8 @@ ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const Disturbanc
     for (int row : set.hull) {
       const Eigen::Vector3d p = set.p_RV.row(row).transpose();
       for (int k = 0; k < num_planes; ++k) {
-        const Eigen::Vector3d g = planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
+        const Eigen::Vector3d g =
+            planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
         const double norm2 = g.squaredNorm();
         if (norm2 > best * best) {
           best = std::sqrt(norm2);
@@ -87,12 +88,13 @@ ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const Disturbanc
   int bound_level = -1;
   double bound = kInf;
   for (const auto& [negative_distance, i] : by_distance) {
-    const int level = std::min(
-        kBoundSteps, static_cast<int>(-negative_distance / r_scale * kBoundSteps) + 1);
+    const int level =
+        std::min(kBoundSteps, static_cast<int>(-negative_distance / r_scale * kBoundSteps) + 1);
     if (level != bound_level) {
       const double distance = level * r_scale / kBoundSteps;
       bound = 0.0;
-      for (int k = 0; k < num_planes; ++k) bound = std::max(bound, c_norm[k] + t_norm[k] * distance);
+      for (int k = 0; k < num_planes; ++k)
+        bound = std::max(bound, c_norm[k] + t_norm[k] * distance);
       bound_level = level;
     }
     if (bound <= best) break;
@@ -187,7 +189,8 @@ double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set) 
       continue;
     }
     if (silhouettes) {
-      for (size_t f = 0; f < face_side.size(); ++f) face_side[f] = hull_edges.face_normals.row(f).dot(t);
+      for (size_t f = 0; f < face_side.size(); ++f)
+        face_side[f] = hull_edges.face_normals.row(f).dot(t);
       for (const auto& [a, b, f1, f2] : hull_edges.edges) {
         if ((face_side[f1] > 0.0) == (face_side[f2] > 0.0) && face_side[f1] != 0.0 &&
             face_side[f2] != 0.0) {

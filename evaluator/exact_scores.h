@@ -11,9 +11,9 @@ namespace grasp::evaluator {
 
 /// The exact minimum of S over all unit directions.
 struct ExactMinRadius {
-  double radius = 0.0;                                ///< min_u S(u)
+  double radius = 0.0;                                  ///< min_u S(u)
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< a minimising u, in O
-  int point = -1;                                     ///< row of the DisturbanceSet attaining it
+  int point = -1;                                       ///< row of the DisturbanceSet attaining it
 };
 
 /// Computes min_u S(u) exactly: 1 / max over points p, cones at p, hyperplanes k of
@@ -30,6 +30,7 @@ double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set);
 
 /// Quadrature of the enclosed volume, (1/3) sum_u S(u)^3 w_u.
 /// @pre the surface is closed; weights sum to 4 pi.
-double ComputeQuadratureVolume(const Surface& surface, const Eigen::Ref<const Eigen::VectorXd>& weights);
+double ComputeQuadratureVolume(const Surface& surface,
+                               const Eigen::Ref<const Eigen::VectorXd>& weights);
 
 }  // namespace grasp::evaluator

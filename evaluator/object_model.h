@@ -26,9 +26,9 @@ struct ObjectModel {
   geometry::MassProperties mass;    ///< volume centroid (watertight) or area centroid (open)
   /// Torque origin R, in O: the centroid. Every disturbance-force result is independent of it.
   Eigen::Vector3d p_OR = Eigen::Vector3d::Zero();
-  Points3 face_normals;             ///< outward unit normals per triangle
-  geometry::VertexCones cones;      ///< inward disturbance-cone axes per vertex
-  double r_max = 0.0;               ///< largest vertex distance from R
+  Points3 face_normals;         ///< outward unit normals per triangle
+  geometry::VertexCones cones;  ///< inward disturbance-cone axes per vertex
+  double r_max = 0.0;           ///< largest vertex distance from R
   /// Mesh vertices that are vertices of the object's 3-D convex hull, ascending.
   std::vector<int> hull_vertices;
   /// Hull adjacency: hull_neighbors[i] lists positions in hull_vertices adjacent to i.

@@ -15,8 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Sorts `order` (and `keys` alongside) ascending by the 32-bit keys: LSD radix sort with
 /// four 8-bit passes, linear in the count (paper section IV-B).
-void RadixSort(std::vector<unsigned>& keys, std::vector<int>& order, std::vector<unsigned>& tmp_keys,
-               std::vector<int>& tmp_order) {
+void RadixSort(std::vector<unsigned>& keys, std::vector<int>& order,
+               std::vector<unsigned>& tmp_keys, std::vector<int>& tmp_order) {
   const size_t n = keys.size();
   tmp_keys.resize(n);
   tmp_order.resize(n);
@@ -121,7 +121,8 @@ void SurfacePaper(const Hyperplanes& planes, const DisturbanceSet& set,
     // eligible points, decreasing in |p x u|
     ws.by_arm.clear();
     for (int i = 0; i < set.size(); ++i) {
-      if (set.Eligible(i, u)) ws.by_arm.push_back({-set.p_RV.row(i).transpose().cross(u).norm(), i});
+      if (set.Eligible(i, u))
+        ws.by_arm.push_back({-set.p_RV.row(i).transpose().cross(u).norm(), i});
     }
     std::sort(ws.by_arm.begin(), ws.by_arm.end());
 
@@ -129,7 +130,8 @@ void SurfacePaper(const Hyperplanes& planes, const DisturbanceSet& set,
     int worst = ws.by_arm.empty() ? -1 : ws.by_arm.front().second;
     for (const auto& [negative_arm, i] : ws.by_arm) {
       const Eigen::Vector3d pxu = set.p_RV.row(i).transpose().cross(u);
-      const int b = std::min(num_buckets - 1, static_cast<int>(-negative_arm * num_buckets / r_max));
+      const int b =
+          std::min(num_buckets - 1, static_cast<int>(-negative_arm * num_buckets / r_max));
       const SurfaceWorkspace::SortedPlane* plane =
           ws.sorted.data() + static_cast<size_t>(b) * num_planes;
       const SurfaceWorkspace::SortedPlane* const end = plane + num_planes;
@@ -222,8 +224,8 @@ void SurfaceFastUnrestricted(const Hyperplanes& planes, const DisturbanceSet& se
   int plane = 0;
   for (int d = 0; d < directions.rows(); ++d) {
     int worst = -1;
-    const double h = SupportOverAllPoints(planes, set, directions.row(d).transpose(), ws, &plane,
-                                          &worst);
+    const double h =
+        SupportOverAllPoints(planes, set, directions.row(d).transpose(), ws, &plane, &worst);
     surface->radius(d) = h > 0.0 ? 1.0 / h : kInf;
     surface->worst_point[d] = worst;
   }
@@ -321,7 +323,8 @@ Hyperplanes ShiftHyperplanes(const WrenchHull& hull, const Vector6d& w_RO) {
   planes.c.resize(num_planes, 3);
   planes.t.resize(num_planes, 3);
   for (int k = 0; k < num_planes; ++k) {
-    planes.beta(k) += planes.a_f.row(k).dot(w_RO.head<3>()) + planes.a_tau.row(k).dot(w_RO.tail<3>());
+    planes.beta(k) +=
+        planes.a_f.row(k).dot(w_RO.head<3>()) + planes.a_tau.row(k).dot(w_RO.tail<3>());
     planes.c.row(k) = -planes.a_f.row(k) / planes.beta(k);
     planes.t.row(k) = planes.a_tau.row(k) / planes.beta(k);
   }

@@ -19,11 +19,11 @@ namespace grasp::evaluator {
 /// when the offset is resistible. Also stores the support-function form of math note 3:
 /// g_k(p) = c.row(k) + p x t.row(k), c = -a_f / beta, t = a_tau / beta.
 struct Hyperplanes {
-  Points3 a_f;           ///< H x 3 force parts
-  Points3 a_tau;         ///< H x 3 torque parts (unscaled)
-  Eigen::VectorXd beta;  ///< H shifted offsets beta'_k
-  Points3 c;             ///< H x 3: -a_f / beta
-  Points3 t;             ///< H x 3: a_tau / beta
+  Points3 a_f;                              ///< H x 3 force parts
+  Points3 a_tau;                            ///< H x 3 torque parts (unscaled)
+  Eigen::VectorXd beta;                     ///< H shifted offsets beta'_k
+  Points3 c;                                ///< H x 3: -a_f / beta
+  Points3 t;                                ///< H x 3: a_tau / beta
   std::vector<std::vector<int>> neighbors;  ///< dual graph of the hyperplanes (from the hull)
   int size() const { return static_cast<int>(beta.size()); }
 };
@@ -60,9 +60,9 @@ struct SurfaceWorkspace {
   std::vector<unsigned> keys, tmp_keys;
   std::vector<int> order, tmp_order;
   std::vector<std::pair<double, int>> by_arm;  // paper: eligible points by -|p x u|
-  std::vector<double> uc;           // fast: u . c_k per hyperplane
-  std::vector<int> warm;            // fast: last maximiser per hyperplane (support on the hull)
-  std::vector<int> point_warm;      // fast: last maximising hyperplane per point
+  std::vector<double> uc;                      // fast: u . c_k per hyperplane
+  std::vector<int> warm;        // fast: last maximiser per hyperplane (support on the hull)
+  std::vector<int> point_warm;  // fast: last maximising hyperplane per point
 };
 
 /// Computes S(u) for every row of `directions` (unit vectors in O).

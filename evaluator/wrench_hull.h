@@ -13,9 +13,9 @@ namespace grasp::evaluator {
 
 /// Outcome of ComputeWrenchHull.
 enum class WrenchHullStatus {
-  kOk,            ///< hyperplanes computed
-  kRankDeficient, ///< the wrenches span fewer than 6 dimensions (e.g. two hard contacts)
-  kFailed,        ///< Qhull failed otherwise (message says why)
+  kOk,             ///< hyperplanes computed
+  kRankDeficient,  ///< the wrenches span fewer than 6 dimensions (e.g. two hard contacts)
+  kFailed,         ///< Qhull failed otherwise (message says why)
 };
 
 /// Parameters of ComputeWrenchHull.
@@ -42,8 +42,8 @@ struct WrenchHull {
   Eigen::VectorXd offsets;    ///< H offsets beta_k (> 0 for all k iff force closure)
   /// Dual graph: neighbors[k] lists the hyperplanes sharing a ridge with hyperplane k.
   std::vector<std::vector<int>> neighbors;
-  double volume = 0.0;        ///< 6-D volume of P in scaled coordinates (when computed)
-  int num_qhull_facets = 0;   ///< facets Qhull reported before our merging
+  double volume = 0.0;       ///< 6-D volume of P in scaled coordinates (when computed)
+  int num_qhull_facets = 0;  ///< facets Qhull reported before our merging
   int num_hyperplanes() const { return static_cast<int>(offsets.size()); }
 };
 

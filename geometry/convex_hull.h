@@ -13,7 +13,7 @@ namespace grasp::geometry {
 /// The convex hull of a 3-D point set.
 struct ConvexHull3 {
   std::vector<int> vertex_indices;  ///< hull vertices, as row indices into the input, ascending
-  Triangles triangles;  ///< outward-oriented triangles, indices into the input rows
+  Triangles triangles;              ///< outward-oriented triangles, indices into the input rows
   /// Hull vertex adjacency: neighbors[i] lists positions in `vertex_indices` joined to
   /// vertex_indices[i] by a hull edge (for support-function hill climbing).
   std::vector<std::vector<int>> neighbors;

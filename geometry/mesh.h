@@ -10,7 +10,7 @@ namespace grasp::geometry {
 /// Units are whatever the file used (YCB: meters). Triangles are oriented counter-clockwise
 /// seen from outside when the mesh is closed and consistently oriented.
 struct TriangleMesh {
-  Points3 vertices;    ///< V x 3 vertex positions.
+  Points3 vertices;     ///< V x 3 vertex positions.
   Triangles triangles;  ///< F x 3 indices into `vertices`.
 
   int num_vertices() const { return static_cast<int>(vertices.rows()); }

@@ -161,7 +161,7 @@ std::string TopologyWarning(const MeshTopology& topology) {
     out << ", " << topology.inconsistent_edges << " inconsistently oriented edges";
   }
   out << (topology.watertight() ? "; the volume centroid is still used"
-                                 : "; centroid is the area centroid");
+                                : "; centroid is the area centroid");
   return out.str();
 }
 

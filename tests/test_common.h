@@ -15,8 +15,8 @@ namespace grasp::testing {
 /// Path of a file under ../shared, or nullopt when the shared folder (or the file) is absent.
 inline std::optional<std::string> SharedFile(const std::string& relative) {
   const char* env = std::getenv("GRASP_SHARED_DIR");
-  const std::filesystem::path root = env ? std::filesystem::path(env)
-                                         : std::filesystem::path(GRASP_SHARED_DIR);
+  const std::filesystem::path root =
+      env ? std::filesystem::path(env) : std::filesystem::path(GRASP_SHARED_DIR);
   const std::filesystem::path path = root / relative;
   if (!std::filesystem::exists(path)) return std::nullopt;
   return path.string();
@@ -55,12 +55,12 @@ bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
 }  // namespace grasp::testing
 
 /// Skips the rest of a test case (ctest marks it skipped) when a shared file is absent.
-#define GRASP_REQUIRE_SHARED(var, relative)                                        \
-  const auto var##_opt = ::grasp::testing::SharedFile(relative);                   \
-  if (!var##_opt) {                                                                \
-    WARN("SKIPPED: ../shared/" << (relative) << " is absent");                     \
-    return;                                                                        \
-  }                                                                                \
+#define GRASP_REQUIRE_SHARED(var, relative)                      \
+  const auto var##_opt = ::grasp::testing::SharedFile(relative); \
+  if (!var##_opt) {                                              \
+    WARN("SKIPPED: ../shared/" << (relative) << " is absent");   \
+    return;                                                      \
+  }                                                              \
   const std::string var = *var##_opt
 
 /// CHECK that two matrices agree within a relative tolerance, printing the first mismatch.

@@ -581,6 +581,7 @@ TEST_CASE("grasp eval: bad options are rejected with one line", "[apps][eval][er
   SECTION("mu -1") { CheckRejected(scratch, base + " --mu -1", "--mu"); }
   SECTION("mu not a number") { CheckRejected(scratch, base + " --mu abc", "--mu"); }
   SECTION("edges 2") { CheckRejected(scratch, base + " --edges 2", "--edges"); }
+  SECTION("edges 65") { CheckRejected(scratch, base + " --edges 65", "--edges"); }
   SECTION("unknown option") { CheckRejected(scratch, base + " --frobnicate 3", "--frobnicate"); }
   SECTION("missing required option") {
     CheckRejected(scratch, "eval --mesh " + BoxMesh(), "--contacts");

@@ -167,7 +167,7 @@ TEST_CASE("ValidateContacts names the contact and field", "[contact]") {
   }
   SECTION("too few edges") {
     CHECK_THROWS_WITH(ValidateContacts(contacts, FrictionParams{0.3, 2}),
-                      "edges must be >= 3 (got 2)");
+                      "edges must be between 3 and 64 (got 2)");
   }
   SECTION("no contacts") { CHECK_THROWS_WITH(ValidateContacts({}, friction), "no contacts"); }
 }

@@ -27,8 +27,8 @@ TEST_CASE("task regions select the vertices inside them", "[disturbance]") {
   params.region.radius = 0.1;
   const DisturbanceSet corner = BuildDisturbanceSet(box, params);
   REQUIRE(corner.size() == 1);
-  CHECK((box.mesh.vertices.row(corner.mesh_vertex[0]).transpose() -
-         Eigen::Vector3d(1, 1, 2.5)).norm() < 1e-12);
+  CHECK((box.mesh.vertices.row(corner.mesh_vertex[0]).transpose() - Eigen::Vector3d(1, 1, 2.5))
+            .norm() < 1e-12);
 
   params.region.kind = TaskRegion::Kind::kVertices;
   params.region.vertices = {3, 1, 3};
@@ -56,7 +56,7 @@ TEST_CASE("cone eligibility follows the half-angle atan(mu_d)", "[disturbance]")
   REQUIRE(corner >= 0);
   CHECK(set.Eligible(corner, Eigen::Vector3d(-1, 0, 0)));
   CHECK(set.Eligible(corner, Eigen::Vector3d(-1, 0, -1).normalized()));  // 45 deg off -x
-  CHECK_FALSE(set.Eligible(corner, Eigen::Vector3d(1, 0, 0)));  // pulling, not pushing
+  CHECK_FALSE(set.Eligible(corner, Eigen::Vector3d(1, 0, 0)));           // pulling, not pushing
   CHECK_FALSE(set.Eligible(corner, Eigen::Vector3d(0.2, 1, 0).normalized()));
   params.mu_d = std::numeric_limits<double>::infinity();
   const DisturbanceSet all = BuildDisturbanceSet(box, params);

@@ -91,10 +91,8 @@ TEST_CASE("S does not depend on the torque origin; epsilon does", "[evaluate]") 
 
     ObjectModel shifted = model;
     shifted.p_OR = model.p_OR + Eigen::Vector3d(4.0, -1.0, 2.5);
-    shifted.r_max = (model.mesh.vertices.rowwise() - shifted.p_OR.transpose())
-                        .rowwise()
-                        .norm()
-                        .maxCoeff();
+    shifted.r_max =
+        (model.mesh.vertices.rowwise() - shifted.p_OR.transpose()).rowwise().norm().maxCoeff();
     // the same weight at the same point, its torque now about the new origin
     const Eigen::Vector3d force = request.params.offset_wrench.head<3>();
     request.params.offset_wrench.tail<3>() = (model.p_OR - shifted.p_OR).cross(force);
@@ -120,7 +118,9 @@ TEST_CASE("force closure iff epsilon > 0", "[evaluate]") {
       const int f = pick(rng);
       const auto tri = model.mesh.triangles.row(f);
       const Eigen::Vector3d p = (model.mesh.vertices.row(tri(0)) + model.mesh.vertices.row(tri(1)) +
-                                 model.mesh.vertices.row(tri(2))).transpose() / 3.0;
+                                 model.mesh.vertices.row(tri(2)))
+                                    .transpose() /
+                                3.0;
       request.contacts.push_back({p, -model.face_normals.row(f).transpose()});
     }
     const EvalResult result = Run(model, request);
@@ -141,9 +141,10 @@ TEST_CASE("degenerate grasps are statuses, not crashes", "[evaluate]") {
   const geometry::DirectionSet grid = geometry::SphericalGrid(10.0);
 
   SECTION("two hard contacts span five dimensions") {
-    const EvalResult result = Run(box, testing::PaperRequest(
-        {{Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)}}, grid));
+    const EvalResult result =
+        Run(box, testing::PaperRequest({{Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0)},
+                                        {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)}},
+                                       grid));
     CHECK(result.status == EvalStatus::kWrenchSetFlat);
     CHECK_FALSE(result.force_closure);
     CHECK_FALSE(result.offset_resistible);
@@ -153,22 +154,24 @@ TEST_CASE("degenerate grasps are statuses, not crashes", "[evaluate]") {
     CHECK(result.surface.radius.cwiseAbs().maxCoeff() == 0.0);
   }
   SECTION("all contacts on one face: every force has unit x part, a flat wrench set") {
-    EvalRequest request = testing::PaperRequest(
-        {{Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(1, -0.5, 1), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(1, 0.2, 2), Eigen::Vector3d(-1, 0, 0)}}, grid);
+    EvalRequest request =
+        testing::PaperRequest({{Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(-1, 0, 0)},
+                               {Eigen::Vector3d(1, -0.5, 1), Eigen::Vector3d(-1, 0, 0)},
+                               {Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(-1, 0, 0)},
+                               {Eigen::Vector3d(1, 0.2, 2), Eigen::Vector3d(-1, 0, 0)}},
+                              grid);
     const EvalResult result = Run(box, request);
     CHECK(result.status == EvalStatus::kWrenchSetFlat);
     CHECK_FALSE(result.force_closure);
     CHECK(result.min_radius == 0.0);
   }
   SECTION("contacts on two adjacent faces: a full hull without force closure") {
-    EvalRequest request = testing::PaperRequest(
-        {{Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(1, -0.5, 1), Eigen::Vector3d(-1, 0, 0)},
-         {Eigen::Vector3d(0.5, 1, -1), Eigen::Vector3d(0, -1, 0)},
-         {Eigen::Vector3d(-0.5, 1, 2), Eigen::Vector3d(0, -1, 0)}}, grid);
+    EvalRequest request =
+        testing::PaperRequest({{Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(-1, 0, 0)},
+                               {Eigen::Vector3d(1, -0.5, 1), Eigen::Vector3d(-1, 0, 0)},
+                               {Eigen::Vector3d(0.5, 1, -1), Eigen::Vector3d(0, -1, 0)},
+                               {Eigen::Vector3d(-0.5, 1, 2), Eigen::Vector3d(0, -1, 0)}},
+                              grid);
     const EvalResult result = Run(box, request);
     CHECK(result.status == EvalStatus::kOffsetNotResistible);
     CHECK(result.num_hyperplanes > 0);

@@ -60,8 +60,8 @@ TEST_CASE("a dense direction set agrees with the exact minimum from above", "[ex
             ComputePrimitiveWrenches(c.contacts, request.params.friction, c.model.p_OR),
             hull_params),
         request.params.offset_wrench);
-    const Eigen::Vector3d p = c.model.mesh.vertices.row(on_dense.worst_vertex).transpose() -
-                              c.model.p_OR;
+    const Eigen::Vector3d p =
+        c.model.mesh.vertices.row(on_dense.worst_vertex).transpose() - c.model.p_OR;
     CHECK(ComputeLambda(planes, on_dense.worst_direction, p) == Approx(exact).epsilon(1e-9));
     CHECK(on_dense.worst_direction.norm() == Approx(1.0));
   }

@@ -20,13 +20,15 @@ geometry::TriangleMesh CubesSharingAnEdge() {
   std::map<std::array<double, 3>, int> index;
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;
-  for (const Eigen::Vector3d& centre : {Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(1.5, 1.5, 0.5)}) {
+  for (const Eigen::Vector3d& centre :
+       {Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(1.5, 1.5, 0.5)}) {
     const geometry::TriangleMesh cube = geometry::MakeBox(Eigen::Vector3d::Ones());
     for (int f = 0; f < cube.num_triangles(); ++f) {
       Eigen::Vector3i triangle;
       for (int c = 0; c < 3; ++c) {
         const Eigen::Vector3d p = cube.vertices.row(cube.triangles(f, c)).transpose() + centre;
-        const auto [it, added] = index.insert({{p.x(), p.y(), p.z()}, static_cast<int>(vertices.size())});
+        const auto [it, added] =
+            index.insert({{p.x(), p.y(), p.z()}, static_cast<int>(vertices.size())});
         if (added) vertices.push_back(p);
         triangle(c) = it->second;
       }
@@ -41,8 +43,7 @@ geometry::TriangleMesh CubesSharingAnEdge() {
 }
 
 TEST_CASE("the model of a box", "[object_model]") {
-  const ObjectModel box =
-      BuildObjectModel(geometry::MakeBox(Eigen::Vector3d(2, 4, 6)), "box");
+  const ObjectModel box = BuildObjectModel(geometry::MakeBox(Eigen::Vector3d(2, 4, 6)), "box");
   CHECK(box.closed());
   CHECK(box.mass.volume_centroid);
   CHECK(box.p_OR.norm() < kTol);

@@ -97,8 +97,7 @@ TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[su
   const geometry::DirectionSet dome = geometry::GeodesicDome(2);
   const std::vector<ObjectModel> models = {
       BuildObjectModel(geometry::MakeLShape(), "lshape"),
-      BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 12), "cylinder"),
-      testing::PaperBox()};
+      BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 12), "cylinder"), testing::PaperBox()};
   int evaluated = 0;
   for (const ObjectModel& model : models) {
     for (int trial = 0; trial < 24; ++trial) {
@@ -110,7 +109,8 @@ TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[su
       if (trial % 4 == 1) {
         // a task region: a sphere about a random vertex
         request.params.disturbance.region.kind = TaskRegion::Kind::kSphere;
-        request.params.disturbance.region.center = model.mesh.vertices.row(trial % model.mesh.num_vertices()).transpose();
+        request.params.disturbance.region.center =
+            model.mesh.vertices.row(trial % model.mesh.num_vertices()).transpose();
         request.params.disturbance.region.radius = 2.0;
       }
       evaluated += CheckAgreement(model, request);
