@@ -2,7 +2,13 @@
 /// @file
 /// Helpers shared by the test suites.
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -50,6 +56,31 @@ bool AllClose(const A& a, const B& b, double tol, std::string* why = nullptr) {
     }
   }
   return true;
+}
+
+/// Runs `f` with file descriptors 1 and 2 redirected to a temporary file and returns what was
+/// written to them (to assert that a library prints nothing).
+inline std::string CaptureOutput(const std::function<void()>& f) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  char path[] = "/tmp/grasp_capture_XXXXXX";
+  const int fd = mkstemp(path);
+  REQUIRE(fd >= 0);
+  const int saved_out = dup(1), saved_err = dup(2);
+  dup2(fd, 1);
+  dup2(fd, 2);
+  f();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  dup2(saved_out, 1);
+  dup2(saved_err, 2);
+  close(saved_out);
+  close(saved_err);
+  close(fd);
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::remove(path);
+  return text;
 }
 
 }  // namespace grasp::testing

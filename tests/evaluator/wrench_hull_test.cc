@@ -83,30 +83,6 @@ int AffineRank(const Eigen::MatrixXd& points) {
   return rank;
 }
 
-/// Calls `f` with fds 1 and 2 redirected to a temporary file; returns what was written.
-std::string CaptureOutput(const std::function<void()>& f) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  char path[] = "/tmp/wrench_hull_test_XXXXXX";
-  const int fd = mkstemp(path);
-  REQUIRE(fd >= 0);
-  const int saved_out = dup(1), saved_err = dup(2);
-  dup2(fd, 1);
-  dup2(fd, 2);
-  f();
-  std::fflush(stdout);
-  std::fflush(stderr);
-  dup2(saved_out, 1);
-  dup2(saved_err, 2);
-  close(saved_out);
-  close(saved_err);
-  close(fd);
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::remove(path);
-  return text;
-}
-
 /// Checks that every hyperplane supports the scaled wrenches and has a 5-D face on it.
 void CheckSupport(const WrenchHull& hull, const Wrenches& scaled) {
   const Eigen::MatrixXd gaps =
@@ -294,7 +270,7 @@ TEST_CASE("rank-deficient wrenches: a status, nothing printed", "[wrench_hull]")
   const Wrenches few = single.topRows(6);
 
   WrenchHull hard_hull, single_hull, few_hull;
-  const std::string printed = CaptureOutput([&] {
+  const std::string printed = testing::CaptureOutput([&] {
     hard_hull = ComputeWrenchHull(hard);
     single_hull = ComputeWrenchHull(single);
     few_hull = ComputeWrenchHull(few);
@@ -325,7 +301,7 @@ TEST_CASE("Qhull's own flat-input error maps to kRankDeficient, nothing printed"
   for (const auto& [w, code] : cases) {
     WrenchHull hull;
     const std::string printed =
-        CaptureOutput([&] { hull = internal::ComputeWrenchHullWithoutRankCheck(*w); });
+        testing::CaptureOutput([&] { hull = internal::ComputeWrenchHullWithoutRankCheck(*w); });
     CHECK(printed.empty());
     CHECK(hull.status == WrenchHullStatus::kRankDeficient);
     INFO(hull.message);
@@ -345,7 +321,7 @@ TEST_CASE("nearly flat wrenches: no crash, nothing printed, valid hyperplanes if
       for (int d = 0; d < 6; ++d) w(i, d) = gauss(rng) * (d == 5 ? thickness : 1.0);
     }
     WrenchHull hull;
-    const std::string printed = CaptureOutput([&] { hull = ComputeWrenchHull(w); });
+    const std::string printed = testing::CaptureOutput([&] { hull = ComputeWrenchHull(w); });
     CHECK(printed.empty());
     if (hull.status == WrenchHullStatus::kOk) {
       CheckDualGraph(hull, 1);

@@ -26,32 +26,6 @@ namespace {
 
 constexpr double kTol = 1e-12;
 
-/// Runs `f` with file descriptors 1 and 2 redirected to a temporary file; returns what was
-/// written to them.
-std::string CaptureOutput(const std::function<void()>& f) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  char path[] = "/tmp/grasp_capture_XXXXXX";
-  const int fd = mkstemp(path);
-  REQUIRE(fd >= 0);
-  const int saved_out = dup(1), saved_err = dup(2);
-  dup2(fd, 1);
-  dup2(fd, 2);
-  f();
-  std::fflush(stdout);
-  std::fflush(stderr);
-  dup2(saved_out, 1);
-  dup2(saved_err, 2);
-  close(saved_out);
-  close(saved_err);
-  close(fd);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
-}
-
 /// The hull as a mesh over the input points.
 TriangleMesh AsMesh(const Points3& points, const ConvexHull3& hull) {
   TriangleMesh mesh;
@@ -225,7 +199,8 @@ TEST_CASE("hull of unusable input is nullopt with a message and prints nothing",
     Points3 flat(5, 3);
     flat << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0.3, 0.2, 0;
     std::optional<ConvexHull3> hull;
-    const std::string printed = CaptureOutput([&] { hull = ComputeConvexHull(flat, &error); });
+    const std::string printed =
+        testing::CaptureOutput([&] { hull = ComputeConvexHull(flat, &error); });
     CHECK_FALSE(hull);
     CHECK(printed.empty());
     CHECK_THAT(error, Catch::Matchers::Contains("three dimensions"));
@@ -234,7 +209,8 @@ TEST_CASE("hull of unusable input is nullopt with a message and prints nothing",
     Points3 line(4, 3);
     line << 0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3;
     std::optional<ConvexHull3> hull;
-    const std::string printed = CaptureOutput([&] { hull = ComputeConvexHull(line, &error); });
+    const std::string printed =
+        testing::CaptureOutput([&] { hull = ComputeConvexHull(line, &error); });
     CHECK_FALSE(hull);
     CHECK(printed.empty());
     CHECK_FALSE(error.empty());

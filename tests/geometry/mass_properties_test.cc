@@ -17,15 +17,6 @@ namespace {
 
 constexpr double kTol = 1e-12;
 
-/// CHECKs testing::AllClose and prints the first failing index.
-#define CHECK_ALL_CLOSE(a, b, tol)                                    \
-  do {                                                                \
-    std::string why_;                                                 \
-    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
-    INFO(why_);                                                       \
-    CHECK(close_);                                                    \
-  } while (false)
-
 /// `mesh` moved by the rigid motion X (vertices p -> X p).
 TriangleMesh Transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& X) {
   TriangleMesh out = mesh;

@@ -27,41 +27,6 @@ using Catch::Matchers::StartsWith;
 
 constexpr double kTol = 1e-12;
 
-/// CHECKs testing::AllClose and prints the first failing index.
-#define CHECK_ALL_CLOSE(a, b, tol)                                    \
-  do {                                                                \
-    std::string why_;                                                 \
-    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
-    INFO(why_);                                                       \
-    CHECK(close_);                                                    \
-  } while (false)
-
-/// Runs `f` with file descriptors 1 and 2 redirected to a temporary file; returns what was
-/// written to them.
-std::string CaptureOutput(const std::function<void()>& f) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  char path[] = "/tmp/grasp_capture_XXXXXX";
-  const int fd = mkstemp(path);
-  REQUIRE(fd >= 0);
-  const int saved_out = dup(1), saved_err = dup(2);
-  dup2(fd, 1);
-  dup2(fd, 2);
-  f();
-  std::fflush(stdout);
-  std::fflush(stderr);
-  dup2(saved_out, 1);
-  dup2(saved_err, 2);
-  close(saved_out);
-  close(saved_err);
-  close(fd);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
-}
-
 /// Loads `path` and requires that nothing is printed; returns the mesh or the error message.
 struct Attempt {
   std::optional<LoadedMesh> loaded;
@@ -69,7 +34,7 @@ struct Attempt {
 };
 Attempt LoadQuietly(const std::string& path, const MeshLoadParams& params = {}) {
   Attempt attempt;
-  const std::string printed = CaptureOutput([&] {
+  const std::string printed = testing::CaptureOutput([&] {
     try {
       attempt.loaded = LoadMesh(path, params);
     } catch (const MeshError& e) {

@@ -15,15 +15,6 @@ namespace {
 
 constexpr double kTol = 1e-12;
 
-/// CHECKs testing::AllClose and prints the first failing index.
-#define CHECK_ALL_CLOSE(a, b, tol)                                    \
-  do {                                                                \
-    std::string why_;                                                 \
-    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
-    INFO(why_);                                                       \
-    CHECK(close_);                                                    \
-  } while (false)
-
 /// Smallest value of n . (triangle centroid - center) over the triangles, n the unit normal
 /// from the winding: positive when a star-shaped mesh about `center` is wound outward.
 double MinOutwardness(const TriangleMesh& mesh, const Eigen::Vector3d& center) {

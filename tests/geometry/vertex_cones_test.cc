@@ -15,15 +15,6 @@ namespace {
 
 constexpr double kTol = 1e-12;
 
-/// CHECKs testing::AllClose and prints the first failing index.
-#define CHECK_ALL_CLOSE(a, b, tol)                                    \
-  do {                                                                \
-    std::string why_;                                                 \
-    const bool close_ = ::grasp::testing::AllClose(a, b, tol, &why_); \
-    INFO(why_);                                                       \
-    CHECK(close_);                                                    \
-  } while (false)
-
 /// A cube of side 2 centred at the origin whose faces are fans of 4 triangles about a face
 /// centre: vertices 0-7 are the corners (bit k set: coordinate k is +1), 8-13 the face centres.
 /// Every corner sees the same two triangles on each of its three faces.
