@@ -1,6 +1,9 @@
 #include "apps/eval_command.h"
 
+#include <omp.h>
+
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -59,6 +62,9 @@ EvalSettings ParseSettings(const EvalOptions& o) {
     throw InputError("--edges " + std::to_string(o.edges) + ": must be between 3 and " +
                      std::to_string(evaluator::kMaxEdges));
   }
+  if (o.threads < 0) {
+    throw InputError("--threads " + std::to_string(o.threads) + ": must be >= 0");
+  }
   if (o.buckets < 0) {
     throw InputError("--buckets " + std::to_string(o.buckets) + ": must be >= 0");
   }
@@ -102,6 +108,7 @@ Json ParamsToJson(const EvalOptions& o, const EvalSettings& s, int num_direction
   params["task_region"] = ToString(s.params.disturbance.region);
   params["algorithm"] = ToString(s.params.surface.algorithm);
   params["buckets"] = s.params.surface.buckets;
+  params["threads"] = o.threads;
   params["json"] = o.json_out.empty() ? Json(nullptr) : Json(o.json_out);
   params["surface_out"] = o.surface_out.empty() ? Json(nullptr) : Json(o.surface_out);
   params["scene_out"] = o.scene_out.empty() ? Json(nullptr) : Json(o.scene_out);
@@ -185,23 +192,41 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   } catch (const std::invalid_argument& e) {
     throw InputError("--task-region '" + o.task_region + "': " + e.what());
   }
-  evaluator::EvalWorkspace workspace;
+  // grasps in parallel, one workspace per thread; results keep the input order
   const std::size_t count = contacts.grasps.size();
+  std::vector<evaluator::EvalResult> evaluated(count);
+  std::vector<std::exception_ptr> failures(count);
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+#pragma omp parallel num_threads(threads)
+  {
+    evaluator::EvalWorkspace workspace;
+#pragma omp for schedule(dynamic)
+    for (std::ptrdiff_t g = 0; g < static_cast<std::ptrdiff_t>(count); ++g) {
+      try {
+        evaluator::EvalRequest request;
+        request.contacts = contacts.grasps[g].contacts;
+        request.directions = &directions;
+        request.params = settings.params;
+        evaluated[g] = evaluator::Evaluate(model, set, workspace, request);
+      } catch (...) {
+        failures[g] = std::current_exception();
+      }
+    }
+  }
+
   StagedOutputs outputs;
   Json results = Json::array();
   for (std::size_t g = 0; g < count; ++g) {
     const GraspInput& grasp = contacts.grasps[g];
-    evaluator::EvalRequest request;
-    request.contacts = grasp.contacts;
-    request.directions = &directions;
-    request.params = settings.params;
-    evaluator::EvalResult result;
-    try {
-      result = evaluator::Evaluate(model, set, workspace, request);
-    } catch (const std::invalid_argument& e) {
-      const std::string where = contacts.many ? ", grasps[" + std::to_string(g) + "]" : "";
-      throw InputError("contacts file '" + o.contacts + "'" + where + ": " + e.what());
+    if (failures[g]) {
+      try {
+        std::rethrow_exception(failures[g]);
+      } catch (const std::invalid_argument& e) {
+        const std::string where = contacts.many ? ", grasps[" + std::to_string(g) + "]" : "";
+        throw InputError("contacts file '" + o.contacts + "'" + where + ": " + e.what());
+      }
     }
+    const evaluator::EvalResult& result = evaluated[g];
     const Eigen::VectorXd radius = SurfaceRadius(result, directions);
     Json json = ResultToJson(result, grasp, directions, radius);
     const std::string label = contacts.many ? "grasp " + std::to_string(g) + ": " : "";
@@ -295,6 +320,10 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "Surface algorithm: fast (support functions), paper (the paper's Algorithm 1) "
                    "or naive (every hyperplane); all give the same S. Default fast.")
       ->type_name("fast|paper|naive");
+  eval->add_option("--threads", o->threads,
+                   "Grasps evaluated in parallel (OpenMP), >= 0; 0 uses every core. The output "
+                   "does not depend on it. Default 0.")
+      ->type_name("N");
   eval->add_option("--buckets", o->buckets,
                    "paper algorithm only: number N of sorted hyperplane orderings, >= 0 (0 = no "
                    "sorting). Default 16.")

@@ -21,6 +21,7 @@ struct EvalOptions {
   std::string task_region = "all";            ///< all, box:..., sphere:..., vertices:...
   std::string algorithm = "fast";             ///< fast, paper or naive
   int buckets = 16;                           ///< paper algorithm: hyperplane orderings
+  int threads = 0;                            ///< grasps evaluated in parallel; 0 = all cores
   std::string json_out;                       ///< "" = standard output
   std::string surface_out;                    ///< "" = no surface PLY
   std::string scene_out;                      ///< "" = no scene PLY

@@ -278,6 +278,27 @@ TEST_CASE("grasp eval: the grasps form keeps the order", "[apps][eval]") {
   CHECK(scratch.OutFiles().size() == 3);
 }
 
+TEST_CASE("grasp eval: results do not depend on the thread count", "[apps][eval]") {
+  Scratch scratch;
+  const json four = json::parse(ReadFile(grasp::testing::SourceFile("data/box_4contacts.json")));
+  const json five = json::parse(ReadFile(grasp::testing::SourceFile("data/box_5contacts.json")));
+  json grasps = {{"grasps", json::array({five, four, five, four, four, five})}};
+  const std::string contacts = scratch.Write("grasps.json", grasps.dump());
+  std::string outputs[2];
+  for (int threads : {1, 2}) {
+    const Run run = RunGrasp(scratch, "eval --mesh " + BoxMesh() + " --contacts " +
+                                          Quote(contacts) + " --gravity 0,0,-0.1 --threads " +
+                                          std::to_string(threads));
+    INFO("stderr: " << run.err);
+    REQUIRE(run.code == 0);
+    json doc = json::parse(run.out);
+    CHECK(doc.at("params").at("threads") == threads);
+    doc["params"].erase("threads");
+    outputs[threads - 1] = doc.dump();
+  }
+  CHECK(outputs[0] == outputs[1]);
+}
+
 TEST_CASE("grasp eval: a two-contact grasp is a result, not an error", "[apps][eval]") {
   Scratch scratch;
   const std::string contacts =
