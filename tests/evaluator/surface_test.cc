@@ -8,6 +8,7 @@
 #include "evaluator/evaluate.h"
 #include "evaluator_fixtures.h"
 #include "geometry/mass_properties.h"
+#include "geometry/mesh_io.h"
 #include "geometry/sphere_directions.h"
 #include "test_common.h"
 
@@ -169,6 +170,32 @@ TEST_CASE("lambda* puts the disturbed wrench on the boundary of P", "[surface]")
     inside.tail<3>() *= hull.torque_scale;
     CHECK((hull.normals * inside - hull.offsets).maxCoeff() < 0.0);
   }
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
+
+namespace grasp::evaluator {
+namespace {
+
+TEST_CASE("naive, paper and fast agree on a scanned YCB object", "[surface][shared]") {
+  GRASP_REQUIRE_SHARED(path, "meshes/ycb/035_power_drill/textured.obj");
+  const ObjectModel model = BuildObjectModel(geometry::LoadMesh(path).mesh, path);
+  std::mt19937_64 rng(5);
+  const geometry::DirectionSet dome = geometry::GeodesicDome(2);
+  int evaluated = 0;
+  for (int trial = 0; trial < 40 && evaluated < 3; ++trial) {
+    EvalRequest request = testing::PaperRequest(RandomContacts(model, 4, rng), dome);
+    request.params.friction.mu = 0.5;
+    request.params.disturbance.mu_d =
+        evaluated % 2 == 0 ? 1.5 : std::numeric_limits<double>::infinity();
+    // a sphere about a contact keeps the naive loop short (a few hundred vertices)
+    request.params.disturbance.region.kind = TaskRegion::Kind::kSphere;
+    request.params.disturbance.region.center = request.contacts[0].p_OC;
+    request.params.disturbance.region.radius = 0.03;
+    evaluated += CheckAgreement(model, request);
+  }
+  CHECK(evaluated == 3);
 }
 
 }  // namespace
