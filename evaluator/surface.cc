@@ -231,80 +231,142 @@ void SurfaceFastUnrestricted(const Hyperplanes& planes, const DisturbanceSet& se
   }
 }
 
-/// Sets with more points than this first try the unrestricted maximiser (see below).
-constexpr int kShortcutPoints = 64;
+/// h_p(u) = max_k [c_k . u + t_k . w] with w = u x p and q = rows [c_k, t_k], walked on the
+/// hyperplanes' dual graph from *warm (a full scan when *warm < 0); *warm receives the maximiser.
+inline double WalkPointSupport(const std::vector<std::vector<int>>& neighbors, const double* q,
+                               int num_planes, const Eigen::Vector3d& u, const Eigen::Vector3d& w,
+                               int* warm) {
+  const double ux = u.x(), uy = u.y(), uz = u.z(), wx = w.x(), wy = w.y(), wz = w.z();
+  auto objective = [&](int k) {
+    const double* qk = q + 6 * k;
+    return qk[0] * ux + qk[1] * uy + qk[2] * uz + qk[3] * wx + qk[4] * wy + qk[5] * wz;
+  };
+  int current = *warm;
+  double best;
+  if (current < 0) {
+    current = 0;
+    best = objective(0);
+    for (int k = 1; k < num_planes; ++k) {
+      const double value = objective(k);
+      if (value > best) {
+        best = value;
+        current = k;
+      }
+    }
+  } else {
+    best = objective(current);
+    for (;;) {
+      int next = -1;
+      for (int nb : neighbors[current]) {
+        const double value = objective(nb);
+        if (value > best) {
+          best = value;
+          next = nb;
+        }
+      }
+      if (next < 0) break;
+      current = next;
+    }
+  }
+  *warm = current;
+  return best;
+}
+
+/// Sets with more points than this visit their eligible points by torque arm with a bound.
+constexpr int kLargeSet = 64;
+/// Torque-arm buckets of large sets.
+constexpr int kArmBuckets = 32;
 
 /// Fast form with cones: per eligible point, h_p(u) = max_k [u . c_k + t_k . (u x p)], a
 /// linear function of the polar vertices (a_k / beta_k), walked on the hyperplanes' dual graph
-/// (the polar polytope's edges) from the point's last maximiser. Large sets first take the
-/// maximiser over all points: when it is eligible, it is the answer.
+/// (the polar polytope's edges) from the point's last maximiser. Large sets visit eligible
+/// points in buckets of decreasing arm |u x p| and stop once max_k (u . c_k + |t_k x u| arm)
+/// cannot beat the running maximum.
 void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
                       const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
                       Surface* surface) {
   const int num_planes = planes.size();
-  const double* c = planes.c.data();
-  const double* t = planes.t.data();
-  const bool shortcut = set.size() > kShortcutPoints && !set.hull_neighbors.empty();
+  const bool large = set.size() > kLargeSet && set.r_max > 0.0;
+  // rows [c_k, t_k]: the objective of the walk is one 6-D dot product
+  ws.q.resize(6 * static_cast<size_t>(num_planes));
+  for (int k = 0; k < num_planes; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      ws.q[6 * k + j] = planes.c(k, j);
+      ws.q[6 * k + 3 + j] = planes.t(k, j);
+    }
+  }
+  const double* q = ws.q.data();
   ws.point_warm.assign(set.size(), -1);
-  std::vector<int>& point_warm = ws.point_warm;
-  ws.warm.assign(num_planes, 0);
   ws.uc.resize(num_planes);
   double* uc = ws.uc.data();
-  int plane = 0;
+  std::vector<double> t_across(num_planes);
+
+  std::vector<int> bucket_start(kArmBuckets + 1);
+  std::vector<int> bucket_of;
+  std::vector<Eigen::Vector3d> arm_of;
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
-    if (shortcut) {
-      int row = -1;
-      const double h_all = SupportOverAllPoints(planes, set, u, ws, &plane, &row);
-      if (row >= 0 && set.Eligible(row, u)) {
-        surface->radius(d) = h_all > 0.0 ? 1.0 / h_all : kInf;
-        surface->worst_point[d] = row;
-        continue;
+    if (large) {
+      // the bound's terms: u . c_k, and |t_k x u| since u x p is normal to u
+      for (int k = 0; k < num_planes; ++k) {
+        uc[k] = planes.c.row(k).dot(u);
+        t_across[k] = planes.t.row(k).transpose().cross(u).norm();
       }
-    }
-    for (int k = 0; k < num_planes; ++k) {
-      uc[k] = c[3 * k] * u.x() + c[3 * k + 1] * u.y() + c[3 * k + 2] * u.z();
     }
     double h = -kInf;
     int worst = -1;
-    for (int i = 0; i < set.size(); ++i) {
-      if (!set.Eligible(i, u)) continue;
-      const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
-      auto objective = [&](int k) {
-        return uc[k] + t[3 * k] * w.x() + t[3 * k + 1] * w.y() + t[3 * k + 2] * w.z();
-      };
-      int current = point_warm[i];
-      double best;
-      if (current < 0) {
-        // first visit: a full scan
-        current = 0;
-        best = objective(0);
-        for (int k = 1; k < num_planes; ++k) {
-          const double value = objective(k);
-          if (value > best) {
-            best = value;
-            current = k;
-          }
-        }
-      } else {
-        best = objective(current);
-        for (;;) {
-          int next = -1;
-          for (int nb : planes.neighbors[current]) {
-            const double value = objective(nb);
-            if (value > best) {
-              best = value;
-              next = nb;
-            }
-          }
-          if (next < 0) break;
-          current = next;
+    auto visit = [&](int i, const Eigen::Vector3d& w) {
+      const double value =
+          WalkPointSupport(planes.neighbors, q, num_planes, u, w, &ws.point_warm[i]);
+      if (worst < 0 || value > h) {
+        h = value;
+        worst = i;
+      }
+    };
+    if (!large) {
+      for (int i = 0; i < set.size(); ++i) {
+        if (!set.Eligible(i, u)) continue;
+        const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
+        const double value =
+            WalkPointSupport(planes.neighbors, q, num_planes, u, w, &ws.point_warm[i]);
+        if (worst < 0 || value > h) {
+          h = value;
+          worst = i;
         }
       }
-      point_warm[i] = current;
-      if (worst < 0 || best > h) {
-        h = best;
-        worst = i;
+    } else {
+      // eligible points by torque-arm bucket (a counting sort)
+      ws.points.clear();
+      bucket_of.clear();
+      arm_of.clear();
+      std::fill(bucket_start.begin(), bucket_start.end(), 0);
+      for (int i = 0; i < set.size(); ++i) {
+        if (!set.Eligible(i, u)) continue;
+        const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
+        const int b =
+            std::min(kArmBuckets - 1, static_cast<int>(w.norm() / set.r_max * kArmBuckets));
+        ws.points.push_back(i);
+        bucket_of.push_back(b);
+        arm_of.push_back(w);
+        ++bucket_start[b + 1];
+      }
+      for (int b = 0; b < kArmBuckets; ++b) bucket_start[b + 1] += bucket_start[b];
+      ws.order.resize(ws.points.size());
+      std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+      for (size_t j = 0; j < ws.points.size(); ++j)
+        ws.order[fill[bucket_of[j]]++] = static_cast<int>(j);
+      // longest arms first; stop when no point of the bucket can beat h
+      for (int b = kArmBuckets - 1; b >= 0; --b) {
+        if (bucket_start[b] == bucket_start[b + 1]) continue;
+        if (worst >= 0) {
+          const double arm = (b + 1) * set.r_max / kArmBuckets;
+          double bound = -kInf;
+          for (int k = 0; k < num_planes; ++k) bound = std::max(bound, uc[k] + t_across[k] * arm);
+          if (bound <= h) break;
+        }
+        for (int j = bucket_start[b]; j < bucket_start[b + 1]; ++j) {
+          visit(ws.points[ws.order[j]], arm_of[ws.order[j]]);
+        }
       }
     }
     surface->radius(d) = worst < 0 ? kInf : (h > 0.0 ? 1.0 / h : kInf);

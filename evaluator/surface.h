@@ -61,8 +61,10 @@ struct SurfaceWorkspace {
   std::vector<int> order, tmp_order;
   std::vector<std::pair<double, int>> by_arm;  // paper: eligible points by -|p x u|
   std::vector<double> uc;                      // fast: u . c_k per hyperplane
+  std::vector<double> q;                       // fast: rows [c_k, t_k]
   std::vector<int> warm;        // fast: last maximiser per hyperplane (support on the hull)
   std::vector<int> point_warm;  // fast: last maximising hyperplane per point
+  std::vector<int> points;      // fast: eligible points of a direction
 };
 
 /// Computes S(u) for every row of `directions` (unit vectors in O).

@@ -98,7 +98,8 @@ TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[su
   const geometry::DirectionSet dome = geometry::GeodesicDome(2);
   const std::vector<ObjectModel> models = {
       BuildObjectModel(geometry::MakeLShape(), "lshape"),
-      BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 12), "cylinder"), testing::PaperBox()};
+      // 82 vertices: more than the fast algorithm's large-set threshold
+      BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 40), "cylinder"), testing::PaperBox()};
   int evaluated = 0;
   for (const ObjectModel& model : models) {
     for (int trial = 0; trial < 24; ++trial) {
