@@ -95,10 +95,15 @@ void SurfacePaper(const Hyperplanes& planes, const DisturbanceSet& set,
   ws.keys.resize(num_planes);
   ws.order.resize(num_planes);
   std::vector<float> rounded(num_planes);
+  std::vector<double> force_norm(num_planes), torque_norm(num_planes);
+  for (int k = 0; k < num_planes; ++k) {
+    force_norm[k] = planes.a_f.row(k).norm();
+    torque_norm[k] = planes.a_tau.row(k).norm();
+  }
   for (int b = 0; b < num_buckets; ++b) {
     const double arm = (b + 1) * r_max / num_buckets;
     for (int k = 0; k < num_planes; ++k) {
-      const double denominator = planes.a_f.row(k).norm() + arm * planes.a_tau.row(k).norm();
+      const double denominator = force_norm[k] + arm * torque_norm[k];
       ws.keys[k] = FloorFloatBits(planes.beta(k) / denominator, &rounded[k]);
       ws.order[k] = k;
     }
