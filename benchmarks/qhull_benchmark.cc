@@ -31,7 +31,9 @@ const char* const kOptionSets[] = {
     "qhull FA",        // plus total volume
     "qhull Qt",        // triangulated output
     "qhull QJ",        // joggled input: simplicial facets, no merging
-    "qhull Qx C-0 Qs"  // search all points for the initial simplex
+    "qhull Qx C-0 Qs",  // search all points for the initial simplex
+    "qhull Q0",         // no merging: simplicial facets (our merge joins them to 416)
+    "qhull Q0 FA",      // the same plus volume
 };
 
 void BM_QhullOptions(benchmark::State& state) {
@@ -57,7 +59,7 @@ void BM_QhullOptions(benchmark::State& state) {
   state.SetLabel(options);
   state.counters["facets"] = facets;
 }
-BENCHMARK(BM_QhullOptions)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QhullOptions)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
 
 // our wrapper: merged hyperplanes, dual graph, with and without the 6-D volume
 void BM_WrenchHull(benchmark::State& state) {
