@@ -30,6 +30,13 @@ constexpr double kRankTolerance = 1e-10;
 /// every face into simplices (about 1000 for the paper's box grasp instead of 416).
 constexpr char kQhullOptions[] = "qhull Qx C-0";
 constexpr char kQhullVolumeOptions[] = "qhull Qx C-0 FA";
+/// The unmerged run tried first: simplicial facets (984 for the box grasp, which our merge joins
+/// into the same 416 hyperplanes), about three times faster, but without Qhull's precision
+/// merging, so its result is validated and replaced by a merged run when it fails.
+constexpr char kQhullUnmergedOptions[] = "qhull Q0";
+constexpr char kQhullUnmergedVolumeOptions[] = "qhull Q0 FA";
+/// Hyperplane validation: tolerance relative to the largest wrench coordinate.
+constexpr double kSupportTolerance = 1e-9;
 
 /// Qhull's facets before our merge: row-major F x 6 normals, offsets beta (a . x <= beta), and
 /// each facet's neighbours as facet indices.
@@ -66,7 +73,8 @@ void ExtractFacets(qhT* qh, bool compute_volume, QhullFacets* out) {
 /// Runs Qhull on n row-major 6-D points with a private context and a private error stream.
 /// Qhull's setjmp/longjmp stays inside qh_new_qhull, below this frame; nothing here calls Qhull
 /// afterwards except to free it.
-void RunQhull(double* coords, int n, bool compute_volume, QhullFacets* out) {
+void RunQhull(double* coords, int n, const char* qhull_options, bool compute_volume,
+              QhullFacets* out) {
   char* text = nullptr;
   size_t text_size = 0;
   FILE* errfile = open_memstream(&text, &text_size);
@@ -80,9 +88,8 @@ void RunQhull(double* coords, int n, bool compute_volume, QhullFacets* out) {
   qhT* qh = &qh_qh;
   QHULL_LIB_CHECK
   qh_zero(qh, errfile);
-  char options[sizeof(kQhullVolumeOptions)];
-  std::snprintf(options, sizeof(options), "%s",
-                compute_volume ? kQhullVolumeOptions : kQhullOptions);
+  char options[64];
+  std::snprintf(options, sizeof(options), "%s", qhull_options);
   out->exit_code = qh_new_qhull(qh, kDim, n, coords, False, options, nullptr, errfile);
   if (out->exit_code == qh_ERRnone) {
     try {
@@ -197,6 +204,23 @@ void MergeFacets(const QhullFacets& facets, double tolerance, WrenchHull* hull) 
   hull->neighbors = std::move(neighbors);
 }
 
+/// True when every hyperplane supports the points: none lies outside it and at least six lie on
+/// it (a facet of a 6-D polytope), within kSupportTolerance of the largest coordinate.
+bool SupportsAll(const Wrenches& points, const WrenchHull& hull) {
+  const double tolerance = kSupportTolerance * std::max(1.0, points.cwiseAbs().maxCoeff());
+  for (int k = 0; k < hull.num_hyperplanes(); ++k) {
+    const Eigen::VectorXd slack = points * hull.normals.row(k).transpose();
+    int on_plane = 0;
+    for (Eigen::Index j = 0; j < slack.size(); ++j) {
+      const double excess = slack(j) - hull.offsets(k);
+      if (excess > tolerance) return false;
+      on_plane += excess > -tolerance;
+    }
+    if (on_plane < kDim) return false;
+  }
+  return true;
+}
+
 /// ComputeWrenchHull, with the rank check before Qhull when `check_rank`.
 WrenchHull Compute(const Eigen::Ref<const Wrenches>& wrenches, const WrenchHullParams& params,
                    bool check_rank) {
@@ -235,9 +259,28 @@ WrenchHull Compute(const Eigen::Ref<const Wrenches>& wrenches, const WrenchHullP
     out << "wrenches span " << rank << " of 6 dimensions";
     return fail(WrenchHullStatus::kRankDeficient, out.str());
   }
-  // hull with Qhull
+  // unmerged Qhull first, kept when every merged hyperplane supports the wrenches
+  if (params.try_unmerged) {
+    QhullFacets facets;
+    RunQhull(scaled.data(), n,
+             params.compute_volume ? kQhullUnmergedVolumeOptions : kQhullUnmergedOptions,
+             params.compute_volume, &facets);
+    if (facets.exit_code == qh_ERRnone) {
+      WrenchHull unmerged = hull;
+      unmerged.num_qhull_facets = static_cast<int>(facets.offsets.size());
+      MergeFacets(facets, params.merge_tolerance, &unmerged);
+      if (SupportsAll(scaled, unmerged)) {
+        unmerged.volume = facets.volume;
+        unmerged.status = WrenchHullStatus::kOk;
+        unmerged.message = TrimRight(facets.message);
+        return unmerged;
+      }
+    }
+  }
+  // hull with Qhull's merging
   QhullFacets facets;
-  RunQhull(scaled.data(), n, params.compute_volume, &facets);
+  RunQhull(scaled.data(), n, params.compute_volume ? kQhullVolumeOptions : kQhullOptions,
+           params.compute_volume, &facets);
   const std::string qhull_text = TrimRight(facets.message);
   if (facets.exit_code != qh_ERRnone) {
     // QH6154 flat initial simplex, QH6013 a constant coordinate, QH6214 too few points

@@ -29,6 +29,10 @@ struct WrenchHullParams {
   /// nearly coplanar facets merged.
   double merge_tolerance = 1e-7;
   bool compute_volume = true;  ///< also compute the 6-D volume
+  /// Run Qhull without merging first ('Q0', about three times faster) and keep its facets,
+  /// merged by us, when every hyperplane supports the wrenches; otherwise, and when false, run
+  /// Qhull with its precision merging ('Qx C-0'). Both give the same hyperplanes.
+  bool try_unmerged = true;
 };
 
 /// P in scaled wrench coordinates ws = [f ; torque_scale * tau]: ws in P iff
@@ -48,8 +52,9 @@ struct WrenchHull {
 };
 
 /// Computes the merged facet hyperplanes of conv(wrenches) with a fresh Qhull context
-/// (thread-safe), Qhull's own coplanar-facet merging (options 'Qx C-0', its 6-D defaults, no
-/// 'Qt'; 'FA' for the volume), and a final merge of neighbouring facets that share a hyperplane
+/// (thread-safe): an unmerged run ('Q0') validated as described at `try_unmerged`, else Qhull's
+/// own coplanar-facet merging (options 'Qx C-0', its 6-D defaults, no 'Qt'; 'FA' for the
+/// volume); then a final merge of neighbouring facets that share a hyperplane
 /// within `merge_tolerance`. Input whose centred matrix has rank < 6 (relative threshold 1e-10)
 /// or fewer than 7 rows gives kRankDeficient before Qhull runs; Qhull's own flat-input errors
 /// (QH6154, QH6013, QH6214) also give kRankDeficient; non-finite input or parameters give

@@ -170,6 +170,54 @@ TEST_CASE("paper box grasp has 416 hyperplanes", "[wrench_hull]") {
   }
 }
 
+TEST_CASE("the unmerged and the merged Qhull runs give the same hyperplanes", "[wrench_hull]") {
+  // the box grasp, its five-contact variant, and random contact sets on a box
+  std::vector<std::vector<Contact>> grasps = {PaperBoxContacts()};
+  grasps.push_back(PaperBoxContacts());
+  grasps.back().push_back({Eigen::Vector3d(0, 0, -2.5), Eigen::Vector3d(0, 0, 1)});
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Contact> contacts;
+    for (int i = 0; i < 3 + trial % 3; ++i) {
+      const int axis = static_cast<int>(rng() % 3);
+      const double side = rng() % 2 ? 1.0 : -1.0;
+      Eigen::Vector3d p(unit(rng), unit(rng), 2.5 * unit(rng));
+      p(axis) = side * (axis == 2 ? 2.5 : 1.0);
+      contacts.push_back({p, -side * Eigen::Vector3d::Unit(axis)});
+    }
+    grasps.push_back(contacts);
+  }
+  int compared = 0;
+  for (const auto& contacts : grasps) {
+    const Wrenches w = PaperWrenches(contacts);
+    WrenchHullParams merged_params;
+    merged_params.torque_scale = 1.0 / PaperBoxRmax();
+    merged_params.try_unmerged = false;
+    WrenchHullParams unmerged_params = merged_params;
+    unmerged_params.try_unmerged = true;
+    const WrenchHull merged = ComputeWrenchHull(w, merged_params);
+    const WrenchHull unmerged = ComputeWrenchHull(w, unmerged_params);
+    REQUIRE(merged.status == unmerged.status);
+    if (merged.status != WrenchHullStatus::kOk) continue;
+    ++compared;
+    REQUIRE(merged.num_hyperplanes() == unmerged.num_hyperplanes());
+    // the same hyperplanes up to order: match each by its normal and offset
+    for (int k = 0; k < merged.num_hyperplanes(); ++k) {
+      double closest = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < unmerged.num_hyperplanes(); ++j) {
+        closest = std::min(closest, (merged.normals.row(k) - unmerged.normals.row(j)).norm() +
+                                        std::abs(merged.offsets(k) - unmerged.offsets(j)));
+      }
+      CHECK(closest < 1e-9);
+    }
+    CHECK(unmerged.volume == Approx(merged.volume).epsilon(1e-9));
+    CheckSupport(unmerged, Scaled(w, merged_params.torque_scale));
+    CheckDualGraph(unmerged, 1);
+  }
+  CHECK(compared >= 10);
+}
+
 TEST_CASE("hyperplanes of random point sets support the set", "[wrench_hull]") {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> gauss;
