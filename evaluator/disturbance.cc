@@ -1,11 +1,12 @@
 #include "evaluator/disturbance.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 #include "geometry/convex_hull.h"
 

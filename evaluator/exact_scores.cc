@@ -1,12 +1,13 @@
 #include "evaluator/exact_scores.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "geometry/convex_hull.h"
 

@@ -1,12 +1,13 @@
 #include "evaluator/surface.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <numeric>
+
+#include <Eigen/Geometry>
 
 namespace grasp::evaluator {
 namespace {

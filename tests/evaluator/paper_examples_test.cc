@@ -1,8 +1,9 @@
 // The paper's examples (Strandberg & Wahlberg 2006, Figs. 5 to 8; math note section 4) as
 // assertions on the qualitative facts the paper reports.
 
-#include <Eigen/Geometry>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "evaluator/evaluate.h"
 #include "evaluator_fixtures.h"

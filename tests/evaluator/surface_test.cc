@@ -2,8 +2,9 @@
 
 #include "evaluator/surface.h"
 
-#include <Eigen/Geometry>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include "evaluator/evaluate.h"
 #include "evaluator_fixtures.h"
