@@ -111,3 +111,26 @@ TEST_CASE("exact volume of a known polytope", "[exact]") {
 
 }  // namespace
 }  // namespace grasp::evaluator
+
+namespace grasp::evaluator {
+namespace {
+
+TEST_CASE("exact volume of a flat task region agrees with quadrature", "[exact]") {
+  // the four top vertices of the box are coplanar: no 3-D hull, the 2-D silhouettes are used
+  const ObjectModel box = testing::PaperBox();
+  const geometry::DirectionSet dense = geometry::GeodesicDome(6);
+  EvalRequest request = testing::PaperRequest(testing::PaperBoxContacts(), dense);
+  request.params.disturbance.mu_d = std::numeric_limits<double>::infinity();
+  request.params.disturbance.region.kind = TaskRegion::Kind::kBox;
+  request.params.disturbance.region.box_min = Eigen::Vector3d(-5, -5, 2);
+  request.params.disturbance.region.box_max = Eigen::Vector3d(5, 5, 5);
+  EvalWorkspace workspace;
+  const EvalResult result = Evaluate(box, workspace, request);
+  REQUIRE(result.num_vertices == 4);
+  REQUIRE(result.volume_method == VolumeMethod::kExact);
+  CHECK(ComputeQuadratureVolume(result.surface, dense.weights) ==
+        Approx(result.volume).epsilon(0.005));
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
