@@ -1,5 +1,5 @@
-add_executable(grasp
-  main.cc
+# everything but main.cc, so that the unit tests can link it
+add_library(grasp_apps STATIC
   eval_command.cc
   help_formatter.cc
   json_io.cc
@@ -7,8 +7,16 @@ add_executable(grasp
   ply_writer.cc
   staged_outputs.cc
 )
-target_include_directories(grasp PRIVATE ${PROJECT_SOURCE_DIR})
+add_library(grasp::apps ALIAS grasp_apps)
+target_include_directories(grasp_apps PUBLIC ${PROJECT_SOURCE_DIR})
+# the headers include CLI11 (help_formatter.h, eval_command.h) and nlohmann_json (json_io.h)
+target_link_libraries(grasp_apps PUBLIC grasp::evaluator nlohmann_json::nlohmann_json CLI11::CLI11
+                      PRIVATE OpenMP::OpenMP_CXX)
+# eval_command.cc writes the version into the results
+target_compile_definitions(grasp_apps PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
+
+add_executable(grasp main.cc)
+# main.cc prints the version for --version
 target_compile_definitions(grasp PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(grasp PRIVATE grasp::evaluator nlohmann_json::nlohmann_json CLI11::CLI11
-                      OpenMP::OpenMP_CXX)
+target_link_libraries(grasp PRIVATE grasp::apps)
 set_target_properties(grasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

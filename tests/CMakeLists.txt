@@ -43,7 +43,12 @@ grasp_add_suite(evaluator_tests
 grasp_add_suite(apps_tests
   SOURCES
     apps/grasp_eval_test.cc
-  LIBS grasp::evaluator nlohmann_json::nlohmann_json)
+    apps/help_formatter_test.cc
+    apps/json_io_test.cc
+    apps/option_parsing_test.cc
+    apps/ply_writer_test.cc
+    apps/staged_outputs_test.cc
+  LIBS grasp::apps)
 add_dependencies(apps_tests grasp)
 
 # module layering: no upward #include, no third-party header in a public header
