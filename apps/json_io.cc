@@ -33,6 +33,70 @@ std::string StripExceptionId(const std::string& what) {
   return what;
 }
 
+/// SAX events that only follow the path of the value being read (e.g. grasps[1].contacts[0]),
+/// to name the field of a number that overflows: nlohmann reports it without a place.
+class PathTracker : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  /// The path of the value where parsing stopped ("" at the top level).
+  std::string path() const {
+    std::string path;
+    for (const Frame& frame : frames_) {
+      if (frame.array) {
+        path += "[" + std::to_string(frame.index) + "]";
+      } else {
+        path += (path.empty() ? "" : ".") + frame.key;
+      }
+    }
+    return path;
+  }
+
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(number_integer_t) override { return Value(); }
+  bool number_unsigned(number_unsigned_t) override { return Value(); }
+  bool number_float(number_float_t, const string_t&) override { return Value(); }
+  bool string(string_t&) override { return Value(); }
+  bool binary(binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override {
+    frames_.push_back({false, 0, ""});
+    return true;
+  }
+  bool key(string_t& key) override {
+    frames_.back().key = key;
+    return true;
+  }
+  bool end_object() override {
+    frames_.pop_back();
+    return Value();
+  }
+  bool start_array(std::size_t) override {
+    frames_.push_back({true, 0, ""});
+    return true;
+  }
+  bool end_array() override {
+    frames_.pop_back();
+    return Value();
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::json::exception&) override {
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;  ///< array: elements read so far
+    std::string key;        ///< object: the current key
+  };
+
+  /// A value is complete: in an array, the next one has the next index.
+  bool Value() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    return true;
+  }
+
+  std::vector<Frame> frames_;
+};
+
 /// Reads a 3-vector field of a contact.
 Eigen::Vector3d ParseVector3Field(const nlohmann::json& contact, const std::string& key,
                                   const std::string& where, const std::string& file) {
@@ -89,6 +153,13 @@ ContactsFile ParseContacts(const std::string& text, const std::string& name) {
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
+    // a number that overflows (406) is valid syntax: name its field like any non-finite number
+    if (e.id == 406) {
+      PathTracker tracker;
+      nlohmann::json::sax_parse(text, &tracker);
+      const std::string field = tracker.path().empty() ? "the document" : tracker.path();
+      throw InputError(file + ": " + field + " is not finite (" + StripExceptionId(e.what()) + ")");
+    }
     throw InputError(file + ": invalid JSON: " + StripExceptionId(e.what()));
   }
   if (!doc.is_object()) {

@@ -187,9 +187,22 @@ TEST_CASE("ParseContacts names the field and value of a bad contact", "[apps][js
                  {file, "contacts[0].tangent must be an array of 3 numbers"});
   }
   SECTION("a number that overflows to infinity") {
+    // regression: the message named the value but not the field
     CheckMessage(
         ContactsError(R"({"contacts": [{"position": [1e999, 0, 0], "normal": [-1, 0, 0]}]})"),
-        {file, "1e999"});
+        {file, "contacts[0].position[0] is not finite", "'1e999'"});
+    CheckMessage(ContactsError(R"({"grasps": [
+                   {"contacts": [{"position": [1, 0, 0], "normal": [-1, 0, 0]}]},
+                   {"name": "g", "contacts": [{"position": [1, 0, 0], "normal": [-1, 0, -1e400]},
+                                             {"position": [1, 0, 0], "normal": [-1, 0, 0]}]}]})"),
+                 {file, "grasps[1].contacts[0].normal[2] is not finite", "'-1e400'"});
+    CheckMessage(ContactsError(R"({"contacts": [{"position": [0, 0, 0], "normal": [0, 0, 1],
+                                                 "tangent": [0, 2e308, 0]}]})"),
+                 {file, "contacts[0].tangent[1] is not finite", "'2e308'"});
+    // even in a key that is otherwise ignored, and at the top level
+    CheckMessage(ContactsError(R"({"comment": {"scale": [[1], [2, 3e999]]}, "contacts": []})"),
+                 {file, "comment.scale[1][1] is not finite", "'3e999'"});
+    CheckMessage(ContactsError("1e999"), {file, "the document is not finite", "'1e999'"});
   }
   SECTION("a long string is shortened") {
     const std::string message = ContactsError(R"({"contacts": [
