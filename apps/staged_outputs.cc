@@ -21,6 +21,17 @@ StagedOutputs::~StagedOutputs() {
 }
 
 void StagedOutputs::Stage(const std::string& path, const std::string& contents) {
+  // targets that would make Commit fail half-way are refused before anything is renamed
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    throw InputError("output file '" + path + "' is a directory");
+  }
+  const fs::path canonical = fs::weakly_canonical(path, error);
+  for (const Entry& entry : entries_) {
+    if (fs::weakly_canonical(entry.target, error) == canonical) {
+      throw InputError("output file '" + path + "' would be written twice");
+    }
+  }
   // a hidden name in the target's directory, unique per process and file
   const fs::path target(path);
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -38,6 +49,13 @@ void StagedOutputs::Stage(const std::string& path, const std::string& contents) 
 }
 
 void StagedOutputs::Commit() {
+  // a target that became a directory since Stage fails before any file is renamed
+  for (const Entry& entry : entries_) {
+    std::error_code error;
+    if (fs::is_directory(entry.target, error)) {
+      throw InputError("cannot create output file '" + entry.target + "': it is a directory");
+    }
+  }
   while (!entries_.empty()) {
     const Entry entry = entries_.front();
     std::error_code error;

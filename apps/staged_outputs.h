@@ -18,11 +18,15 @@ class StagedOutputs {
   ~StagedOutputs();
 
   /// Writes `contents` to a temporary file beside `path`.
-  /// @throws InputError naming `path` if the temporary cannot be written.
+  /// @throws InputError naming `path` if it is a directory, is already staged (also under
+  ///         another spelling), or the temporary cannot be written.
   void Stage(const std::string& path, const std::string& contents);
 
-  /// Renames every staged temporary onto its target, in the order staged.
-  /// @throws InputError naming the target if a rename fails (the rest are removed).
+  /// Renames every staged temporary onto its target, in the order staged, after checking that
+  /// no target has become a directory (then nothing is renamed).
+  /// @throws InputError naming the target if a check or a rename fails (the temporaries not
+  ///         renamed are removed; only a rename failing for another reason, such as a
+  ///         permission changed during the run, leaves the earlier targets renamed).
   void Commit();
 
  private:

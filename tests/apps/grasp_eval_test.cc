@@ -286,9 +286,9 @@ TEST_CASE("grasp eval: results do not depend on the thread count", "[apps][eval]
   const std::string contacts = scratch.Write("grasps.json", grasps.dump());
   std::string outputs[2];
   for (int threads : {1, 2}) {
-    const Run run = RunGrasp(scratch, "eval --mesh " + BoxMesh() + " --contacts " +
-                                          Quote(contacts) + " --gravity 0,0,-0.1 --threads " +
-                                          std::to_string(threads));
+    const Run run =
+        RunGrasp(scratch, "eval --mesh " + BoxMesh() + " --contacts " + Quote(contacts) +
+                              " --gravity 0,0,-0.1 --threads " + std::to_string(threads));
     INFO("stderr: " << run.err);
     REQUIRE(run.code == 0);
     json doc = json::parse(run.out);
@@ -297,6 +297,21 @@ TEST_CASE("grasp eval: results do not depend on the thread count", "[apps][eval]
     outputs[threads - 1] = doc.dump();
   }
   CHECK(outputs[0] == outputs[1]);
+}
+
+TEST_CASE("grasp eval: two outputs that name one file are refused", "[apps][eval][errors]") {
+  Scratch scratch;
+  const std::string grasps = Quote(grasp::testing::SourceFile("data/box_grasps.json"));
+  // with two grasps --surface-out s.ply writes s_0.ply and s_1.ply: --json s_0.ply collides
+  const Run run = RunGrasp(scratch, "eval --mesh " + BoxMesh() + " --contacts " + grasps +
+                                        " --json " + Quote(scratch.out("s_0.ply")) +
+                                        " --surface-out " + Quote(scratch.out("s.ply")));
+  INFO("stderr: " << run.err);
+  CHECK(run.code == 2);
+  const std::vector<std::string> lines = run.ErrLines();
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].find("would be written twice") != std::string::npos);
+  CHECK(scratch.OutFiles().empty());
 }
 
 TEST_CASE("grasp eval: a two-contact grasp is a result, not an error", "[apps][eval]") {

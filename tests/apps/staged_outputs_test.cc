@@ -143,23 +143,42 @@ TEST_CASE("StagedOutputs::Stage names the target it cannot write", "[apps][stage
   CHECK(dir.Names().empty());
 }
 
-TEST_CASE("StagedOutputs::Commit names the target it cannot create", "[apps][staged]") {
+TEST_CASE("StagedOutputs::Stage refuses a directory and a target staged twice", "[apps][staged]") {
+  ScratchDir dir;
+  const std::string directory = dir.path("d.ply");
+  fs::create_directories(directory);
+  const std::string file = dir.path("a.json");
+  {
+    StagedOutputs outputs;
+    CHECK_THAT(InputErrorOf([&] { outputs.Stage(directory, "x"); }),
+               Contains("output file '" + directory + "' is a directory"));
+    outputs.Stage(file, "a");
+    // the same file under another spelling
+    const std::string again = dir.path("./a.json");
+    CHECK_THAT(InputErrorOf([&] { outputs.Stage(again, "b"); }),
+               Contains("would be written twice"));
+  }
+  CHECK(dir.Names() == std::vector<std::string>{"d.ply"});
+}
+
+TEST_CASE("StagedOutputs::Commit renames nothing when a target became a directory",
+          "[apps][staged]") {
   ScratchDir dir;
   const std::string good = dir.path("a.json");
-  // a non-empty directory where the second file should go: the rename fails
   const std::string blocked = dir.path("b.ply");
-  fs::create_directories(fs::path(blocked) / "inside");
   {
     StagedOutputs outputs;
     outputs.Stage(good, "a");
     outputs.Stage(blocked, "b");
+    // a non-empty directory appears where the second file should go
+    fs::create_directories(fs::path(blocked) / "inside");
     const std::string message = InputErrorOf([&] { outputs.Commit(); });
     CHECK_THAT(message, Contains("cannot create output file '" + blocked + "'"));
   }
-  // renamed in the order staged: the first is in place, the failed one's temporary is gone
-  CHECK(ReadFile(good) == "a");
+  // nothing was renamed and every temporary is gone
+  CHECK_FALSE(fs::exists(good));
   CHECK(fs::is_directory(blocked));
-  CHECK(dir.Names() == std::vector<std::string>{"a.json", "b.ply"});
+  CHECK(dir.Names() == std::vector<std::string>{"b.ply"});
 }
 
 TEST_CASE("CheckOutputPath accepts a file in an existing directory", "[apps][staged]") {
