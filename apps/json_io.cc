@@ -233,7 +233,7 @@ void DumpAt(const Json& json, int depth, std::string* out) {
     for (const auto& [key, value] : json.items()) {
       if (!first) *out += ",\n";
       first = false;
-      *out += indent + Json(key).dump() + ": ";
+      *out += indent + Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
       DumpAt(value, depth + 1, out);
     }
     *out += "\n" + close_indent + "}";
@@ -244,7 +244,9 @@ void DumpAt(const Json& json, int depth, std::string* out) {
     for (const Json& item : json) flat = flat && !item.is_structured();
     if (flat) {
       *out += "[";
-      for (std::size_t i = 0; i < json.size(); ++i) *out += (i ? ", " : "") + json[i].dump();
+      for (std::size_t i = 0; i < json.size(); ++i) {
+        *out += (i ? ", " : "") + json[i].dump(-1, ' ', false, Json::error_handler_t::replace);
+      }
       *out += "]";
       return;
     }
@@ -257,7 +259,7 @@ void DumpAt(const Json& json, int depth, std::string* out) {
     *out += "\n" + close_indent + "]";
     return;
   }
-  *out += json.dump();
+  *out += json.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace
