@@ -2,7 +2,10 @@
 /// @file
 /// The disturbance-force surface S(u) by three algorithms that agree on every input:
 /// `naive` (the O(D V H) reference), `paper` (Algorithm 1: sorted hyperplane buckets, sorted
-/// vertices, early break) and `fast` (the support-function form, math note 3.2 and 3.4).
+/// vertices, early break) and `fast` (the support-function form of math note 3: with every
+/// vertex eligible a walk on the points' hull per hyperplane (3.2); with cones a walk per
+/// eligible point on the hyperplanes' dual graph, the polar polytope's edges, in place of the
+/// per-point 3-D hulls of 3.4).
 
 #include <vector>
 
