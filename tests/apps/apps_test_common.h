@@ -29,6 +29,14 @@ std::string InputErrorOf(F&& f) {
   return "(no InputError)";
 }
 
+/// CHECKs that `message` is one line and contains every one of `parts`.
+inline void CheckMessage(const std::string& message, const std::vector<std::string>& parts) {
+  INFO("message: " << message);
+  CHECK(message != "(no InputError)");
+  CHECK(message.find('\n') == std::string::npos);
+  for (const std::string& part : parts) CHECK_THAT(message, Catch::Contains(part));
+}
+
 /// A fresh empty directory under the system temporary directory, removed with its contents at
 /// the end of the scope.
 class ScratchDir {

@@ -14,19 +14,12 @@ namespace grasp::apps {
 namespace {
 
 using Catch::Contains;
+using testing::CheckMessage;
 using testing::InputErrorOf;
 
 constexpr double kTol = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-/// CHECKs that `message` is one line and contains every one of `parts`.
-void CheckMessage(const std::string& message, const std::vector<std::string>& parts) {
-  INFO("message: " << message);
-  CHECK(message != "(no InputError)");
-  CHECK(message.find('\n') == std::string::npos);
-  for (const std::string& part : parts) CHECK_THAT(message, Contains(part));
-}
 
 /// The error ParseContacts gives for `text` under the name "c.json".
 std::string ContactsError(const std::string& text) {

@@ -13,18 +13,11 @@ namespace grasp::apps {
 namespace {
 
 using Catch::Contains;
+using testing::CheckMessage;
 using testing::InputErrorOf;
 
 constexpr double kTol = 1e-12;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// CHECKs that `message` is one line and contains every one of `parts`.
-void CheckMessage(const std::string& message, const std::vector<std::string>& parts) {
-  INFO("message: " << message);
-  CHECK(message != "(no InputError)");
-  CHECK(message.find('\n') == std::string::npos);
-  for (const std::string& part : parts) CHECK_THAT(message, Contains(part));
-}
 
 TEST_CASE("ParseNumber reads one finite number", "[apps][options]") {
   CHECK(ParseNumber("1.5", "--mu") == 1.5);
