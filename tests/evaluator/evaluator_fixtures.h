@@ -2,6 +2,7 @@
 /// @file
 /// The paper's example grasps (math note section 4), shared by the evaluator tests.
 
+#include <random>
 #include <vector>
 
 #include <Eigen/Core>
@@ -42,6 +43,26 @@ inline std::vector<evaluator::Contact> ParallelJawContacts(double half_width, do
       contacts.push_back(
           {Eigen::Vector3d(side * half_width, y, 0.0), Eigen::Vector3d(-side, 0.0, 0.0)});
     }
+  }
+  return contacts;
+}
+
+/// Random contacts on the surface of `model` with inward normals (area-uniform by triangle).
+inline std::vector<evaluator::Contact> RandomContacts(const evaluator::ObjectModel& model,
+                                                      int count, std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> pick(0, model.mesh.num_triangles() - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<evaluator::Contact> contacts;
+  while (static_cast<int>(contacts.size()) < count) {
+    const int f = pick(rng);
+    if (model.face_normals.row(f).squaredNorm() == 0.0) continue;
+    double a = unit(rng), b = unit(rng);
+    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
+    const auto& tri = model.mesh.triangles.row(f);
+    const Eigen::Vector3d p = model.mesh.vertices.row(tri(0)).transpose() * (1.0 - a - b) +
+                              model.mesh.vertices.row(tri(1)).transpose() * a +
+                              model.mesh.vertices.row(tri(2)).transpose() * b;
+    contacts.push_back({p, -model.face_normals.row(f).transpose()});
   }
   return contacts;
 }

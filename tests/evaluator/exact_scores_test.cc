@@ -4,6 +4,7 @@
 
 #include "evaluator/evaluate.h"
 #include "evaluator_fixtures.h"
+#include "geometry/mesh_io.h"
 #include "geometry/sphere_directions.h"
 #include "test_common.h"
 
@@ -130,6 +131,33 @@ TEST_CASE("exact volume of a flat task region agrees with quadrature", "[exact]"
   REQUIRE(result.volume_method == VolumeMethod::kExact);
   CHECK(ComputeQuadratureVolume(result.surface, dense.weights) ==
         Approx(result.volume).epsilon(0.005));
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
+
+namespace grasp::evaluator {
+namespace {
+
+TEST_CASE("a dense dome agrees with the exact minimum on a scanned YCB object", "[exact][shared]") {
+  GRASP_REQUIRE_SHARED(path, "meshes/ycb/011_banana/textured.obj");
+  const ObjectModel model = BuildObjectModel(geometry::LoadMesh(path).mesh, path);
+  const geometry::DirectionSet dense = geometry::GeodesicDome(5);
+  std::mt19937_64 rng(23);
+  int compared = 0;
+  for (int trial = 0; trial < 40 && compared < 2; ++trial) {
+    EvalRequest request = testing::PaperRequest(testing::RandomContacts(model, 4, rng), dense);
+    request.params.friction.mu = 0.5;
+    request.params.disturbance.mu_d = compared == 0 ? 1.5 : std::numeric_limits<double>::infinity();
+    EvalWorkspace workspace;
+    const EvalResult result = Evaluate(model, workspace, request);
+    if (result.status != EvalStatus::kOk) continue;
+    ++compared;
+    INFO("mu_d " << request.params.disturbance.mu_d);
+    CHECK(result.min_radius >= result.min_radius_exact * (1.0 - 1e-12));
+    CHECK(result.min_radius <= result.min_radius_exact * 1.01);
+  }
+  CHECK(compared == 2);
 }
 
 }  // namespace

@@ -18,25 +18,6 @@ namespace {
 
 constexpr double kAgreeTol = 1e-9;
 
-/// Random contacts on the surface of `model` with inward normals (area-uniform by triangle).
-std::vector<Contact> RandomContacts(const ObjectModel& model, int count, std::mt19937_64& rng) {
-  std::uniform_int_distribution<int> pick(0, model.mesh.num_triangles() - 1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<Contact> contacts;
-  while (static_cast<int>(contacts.size()) < count) {
-    const int f = pick(rng);
-    if (model.face_normals.row(f).squaredNorm() == 0.0) continue;
-    double a = unit(rng), b = unit(rng);
-    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
-    const auto& tri = model.mesh.triangles.row(f);
-    const Eigen::Vector3d p = model.mesh.vertices.row(tri(0)).transpose() * (1.0 - a - b) +
-                              model.mesh.vertices.row(tri(1)).transpose() * a +
-                              model.mesh.vertices.row(tri(2)).transpose() * b;
-    contacts.push_back({p, -model.face_normals.row(f).transpose()});
-  }
-  return contacts;
-}
-
 /// Evaluates with each algorithm and checks the radii agree direction by direction.
 int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
   EvalWorkspace workspace;
@@ -104,7 +85,8 @@ TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[su
   int evaluated = 0;
   for (const ObjectModel& model : models) {
     for (int trial = 0; trial < 24; ++trial) {
-      EvalRequest request = testing::PaperRequest(RandomContacts(model, 3 + trial % 3, rng), dome);
+      EvalRequest request =
+          testing::PaperRequest(testing::RandomContacts(model, 3 + trial % 3, rng), dome);
       request.params.friction.mu = 0.2 + 0.1 * (trial % 4);
       request.params.disturbance.mu_d =
           trial % 3 == 0 ? std::numeric_limits<double>::infinity() : 0.8 + 0.2 * (trial % 5);
@@ -129,7 +111,8 @@ TEST_CASE("S is bounded by sqrt(1 + mu^2) without an offset", "[surface]") {
   const geometry::DirectionSet dome = geometry::GeodesicDome(2);
   int checked = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    EvalRequest request = testing::PaperRequest(RandomContacts(model, 4 + trial % 2, rng), dome);
+    EvalRequest request =
+        testing::PaperRequest(testing::RandomContacts(model, 4 + trial % 2, rng), dome);
     request.params.friction.mu = 0.1 * (1 + trial % 6);
     EvalWorkspace workspace;
     const EvalResult result = Evaluate(model, workspace, request);
@@ -187,7 +170,7 @@ TEST_CASE("naive, paper and fast agree on a scanned YCB object", "[surface][shar
   const geometry::DirectionSet dome = geometry::GeodesicDome(2);
   int evaluated = 0;
   for (int trial = 0; trial < 40 && evaluated < 3; ++trial) {
-    EvalRequest request = testing::PaperRequest(RandomContacts(model, 4, rng), dome);
+    EvalRequest request = testing::PaperRequest(testing::RandomContacts(model, 4, rng), dome);
     request.params.friction.mu = 0.5;
     request.params.disturbance.mu_d =
         evaluated % 2 == 0 ? 1.5 : std::numeric_limits<double>::infinity();
