@@ -153,6 +153,24 @@ std::string SurfacePlyText(const evaluator::EvalResult& result,
   return ply.str();
 }
 
+/// One line of the main scores of a result, for a person.
+std::string SummaryLine(const evaluator::EvalResult& r, const std::string& directions) {
+  std::ostringstream out;
+  out.precision(4);
+  out << evaluator::ToString(r.status) << ", " << (r.force_closure ? "" : "no ")
+      << "force closure, " << r.num_hyperplanes << " hyperplanes, epsilon " << r.epsilon;
+  if (r.status == evaluator::EvalStatus::kOk) {
+    out << ", min radius " << r.min_radius_exact << " exact (" << r.min_radius << " on "
+        << directions << "), volume ";
+    if (r.volume_method == evaluator::VolumeMethod::kNone) {
+      out << "none (S is open)";
+    } else {
+      out << r.volume << " (" << evaluator::ToString(r.volume_method) << ")";
+    }
+  }
+  return out.str();
+}
+
 /// The run itself; errors propagate as exceptions, warnings are collected.
 void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   // options, then output paths, before any expensive work
@@ -262,8 +280,21 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   }
   const std::string text = DumpJson(doc);
   if (!o.json_out.empty()) outputs.Stage(o.json_out, text);
+  std::vector<std::string> written = outputs.Targets();
   outputs.Commit();
-  if (o.json_out.empty()) std::cout << text << std::flush;
+  if (o.json_out.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  // the JSON went to a file: a short summary for a person, unless --quiet
+  if (o.quiet) return;
+  for (std::size_t g = 0; g < count; ++g) {
+    std::cout << (contacts.many ? "grasp " + std::to_string(g) + ": " : "")
+              << SummaryLine(evaluated[g], ToString(settings.directions)) << "\n";
+  }
+  std::cout << "wrote";
+  for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : " ") << written[i];
+  std::cout << std::endl;
 }
 
 }  // namespace
@@ -329,7 +360,8 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "sorting). Default 16.")
       ->type_name("N");
   eval->add_option("--json", o->json_out,
-                   "Write the results (JSON) to FILE instead of standard output.")
+                   "Write the results (JSON) to FILE instead of standard output, which then gets "
+                   "a one-line summary per grasp and the files written.")
       ->type_name("FILE");
   eval->add_option("--surface-out", o->surface_out,
                    "Write S as an ascii PLY triangle mesh in force space: vertex radius(u)*u, "
@@ -341,7 +373,9 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "normal, tip at the contact) as an ascii PLY in O. With several grasps: "
                    "FILE_0.ply, FILE_1.ply, ...")
       ->type_name("FILE.ply");
-  eval->add_flag("--quiet", o->quiet, "Do not print warnings (open or non-manifold mesh, open S).");
+  eval->add_flag("--quiet", o->quiet,
+                 "Print no warnings (open or non-manifold mesh, open S) and, with --json FILE, no "
+                 "summary on standard output.");
   eval->footer(
       "Output files are written to temporaries in the same directory and renamed into place only "
       "when everything succeeded.\n"

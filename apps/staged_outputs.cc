@@ -48,6 +48,12 @@ void StagedOutputs::Stage(const std::string& path, const std::string& contents) 
   if (!out) throw InputError("cannot write output file '" + path + "' (disk full?)");
 }
 
+std::vector<std::string> StagedOutputs::Targets() const {
+  std::vector<std::string> targets;
+  for (const Entry& entry : entries_) targets.push_back(entry.target);
+  return targets;
+}
+
 void StagedOutputs::Commit() {
   // a target that became a directory since Stage fails before any file is renamed
   for (const Entry& entry : entries_) {

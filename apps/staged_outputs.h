@@ -22,6 +22,9 @@ class StagedOutputs {
   ///         another spelling), or the temporary cannot be written.
   void Stage(const std::string& path, const std::string& contents);
 
+  /// The staged targets, in the order staged.
+  std::vector<std::string> Targets() const;
+
   /// Renames every staged temporary onto its target, in the order staged, after checking that
   /// no target has become a directory (then nothing is renamed).
   /// @throws InputError naming the target if a check or a rename fails (the temporaries not

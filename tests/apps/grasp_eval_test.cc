@@ -182,7 +182,9 @@ TEST_CASE("grasp eval: the paper's box grasp", "[apps][eval]") {
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   CHECK(run.err.empty());
-  CHECK(run.out.empty());
+  // with --json FILE standard output holds a summary for a person
+  CHECK(run.out.find("ok, force closure, 416 hyperplanes") != std::string::npos);
+  CHECK(run.out.find("wrote " + surface + ", " + result) != std::string::npos);
   const json doc = json::parse(ReadFile(result));
 
   // the result fields and their types
@@ -235,6 +237,16 @@ TEST_CASE("grasp eval: the paper's box grasp", "[apps][eval]") {
   CHECK(params.at("algorithm") == "fast");
   CHECK(params.at("buckets") == 16);
   CHECK(scratch.OutFiles().size() == 2);
+}
+
+TEST_CASE("grasp eval: --quiet drops the summary", "[apps][eval]") {
+  Scratch scratch;
+  const Run run = RunGrasp(scratch, "eval --quiet --mesh " + BoxMesh() + " --contacts " + Box4() +
+                                        " --json " + Quote(scratch.out("r.json")));
+  REQUIRE(run.code == 0);
+  CHECK(run.out.empty());
+  CHECK(run.err.empty());
+  CHECK(fs::exists(scratch.out("r.json")));
 }
 
 TEST_CASE("grasp eval: results go to standard output by default", "[apps][eval]") {
