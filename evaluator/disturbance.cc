@@ -72,14 +72,6 @@ std::vector<int> SelectVertices(const ObjectModel& model, const TaskRegion& regi
 
 }  // namespace
 
-bool DisturbanceSet::Eligible(int i, const Eigen::Vector3d& u) const {
-  if (unrestricted) return true;
-  for (int a = cone_offsets[i]; a < cone_offsets[i + 1]; ++a) {
-    if (cone_axes.row(a).dot(u) >= cos_half_angle) return true;
-  }
-  return false;
-}
-
 DisturbanceSet BuildDisturbanceSet(const ObjectModel& model, const DisturbanceParams& params) {
   if (std::isnan(params.mu_d) || params.mu_d < 0.0) {
     std::ostringstream out;

@@ -49,7 +49,13 @@ struct DisturbanceSet {
   Triangles hull_triangles;  ///< outward hull triangles as rows of p_RV (empty when degenerate)
   int size() const { return static_cast<int>(p_RV.rows()); }
   /// True when direction u may push at point i.
-  bool Eligible(int i, const Eigen::Vector3d& u) const;
+  bool Eligible(int i, const Eigen::Vector3d& u) const {
+    if (unrestricted) return true;
+    for (int a = cone_offsets[i]; a < cone_offsets[i + 1]; ++a) {
+      if (cone_axes.row(a).dot(u) >= cos_half_angle) return true;
+    }
+    return false;
+  }
 };
 
 /// Collects the mesh vertices in the region with their cones.

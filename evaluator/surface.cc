@@ -308,7 +308,7 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
   std::vector<double> t_across(num_planes);
 
   std::vector<int> bucket_start(kArmBuckets + 1);
-  std::vector<int> bucket_of;
+  std::vector<int> bucket_of, bucket_fill(kArmBuckets);
   std::vector<Eigen::Vector3d> arm_of;
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
@@ -358,9 +358,9 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
       }
       for (int b = 0; b < kArmBuckets; ++b) bucket_start[b + 1] += bucket_start[b];
       ws.order.resize(ws.points.size());
-      std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+      std::copy(bucket_start.begin(), bucket_start.end() - 1, bucket_fill.begin());
       for (size_t j = 0; j < ws.points.size(); ++j)
-        ws.order[fill[bucket_of[j]]++] = static_cast<int>(j);
+        ws.order[bucket_fill[bucket_of[j]]++] = static_cast<int>(j);
       // longest arms first; stop when no point of the bucket can beat h
       for (int b = kArmBuckets - 1; b >= 0; --b) {
         if (bucket_start[b] == bucket_start[b + 1]) continue;

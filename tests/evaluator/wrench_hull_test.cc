@@ -20,6 +20,7 @@
 #include <Eigen/SVD>
 
 #include "evaluator/contact.h"
+#include "evaluator_fixtures.h"
 #include "test_common.h"
 
 /// CHECKs AllClose(a, b, tol) and reports the first failing index.
@@ -33,21 +34,6 @@ constexpr double kVolumeRelTol = 1e-9;
 constexpr double kMonteCarloRelTol = 0.05;
 /// Number of hyperplanes of the paper's box grasp (evaluator-math.md section 4).
 constexpr int kPaperBoxHyperplanes = 416;
-
-/// The paper's box grasp (Fig. 5a): box 2 x 2 x 5 centred at O, contacts at (+-1, 0, 0) and
-/// (0, +-1, 0) with inward normals.
-std::vector<Contact> PaperBoxContacts() {
-  std::vector<Contact> contacts(4);
-  contacts[0].p_OC = Eigen::Vector3d(1, 0, 0);
-  contacts[0].n_C = Eigen::Vector3d(-1, 0, 0);
-  contacts[1].p_OC = Eigen::Vector3d(-1, 0, 0);
-  contacts[1].n_C = Eigen::Vector3d(1, 0, 0);
-  contacts[2].p_OC = Eigen::Vector3d(0, 1, 0);
-  contacts[2].n_C = Eigen::Vector3d(0, -1, 0);
-  contacts[3].p_OC = Eigen::Vector3d(0, -1, 0);
-  contacts[3].n_C = Eigen::Vector3d(0, 1, 0);
-  return contacts;
-}
 
 /// Largest vertex distance of the 2 x 2 x 5 box from its centre.
 double PaperBoxRmax() { return std::sqrt(1.0 + 1.0 + 6.25); }
@@ -151,7 +137,7 @@ std::vector<double> SortedOffsets(const WrenchHull& hull) {
 }
 
 TEST_CASE("paper box grasp has 416 hyperplanes", "[wrench_hull]") {
-  const Wrenches w = PaperWrenches(PaperBoxContacts());
+  const Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   REQUIRE(w.rows() == 32);
   for (const double scale : {1.0, 1.0 / PaperBoxRmax()}) {
     INFO("torque_scale " << scale);
@@ -172,8 +158,8 @@ TEST_CASE("paper box grasp has 416 hyperplanes", "[wrench_hull]") {
 
 TEST_CASE("the unmerged and the merged Qhull runs give the same hyperplanes", "[wrench_hull]") {
   // the box grasp, its five-contact variant, and random contact sets on a box
-  std::vector<std::vector<Contact>> grasps = {PaperBoxContacts()};
-  grasps.push_back(PaperBoxContacts());
+  std::vector<std::vector<Contact>> grasps = {testing::PaperBoxContacts()};
+  grasps.push_back(testing::PaperBoxContacts());
   grasps.back().push_back({Eigen::Vector3d(0, 0, -2.5), Eigen::Vector3d(0, 0, 1)});
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -313,7 +299,7 @@ TEST_CASE("rank-deficient wrenches: a status, nothing printed", "[wrench_hull]")
   const Wrenches hard = ComputePrimitiveWrenches(antipodal, FrictionParams{0.0, 8}, origin);
   // one frictional contact: 8 wrenches spanning a plane
   const Wrenches single =
-      ComputePrimitiveWrenches({PaperBoxContacts()[0]}, FrictionParams{}, origin);
+      ComputePrimitiveWrenches({testing::PaperBoxContacts()[0]}, FrictionParams{}, origin);
   // the same single contact with the rank check alone unable to tell (too few points)
   const Wrenches few = single.topRows(6);
 
@@ -340,8 +326,8 @@ TEST_CASE("Qhull's own flat-input error maps to kRankDeficient, nothing printed"
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   // one contact (constant f_x: QH6013) and two antipodal contacts (flat simplex: QH6154)
   const Wrenches single =
-      ComputePrimitiveWrenches({PaperBoxContacts()[0]}, FrictionParams{}, origin);
-  std::vector<Contact> pair = PaperBoxContacts();
+      ComputePrimitiveWrenches({testing::PaperBoxContacts()[0]}, FrictionParams{}, origin);
+  std::vector<Contact> pair = testing::PaperBoxContacts();
   pair.resize(2);
   const Wrenches antipodal = ComputePrimitiveWrenches(pair, FrictionParams{}, origin);
   const std::vector<std::pair<const Wrenches*, std::string>> cases = {{&single, "QH6013"},
@@ -384,7 +370,7 @@ TEST_CASE("nearly flat wrenches: no crash, nothing printed, valid hyperplanes if
 }
 
 TEST_CASE("invalid input gives a non-ok status", "[wrench_hull]") {
-  Wrenches w = PaperWrenches(PaperBoxContacts());
+  Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   SECTION("NaN") {
     w(5, 3) = std::numeric_limits<double>::quiet_NaN();
     const WrenchHull hull = ComputeWrenchHull(w);
@@ -410,7 +396,7 @@ TEST_CASE("invalid input gives a non-ok status", "[wrench_hull]") {
 TEST_CASE("hull is invariant under rotation about the torque origin", "[wrench_hull]") {
   // rotating contacts and their friction pyramids by R maps w = [f ; tau] to [R f ; R tau].
   // (ComputePrimitiveWrenches of rotated contacts differs: its tangents follow the axes.)
-  const Wrenches w = PaperWrenches(PaperBoxContacts());
+  const Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   for (const uint64_t seed : {1u, 2u, 3u}) {
     const Eigen::Matrix3d R = RandomRotation(seed);
     Wrenches rotated(w.rows(), 6);
@@ -437,7 +423,7 @@ TEST_CASE("hull is invariant under rotation about the torque origin", "[wrench_h
 }
 
 TEST_CASE("volume scales with the cube of the torque scale", "[wrench_hull]") {
-  const Wrenches w = PaperWrenches(PaperBoxContacts());
+  const Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   const WrenchHull unit = ComputeWrenchHull(w);
   WrenchHullParams params;
   params.torque_scale = 1.0 / PaperBoxRmax();
@@ -455,7 +441,7 @@ TEST_CASE("volume scales with the cube of the torque scale", "[wrench_hull]") {
 }
 
 TEST_CASE("volume agrees with a Monte-Carlo estimate", "[wrench_hull]") {
-  const Wrenches w = PaperWrenches(PaperBoxContacts());
+  const Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   WrenchHullParams params;
   params.torque_scale = 1.0 / PaperBoxRmax();
   const WrenchHull hull = ComputeWrenchHull(w, params);
@@ -485,7 +471,7 @@ TEST_CASE("volume agrees with a Monte-Carlo estimate", "[wrench_hull]") {
 }
 
 TEST_CASE("parallel calls on the same input agree", "[wrench_hull]") {
-  const Wrenches w = PaperWrenches(PaperBoxContacts());
+  const Wrenches w = PaperWrenches(testing::PaperBoxContacts());
   const WrenchHull serial = ComputeWrenchHull(w);
   REQUIRE(serial.status == WrenchHullStatus::kOk);
   constexpr int kThreads = 4;
