@@ -31,6 +31,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(geometry)
 add_subdirectory(evaluator)
 add_subdirectory(planner)
+add_subdirectory(database)
 add_subdirectory(apps)
 
 if(GRASP_BUILD_TESTS)

@@ -1,11 +1,14 @@
 # everything but main.cc, so that the unit tests can link it
 add_library(grasp_apps STATIC
   command_runner.cc
+  db_build.cc
+  db_command.cc
   eval_command.cc
   evaluator_options.cc
   gripper_config.cc
   help_formatter.cc
   json_io.cc
+  mesh_list.cc
   option_parsing.cc
   plan_command.cc
   plan_options.cc
@@ -16,7 +19,7 @@ add_library(grasp_apps STATIC
 add_library(grasp::apps ALIAS grasp_apps)
 target_include_directories(grasp_apps PUBLIC ${PROJECT_SOURCE_DIR})
 # the headers include CLI11 (help_formatter.h, eval_command.h) and nlohmann_json (json_io.h)
-target_link_libraries(grasp_apps PUBLIC grasp::planner nlohmann_json::nlohmann_json CLI11::CLI11
+target_link_libraries(grasp_apps PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json CLI11::CLI11
                       PRIVATE OpenMP::OpenMP_CXX yaml-cpp)
 # eval_command.cc and plan_command.cc write the version into the results
 target_compile_definitions(grasp_apps PRIVATE GRASP_VERSION="${PROJECT_VERSION}")

@@ -107,27 +107,16 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   if (csv) {
     text = PlanToCsv(plan);
   } else {
-    Json doc;
-    doc["grasp_version"] = GRASP_VERSION;
-    Json object_json;
-    object_json["name"] = std::filesystem::path(o.mesh).stem().string();
-    object_json["mesh"] = mesh_json;
-    doc["object"] = object_json;
-    Json gripper;
-    gripper["name"] = settings.gripper.name();
-    gripper["type"] = planner::ToString(settings.gripper.kind);
-    gripper["source"] = o.plan.gripper;
-    gripper["max_span"] = planner::MaxSpan(settings.gripper);
-    gripper["yaml"] = GripperToYaml(settings.gripper);
-    doc["gripper"] = gripper;
-    Json params = PlanParamsToJson(o.plan, settings);
-    params["mesh"] = o.mesh;
-    params["out"] = o.out.empty() ? Json(nullptr) : Json(o.out);
-    doc["params"] = params;
-    doc["stats"] = PlanStatsToJson(plan.stats);
-    Json grasps = Json::array();
-    for (const planner::PlannedGrasp& g : plan.grasps) grasps.push_back(PlannedGraspToJson(g));
-    doc["grasps"] = grasps;
+    PlanDocumentInput input;
+    input.version = GRASP_VERSION;
+    input.object_name = std::filesystem::path(o.mesh).stem().string();
+    input.mesh = mesh_json;
+    input.options = &o.plan;
+    input.settings = &settings;
+    input.params = PlanParamsToJson(o.plan, settings);
+    input.params["mesh"] = o.mesh;
+    input.params["out"] = o.out.empty() ? Json(nullptr) : Json(o.out);
+    const Json doc = PlanDocument(input, plan);
     text = DumpJson(doc);
   }
   if (o.out.empty()) {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "apps/gripper_config.h"
+
 namespace grasp::apps {
 namespace {
 
@@ -94,25 +96,76 @@ std::string PlanCsvHeader() {
          "num_contacts,width,x,y,z,qw,qx,qy,qz,approach_x,approach_y,approach_z,draw";
 }
 
-std::string PlanToCsv(const planner::PlanResult& plan) {
+database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp) {
+  const planner::GraspCandidate& c = grasp.candidate;
+  const evaluator::EvalResult& m = grasp.metrics;
+  database::GraspRecord r;
+  r.rank = grasp.rank;
+  r.score = grasp.score;
+  r.p_OG = c.X_OG.translation();
+  const Eigen::Quaterniond q = CanonicalQuaternion(c.X_OG);
+  r.q_OG_wxyz = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  r.approach = c.X_OG.linear().col(2);
+  r.width = c.width;
+  r.draw = c.draw;
+  r.num_contacts = static_cast<int>(c.contacts.size());
+  const Json json = PlannedGraspToJson(grasp);
+  r.contacts_json = json["contacts"].dump();
+  r.grasp_json = json.dump();
+  r.metrics.status = evaluator::ToString(m.status);
+  r.metrics.force_closure = m.force_closure;
+  r.metrics.offset_resistible = m.offset_resistible;
+  r.metrics.closed = m.closed;
+  r.metrics.num_hyperplanes = m.num_hyperplanes;
+  r.metrics.epsilon = m.epsilon;
+  r.metrics.gws_volume = m.gws_volume;
+  r.metrics.min_radius = m.min_radius;
+  r.metrics.min_radius_exact = m.min_radius_exact;
+  r.metrics.volume = m.volume;
+  return r;
+}
+
+std::string GraspCsvRow(const database::GraspRecord& g) {
+  const database::GraspMetrics& m = g.metrics;
   std::ostringstream out;
-  out << PlanCsvHeader() << "\n";
-  for (const planner::PlannedGrasp& g : plan.grasps) {
-    const evaluator::EvalResult& m = g.metrics;
-    const Eigen::Vector3d p = g.candidate.X_OG.translation();
-    const Eigen::Quaterniond q = CanonicalQuaternion(g.candidate.X_OG);
-    const Eigen::Vector3d z = g.candidate.X_OG.linear().col(2);
-    out << g.rank << "," << CsvNumber(g.score) << "," << evaluator::ToString(m.status) << ","
-        << (m.force_closure ? "true" : "false") << "," << CsvNumber(m.min_radius_exact) << ","
-        << CsvNumber(m.min_radius) << "," << CsvNumber(m.volume) << "," << CsvNumber(m.epsilon)
-        << "," << CsvNumber(m.gws_volume) << "," << g.candidate.contacts.size() << ","
-        << CsvNumber(g.candidate.width);
-    for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), z.x(), z.y(), z.z()}) {
-      out << "," << CsvNumber(v);
-    }
-    out << "," << g.candidate.draw << "\n";
-  }
+  out << g.rank << "," << CsvNumber(g.score) << "," << m.status << ","
+      << (m.force_closure ? "true" : "false") << "," << CsvNumber(m.min_radius_exact) << ","
+      << CsvNumber(m.min_radius) << "," << CsvNumber(m.volume) << "," << CsvNumber(m.epsilon)
+      << "," << CsvNumber(m.gws_volume) << "," << g.num_contacts << "," << CsvNumber(g.width);
+  for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.p_OG(k));
+  for (int k = 0; k < 4; ++k) out << "," << CsvNumber(g.q_OG_wxyz(k));
+  for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.approach(k));
+  out << "," << g.draw;
   return out.str();
+}
+
+std::string PlanToCsv(const planner::PlanResult& plan) {
+  std::string out = PlanCsvHeader() + "\n";
+  for (const planner::PlannedGrasp& g : plan.grasps) out += GraspCsvRow(GraspRecordOf(g)) + "\n";
+  return out;
+}
+
+Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& plan) {
+  Json doc;
+  doc["grasp_version"] = input.version;
+  Json object;
+  object["name"] = input.object_name;
+  object["mesh"] = input.mesh;
+  doc["object"] = object;
+  const planner::Gripper& gripper = input.settings->gripper;
+  Json gripper_json;
+  gripper_json["name"] = gripper.name();
+  gripper_json["type"] = planner::ToString(gripper.kind);
+  gripper_json["source"] = input.options->gripper;
+  gripper_json["max_span"] = planner::MaxSpan(gripper);
+  gripper_json["yaml"] = GripperToYaml(gripper);
+  doc["gripper"] = gripper_json;
+  doc["params"] = input.params;
+  doc["stats"] = PlanStatsToJson(plan.stats);
+  Json grasps = Json::array();
+  for (const planner::PlannedGrasp& g : plan.grasps) grasps.push_back(PlannedGraspToJson(g));
+  doc["grasps"] = grasps;
+  return doc;
 }
 
 }  // namespace grasp::apps

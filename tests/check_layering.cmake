@@ -1,7 +1,7 @@
 # Fails when a module includes a header of a module above it (geometry <- evaluator <- planner
-# <- apps), or when a library module's public header includes a third-party library other than
+# <- database <- apps), or when a library module's public header includes a third-party library other than
 # Eigen (the apps may use CLI11 and the JSON library in their own headers).
-set(levels geometry evaluator planner apps)
+set(levels geometry evaluator planner database apps)
 set(failures "")
 list(LENGTH levels n)
 math(EXPR last "${n} - 1")

@@ -1,0 +1,468 @@
+#include "apps/db_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "apps/command_runner.h"
+#include "apps/option_parsing.h"
+#include "apps/plan_output.h"
+#include "apps/staged_outputs.h"
+
+namespace grasp::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Opens an existing database for reading.
+std::unique_ptr<database::GraspDatabase> OpenForReading(const std::string& path) {
+  if (path.empty()) throw InputError("--db: no database file given");
+  try {
+    return std::make_unique<database::GraspDatabase>(path, database::OpenMode::kReadOnly);
+  } catch (const database::DatabaseError& e) {
+    throw InputError(e.what());
+  }
+}
+
+/// The filter of a read command, checking that a named object or run exists.
+database::ResultFilter FilterOf(const DbReadOptions& o, database::GraspDatabase& db) {
+  database::ResultFilter filter;
+  if (!o.object.empty()) filter.object = o.object;
+  if (o.run != 0) filter.run = o.run;
+  if (o.top < 0) throw InputError("--top " + std::to_string(o.top) + ": must be at least 0");
+  filter.top = o.top;
+  filter.min_score = o.min_score;
+  if (o.run != 0) {
+    bool found = false;
+    for (const database::StoredRun& r : db.ReadRuns()) found = found || r.id == o.run;
+    if (!found) {
+      throw InputError("--run " + std::to_string(o.run) + ": no such run in '" + o.db +
+                       "' (see 'grasp db stats')");
+    }
+  }
+  if (!o.object.empty()) {
+    database::ResultFilter any;
+    any.object = o.object;
+    any.top = 1;
+    if (db.ReadResults(any).empty()) {
+      throw InputError("--object '" + o.object + "': no such object in '" + o.db +
+                       "' (see 'grasp db stats')");
+    }
+  }
+  return filter;
+}
+
+/// A CSV field: quoted when it holds a comma, quote or line break.
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+/// The ranked grasps of the completed results as CSV (object and run columns first).
+std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object) {
+  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader() + "\n";
+  for (const database::StoredResult& r : results) {
+    if (r.result.status != database::ResultStatus::kDone) continue;
+    for (const database::GraspRecord& g : r.result.grasps) {
+      if (with_object) out += CsvField(r.object.name) + "," + std::to_string(r.run_id) + ",";
+      out += GraspCsvRow(g) + "\n";
+    }
+  }
+  return out;
+}
+
+void CheckFormat(const std::string& format, std::initializer_list<const char*> allowed) {
+  std::string list;
+  for (const char* a : allowed) {
+    if (format == a) return;
+    list += (list.empty() ? "" : ", ") + std::string(a);
+  }
+  throw InputError("--format '" + format + "': expected one of " + list);
+}
+
+void RunQuery(const DbReadOptions& o) {
+  CheckFormat(o.format, {"json", "csv"});
+  if (!o.out.empty()) CheckOutputPath(o.out, "--out");
+  auto db = OpenForReading(o.db);
+  database::ResultFilter filter = FilterOf(o, *db);
+  filter.include_failed = false;
+  std::string text;
+  if (o.format == "csv") {
+    text = ResultsCsv(db->ReadResults(filter), true);
+  } else {
+    Json docs = Json::array();
+    for (const database::StoredResult& r : db->ReadResults(filter)) {
+      docs.push_back(PlanDocumentOf(r));
+    }
+    text = DumpJson(docs);
+  }
+  if (o.out.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  StagedOutputs outputs;
+  outputs.Stage(o.out, text);
+  outputs.Commit();
+}
+
+/// A relative file path for an object name: its '/'-separated parts, each made safe.
+fs::path ObjectFile(const std::string& name, const std::string& extension) {
+  fs::path out;
+  std::stringstream parts(name);
+  std::string part;
+  while (std::getline(parts, part, '/')) {
+    for (char& c : part) {
+      const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
+                        c == '.' || c == '+';
+      if (!safe) c = '_';
+    }
+    if (part.empty() || part == "." || part == "..") part = "_";
+    out /= part;
+  }
+  return out.string() + extension;
+}
+
+void RunExport(const DbReadOptions& o) {
+  CheckFormat(o.format, {"json", "csv"});
+  if (o.out.empty()) throw InputError("--out: no directory given");
+  const fs::path out_dir = fs::absolute(o.out).lexically_normal();
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
+    throw InputError("--out '" + o.out + "': exists and is not an empty directory");
+  }
+  if (!fs::is_directory(out_dir.parent_path(), ec)) {
+    throw InputError("--out '" + o.out + "': directory '" + out_dir.parent_path().string() +
+                     "' does not exist");
+  }
+  auto db = OpenForReading(o.db);
+  database::ResultFilter filter = FilterOf(o, *db);
+  filter.include_failed = false;
+  const std::vector<database::StoredResult> results = db->ReadResults(filter);
+  std::set<std::int64_t> runs;
+  for (const database::StoredResult& r : results) runs.insert(r.run_id);
+  if (runs.size() > 1) {
+    throw InputError("'" + o.db + "' holds " + std::to_string(runs.size()) +
+                     " runs: pick one with --run ID (see 'grasp db stats')");
+  }
+  if (results.empty()) throw InputError("'" + o.db + "': no completed object to export");
+
+  // every file into a temporary directory beside the target, renamed when all are written
+  const fs::path staging = out_dir.parent_path() / (out_dir.filename().string() + ".tmp-" +
+                                                    std::to_string(getpid()));
+  struct Cleanup {
+    fs::path dir;
+    ~Cleanup() {
+      std::error_code ignored;
+      if (!dir.empty()) fs::remove_all(dir, ignored);
+    }
+  } cleanup{staging};
+  fs::remove_all(staging, ec);
+  const std::string extension = o.format == "csv" ? ".csv" : ".json";
+  for (const database::StoredResult& r : results) {
+    const fs::path file = staging / ObjectFile(r.object.name, extension);
+    fs::create_directories(file.parent_path(), ec);
+    std::ofstream out(file, std::ios::binary);
+    out << (o.format == "csv" ? ResultsCsv({r}, false) : DumpJson(PlanDocumentOf(r)));
+    out.close();
+    if (!out) throw InputError("--out '" + o.out + "': cannot write '" + file.string() + "'");
+  }
+  if (fs::exists(out_dir, ec)) fs::remove(out_dir, ec);
+  fs::rename(staging, out_dir, ec);
+  if (ec) throw InputError("--out '" + o.out + "': cannot create (" + ec.message() + ")");
+  cleanup.dir.clear();
+  std::cout << "wrote " << results.size() << " " << extension.substr(1) << " files to " << o.out
+            << std::endl;
+}
+
+/// The median of `values` (NaN when empty).
+double Median(std::vector<double> values) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void RunStats(const DbReadOptions& o) {
+  CheckFormat(o.format, {"table", "json", "csv"});
+  auto db = OpenForReading(o.db);
+  const database::ResultFilter filter = FilterOf(o, *db);
+  const std::vector<database::StoredRun> runs = db->ReadRuns();
+  const std::vector<database::StoredResult> results = db->ReadResults(filter);
+
+  // one row per object and run
+  struct Row {
+    const database::StoredResult* result;
+    double best, median;
+  };
+  std::vector<Row> rows;
+  for (const database::StoredResult& r : results) {
+    std::vector<double> scores;
+    for (const database::GraspRecord& g : r.result.grasps) scores.push_back(g.score);
+    rows.push_back({&r, scores.empty() ? std::nan("") : scores.front(), Median(scores)});
+  }
+  if (o.format == "json") {
+    Json out;
+    out["database"] = o.db;
+    Json runs_json = Json::array();
+    for (const database::StoredRun& r : runs) {
+      if (o.run != 0 && r.id != o.run) continue;
+      Json j;
+      j["run"] = r.id;
+      j["config_hash"] = r.run.config_hash;
+      j["version"] = r.run.version;
+      j["seed"] = r.run.seed;
+      j["gripper"] = r.gripper.name;
+      j["created"] = r.created;
+      j["objects_done"] = r.objects_done;
+      j["objects_failed"] = r.objects_failed;
+      j["grasps"] = r.grasps;
+      runs_json.push_back(j);
+    }
+    out["runs"] = runs_json;
+    Json objects = Json::array();
+    for (const Row& row : rows) {
+      const database::StoredResult& r = *row.result;
+      Json j;
+      j["object"] = r.object.name;
+      j["run"] = r.run_id;
+      j["status"] = database::ToString(r.result.status);
+      j["reason"] = r.result.reason.empty() ? Json(nullptr) : Json(r.result.reason);
+      j["grasps"] = r.result.grasps.size();
+      j["best_score"] = Number(row.best);
+      j["median_score"] = Number(row.median);
+      j["seconds"] = Number(r.result.seconds);
+      j["path"] = r.object.path;
+      j["content_hash"] = r.object.content_hash;
+      objects.push_back(j);
+    }
+    out["objects"] = objects;
+    std::cout << DumpJson(out) << std::flush;
+    return;
+  }
+  if (o.format == "csv") {
+    std::cout << "object,run,status,grasps,best_score,median_score,seconds,reason\n";
+    for (const Row& row : rows) {
+      const database::StoredResult& r = *row.result;
+      std::cout << CsvField(r.object.name) << "," << r.run_id << ","
+                << database::ToString(r.result.status) << "," << r.result.grasps.size() << ","
+                << (std::isfinite(row.best) ? FormatNumber(row.best) : "") << ","
+                << (std::isfinite(row.median) ? FormatNumber(row.median) : "") << ","
+                << FormatNumber(r.result.seconds) << "," << CsvField(r.result.reason) << "\n";
+    }
+    std::cout << std::flush;
+    return;
+  }
+  // the table
+  for (const database::StoredRun& r : runs) {
+    if (o.run != 0 && r.id != o.run) continue;
+    std::cout << "run " << r.id << ": config " << r.run.config_hash.substr(0, 12) << ", gripper "
+              << r.gripper.name << ", seed " << r.run.seed << ", grasp " << r.run.version << ", "
+              << r.created << ": " << r.objects_done << " done, " << r.objects_failed
+              << " failed, " << r.grasps << " grasps\n";
+  }
+  std::size_t width = 6;
+  for (const Row& row : rows) width = std::max(width, row.result->object.name.size());
+  std::cout << "\n"
+            << std::left << std::setw(static_cast<int>(width)) << "object" << std::right
+            << std::setw(5) << "run" << std::setw(8) << "status" << std::setw(8) << "grasps"
+            << std::setw(12) << "best" << std::setw(12) << "median" << std::setw(9) << "s"
+            << "  reason\n";
+  auto number = [](double v) {
+    if (!std::isfinite(v)) return std::string("-");
+    std::ostringstream s;
+    s << std::setprecision(4) << v;
+    return s.str();
+  };
+  for (const Row& row : rows) {
+    const database::StoredResult& r = *row.result;
+    std::ostringstream seconds;
+    seconds << std::fixed << std::setprecision(1) << r.result.seconds;
+    std::cout << std::left << std::setw(static_cast<int>(width)) << r.object.name << std::right
+              << std::setw(5) << r.run_id << std::setw(8) << database::ToString(r.result.status)
+              << std::setw(8) << r.result.grasps.size() << std::setw(12) << number(row.best)
+              << std::setw(12) << number(row.median) << std::setw(9) << seconds.str() << "  "
+              << r.result.reason << "\n";
+  }
+  std::cout << std::flush;
+}
+
+void RunMerge(const DbMergeOptions& o) {
+  int copied = 0;
+  try {
+    copied = MergeDatabases(o.out, o.inputs);
+  } catch (const database::DatabaseError& e) {
+    throw InputError(e.what());
+  }
+  if (!o.quiet) {
+    std::cout << "wrote " << o.out << ": " << copied << " object results from "
+              << o.inputs.size() << " databases" << std::endl;
+  }
+}
+
+void AddFilterOptions(CLI::App* command, DbReadOptions* o, bool grasps) {
+  command->add_option("--db", o->db, "The grasp database.")->type_name("FILE")->required();
+  command->add_option("--object", o->object, "Only this object (its name, see 'grasp db stats').")
+      ->type_name("NAME");
+  command->add_option("--run", o->run, "Only this run (its id, see 'grasp db stats').")
+      ->type_name("ID");
+  if (!grasps) return;
+  command->add_option("--top", o->top, "At most K grasps per object, by rank (0 = all).")
+      ->type_name("K");
+  command->add_option("--min-score", o->min_score, "Only grasps scoring at least X.")
+      ->type_name("X");
+}
+
+}  // namespace
+
+Json PlanDocumentOf(const database::StoredResult& stored) {
+  try {
+    Json doc = Json::parse(stored.result.plan_json);
+    Json grasps = Json::array();
+    for (const database::GraspRecord& g : stored.result.grasps) {
+      grasps.push_back(Json::parse(g.grasp_json));
+    }
+    doc["grasps"] = grasps;
+    return doc;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("object '" + stored.object.name + "': stored JSON is malformed (" +
+                     std::string(e.what()) + ")");
+  }
+}
+
+std::vector<Json> ReadPlanDocuments(const std::string& db_path,
+                                    const database::ResultFilter& filter) {
+  auto db = OpenForReading(db_path);
+  database::ResultFilter done = filter;
+  done.include_failed = false;
+  std::vector<Json> out;
+  for (const database::StoredResult& r : db->ReadResults(done)) out.push_back(PlanDocumentOf(r));
+  return out;
+}
+
+int MergeDatabases(const std::string& out, const std::vector<std::string>& inputs) {
+  if (inputs.empty()) throw InputError("no input database given");
+  std::error_code ec;
+  if (fs::exists(out, ec)) throw InputError("'" + out + "' exists: merge writes a new database");
+  CheckOutputPath(out, "OUT");
+  // read every input first, so that a bad one fails before anything is written
+  std::vector<std::unique_ptr<database::GraspDatabase>> sources;
+  std::set<std::string> seen;
+  for (const std::string& in : inputs) {
+    const std::string key = fs::weakly_canonical(in, ec).string();
+    if (!seen.insert(key).second) throw InputError("'" + in + "' is given twice");
+    if (key == fs::weakly_canonical(out, ec).string()) {
+      throw InputError("'" + in + "' is also the output");
+    }
+    sources.push_back(OpenForReading(in));
+  }
+  const std::string temporary = out + ".tmp-" + std::to_string(getpid());
+  struct Cleanup {
+    std::string path;
+    ~Cleanup() {
+      if (path.empty()) return;
+      std::error_code ignored;
+      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix, ignored);
+    }
+  } cleanup{temporary};
+  int copied = 0;
+  {
+    database::GraspDatabase merged(temporary, database::OpenMode::kCreate);
+    for (auto& source : sources) {
+      std::map<std::int64_t, std::int64_t> run_ids;  // source run id -> merged run id
+      for (const database::StoredRun& r : source->ReadRuns()) {
+        run_ids[r.id] = merged.EnsureRun(r.run, merged.EnsureGripper(r.gripper));
+      }
+      for (const database::StoredResult& r : source->ReadResults({})) {
+        const std::int64_t run_id = run_ids.at(r.run_id);
+        if (merged.FindResult(run_id, r.object.name, r.object.content_hash)) continue;
+        merged.WriteObject(run_id, {r.object, r.result});
+        ++copied;
+      }
+    }
+  }
+  fs::rename(temporary, out, ec);
+  if (ec) throw InputError("'" + out + "': cannot create (" + ec.message() + ")");
+  cleanup.path.clear();
+  return copied;
+}
+
+CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
+  CLI::App* db = app.add_subcommand(
+      "db", "Grasp databases: build one over many objects, merge shards, query, export, stats.");
+  db->require_subcommand(1);
+  o->build_command = AddDbBuildCommand(db, &o->build);
+
+  o->merge_command = db->add_subcommand(
+      "merge", "Merge databases (e.g. the shards of a run) into a new database.");
+  o->merge_command->add_option("OUT", o->merge.out, "The new database (must not exist).")
+      ->required();
+  o->merge_command->add_option("IN", o->merge.inputs, "The databases to merge.")->required();
+  o->merge_command->add_flag("--quiet", o->merge.quiet, "No summary.");
+  o->merge_command->footer(
+      "A result present in several inputs (same config, object name and content) is taken from "
+      "the first.\nExample: grasp db merge ycb.sqlite shard-0.sqlite shard-1.sqlite");
+
+  o->query_command = db->add_subcommand(
+      "query",
+      "Ranked grasps per object: a JSON array of 'grasp plan' documents, or CSV rows.");
+  AddFilterOptions(o->query_command, &o->query, true);
+  o->query_command->add_option("--format", o->query.format, "json or csv.")
+      ->capture_default_str();
+  o->query_command->add_option("--out", o->query.out, "Write to FILE instead of standard output.")
+      ->type_name("FILE");
+
+  o->export_command = db->add_subcommand(
+      "export",
+      "One ranked list per object: DIR/NAME.json (a 'grasp plan' document) or DIR/NAME.csv.");
+  AddFilterOptions(o->export_command, &o->export_, true);
+  o->export_command->add_option("--out", o->export_.out,
+                                "The directory to create (must not exist or be empty).")
+      ->type_name("DIR")
+      ->required();
+  o->export_command->add_option("--format", o->export_.format, "json or csv.")
+      ->capture_default_str();
+
+  o->stats_command =
+      db->add_subcommand("stats", "Runs, and per object: status, grasps, best and median score.");
+  AddFilterOptions(o->stats_command, &o->stats, false);
+  o->stats.format = "table";
+  o->stats_command->add_option("--format", o->stats.format, "table, json or csv.")
+      ->capture_default_str();
+  return db;
+}
+
+int RunDb(DbOptions& o) {
+  if (o.build_command->parsed()) return RunDbBuild(o.build);
+  if (o.merge_command->parsed()) {
+    return RunCommand("grasp db merge", o.merge.quiet, [&](std::vector<std::string>*) {
+      RunMerge(o.merge);
+    });
+  }
+  if (o.query_command->parsed()) {
+    return RunCommand("grasp db query", false, [&](std::vector<std::string>*) {
+      RunQuery(o.query);
+    });
+  }
+  if (o.export_command->parsed()) {
+    return RunCommand("grasp db export", false, [&](std::vector<std::string>*) {
+      RunExport(o.export_);
+    });
+  }
+  if (o.stats_command->parsed()) {
+    return RunCommand("grasp db stats", false, [&](std::vector<std::string>*) {
+      RunStats(o.stats);
+    });
+  }
+  return 2;
+}
+
+}  // namespace grasp::apps

@@ -1,0 +1,10 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+
+add_library(grasp_database
+  grasp_database.cc
+  sha256.cc
+)
+add_library(grasp::database ALIAS grasp_database)
+target_include_directories(grasp_database PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(grasp_database PUBLIC Eigen3::Eigen PRIVATE PkgConfig::SQLITE3)

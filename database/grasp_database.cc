@@ -1,0 +1,479 @@
+#include "database/grasp_database.h"
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "database/sha256.h"
+
+namespace grasp::database {
+
+const char* ToString(ResultStatus status) {
+  return status == ResultStatus::kDone ? "done" : "failed";
+}
+
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta(
+  key TEXT PRIMARY KEY,
+  value TEXT NOT NULL);
+CREATE TABLE objects(
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL,
+  path TEXT NOT NULL,
+  content_hash TEXT NOT NULL,
+  num_vertices INTEGER,
+  num_faces INTEGER,
+  volume REAL,
+  bbox_min_x REAL, bbox_min_y REAL, bbox_min_z REAL,
+  bbox_max_x REAL, bbox_max_y REAL, bbox_max_z REAL,
+  UNIQUE(name, content_hash));
+CREATE TABLE grippers(
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL,
+  type TEXT NOT NULL,
+  yaml TEXT NOT NULL,
+  yaml_hash TEXT NOT NULL UNIQUE);
+CREATE TABLE runs(
+  id INTEGER PRIMARY KEY,
+  config_hash TEXT NOT NULL UNIQUE,
+  config_json TEXT NOT NULL,
+  version TEXT NOT NULL,
+  seed INTEGER NOT NULL,
+  gripper_id INTEGER NOT NULL REFERENCES grippers(id),
+  created TEXT NOT NULL);
+CREATE TABLE results(
+  run_id INTEGER NOT NULL REFERENCES runs(id),
+  object_id INTEGER NOT NULL REFERENCES objects(id),
+  status TEXT NOT NULL CHECK(status IN ('done', 'failed')),
+  reason TEXT NOT NULL,
+  num_grasps INTEGER NOT NULL,
+  best_score REAL,
+  seconds REAL NOT NULL,
+  plan_json TEXT NOT NULL,
+  finished TEXT NOT NULL,
+  PRIMARY KEY(run_id, object_id));
+CREATE TABLE grasps(
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER NOT NULL,
+  object_id INTEGER NOT NULL,
+  gripper_id INTEGER NOT NULL REFERENCES grippers(id),
+  rank INTEGER NOT NULL,
+  score REAL NOT NULL,
+  x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+  qw REAL NOT NULL, qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL,
+  approach_x REAL NOT NULL, approach_y REAL NOT NULL, approach_z REAL NOT NULL,
+  width REAL NOT NULL,
+  draw INTEGER NOT NULL,
+  num_contacts INTEGER NOT NULL,
+  contacts_json TEXT NOT NULL,
+  status TEXT NOT NULL,
+  force_closure INTEGER NOT NULL,
+  offset_resistible INTEGER NOT NULL,
+  closed INTEGER NOT NULL,
+  num_hyperplanes INTEGER NOT NULL,
+  epsilon REAL,
+  gws_volume REAL,
+  min_radius REAL,
+  min_radius_exact REAL,
+  volume REAL,
+  grasp_json TEXT NOT NULL,
+  UNIQUE(run_id, object_id, rank),
+  FOREIGN KEY(run_id, object_id) REFERENCES results(run_id, object_id) ON DELETE CASCADE);
+CREATE INDEX objects_by_hash ON objects(content_hash);
+CREATE INDEX results_by_object ON results(object_id, status);
+CREATE INDEX grasps_by_score ON grasps(object_id, run_id, score DESC);
+)sql";
+
+/// A prepared statement; Step() returns true while rows come.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw DatabaseError(sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& Bind(int i, const std::string& text) {
+    Check(sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()),
+                            SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& Bind(int i, double value) {
+    // SQLite stores NaN as NULL
+    Check(sqlite3_bind_double(stmt_, i, value));
+    return *this;
+  }
+  Statement& Bind(int i, std::int64_t value) {
+    Check(sqlite3_bind_int64(stmt_, i, value));
+    return *this;
+  }
+  Statement& Bind(int i, int value) { return Bind(i, static_cast<std::int64_t>(value)); }
+  Statement& Bind(int i, bool value) { return Bind(i, static_cast<std::int64_t>(value)); }
+  Statement& BindNull(int i) {
+    Check(sqlite3_bind_null(stmt_, i));
+    return *this;
+  }
+  template <typename T>
+  Statement& Bind(int i, const std::optional<T>& value) {
+    return value ? Bind(i, *value) : BindNull(i);
+  }
+
+  bool Step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw DatabaseError(sqlite3_errmsg(db_));
+  }
+  void Run() {
+    while (Step()) {
+    }
+  }
+  void Reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+
+  bool IsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+  std::string Text(int i) const {
+    const unsigned char* text = sqlite3_column_text(stmt_, i);
+    return text ? std::string(reinterpret_cast<const char*>(text),
+                              static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)))
+                : std::string();
+  }
+  double Double(int i) const {
+    return IsNull(i) ? std::numeric_limits<double>::quiet_NaN() : sqlite3_column_double(stmt_, i);
+  }
+  std::int64_t Int(int i) const { return sqlite3_column_int64(stmt_, i); }
+  std::optional<double> OptionalDouble(int i) const {
+    return IsNull(i) ? std::nullopt : std::optional<double>(Double(i));
+  }
+  std::optional<int> OptionalInt(int i) const {
+    return IsNull(i) ? std::nullopt : std::optional<int>(static_cast<int>(Int(i)));
+  }
+
+ private:
+  void Check(int rc) {
+    if (rc != SQLITE_OK) throw DatabaseError(sqlite3_errmsg(db_));
+  }
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void Exec(sqlite3* db, const char* sql) {
+  char* error = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string message = error ? error : sqlite3_errmsg(db);
+    sqlite3_free(error);
+    throw DatabaseError(message);
+  }
+}
+
+std::optional<Eigen::Vector3d> ReadVector(const Statement& s, int first) {
+  if (s.IsNull(first)) return std::nullopt;
+  return Eigen::Vector3d(s.Double(first), s.Double(first + 1), s.Double(first + 2));
+}
+
+}  // namespace
+
+struct GraspDatabase::Connection {
+  sqlite3* db = nullptr;
+  ~Connection() { sqlite3_close_v2(db); }
+};
+
+GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
+    : connection_(std::make_unique<Connection>()), path_(path) {
+  const std::string where = "database '" + path + "': ";
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (mode == OpenMode::kReadOnly && !exists) throw DatabaseError(where + "no such file");
+  if (exists && std::filesystem::is_directory(path, ec)) {
+    throw DatabaseError(where + "is a directory");
+  }
+  const int flags = mode == OpenMode::kReadOnly ? SQLITE_OPEN_READONLY
+                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  if (sqlite3_open_v2(path.c_str(), &connection_->db, flags | SQLITE_OPEN_NOMUTEX, nullptr) !=
+      SQLITE_OK) {
+    throw DatabaseError(where + "cannot open (" + sqlite3_errmsg(connection_->db) + ")");
+  }
+  sqlite3* db = connection_->db;
+  sqlite3_extended_result_codes(db, 1);
+  sqlite3_busy_timeout(db, 10000);
+  try {
+    // a file that is not SQLite fails on its first read
+    bool empty = false;
+    {
+      Statement tables(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+      tables.Step();
+      empty = tables.Int(0) == 0;
+    }
+    if (empty && mode == OpenMode::kReadOnly) throw DatabaseError("is not a grasp database");
+    // the schema version, before anything is changed in a file that is not ours
+    if (!empty) {
+      // (scoped: a live statement holds a read transaction)
+      Statement version(db, "SELECT value FROM meta WHERE key = 'schema_version'");
+      if (!version.Step()) throw DatabaseError("is not a grasp database");
+      if (version.Text(0) != std::to_string(kSchemaVersion)) {
+        throw DatabaseError("has schema version " + version.Text(0) + ", this program reads " +
+                            std::to_string(kSchemaVersion));
+      }
+    }
+    if (mode != OpenMode::kReadOnly) {
+      // WAL: readers do not block the writer, and a killed writer loses only its open
+      // transaction
+      Exec(db, "PRAGMA journal_mode = WAL");
+      Exec(db, "PRAGMA synchronous = NORMAL");
+    }
+    Exec(db, "PRAGMA foreign_keys = ON");
+    if (empty) {
+      Exec(db, "BEGIN IMMEDIATE");
+      Exec(db, kSchema);
+      Statement meta(db, "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
+                         "('schema_version', ?1)");
+      meta.Bind(1, std::to_string(kSchemaVersion)).Run();
+      Exec(db, "COMMIT");
+    }
+  } catch (const DatabaseError& e) {
+    const std::string message = e.what();
+    // SQLite says "no such table: meta" for another SQLite file, and "file is not a database"
+    if (message.rfind("no such table", 0) == 0) throw DatabaseError(where + "is not a grasp database");
+    throw DatabaseError(where + message);
+  }
+}
+
+GraspDatabase::~GraspDatabase() = default;
+
+std::int64_t GraspDatabase::EnsureGripper(const GripperRecord& gripper) {
+  sqlite3* db = connection_->db;
+  const std::string hash = Sha256Hex(gripper.yaml);
+  Statement insert(db,
+                   "INSERT OR IGNORE INTO grippers(name, type, yaml, yaml_hash) "
+                   "VALUES (?1, ?2, ?3, ?4)");
+  insert.Bind(1, gripper.name).Bind(2, gripper.type).Bind(3, gripper.yaml).Bind(4, hash).Run();
+  Statement find(db, "SELECT id FROM grippers WHERE yaml_hash = ?1");
+  find.Bind(1, hash);
+  if (!find.Step()) throw DatabaseError("database '" + path_ + "': gripper not stored");
+  return find.Int(0);
+}
+
+std::int64_t GraspDatabase::EnsureRun(const RunRecord& run, std::int64_t gripper_id) {
+  sqlite3* db = connection_->db;
+  Statement insert(db,
+                   "INSERT OR IGNORE INTO runs(config_hash, config_json, version, seed, "
+                   "gripper_id, created) VALUES (?1, ?2, ?3, ?4, ?5, "
+                   "strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))");
+  insert.Bind(1, run.config_hash)
+      .Bind(2, run.config_json)
+      .Bind(3, run.version)
+      .Bind(4, static_cast<std::int64_t>(run.seed))
+      .Bind(5, gripper_id)
+      .Run();
+  Statement find(db, "SELECT id FROM runs WHERE config_hash = ?1");
+  find.Bind(1, run.config_hash);
+  if (!find.Step()) throw DatabaseError("database '" + path_ + "': run not stored");
+  return find.Int(0);
+}
+
+std::optional<ResultStatus> GraspDatabase::FindResult(std::int64_t run_id,
+                                                      const std::string& object_name,
+                                                      const std::string& content_hash) {
+  Statement find(connection_->db,
+                 "SELECT r.status FROM results r JOIN objects o ON o.id = r.object_id "
+                 "WHERE r.run_id = ?1 AND o.name = ?2 AND o.content_hash = ?3");
+  find.Bind(1, run_id).Bind(2, object_name).Bind(3, content_hash);
+  if (!find.Step()) return std::nullopt;
+  return find.Text(0) == "done" ? ResultStatus::kDone : ResultStatus::kFailed;
+}
+
+void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
+  sqlite3* db = connection_->db;
+  const ObjectRecord& o = write.object;
+  const ObjectResult& r = write.result;
+  Exec(db, "BEGIN IMMEDIATE");
+  try {
+    // the object, updated in place when it is known
+    Statement upsert(db,
+                     "INSERT INTO objects(name, path, content_hash, num_vertices, num_faces, "
+                     "volume, bbox_min_x, bbox_min_y, bbox_min_z, bbox_max_x, bbox_max_y, "
+                     "bbox_max_z) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12) "
+                     "ON CONFLICT(name, content_hash) DO UPDATE SET path = excluded.path, "
+                     "num_vertices = excluded.num_vertices, num_faces = excluded.num_faces, "
+                     "volume = excluded.volume, bbox_min_x = excluded.bbox_min_x, "
+                     "bbox_min_y = excluded.bbox_min_y, bbox_min_z = excluded.bbox_min_z, "
+                     "bbox_max_x = excluded.bbox_max_x, bbox_max_y = excluded.bbox_max_y, "
+                     "bbox_max_z = excluded.bbox_max_z");
+    upsert.Bind(1, o.name).Bind(2, o.path).Bind(3, o.content_hash);
+    upsert.Bind(4, o.num_vertices).Bind(5, o.num_faces).Bind(6, o.volume);
+    for (int k = 0; k < 3; ++k) {
+      upsert.Bind(7 + k, o.bbox_min ? std::optional<double>((*o.bbox_min)(k)) : std::nullopt);
+      upsert.Bind(10 + k, o.bbox_max ? std::optional<double>((*o.bbox_max)(k)) : std::nullopt);
+    }
+    upsert.Run();
+    Statement find(db, "SELECT id FROM objects WHERE name = ?1 AND content_hash = ?2");
+    find.Bind(1, o.name).Bind(2, o.content_hash);
+    if (!find.Step()) throw DatabaseError("object not stored");
+    const std::int64_t object_id = find.Int(0);
+    Statement gripper(db, "SELECT gripper_id FROM runs WHERE id = ?1");
+    gripper.Bind(1, run_id);
+    if (!gripper.Step()) throw DatabaseError("no run " + std::to_string(run_id));
+    const std::int64_t gripper_id = gripper.Int(0);
+
+    // the result replaces an earlier one of the same run
+    Statement drop_grasps(db, "DELETE FROM grasps WHERE run_id = ?1 AND object_id = ?2");
+    drop_grasps.Bind(1, run_id).Bind(2, object_id).Run();
+    Statement drop_result(db, "DELETE FROM results WHERE run_id = ?1 AND object_id = ?2");
+    drop_result.Bind(1, run_id).Bind(2, object_id).Run();
+    Statement result(db,
+                     "INSERT INTO results(run_id, object_id, status, reason, num_grasps, "
+                     "best_score, seconds, plan_json, finished) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "
+                     "?7, ?8, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))");
+    result.Bind(1, run_id).Bind(2, object_id).Bind(3, std::string(ToString(r.status)));
+    result.Bind(4, r.reason).Bind(5, static_cast<int>(r.grasps.size()));
+    result.Bind(6, r.grasps.empty() ? std::nullopt : std::optional<double>(r.grasps[0].score));
+    result.Bind(7, r.seconds).Bind(8, r.plan_json).Run();
+
+    // the grasps
+    Statement grasp(db,
+                    "INSERT INTO grasps(run_id, object_id, gripper_id, rank, score, x, y, z, "
+                    "qw, qx, qy, qz, width, num_contacts, contacts_json, status, force_closure, "
+                    "offset_resistible, closed, num_hyperplanes, epsilon, gws_volume, "
+                    "min_radius, min_radius_exact, volume, grasp_json, approach_x, approach_y, "
+                    "approach_z, draw) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
+                    "?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, "
+                    "?27, ?28, ?29, ?30)");
+    for (const GraspRecord& g : r.grasps) {
+      const GraspMetrics& m = g.metrics;
+      grasp.Reset();
+      grasp.Bind(1, run_id).Bind(2, object_id).Bind(3, gripper_id).Bind(4, g.rank);
+      grasp.Bind(5, g.score);
+      for (int k = 0; k < 3; ++k) grasp.Bind(6 + k, g.p_OG(k));
+      for (int k = 0; k < 4; ++k) grasp.Bind(9 + k, g.q_OG_wxyz(k));
+      grasp.Bind(13, g.width).Bind(14, g.num_contacts).Bind(15, g.contacts_json);
+      grasp.Bind(16, m.status).Bind(17, m.force_closure).Bind(18, m.offset_resistible);
+      grasp.Bind(19, m.closed).Bind(20, m.num_hyperplanes).Bind(21, m.epsilon);
+      grasp.Bind(22, m.gws_volume).Bind(23, m.min_radius).Bind(24, m.min_radius_exact);
+      grasp.Bind(25, m.volume).Bind(26, g.grasp_json);
+      for (int k = 0; k < 3; ++k) grasp.Bind(27 + k, g.approach(k));
+      grasp.Bind(30, static_cast<std::int64_t>(g.draw));
+      grasp.Run();
+    }
+    Exec(db, "COMMIT");
+  } catch (const DatabaseError& e) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw DatabaseError("database '" + path_ + "': writing '" + o.name + "': " + e.what());
+  }
+}
+
+std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter) {
+  sqlite3* db = connection_->db;
+  Statement results(
+      db,
+      "SELECT r.run_id, r.object_id, r.status, r.reason, r.seconds, r.plan_json, r.finished, "
+      "o.name, o.path, o.content_hash, o.num_vertices, o.num_faces, o.volume, o.bbox_min_x, "
+      "o.bbox_min_y, o.bbox_min_z, o.bbox_max_x, o.bbox_max_y, o.bbox_max_z, u.config_hash, "
+      "u.config_json, u.version, u.seed, g.name, g.type, g.yaml FROM results r "
+      "JOIN objects o ON o.id = r.object_id JOIN runs u ON u.id = r.run_id "
+      "JOIN grippers g ON g.id = u.gripper_id "
+      "WHERE (?1 IS NULL OR o.name = ?1) AND (?2 IS NULL OR r.run_id = ?2) "
+      "AND (?3 OR r.status = 'done') ORDER BY o.name, o.content_hash, r.run_id");
+  results.Bind(1, filter.object).Bind(2, filter.run).Bind(3, filter.include_failed);
+  Statement grasps(db,
+                   "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, "
+                   "contacts_json, status, force_closure, offset_resistible, closed, "
+                   "num_hyperplanes, epsilon, gws_volume, min_radius, min_radius_exact, volume, "
+                   "grasp_json, approach_x, approach_y, approach_z, draw FROM grasps WHERE run_id = ?1 AND object_id = ?2 "
+                   "AND (?3 IS NULL OR score >= ?3) ORDER BY rank LIMIT ?4");
+  std::vector<StoredResult> out;
+  while (results.Step()) {
+    StoredResult s;
+    s.run_id = results.Int(0);
+    const std::int64_t object_id = results.Int(1);
+    s.result.status = results.Text(2) == "done" ? ResultStatus::kDone : ResultStatus::kFailed;
+    s.result.reason = results.Text(3);
+    s.result.seconds = results.Double(4);
+    s.result.plan_json = results.Text(5);
+    s.finished = results.Text(6);
+    s.object.name = results.Text(7);
+    s.object.path = results.Text(8);
+    s.object.content_hash = results.Text(9);
+    s.object.num_vertices = results.OptionalInt(10);
+    s.object.num_faces = results.OptionalInt(11);
+    s.object.volume = results.OptionalDouble(12);
+    s.object.bbox_min = ReadVector(results, 13);
+    s.object.bbox_max = ReadVector(results, 16);
+    s.run.config_hash = results.Text(19);
+    s.run.config_json = results.Text(20);
+    s.run.version = results.Text(21);
+    s.run.seed = static_cast<std::uint64_t>(results.Int(22));
+    s.gripper.name = results.Text(23);
+    s.gripper.type = results.Text(24);
+    s.gripper.yaml = results.Text(25);
+
+    grasps.Reset();
+    grasps.Bind(1, s.run_id).Bind(2, object_id).Bind(3, filter.min_score);
+    grasps.Bind(4, static_cast<std::int64_t>(filter.top > 0 ? filter.top : -1));
+    while (grasps.Step()) {
+      GraspRecord g;
+      g.rank = static_cast<int>(grasps.Int(0));
+      g.score = grasps.Double(1);
+      g.p_OG = Eigen::Vector3d(grasps.Double(2), grasps.Double(3), grasps.Double(4));
+      g.q_OG_wxyz = Eigen::Vector4d(grasps.Double(5), grasps.Double(6), grasps.Double(7),
+                                    grasps.Double(8));
+      g.width = grasps.Double(9);
+      g.num_contacts = static_cast<int>(grasps.Int(10));
+      g.contacts_json = grasps.Text(11);
+      g.metrics.status = grasps.Text(12);
+      g.metrics.force_closure = grasps.Int(13) != 0;
+      g.metrics.offset_resistible = grasps.Int(14) != 0;
+      g.metrics.closed = grasps.Int(15) != 0;
+      g.metrics.num_hyperplanes = static_cast<int>(grasps.Int(16));
+      g.metrics.epsilon = grasps.Double(17);
+      g.metrics.gws_volume = grasps.Double(18);
+      g.metrics.min_radius = grasps.Double(19);
+      g.metrics.min_radius_exact = grasps.Double(20);
+      g.metrics.volume = grasps.Double(21);
+      g.grasp_json = grasps.Text(22);
+      g.approach = Eigen::Vector3d(grasps.Double(23), grasps.Double(24), grasps.Double(25));
+      g.draw = static_cast<long>(grasps.Int(26));
+      s.result.grasps.push_back(std::move(g));
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<StoredRun> GraspDatabase::ReadRuns() {
+  Statement runs(connection_->db,
+                 "SELECT u.id, u.config_hash, u.config_json, u.version, u.seed, u.created, "
+                 "g.name, g.type, g.yaml, "
+                 "(SELECT count(*) FROM results r WHERE r.run_id = u.id AND r.status = 'done'), "
+                 "(SELECT count(*) FROM results r WHERE r.run_id = u.id AND r.status = 'failed'), "
+                 "(SELECT count(*) FROM grasps a WHERE a.run_id = u.id) "
+                 "FROM runs u JOIN grippers g ON g.id = u.gripper_id ORDER BY u.id");
+  std::vector<StoredRun> out;
+  while (runs.Step()) {
+    StoredRun r;
+    r.id = runs.Int(0);
+    r.run.config_hash = runs.Text(1);
+    r.run.config_json = runs.Text(2);
+    r.run.version = runs.Text(3);
+    r.run.seed = static_cast<std::uint64_t>(runs.Int(4));
+    r.created = runs.Text(5);
+    r.gripper.name = runs.Text(6);
+    r.gripper.type = runs.Text(7);
+    r.gripper.yaml = runs.Text(8);
+    r.objects_done = static_cast<int>(runs.Int(9));
+    r.objects_failed = static_cast<int>(runs.Int(10));
+    r.grasps = runs.Int(11);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace grasp::database
