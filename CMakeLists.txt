@@ -25,6 +25,8 @@ find_package(CLI11 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

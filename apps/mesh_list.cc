@@ -29,7 +29,10 @@ std::string Trim(const std::string& text) {
 /// The name of a mesh: its path relative to `base` without the extension, with '/'.
 std::string NameOf(const fs::path& file, const fs::path& base) {
   fs::path relative = file.lexically_relative(base);
-  if (relative.empty() || *relative.begin() == "..") relative = file.filename();
+  // a file outside: its directory's name and its own (".../011_banana/textured.obj")
+  if (relative.empty() || *relative.begin() == "..") {
+    relative = file.parent_path().filename() / file.filename();
+  }
   relative.replace_extension();
   return relative.generic_string();
 }

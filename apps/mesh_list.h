@@ -10,7 +10,9 @@ namespace grasp::apps {
 
 /// One mesh to plan.
 struct MeshEntry {
-  std::string name;  ///< path relative to the directory (or list file), without extension
+  /// path relative to the directory (or list file), without extension; for a listed file
+  /// outside the list's directory, its parent directory's name and its stem
+  std::string name;
   std::string path;  ///< absolute path of the file
 };
 

@@ -53,17 +53,25 @@ grasp_add_suite(planner_tests
     planner/ray_caster_test.cc
   LIBS grasp::planner)
 
+grasp_add_suite(database_tests
+  SOURCES
+    database/grasp_database_test.cc
+    database/sha256_test.cc
+  LIBS grasp::database PkgConfig::SQLITE3)
+
 grasp_add_suite(apps_tests
   SOURCES
+    apps/grasp_db_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
     apps/gripper_config_test.cc
     apps/help_formatter_test.cc
     apps/json_io_test.cc
+    apps/mesh_list_test.cc
     apps/option_parsing_test.cc
     apps/ply_writer_test.cc
     apps/staged_outputs_test.cc
-  LIBS grasp::apps)
+  LIBS grasp::apps PkgConfig::SQLITE3)
 add_dependencies(apps_tests grasp)
 
 # module layering: no upward #include, no third-party header in a public header

@@ -1,0 +1,445 @@
+// End-to-end tests of `grasp db`: the real binary builds, interrupts, resumes, shards, merges,
+// queries and exports databases of procedural objects (and two YCB objects when ../shared is
+// present).
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/cli_runner.h"
+#include "geometry/shapes.h"
+#include "test_common.h"
+
+namespace fs = std::filesystem;
+using grasp::apps::testing::Quote;
+using grasp::apps::testing::ReadFile;
+using grasp::apps::testing::Run;
+using grasp::apps::testing::RunGrasp;
+using grasp::apps::testing::Scratch;
+using nlohmann::json;
+
+namespace {
+
+// planning options small enough for a quick test; the same for `grasp plan` and `grasp db`
+const std::string kPlan = "--gripper panda --samples 60 --top 5 --seed 3";
+
+/// Writes a mesh as OBJ.
+void WriteObj(const grasp::geometry::TriangleMesh& mesh, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    out << "v " << mesh.vertices(i, 0) << " " << mesh.vertices(i, 1) << " " << mesh.vertices(i, 2)
+        << "\n";
+  }
+  for (int i = 0; i < mesh.num_triangles(); ++i) {
+    out << "f " << mesh.triangles(i, 0) + 1 << " " << mesh.triangles(i, 1) + 1 << " "
+        << mesh.triangles(i, 2) + 1 << "\n";
+  }
+}
+
+/// Procedural objects the Panda can grasp, in in/objects/ (names are the file stems).
+std::vector<std::string> WriteObjects(const Scratch& scratch, int count) {
+  using grasp::geometry::MakeBox;
+  using grasp::geometry::MakeCylinder;
+  using grasp::geometry::MakeLShape;
+  fs::create_directories(scratch.in("objects/shapes"));
+  const std::vector<std::pair<std::string, grasp::geometry::TriangleMesh>> all = {
+      {"box", MakeBox(Eigen::Vector3d(0.05, 0.06, 0.1))},
+      {"cylinder", MakeCylinder(0.03, 0.1, 24)},
+      {"shapes/lshape", MakeLShape(Eigen::Vector3d(0.03, 0.1, 0.02))},
+      {"flat_box", MakeBox(Eigen::Vector3d(0.03, 0.12, 0.08))},
+      {"thin_cylinder", MakeCylinder(0.015, 0.12, 16)},
+      {"shapes/long_lshape", MakeLShape(Eigen::Vector3d(0.04, 0.14, 0.025))},
+  };
+  std::vector<std::string> names;
+  for (int i = 0; i < count; ++i) {
+    WriteObj(all[i].second, scratch.in("objects/" + all[i].first + ".obj"));
+    names.push_back(all[i].first);
+  }
+  return names;
+}
+
+/// `grasp db build` of in/objects into out/NAME with the test's planning options.
+Run Build(const Scratch& scratch, const std::string& db, const std::string& extra = "") {
+  return RunGrasp(scratch, "db build --meshes " + Quote(scratch.in("objects")) + " --db " +
+                               Quote(scratch.out(db)) + " " + kPlan + " " + extra);
+}
+
+/// The query documents by object name, without the timing in `stats` (which differs run to
+/// run) and the thread count.
+std::map<std::string, json> Query(const Scratch& scratch, const std::string& db) {
+  const Run run = RunGrasp(scratch, "db query --db " + Quote(scratch.out(db)));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  std::map<std::string, json> out;
+  for (json doc : json::parse(run.out)) {
+    doc.erase("stats");
+    doc["params"].erase("threads");
+    out[doc["object"]["name"]] = doc;
+  }
+  return out;
+}
+
+/// The stats JSON of a database.
+json Stats(const Scratch& scratch, const std::string& db) {
+  const Run run = RunGrasp(scratch, "db stats --format json --db " + Quote(scratch.out(db)));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  return json::parse(run.out);
+}
+
+/// Object name -> status in a stats document.
+std::map<std::string, std::string> Statuses(const json& stats) {
+  std::map<std::string, std::string> out;
+  for (const json& o : stats["objects"]) out[o["object"]] = o["status"];
+  return out;
+}
+
+/// Starts `grasp ARGS` with stderr into `err`; returns its pid.
+pid_t Spawn(const std::vector<std::string>& args, const std::string& err) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    std::vector<char*> argv;
+    std::string binary = GRASP_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Waits until `file` contains `text` (or 120 s pass).
+bool WaitFor(const std::string& file, const std::string& text) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    if (ReadFile(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+/// SQLite's own check of the file.
+std::string IntegrityCheck(const std::string& path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    return "cannot open";
+  }
+  sqlite3_stmt* stmt = nullptr;
+  std::string result = "no answer";
+  if (sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &stmt, nullptr) == SQLITE_OK &&
+      sqlite3_step(stmt) == SQLITE_ROW) {
+    result = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+  }
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+  return result;
+}
+
+/// Checks a bad input: exit code 2, one error line naming `expected`.
+void CheckBadInput(const Run& run, const std::string& expected) {
+  INFO("stdout: " << run.out << "\nstderr: " << run.err);
+  CHECK(run.code == 2);
+  REQUIRE(run.ErrLines().size() == 1);
+  CHECK(run.ErrLines()[0].find(": error: ") != std::string::npos);
+  CHECK(run.ErrLines()[0].find(expected) != std::string::npos);
+}
+
+TEST_CASE("grasp db build: query and export give the grasps of grasp plan") {
+  Scratch scratch;
+  const std::vector<std::string> names = WriteObjects(scratch, 3);
+  const Run build = Build(scratch, "grasps.sqlite");
+  INFO("stderr: " << build.err);
+  REQUIRE(build.code == 0);
+  CHECK(build.out.find("3 objects done, 0 failed") != std::string::npos);
+  const std::map<std::string, json> docs = Query(scratch, "grasps.sqlite");
+  REQUIRE(docs.size() == 3);
+
+  const Run json_export = RunGrasp(scratch, "db export --db " + Quote(scratch.out("grasps.sqlite")) +
+                                                " --out " + Quote(scratch.out("json")));
+  REQUIRE(json_export.code == 0);
+  const Run csv_export =
+      RunGrasp(scratch, "db export --format csv --db " + Quote(scratch.out("grasps.sqlite")) +
+                            " --out " + Quote(scratch.out("csv")));
+  REQUIRE(csv_export.code == 0);
+  for (const std::string& name : names) {
+    INFO("object " << name);
+    const std::string mesh = scratch.in("objects/" + name + ".obj");
+    const Run plan = RunGrasp(scratch, "plan --quiet --mesh " + Quote(mesh) + " " + kPlan +
+                                           " --out " + Quote(scratch.out("plan.json")));
+    REQUIRE(plan.code == 0);
+    const json planned = json::parse(ReadFile(scratch.out("plan.json")));
+    REQUIRE(planned["grasps"].size() >= 2);
+    REQUIRE(docs.count(name) == 1);
+    const json& stored = docs.at(name);
+    CHECK(stored["grasps"] == planned["grasps"]);
+    CHECK(stored["gripper"] == planned["gripper"]);
+    CHECK(stored["object"]["mesh"]["triangles"] == planned["object"]["mesh"]["triangles"]);
+    CHECK(stored["params"]["samples"] == 60);
+    CHECK(stored["params"]["mesh"] == fs::absolute(mesh).lexically_normal().string());
+    // the export writes the same document, and the CSV of grasp plan byte for byte
+    const json exported = json::parse(ReadFile(scratch.out("json/" + name + ".json")));
+    CHECK(exported["grasps"] == planned["grasps"]);
+    CHECK(exported["stats"]["candidates"] == planned["stats"]["candidates"]);
+    const Run plan_csv = RunGrasp(scratch, "plan --quiet --mesh " + Quote(mesh) + " " + kPlan +
+                                               " --out " + Quote(scratch.out("plan.csv")));
+    REQUIRE(plan_csv.code == 0);
+    CHECK(ReadFile(scratch.out("csv/" + name + ".csv")) == ReadFile(scratch.out("plan.csv")));
+  }
+
+  // --top, --min-score and --object select from the stored grasps
+  const Run top = RunGrasp(scratch, "db query --db " + Quote(scratch.out("grasps.sqlite")) +
+                                        " --object box --top 2");
+  REQUIRE(top.code == 0);
+  const json top_docs = json::parse(top.out);
+  REQUIRE(top_docs.size() == 1);
+  CHECK(top_docs[0]["grasps"] ==
+        json::array({docs.at("box")["grasps"][0], docs.at("box")["grasps"][1]}));
+  const double threshold = docs.at("cylinder")["grasps"][1]["score"];
+  const Run min_score =
+      RunGrasp(scratch, "db query --format csv --db " + Quote(scratch.out("grasps.sqlite")) +
+                            " --object cylinder --min-score " + std::to_string(threshold * 0.999999));
+  REQUIRE(min_score.code == 0);
+  int rows = 0;
+  for (char c : min_score.out) rows += c == '\n';
+  CHECK(rows == 1 + 2);  // header and the two best (scores are distinct after merging)
+  CHECK(min_score.out.rfind("object,run,rank,score,", 0) == 0);
+
+  // the stats
+  const json stats = Stats(scratch, "grasps.sqlite");
+  REQUIRE(stats["runs"].size() == 1);
+  CHECK(stats["runs"][0]["objects_done"] == 3);
+  for (const json& o : stats["objects"]) {
+    const json& grasps = docs.at(o["object"])["grasps"];
+    CHECK(o["grasps"] == grasps.size());
+    CHECK(o["best_score"] == grasps[0]["score"]);
+  }
+}
+
+TEST_CASE("grasp db build: parallel over objects and candidates gives the same database") {
+  Scratch scratch;
+  WriteObjects(scratch, 4);
+  REQUIRE(Build(scratch, "serial.sqlite", "--jobs 1 --threads 1").code == 0);
+  REQUIRE(Build(scratch, "parallel.sqlite", "--jobs 2 --threads 4").code == 0);
+  CHECK(Query(scratch, "serial.sqlite") == Query(scratch, "parallel.sqlite"));
+}
+
+TEST_CASE("grasp db build: a corrupt mesh is recorded as failed and the rest succeeds") {
+  Scratch scratch;
+  WriteObjects(scratch, 3);
+  std::ofstream(scratch.in("objects/corrupt.obj")) << "v 0 0 0\nv 1 0\nf 1 2 7\n";
+  std::ofstream(scratch.in("objects/notes.txt")) << "not a mesh extension: ignored\n";
+  const Run build = Build(scratch, "grasps.sqlite");
+  INFO("stderr: " << build.err);
+  CHECK(build.code == 0);
+  CHECK(build.out.find("3 objects done, 1 failed") != std::string::npos);
+  CHECK(build.err.find("corrupt: failed (") != std::string::npos);
+  const json stats = Stats(scratch, "grasps.sqlite");
+  const std::map<std::string, std::string> statuses = Statuses(stats);
+  CHECK(statuses == std::map<std::string, std::string>{{"box", "done"},
+                                                        {"corrupt", "failed"},
+                                                        {"cylinder", "done"},
+                                                        {"shapes/lshape", "done"}});
+  for (const json& o : stats["objects"]) {
+    if (o["object"] != "corrupt") continue;
+    CHECK(o["reason"].get<std::string>().find("corrupt.obj") != std::string::npos);
+    CHECK(o["grasps"] == 0);
+  }
+  // failed objects are complete: a rerun skips them, --retry-failed plans them again
+  const Run again = Build(scratch, "grasps.sqlite");
+  CHECK(again.out.find("0 objects done, 0 failed, 4 already complete") != std::string::npos);
+  const Run retry = Build(scratch, "grasps.sqlite", "--retry-failed");
+  CHECK(retry.out.find("0 objects done, 1 failed, 3 already complete") != std::string::npos);
+}
+
+TEST_CASE("grasp db build: interrupted runs resume to the uninterrupted result") {
+  Scratch scratch;
+  WriteObjects(scratch, 6);
+  REQUIRE(Build(scratch, "whole.sqlite", "--jobs 1").code == 0);
+  const std::map<std::string, json> whole = Query(scratch, "whole.sqlite");
+  REQUIRE(whole.size() == 6);
+  std::vector<std::string> args = {"db", "build", "--meshes", scratch.in("objects"), "--db", "",
+                                   "--jobs", "1", "--gripper", "panda", "--samples", "60", "--top",
+                                   "5", "--seed", "3"};
+
+  for (const int signal : {SIGINT, SIGTERM, SIGKILL}) {
+    const std::string db = "interrupted_" + std::to_string(signal) + ".sqlite";
+    INFO("signal " << signal);
+    args[5] = scratch.out(db);
+    const std::string err = scratch.root("stderr_" + std::to_string(signal) + ".txt");
+    const pid_t pid = Spawn(args, err);
+    REQUIRE(WaitFor(err, "[1/6]"));
+    kill(pid, signal);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (signal == SIGKILL) {
+      CHECK(WIFSIGNALED(status));
+    } else {
+      // the object in flight is finished, then a clean exit with 128 + the signal
+      INFO("stderr: " << ReadFile(err));
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 128 + signal);
+      CHECK(ReadFile(err).find("interrupted by") != std::string::npos);
+    }
+    CHECK(IntegrityCheck(scratch.out(db)) == "ok");
+    const json partial = Stats(scratch, db);
+    CHECK(partial["objects"].size() >= 1);
+    CHECK(partial["objects"].size() < 6);
+    // the saved objects are complete and equal to the uninterrupted run's
+    for (const auto& [name, doc] : Query(scratch, db)) CHECK(doc == whole.at(name));
+    const Run resumed = Build(scratch, db, "--jobs 1");
+    INFO("resume stderr: " << resumed.err);
+    REQUIRE(resumed.code == 0);
+    CHECK(resumed.err.find(std::to_string(partial["objects"].size()) + " already complete") !=
+          std::string::npos);
+    CHECK(Query(scratch, db) == whole);
+  }
+}
+
+TEST_CASE("grasp db merge: the merged shards equal the unsharded run") {
+  Scratch scratch;
+  WriteObjects(scratch, 6);
+  REQUIRE(Build(scratch, "whole.sqlite").code == 0);
+  std::string shards;
+  std::set<std::string> seen;
+  std::size_t total = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::string db = "shard" + std::to_string(i) + ".sqlite";
+    const Run run = Build(scratch, db, "--shard " + std::to_string(i) + "/3");
+    INFO("stderr: " << run.err);
+    REQUIRE(run.code == 0);
+    CHECK(run.err.find("in shard " + std::to_string(i) + "/3 of 6") != std::string::npos);
+    // every object in exactly one shard
+    for (const auto& [name, doc] : Query(scratch, db)) CHECK(seen.insert(name).second);
+    total += Query(scratch, db).size();
+    shards += " " + Quote(scratch.out(db));
+  }
+  CHECK(total == 6);
+  const Run merge =
+      RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + shards);
+  INFO("stderr: " << merge.err);
+  REQUIRE(merge.code == 0);
+  CHECK(Query(scratch, "merged.sqlite") == Query(scratch, "whole.sqlite"));
+  const json stats = Stats(scratch, "merged.sqlite");
+  REQUIRE(stats["runs"].size() == 1);
+  CHECK(stats["runs"][0]["config_hash"] == Stats(scratch, "whole.sqlite")["runs"][0]["config_hash"]);
+
+  // merging twice the same results keeps one copy; a bad input leaves no output
+  const Run twice = RunGrasp(scratch, "db merge " + Quote(scratch.out("twice.sqlite")) + " " +
+                                          Quote(scratch.out("merged.sqlite")) + " " +
+                                          Quote(scratch.out("whole.sqlite")));
+  REQUIRE(twice.code == 0);
+  CHECK(Query(scratch, "twice.sqlite") == Query(scratch, "whole.sqlite"));
+  std::ofstream(scratch.in("text.sqlite")) << "not a database at all, just some text here\n";
+  CheckBadInput(RunGrasp(scratch, "db merge " + Quote(scratch.out("bad.sqlite")) + " " +
+                                      Quote(scratch.out("whole.sqlite")) + " " +
+                                      Quote(scratch.in("text.sqlite"))),
+                "text.sqlite");
+  CheckBadInput(RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + shards),
+                "exists");
+  CHECK_FALSE(fs::exists(scratch.out("bad.sqlite")));
+  for (const std::string& f : scratch.OutFiles()) CHECK(f.find(".tmp-") == std::string::npos);
+}
+
+TEST_CASE("grasp db: bad input is one line, exit code 2 and no database") {
+  Scratch scratch;
+  WriteObjects(scratch, 1);
+  const std::string objects = Quote(scratch.in("objects"));
+  const std::string db = Quote(scratch.out("new.sqlite"));
+  CheckBadInput(RunGrasp(scratch, "db build --meshes /nonexistent --db " + db), "/nonexistent");
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --shard 3/3"),
+                "--shard '3/3'");
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --shard x"),
+                "--shard 'x'");
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --jobs 0"),
+                "--jobs");
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --ext stl"),
+                "no mesh file found");
+  CheckBadInput(
+      RunGrasp(scratch, "db build --meshes " + objects + " --db /nonexistent/dir/x.sqlite"),
+      "/nonexistent/dir");
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --samples 0"),
+                "--samples");
+  std::ofstream(scratch.in("bad.yaml")) << "samples: 10\nunknown_key: 3\n";
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " + db + " --config " +
+                                      Quote(scratch.in("bad.yaml"))),
+                "unknown_key");
+  CHECK(scratch.OutFiles().empty());
+  std::ofstream(scratch.in("text.sqlite")) << "not a database at all, just some text here\n";
+  CheckBadInput(RunGrasp(scratch, "db build --meshes " + objects + " --db " +
+                                      Quote(scratch.in("text.sqlite"))),
+                "not a database");
+  CheckBadInput(RunGrasp(scratch, "db query --db " + db), "no such file");
+  CheckBadInput(RunGrasp(scratch, "db stats --db " + Quote(scratch.in("text.sqlite"))),
+                "not a database");
+  CHECK(scratch.OutFiles().empty());
+
+  // a real database with wrong selections
+  REQUIRE(Build(scratch, "grasps.sqlite").code == 0);
+  const std::string grasps = Quote(scratch.out("grasps.sqlite"));
+  CheckBadInput(RunGrasp(scratch, "db query --db " + grasps + " --object nothing"), "nothing");
+  CheckBadInput(RunGrasp(scratch, "db query --db " + grasps + " --run 7"), "--run 7");
+  CheckBadInput(RunGrasp(scratch, "db query --db " + grasps + " --format xml"), "--format 'xml'");
+  CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out " + Quote(scratch.in(""))),
+                "not an empty directory");
+  CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out /nonexistent/dir/x"),
+                "/nonexistent/dir");
+  // a second config makes a second run: export needs --run
+  REQUIRE(RunGrasp(scratch, "db build --meshes " + objects + " --db " + grasps +
+                                " --gripper panda --samples 40 --top 3")
+              .code == 0);
+  CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out " +
+                                      Quote(scratch.out("export"))),
+                "--run");
+  CHECK(RunGrasp(scratch, "db export --run 2 --db " + grasps + " --out " +
+                              Quote(scratch.out("export")))
+            .code == 0);
+  CHECK(fs::exists(scratch.out("export/box.json")));
+}
+
+TEST_CASE("grasp db build: three procedural and two YCB objects") {
+  GRASP_REQUIRE_SHARED(banana, "meshes/ycb/011_banana/textured.obj");
+  GRASP_REQUIRE_SHARED(can, "meshes/ycb/005_tomato_soup_can/textured.obj");
+  Scratch scratch;
+  WriteObjects(scratch, 3);
+  // a list file: relative paths to the procedural objects, absolute ones to YCB
+  std::ofstream(scratch.in("list.txt")) << "# five objects\nobjects/box.obj\nobjects/cylinder.obj\n"
+                                        << "objects/shapes/lshape.obj\n\n"
+                                        << banana << "\n"
+                                        << can << "\n";
+  const Run build = RunGrasp(scratch, "db build --meshes " + Quote(scratch.in("list.txt")) +
+                                          " --db " + Quote(scratch.out("five.sqlite")) +
+                                          " --gripper panda --samples 150 --top 5");
+  INFO("stderr: " << build.err);
+  REQUIRE(build.code == 0);
+  CHECK(build.out.find("5 objects done, 0 failed") != std::string::npos);
+  const json stats = Stats(scratch, "five.sqlite");
+  REQUIRE(stats["objects"].size() == 5);
+  for (const json& o : stats["objects"]) {
+    INFO(o.dump());
+    CHECK(o["status"] == "done");
+    CHECK(o["grasps"].get<int>() >= 1);
+    CHECK(o["best_score"].get<double>() > 0.0);
+  }
+}
+
+}  // namespace
