@@ -71,7 +71,7 @@ grasp_add_suite(apps_tests
     apps/option_parsing_test.cc
     apps/ply_writer_test.cc
     apps/staged_outputs_test.cc
-  LIBS grasp::apps PkgConfig::SQLITE3)
+  LIBS grasp::apps PkgConfig::SQLITE3 yaml-cpp)
 add_dependencies(apps_tests grasp)
 
 # module layering: no upward #include, no third-party header in a public header

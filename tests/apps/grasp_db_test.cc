@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "apps/cli_runner.h"
 #include "geometry/shapes.h"
 #include "test_common.h"
@@ -358,6 +360,53 @@ TEST_CASE("grasp db merge: the merged shards equal the unsharded run") {
                 "exists");
   CHECK_FALSE(fs::exists(scratch.out("bad.sqlite")));
   for (const std::string& f : scratch.OutFiles()) CHECK(f.find(".tmp-") == std::string::npos);
+}
+
+TEST_CASE("the shipped Slurm and Kubernetes jobs build shards that merge into the whole run") {
+  Scratch scratch;
+  WriteObjects(scratch, 4);
+  REQUIRE(Build(scratch, "whole.sqlite").code == 0);
+  const std::string repo = GRASP_SOURCE_DIR;
+  const std::string common = "MESHES=" + Quote(scratch.in("objects")) + " OUT_DIR=" +
+                             Quote(scratch.out("shards")) + " GRASP=" + Quote(GRASP_BINARY) +
+                             " SCRATCH=" + Quote(scratch.root("scratch")) + " ";
+
+  // shard 0 of 2 as Slurm array task 0 runs it
+  const std::string slurm = common +
+                            "SLURM_ARRAY_TASK_ID=0 SLURM_ARRAY_TASK_MAX=1 SLURM_CPUS_PER_TASK=2 "
+                            "SLURM_SUBMIT_DIR=" +
+                            Quote(repo) + " bash " + Quote(repo + "/scripts/cluster/slurm_db_build.sbatch") +
+                            " " + kPlan;
+  CHECK(std::system((slurm + " 2> " + Quote(scratch.root("slurm.txt"))).c_str()) == 0);
+
+  // shard 1 of 2 as the Kubernetes pod with completion index 1 runs it, with its arguments
+  const YAML::Node job = YAML::LoadFile(repo + "/scripts/cluster/k8s_db_build.yaml");
+  const YAML::Node container = job["spec"]["template"]["spec"]["containers"][0];
+  CHECK(job["spec"]["completionMode"].as<std::string>() == "Indexed");
+  std::map<std::string, std::string> env;
+  for (const YAML::Node& e : container["env"]) {
+    if (e["value"]) env[e["name"].as<std::string>()] = e["value"].as<std::string>();
+  }
+  CHECK(env["SHARD_COUNT"] == job["spec"]["completions"].as<std::string>());
+  REQUIRE(container["command"][1].as<std::string>() == "scripts/cluster/build_shard.sh");
+  std::string args;
+  for (const YAML::Node& a : container["args"]) args += " " + Quote(a.as<std::string>());
+  // the manifest plans *.obj with the panda (as kPlan does); the test adds its small sizes
+  CHECK(args.find("'--gripper' 'panda'") != std::string::npos);
+  const std::string pod = common + "SHARD_INDEX=1 SHARD_COUNT=2 bash " +
+                          Quote(repo + "/" + container["command"][1].as<std::string>()) + args +
+                          " --samples 60 --top 5 --seed 3";
+  CHECK(std::system((pod + " 2> " + Quote(scratch.root("pod.txt"))).c_str()) == 0);
+  INFO("slurm: " << ReadFile(scratch.root("slurm.txt")) << "\npod: " << ReadFile(scratch.root("pod.txt")));
+  REQUIRE(fs::exists(scratch.out("shards/shard-0-of-2.sqlite")));
+  REQUIRE(fs::exists(scratch.out("shards/shard-1-of-2.sqlite")));
+  const Run merge = RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + " " +
+                                          Quote(scratch.out("shards/shard-0-of-2.sqlite")) + " " +
+                                          Quote(scratch.out("shards/shard-1-of-2.sqlite")));
+  REQUIRE(merge.code == 0);
+  CHECK(Query(scratch, "merged.sqlite") == Query(scratch, "whole.sqlite"));
+  // the working copies are gone
+  CHECK(fs::is_empty(scratch.root("scratch")));
 }
 
 TEST_CASE("grasp db: bad input is one line, exit code 2 and no database") {
