@@ -1,5 +1,10 @@
 # everything but main.cc, so that the unit tests can link it
 add_library(grasp_apps STATIC
+  bench_command.cc
+  bench_html.cc
+  bench_objects.cc
+  bench_report.cc
+  bench_stats.cc
   command_runner.cc
   eval_command.cc
   evaluator_options.cc
@@ -18,7 +23,7 @@ target_include_directories(grasp_apps PUBLIC ${PROJECT_SOURCE_DIR})
 # the headers include CLI11 (help_formatter.h, eval_command.h) and nlohmann_json (json_io.h)
 target_link_libraries(grasp_apps PUBLIC grasp::planner nlohmann_json::nlohmann_json CLI11::CLI11
                       PRIVATE OpenMP::OpenMP_CXX yaml-cpp)
-# eval_command.cc and plan_command.cc write the version into the results
+# eval_command.cc, plan_command.cc and bench_command.cc write the version into the results
 target_compile_definitions(grasp_apps PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
 
 add_executable(grasp main.cc)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/bench_command.h"
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   CLI::App* eval = grasp::apps::AddEvalCommand(app, &eval_options);
   grasp::apps::PlanCommandOptions plan_options;
   CLI::App* plan = grasp::apps::AddPlanCommand(app, &plan_options);
+  grasp::apps::BenchOptions bench_options;
+  CLI::App* bench = grasp::apps::AddBenchCommand(app, &bench_options);
+  for (int i = 0; i < argc; ++i) bench_options.command_line += (i ? " " : "") + std::string(argv[i]);
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -64,5 +68,6 @@ int main(int argc, char** argv) {
   }
   if (eval->parsed()) return grasp::apps::RunEval(eval_options);
   if (plan->parsed()) return grasp::apps::RunPlan(plan_options);
+  if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   return 2;
 }

@@ -1,0 +1,6 @@
+# ranking score: Ferrari-Canny epsilon (Panda, antipodal)
+gripper: panda
+sampler: antipodal
+score: epsilon
+samples: 150
+top: 10

@@ -1,0 +1,6 @@
+# ranking score: the exact minimum disturbance-force radius (Panda, antipodal)
+gripper: panda
+sampler: antipodal
+score: min_radius
+samples: 150
+top: 10
