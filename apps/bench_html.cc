@@ -39,7 +39,9 @@ std::string Escape(const std::string& text) {
 
 std::string Num(double v, int digits = 4) {
   std::ostringstream out;
-  out << std::setprecision(digits) << v;
+  if (std::abs(v) >= 1000.0) out << std::fixed << std::setprecision(0);
+  else out << std::setprecision(digits);
+  out << v;
   return out.str();
 }
 

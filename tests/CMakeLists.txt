@@ -55,6 +55,9 @@ grasp_add_suite(planner_tests
 
 grasp_add_suite(apps_tests
   SOURCES
+    apps/bench_objects_test.cc
+    apps/bench_stats_test.cc
+    apps/grasp_bench_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
     apps/gripper_config_test.cc
