@@ -89,6 +89,13 @@ std::vector<BenchObject> ListBenchObjects(const std::string& source,
   }
   if (!fs::exists(root, error)) throw InputError(what + " '" + source + "' does not exist");
 
+  // one mesh file
+  const std::string ext = Lower(root.extension().string());
+  if (ext.size() > 1 &&
+      std::find(extensions.begin(), extensions.end(), ext.substr(1)) != extensions.end()) {
+    return {{root.stem().string(), source}};
+  }
+
   // a list file: one path per line, relative to the list's directory
   std::ifstream in(source);
   if (!in) throw InputError(what + " '" + source + "': cannot be read");

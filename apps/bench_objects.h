@@ -20,7 +20,8 @@ std::vector<std::string> ParseExtensions(const std::string& text, const std::str
 /// The objects of `source`: a directory, searched recursively for regular files whose
 /// extension (case ignored) is one of `extensions`, sorted by relative path; or a text file
 /// with one mesh path per line (relative to the list file's directory; blank lines and text
-/// from '#' on are ignored), in the order listed. Listed files are not checked here (a
+/// from '#' on are ignored), in the order listed; or one mesh file (its extension one of
+/// `extensions`), named by its stem. Listed files are not checked here (a
 /// missing one fails when loaded).
 /// @throws InputError naming `what` when `source` does not exist, the directory cannot be
 ///         read or holds no such file, or the list names none.

@@ -39,6 +39,11 @@ TEST_CASE("ListBenchObjects: a directory, recursively, by extension, sorted", "[
   CHECK(fs::equivalent(objects[1].path, dir.path("a/x.obj")));
   CHECK(Names(ListBenchObjects(dir.root(), {"ply", "obj", "stl"}, "--objects")) ==
         std::vector<std::string>{"a/b/y", "a/x", "c"});
+  // one mesh file is one object
+  const std::vector<BenchObject> one = ListBenchObjects(dir.path("a/x.obj"), {"obj"}, "--objects");
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].name == "x");
+  CHECK(one[0].path == dir.path("a/x.obj"));
   CheckMessage(InputErrorOf([&] { ListBenchObjects(dir.root(), {"off"}, "--objects"); }),
                {"--objects", "no mesh file", "off"});
 }
