@@ -2,5 +2,5 @@
 gripper: panda
 sampler: antipodal
 score: min_radius
-samples: 150
-top: 10
+samples: 200
+top: 20
