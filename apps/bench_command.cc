@@ -92,8 +92,8 @@ std::string CpuModel() {
 }
 
 /// "grasp bench: config 1/2 antipodal, object 3/4 can, run 1/1" on one refreshed line.
-void PrintProgress(int config, int configs, const std::string& config_name, int object,
-                   int objects, const std::string& object_name, int run, int runs) {
+void PrintProgress(int config, int configs, const std::string& config_name, int object, int objects,
+                   const std::string& object_name, int run, int runs) {
   std::cerr << "\r\033[K" << kCommand << ": config " << config + 1 << "/" << configs << " "
             << config_name << ", object " << object + 1 << "/" << objects << " " << object_name
             << ", run " << run + 1 << "/" << runs << std::flush;
@@ -145,7 +145,8 @@ void Run(BenchOptions& o, std::vector<std::string>* warnings) {
       entries[i][j].config = i;
       entries[i][j].object = j;
     }
-    if (progress) PrintProgress(0, num_configs, configs[0].info.name, j, num_objects, item.name, 0, o.repeats);
+    if (progress)
+      PrintProgress(0, num_configs, configs[0].info.name, j, num_objects, item.name, 0, o.repeats);
     std::optional<evaluator::ObjectModel> object;
     std::string failure;
     try {
@@ -225,37 +226,43 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchOptions* o) {
       "collision-free and force-closure rates, time to the first force-closure grasp, the kept "
       "grasps' scores under every metric, their diversity and the rank agreement between "
       "metrics.");
-  bench->add_option("--objects", o->objects,
-                    "A directory searched recursively for meshes (see --ext), or a text file "
-                    "listing mesh paths, one per line, relative to the file ('#' comments).")
+  bench
+      ->add_option("--objects", o->objects,
+                   "A directory searched recursively for meshes (see --ext), or a text file "
+                   "listing mesh paths, one per line, relative to the file ('#' comments).")
       ->type_name("DIR|LIST")
       ->required();
-  bench->add_option("--config", o->configs,
-                    "A planning config (YAML, as 'grasp plan --config' reads it); repeat for "
-                    "each config to compare. Its name is the file's stem.")
+  bench
+      ->add_option("--config", o->configs,
+                   "A planning config (YAML, as 'grasp plan --config' reads it); repeat for "
+                   "each config to compare. Its name is the file's stem.")
       ->type_name("FILE.yaml")
       ->required();
-  bench->add_option("--repeats", o->repeats,
-                    "Runs per config and object, with seeds seed, seed+1, ...; the outputs give "
-                    "means and standard deviations. Default 1.")
+  bench
+      ->add_option("--repeats", o->repeats,
+                   "Runs per config and object, with seeds seed, seed+1, ...; the outputs give "
+                   "means and standard deviations. Default 1.")
       ->type_name("R");
-  bench->add_option("--ext", o->ext,
-                    "Mesh extensions searched for in a --objects directory. Default "
-                    "obj,stl,ply,off.")
+  bench
+      ->add_option("--ext", o->ext,
+                   "Mesh extensions searched for in a --objects directory. Default "
+                   "obj,stl,ply,off.")
       ->type_name("E1,E2,...");
   bench->add_option("--json", o->json, "Write the full results as JSON.")->type_name("FILE");
   bench->add_option("--csv", o->csv, "Write one CSV row per config and object, plus aggregates.")
       ->type_name("FILE");
-  bench->add_option("--html", o->html,
-                    "Write a self-contained HTML page with bar charts and a scatter plot.")
+  bench
+      ->add_option("--html", o->html,
+                   "Write a self-contained HTML page with bar charts and a scatter plot.")
       ->type_name("FILE");
-  o->threads_option = bench->add_option("--threads", o->threads,
-                                        "OpenMP threads for every config (overrides their "
-                                        "'threads'), >= 0; 0 uses every core.")
+  o->threads_option = bench
+                          ->add_option("--threads", o->threads,
+                                       "OpenMP threads for every config (overrides their "
+                                       "'threads'), >= 0; 0 uses every core.")
                           ->type_name("N");
-  o->seed_option = bench->add_option("--seed", o->seed,
-                                     "First seed for every config (overrides their 'seed').")
-                       ->type_name("S");
+  o->seed_option =
+      bench->add_option("--seed", o->seed, "First seed for every config (overrides their 'seed').")
+          ->type_name("S");
   bench->add_flag("--quiet", o->quiet, "No progress, warnings or 'wrote' lines (the table stays).");
   bench->footer(
       "The table goes to standard output; output files are written only when the run "

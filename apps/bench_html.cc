@@ -26,12 +26,23 @@ std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -39,8 +50,10 @@ std::string Escape(const std::string& text) {
 
 std::string Num(double v, int digits = 4) {
   std::ostringstream out;
-  if (std::abs(v) >= 1000.0) out << std::fixed << std::setprecision(0);
-  else out << std::setprecision(digits);
+  if (std::abs(v) >= 1000.0)
+    out << std::fixed << std::setprecision(0);
+  else
+    out << std::setprecision(digits);
   out << v;
   return out.str();
 }
@@ -109,11 +122,11 @@ std::string BarChart(const BenchReport& report, const std::string& name) {
       const double y = std::min(y_of(value), y_of(0.0));
       const double h = std::max(std::abs(y_of(value) - y_of(0.0)), 0.5);
       bars << "<rect class=\"bar\" x=\"" << Num(x0 + c * kBar, 6) << "\" y=\"" << Num(y, 6)
-           << "\" width=\"" << kBar - 2 << "\" height=\"" << Num(h, 6) << "\" fill=\""
-           << Color(c) << "\" data-config=\"" << Escape(report.configs[c].name)
-           << "\" data-object=\"" << Escape(report.objects[o].name) << "\" data-value=\""
-           << Exact(*v) << "\"><title>" << Escape(report.configs[c].name) << " / "
-           << Escape(report.objects[o].name) << ": " << Num(value) << "</title></rect>\n";
+           << "\" width=\"" << kBar - 2 << "\" height=\"" << Num(h, 6) << "\" fill=\"" << Color(c)
+           << "\" data-config=\"" << Escape(report.configs[c].name) << "\" data-object=\""
+           << Escape(report.objects[o].name) << "\" data-value=\"" << Exact(*v) << "\"><title>"
+           << Escape(report.configs[c].name) << " / " << Escape(report.objects[o].name) << ": "
+           << Num(value) << "</title></rect>\n";
       ++drawn;
     }
     bars << "<text class=\"label\" x=\"" << Num(x0 + configs * kBar / 2, 6) << "\" y=\""
@@ -185,10 +198,10 @@ std::string Scatter(const BenchReport& report) {
     out << "<circle class=\"point\" cx=\"" << Num(px(p.x), 6) << "\" cy=\"" << Num(py(p.y), 6)
         << "\" r=\"5\" fill=\"" << Color(p.config) << "\" data-config=\""
         << Escape(report.configs[p.config].name) << "\" data-object=\""
-        << Escape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x)
-        << "\" data-y=\"" << Exact(p.y) << "\"><title>" << Escape(report.configs[p.config].name)
-        << " / " << Escape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, "
-        << Num(p.y) << "</title></circle>\n";
+        << Escape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x) << "\" data-y=\""
+        << Exact(p.y) << "\"><title>" << Escape(report.configs[p.config].name) << " / "
+        << Escape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, " << Num(p.y)
+        << "</title></circle>\n";
   }
   out << "</svg></figure>\n";
   return out.str();
@@ -219,9 +232,9 @@ std::string BenchToHtml(const BenchReport& report, const std::string& version) {
       << report.repeats << " repeat(s) per config and object (means drawn).</p>\n"
       << "<p><code>" << Escape(report.command_line) << "</code></p>\n<p class=\"legend\">";
   for (std::size_t c = 0; c < report.configs.size(); ++c) {
-    out << "<span data-config=\"" << Escape(report.configs[c].name) << "\"><i style=\"background:"
-        << Color(static_cast<int>(c)) << "\"></i>" << Escape(report.configs[c].name) << " ("
-        << Escape(report.configs[c].file) << ")</span>";
+    out << "<span data-config=\"" << Escape(report.configs[c].name)
+        << "\"><i style=\"background:" << Color(static_cast<int>(c)) << "\"></i>"
+        << Escape(report.configs[c].name) << " (" << Escape(report.configs[c].file) << ")</span>";
   }
   out << "</p>\n<div id=\"charts\">\n";
   for (const char* name : kBarCharts) out << BarChart(report, name);

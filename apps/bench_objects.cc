@@ -76,10 +76,9 @@ std::vector<BenchObject> ListBenchObjects(const std::string& source,
     } catch (const fs::filesystem_error& e) {
       throw InputError(what + " '" + source + "': cannot be read (" + e.code().message() + ")");
     }
-    std::sort(relative.begin(), relative.end(),
-              [](const fs::path& x, const fs::path& y) {
-                return x.generic_string() < y.generic_string();
-              });
+    std::sort(relative.begin(), relative.end(), [](const fs::path& x, const fs::path& y) {
+      return x.generic_string() < y.generic_string();
+    });
     for (const fs::path& r : relative) objects.push_back({NameOf(r), (root / r).string()});
     if (objects.empty()) {
       throw InputError(what + " '" + source + "': no mesh file with extension " +

@@ -11,11 +11,21 @@ namespace grasp::apps {
 namespace {
 
 /// The statistics shown in the table, by name.
-const char* const kTableColumns[] = {
-    "candidates_per_second", "collision_free_rate", "force_closure_rate",
-    "first_force_closure_seconds", "kept", "best_min_radius", "mean_min_radius", "best_volume",
-    "mean_volume", "best_epsilon", "mean_epsilon", "diversity", "tau_min_radius_volume",
-    "tau_min_radius_epsilon", "tau_volume_epsilon"};
+const char* const kTableColumns[] = {"candidates_per_second",
+                                     "collision_free_rate",
+                                     "force_closure_rate",
+                                     "first_force_closure_seconds",
+                                     "kept",
+                                     "best_min_radius",
+                                     "mean_min_radius",
+                                     "best_volume",
+                                     "mean_volume",
+                                     "best_epsilon",
+                                     "mean_epsilon",
+                                     "diversity",
+                                     "tau_min_radius_volume",
+                                     "tau_min_radius_epsilon",
+                                     "tau_volume_epsilon"};
 
 /// The statistics whose standard deviation the table shows (with repeats): rates and speeds.
 bool ShowsSpread(const std::string& name) {
@@ -107,9 +117,9 @@ Json RunToJson(const RunStats& r) {
   return out;
 }
 
-/// Mean of a counter over the runs.
-double MeanCount(const BenchEntry& entry, long RunStats::*field) {
-  if (entry.runs.empty()) return 0.0;
+/// Mean of a counter over the runs; nullopt without runs.
+std::optional<double> MeanCount(const BenchEntry& entry, long RunStats::*field) {
+  if (entry.runs.empty()) return std::nullopt;
   double sum = 0.0;
   for (const RunStats& r : entry.runs) sum += static_cast<double>(r.*field);
   return sum / static_cast<double>(entry.runs.size());
@@ -212,7 +222,8 @@ std::string BenchToCsv(const BenchReport& report) {
   std::ostringstream out;
   out << BenchCsvHeader() << "\n";
   auto add_stats = [&](const std::vector<Summary>& s) {
-    for (const Summary& summary : s) out << "," << CsvNumber(summary.mean) << "," << CsvNumber(summary.std);
+    for (const Summary& summary : s)
+      out << "," << CsvNumber(summary.mean) << "," << CsvNumber(summary.std);
   };
   for (std::size_t c = 0; c < report.configs.size(); ++c) {
     const std::string config = CsvText(report.configs[c].name);
@@ -257,7 +268,8 @@ Json BenchToJson(const BenchReport& report, const std::string& version) {
   }
   doc["configs"] = configs;
   Json objects = Json::array();
-  for (const BenchObject& o : report.objects) objects.push_back({{"name", o.name}, {"mesh", o.path}});
+  for (const BenchObject& o : report.objects)
+    objects.push_back({{"name", o.name}, {"mesh", o.path}});
   doc["objects"] = objects;
   Json results = Json::array();
   for (const BenchEntry& e : report.entries) {

@@ -13,9 +13,9 @@ namespace grasp::apps {
 
 /// One planning config of a bench.
 struct BenchConfigInfo {
-  std::string name;   ///< the file's stem
-  std::string file;   ///< the config file
-  Json params;        ///< PlanParamsToJson of the resolved options
+  std::string name;  ///< the file's stem
+  std::string file;  ///< the config file
+  Json params;       ///< PlanParamsToJson of the resolved options
   int threads_used = 1;
 };
 
@@ -34,7 +34,7 @@ struct BenchReport {
   std::vector<BenchObject> objects;
   std::vector<BenchEntry> entries;  ///< config-major: config 0 on every object, then config 1 ...
   int repeats = 1;
-  Json machine;       ///< cpu_model, cores, threads_used
+  Json machine;  ///< cpu_model, cores, threads_used
   std::string command_line;
   std::string objects_source;
 };

@@ -25,11 +25,11 @@ long TiedPairs(long n, Equal equal) {
 
 /// Sorts v[lo, hi) ascending by merge sort, using `buffer`; returns the swaps an insertion
 /// sort would make (pairs out of order, ties not counted).
-long MergeSortCountingSwaps(std::vector<double>& v, std::vector<double>& buffer, long lo,
-                            long hi) {
+long MergeSortCountingSwaps(std::vector<double>& v, std::vector<double>& buffer, long lo, long hi) {
   if (hi - lo < 2) return 0;
   const long mid = lo + (hi - lo) / 2;
-  long swaps = MergeSortCountingSwaps(v, buffer, lo, mid) + MergeSortCountingSwaps(v, buffer, mid, hi);
+  long swaps =
+      MergeSortCountingSwaps(v, buffer, lo, mid) + MergeSortCountingSwaps(v, buffer, mid, hi);
   long i = lo, j = mid, k = lo;
   while (i < mid || j < hi) {
     if (j >= hi || (i < mid && v[i] <= v[j])) {
@@ -62,13 +62,11 @@ std::optional<double> KendallTauB(const std::vector<double>& a, const std::vecto
   // sort by (a, b): ties in a, and joint ties, are then runs
   std::vector<long> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](long i, long j) {
-    return a[i] < a[j] || (a[i] == a[j] && b[i] < b[j]);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](long i, long j) { return a[i] < a[j] || (a[i] == a[j] && b[i] < b[j]); });
   const long ties_a = TiedPairs(n, [&](long i, long j) { return a[order[i]] == a[order[j]]; });
-  const long ties_ab = TiedPairs(n, [&](long i, long j) {
-    return a[order[i]] == a[order[j]] && b[order[i]] == b[order[j]];
-  });
+  const long ties_ab = TiedPairs(
+      n, [&](long i, long j) { return a[order[i]] == a[order[j]] && b[order[i]] == b[order[j]]; });
 
   // sorting the b values of that order counts the discordant pairs (Knight 1966)
   std::vector<double> sorted_b(n), buffer(n);
@@ -91,7 +89,8 @@ std::optional<double> MeanPairwiseDistance(const std::vector<Eigen::Isometry3d>&
   if (n < 2) return std::nullopt;
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) sum += planner::PoseDistance(poses[i], poses[j], params);
+    for (std::size_t j = i + 1; j < n; ++j)
+      sum += planner::PoseDistance(poses[i], poses[j], params);
   }
   return sum / (static_cast<double>(n) * static_cast<double>(n - 1) / 2.0);
 }
@@ -176,8 +175,7 @@ const std::vector<BenchStatistic>& BenchStatistics() {
          [](const RunStats& r) { return r.first_force_closure_seconds; }},
         {"seconds", "run s", 1.0,
          [](const RunStats& r) { return std::optional<double>(r.seconds); }},
-        {"kept", "kept", 1.0,
-         [](const RunStats& r) { return std::optional<double>(r.kept); }},
+        {"kept", "kept", 1.0, [](const RunStats& r) { return std::optional<double>(r.kept); }},
     };
     const Get best[] = {[](const RunStats& r) { return r.best[0]; },
                         [](const RunStats& r) { return r.best[1]; },

@@ -46,17 +46,17 @@ struct RunStats {
   long collision_free = 0;
   long force_closure = 0;
   long scored = 0;
-  int kept = 0;                ///< grasps kept (at most params.top)
-  double seconds = 0.0;        ///< wall time of the run (search and final evaluation)
-  double search_seconds = 0.0; ///< wall time of sampling, collision checks and ranking
-  std::optional<double> candidates_per_second;  ///< candidates / search_seconds
-  std::optional<double> evaluated_per_second;   ///< collision_free / search_seconds
-  std::optional<double> collision_free_rate;    ///< collision_free / candidates
-  std::optional<double> force_closure_rate;     ///< force_closure / candidates
-  std::optional<double> first_force_closure_seconds;  ///< wall time; nullopt when none
+  int kept = 0;                 ///< grasps kept (at most params.top)
+  double seconds = 0.0;         ///< wall time of the run (search and final evaluation)
+  double search_seconds = 0.0;  ///< wall time of sampling, collision checks and ranking
+  std::optional<double> candidates_per_second;                 ///< candidates / search_seconds
+  std::optional<double> evaluated_per_second;                  ///< collision_free / search_seconds
+  std::optional<double> collision_free_rate;                   ///< collision_free / candidates
+  std::optional<double> force_closure_rate;                    ///< force_closure / candidates
+  std::optional<double> first_force_closure_seconds;           ///< wall time; nullopt when none
   std::array<std::optional<double>, kNumBenchMetrics> best{};  ///< max over the kept grasps
   std::array<std::optional<double>, kNumBenchMetrics> mean{};  ///< mean over the kept grasps
-  std::optional<double> diversity;  ///< MeanPairwiseDistance of the kept poses (m)
+  std::optional<double> diversity;             ///< MeanPairwiseDistance of the kept poses (m)
   std::array<std::optional<double>, 3> tau{};  ///< per kBenchMetricPairs
   std::vector<double> scores;                  ///< the kept grasps' ranking scores, by rank
 };

@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
   CLI::App* plan = grasp::apps::AddPlanCommand(app, &plan_options);
   grasp::apps::BenchOptions bench_options;
   CLI::App* bench = grasp::apps::AddBenchCommand(app, &bench_options);
-  for (int i = 0; i < argc; ++i) bench_options.command_line += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    bench_options.command_line += (i ? " " : "") + std::string(argv[i]);
+  }
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';

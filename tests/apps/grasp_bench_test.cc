@@ -27,7 +27,7 @@ struct TinyBench {
 
 TinyBench WriteTinyBench(const Scratch& scratch) {
   TinyBench b;
-  b.jaw = scratch.Write("jaw.yaml", "gripper: panda\nsamples: 30\ntop: 5\nseed: 4\n");
+  b.jaw = scratch.Write("jaw.yaml", "gripper: panda\nsamples: 30\ntop: 5\nseed: 4\nthreads: 1\n");
   b.hand = scratch.Write("hand.yaml",
                          "gripper: hand3\nsampler: multi_finger\nsamples: 30\ntop: 5\n"
                          "score: epsilon\n");
@@ -63,11 +63,10 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
           "[apps][bench]") {
   Scratch scratch;
   const TinyBench b = WriteTinyBench(scratch);
-  const Run run = RunGrasp(scratch, "bench --objects " + Quote(b.list) + " " + Configs(b) +
-                                        " --threads 2 --quiet --json " +
-                                        Quote(scratch.out("b.json")) + " --csv " +
-                                        Quote(scratch.out("b.csv")) + " --html " +
-                                        Quote(scratch.out("b.html")));
+  const Run run = RunGrasp(
+      scratch, "bench --objects " + Quote(b.list) + " " + Configs(b) +
+                   " --threads 2 --quiet --json " + Quote(scratch.out("b.json")) + " --csv " +
+                   Quote(scratch.out("b.csv")) + " --html " + Quote(scratch.out("b.html")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   const json doc = json::parse(ReadFile(scratch.out("b.json")));
@@ -81,7 +80,7 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
   REQUIRE(doc["configs"].size() == 2);
   CHECK(doc["configs"][0]["name"] == "jaw");
   CHECK(doc["configs"][0]["params"]["samples"] == 30);
-  CHECK(doc["configs"][0]["params"]["threads"] == 2);
+  CHECK(doc["configs"][0]["params"]["threads"] == 2);  // --threads wins over the config
   CHECK(doc["configs"][1]["params"]["sampler"] == "multi_finger");
   REQUIRE(doc["results"].size() == 4);
   REQUIRE(doc["aggregates"].size() == 2);
@@ -108,9 +107,9 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
 
     // grasp plan with the same config gives the same counts and scores
     const std::string plan_out = scratch.root("plan.json");
-    const Run plan = RunGrasp(scratch, "plan --mesh " + Quote(r["mesh"].get<std::string>()) +
-                                           " --config " + Quote(configs[i / 2]) +
-                                           " --quiet --out " + Quote(plan_out));
+    const Run plan =
+        RunGrasp(scratch, "plan --mesh " + Quote(r["mesh"].get<std::string>()) + " --config " +
+                              Quote(configs[i / 2]) + " --quiet --out " + Quote(plan_out));
     REQUIRE(plan.code == 0);
     const json p = json::parse(ReadFile(plan_out));
     CHECK(run0["seed"] == p["params"]["seed"]);
@@ -122,7 +121,8 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
     double best_radius = -1, best_epsilon = -1;
     for (std::size_t g = 0; g < p["grasps"].size(); ++g) {
       CHECK(run0["scores"][g] == p["grasps"][g]["score"]);
-      best_radius = std::max(best_radius, p["grasps"][g]["metrics"]["min_radius_exact"].get<double>());
+      best_radius =
+          std::max(best_radius, p["grasps"][g]["metrics"]["min_radius_exact"].get<double>());
       best_epsilon = std::max(best_epsilon, p["grasps"][g]["metrics"]["epsilon"].get<double>());
     }
     if (!p["grasps"].empty()) {
@@ -152,8 +152,8 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
     std::getline(fields, kind, ',');
     kinds.push_back(kind);
   }
-  CHECK(kinds == std::vector<std::string>{"object", "object", "aggregate", "object", "object",
-                                          "aggregate"});
+  CHECK(kinds ==
+        std::vector<std::string>{"object", "object", "aggregate", "object", "object", "aggregate"});
 
   // the page: self-contained, a chart per statistic and the scatter, ready flag
   const std::string html = ReadFile(scratch.out("b.html"));
@@ -176,9 +176,9 @@ TEST_CASE("grasp bench: repeats use seed, seed+1, ... and give a standard deviat
   Scratch scratch;
   const TinyBench b = WriteTinyBench(scratch);
   const std::string list = scratch.Write("can.txt", grasp::testing::SourceFile("data/can.obj"));
-  const Run ok = RunGrasp(scratch, "bench --objects " + Quote(list) + " --config " +
-                                       Quote(b.jaw) + " --repeats 2 --quiet --json " +
-                                       Quote(scratch.out("r.json")));
+  const Run ok =
+      RunGrasp(scratch, "bench --objects " + Quote(list) + " --config " + Quote(b.jaw) +
+                            " --repeats 2 --quiet --json " + Quote(scratch.out("r.json")));
   INFO("stderr: " << ok.err);
   REQUIRE(ok.code == 0);
   const json doc = json::parse(ReadFile(scratch.out("r.json")));
@@ -194,18 +194,17 @@ TEST_CASE("grasp bench: repeats use seed, seed+1, ... and give a standard deviat
   CHECK(ok.out.find("±") != std::string::npos);
 }
 
-TEST_CASE("grasp bench: a mesh that fails to load is reported, the others run",
-          "[apps][bench]") {
+TEST_CASE("grasp bench: a mesh that fails to load is reported, the others run", "[apps][bench]") {
   Scratch scratch;
   const TinyBench b = WriteTinyBench(scratch);
   fs::create_directories(scratch.in("objects/sub"));
   fs::copy_file(grasp::testing::SourceFile("data/can.obj"), scratch.in("objects/sub/can.obj"));
   scratch.Write("objects/broken.obj", "this is not a mesh\n");
   scratch.Write("objects/ignored.txt", "not a mesh extension\n");
-  const Run run = RunGrasp(scratch, "bench --objects " + Quote(scratch.in("objects")) +
-                                        " --ext obj --config " + Quote(b.jaw) + " --json " +
-                                        Quote(scratch.out("f.json")) + " --csv " +
-                                        Quote(scratch.out("f.csv")));
+  const Run run =
+      RunGrasp(scratch, "bench --objects " + Quote(scratch.in("objects")) + " --ext obj --config " +
+                            Quote(b.jaw) + " --json " + Quote(scratch.out("f.json")) + " --csv " +
+                            Quote(scratch.out("f.csv")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   const json doc = json::parse(ReadFile(scratch.out("f.json")));
