@@ -162,7 +162,7 @@ void Run(DbBuildOptions& o, int* exit_code) {
       BuildDirections(settings.evaluator.directions, "--directions");
   const Shard shard = ParseShard(o.shard);
   if (o.jobs < 1) throw InputError("--jobs " + std::to_string(o.jobs) + ": must be at least 1");
-  const std::vector<MeshEntry> meshes = ListMeshes(o.meshes, ParseExtensions(o.ext, "--ext"));
+  const std::vector<MeshEntry> meshes = ListMeshes(o.meshes, ParseExtensions(o.ext, "--ext"), "--meshes");
   const fs::path db_dir = fs::absolute(o.db).parent_path();
   std::error_code ec;
   if (!fs::is_directory(db_dir, ec)) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "apps/db_command.h"
+#include "apps/bench_command.h"
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
@@ -48,6 +49,11 @@ int main(int argc, char** argv) {
   CLI::App* plan = grasp::apps::AddPlanCommand(app, &plan_options);
   grasp::apps::DbOptions db_options;
   CLI::App* db = grasp::apps::AddDbCommand(app, &db_options);
+  grasp::apps::BenchOptions bench_options;
+  CLI::App* bench = grasp::apps::AddBenchCommand(app, &bench_options);
+  for (int i = 0; i < argc; ++i) {
+    bench_options.command_line += (i ? " " : "") + std::string(argv[i]);
+  }
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -68,5 +74,6 @@ int main(int argc, char** argv) {
   if (eval->parsed()) return grasp::apps::RunEval(eval_options);
   if (plan->parsed()) return grasp::apps::RunPlan(plan_options);
   if (db->parsed()) return grasp::apps::RunDb(db_options);
+  if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   return 2;
 }

@@ -37,6 +37,13 @@ std::string NameOf(const fs::path& file, const fs::path& base) {
   return relative.generic_string();
 }
 
+/// True for a file whose extension is one of `extensions`.
+bool IsMeshFile(const fs::path& file, const std::vector<std::string>& extensions) {
+  std::string ext = Lower(file.extension().string());
+  if (!ext.empty()) ext.erase(0, 1);
+  return std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
+}
+
 }  // namespace
 
 std::vector<std::string> ParseExtensions(const std::string& text, const std::string& option) {
@@ -54,27 +61,30 @@ std::vector<std::string> ParseExtensions(const std::string& text, const std::str
 }
 
 std::vector<MeshEntry> ListMeshes(const std::string& source,
-                                  const std::vector<std::string>& extensions) {
+                                  const std::vector<std::string>& extensions,
+                                  const std::string& option) {
+  const std::string where = option + " '" + source + "'";
   std::error_code ec;
-  if (!fs::exists(source, ec)) throw InputError("'" + source + "': no such file or directory");
+  if (!fs::exists(source, ec)) throw InputError(where + ": no such file or directory");
   std::vector<MeshEntry> out;
   if (fs::is_directory(source, ec)) {
     const fs::path base = fs::absolute(source).lexically_normal();
     fs::recursive_directory_iterator it(base, fs::directory_options::skip_permission_denied, ec);
-    if (ec) throw InputError("'" + source + "': cannot list (" + ec.message() + ")");
+    if (ec) throw InputError(where + ": cannot list (" + ec.message() + ")");
     for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
-      if (ec) throw InputError("'" + source + "': cannot list (" + ec.message() + ")");
-      if (!it->is_regular_file(ec)) continue;
-      std::string ext = Lower(it->path().extension().string());
-      if (!ext.empty()) ext.erase(0, 1);
-      if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) continue;
+      if (ec) throw InputError(where + ": cannot list (" + ec.message() + ")");
+      if (!it->is_regular_file(ec) || !IsMeshFile(it->path(), extensions)) continue;
       out.push_back({NameOf(it->path(), base), it->path().string()});
     }
     std::sort(out.begin(), out.end(),
               [](const MeshEntry& a, const MeshEntry& b) { return a.path < b.path; });
+  } else if (IsMeshFile(source, extensions)) {
+    // one mesh, named by its stem
+    const fs::path file = fs::absolute(source).lexically_normal();
+    out.push_back({file.stem().string(), file.string()});
   } else {
     std::ifstream in(source);
-    if (!in) throw InputError("list file '" + source + "': cannot read");
+    if (!in) throw InputError(where + ": cannot read the list file");
     const fs::path base = fs::absolute(source).parent_path().lexically_normal();
     std::string line;
     int number = 0;
@@ -86,7 +96,7 @@ std::vector<MeshEntry> ListMeshes(const std::string& source,
       if (file.is_relative()) file = base / file;
       file = file.lexically_normal();
       if (!fs::is_regular_file(file, ec)) {
-        throw InputError("list file '" + source + "' line " + std::to_string(number) + ": '" +
+        throw InputError(where + " line " + std::to_string(number) + ": '" +
                          line + "' is not a file");
       }
       out.push_back({NameOf(file, base), file.string()});
@@ -95,12 +105,12 @@ std::vector<MeshEntry> ListMeshes(const std::string& source,
   if (out.empty()) {
     std::string list;
     for (const std::string& e : extensions) list += (list.empty() ? "." : ", .") + e;
-    throw InputError("'" + source + "': no mesh file found (extensions " + list + ")");
+    throw InputError(where + ": no mesh file found (extensions " + list + ")");
   }
   std::set<std::string> names;
   for (const MeshEntry& e : out) {
     if (!names.insert(e.name).second) {
-      throw InputError("'" + source + "': two meshes are named '" + e.name +
+      throw InputError(where + ": two meshes are named '" + e.name +
                        "' (e.g. box.obj and box.stl): keep one or use a list file");
     }
   }

@@ -16,13 +16,16 @@ struct MeshEntry {
   std::string path;  ///< absolute path of the file
 };
 
-/// The meshes under `source`: if it is a directory, every regular file below it whose
-/// extension (case-insensitive, without the dot) is in `extensions`, sorted by name; otherwise
-/// a list file with one mesh path per line (relative to the list file's directory; blank lines
-/// and lines starting with '#' are skipped), in the file's order.
-/// @throws InputError naming `source` if it does not exist, a listed file is missing, a name
-///         appears twice, or no mesh is found.
-std::vector<MeshEntry> ListMeshes(const std::string& source, const std::vector<std::string>& extensions);
+/// The meshes of `source`: if it is a directory, every regular file below it whose extension
+/// (case-insensitive, without the dot) is in `extensions`, sorted by path; if it is a file with
+/// one of those extensions, that mesh, named by its stem; otherwise a list file with one mesh
+/// path per line (relative to the list file's directory; blank lines and lines starting with
+/// '#' are skipped), in the file's order.
+/// @throws InputError naming `option` and `source` if it does not exist, a listed file is
+///         missing, a name appears twice, or no mesh is found.
+std::vector<MeshEntry> ListMeshes(const std::string& source,
+                                  const std::vector<std::string>& extensions,
+                                  const std::string& option);
 
 /// Parses "obj,stl" into lower-case extensions without dots.
 /// @throws InputError naming `option` for an empty list or item.

@@ -61,6 +61,8 @@ grasp_add_suite(database_tests
 
 grasp_add_suite(apps_tests
   SOURCES
+    apps/bench_stats_test.cc
+    apps/grasp_bench_test.cc
     apps/grasp_db_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
