@@ -11,6 +11,9 @@ add_library(grasp_apps STATIC
   plan_options.cc
   plan_output.cc
   ply_writer.cc
+  report.cc
+  report_assets.cc
+  report_command.cc
   staged_outputs.cc
 )
 add_library(grasp::apps ALIAS grasp_apps)

@@ -28,9 +28,11 @@ constexpr double kDefaultSpan = 0.2;
 
 const std::vector<std::string> kJawKeys = {"name",          "type",       "max_opening",
                                            "pad_width",     "pad_height", "finger_thickness",
-                                           "finger_length", "palm_size",  "meshes"};
+                                           "finger_length", "palm_size",  "meshes",
+                                           "grip_force"};
 const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_radius", "link_radius",
-                                            "palm_size", "palm_offset", "fingers"};
+                                            "palm_size", "palm_offset", "fingers",
+                                            "grip_force"};
 const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
 const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
 const std::vector<std::string> kGeneratedKeys = {"count", "span"};
@@ -369,6 +371,7 @@ planner::Gripper ParseGripperYaml(const std::string& text, const std::string& so
   const std::string name = ReadString(map.Get("name"), map.KeyOf("name"));
 
   // the parameters of that kind
+  ReadOptional(map, "grip_force", &gripper.grip_force);
   try {
     if (jaw) {
       gripper.jaw.name = name;
@@ -411,6 +414,7 @@ std::string GripperToYaml(const planner::Gripper& gripper) {
   std::ostringstream out;
   out << "name: " << YamlString(gripper.name()) << "\n";
   out << "type: " << planner::ToString(gripper.kind) << "\n";
+  out << "grip_force: " << FormatNumber(gripper.grip_force) << "\n";
   if (gripper.kind == planner::GripperKind::kParallelJaw) {
     // jaw sizes, then the collision meshes
     const planner::ParallelJawParams& jaw = gripper.jaw;

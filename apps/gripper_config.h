@@ -6,6 +6,7 @@
 /// @code{.yaml}
 /// name: panda                 # required
 /// type: parallel_jaw          # parallel_jaw | multi_finger (required)
+/// grip_force: 70              # optional: total grip normal force, N, >= 0 (0 = not configured)
 /// # parallel_jaw keys (all optional, default = planner::ParallelJawParams defaults):
 /// max_opening: 0.08
 /// pad_width: 0.018

@@ -9,6 +9,7 @@
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
+#include "apps/report_command.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
   CLI::App* eval = grasp::apps::AddEvalCommand(app, &eval_options);
   grasp::apps::PlanCommandOptions plan_options;
   CLI::App* plan = grasp::apps::AddPlanCommand(app, &plan_options);
+  grasp::apps::ReportCommandOptions report_options;
+  CLI::App* report = grasp::apps::AddReportCommand(app, &report_options);
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -64,5 +67,6 @@ int main(int argc, char** argv) {
   }
   if (eval->parsed()) return grasp::apps::RunEval(eval_options);
   if (plan->parsed()) return grasp::apps::RunPlan(plan_options);
+  if (report->parsed()) return grasp::apps::RunReport(report_options);
   return 2;
 }

@@ -118,6 +118,9 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
     gripper["type"] = planner::ToString(settings.gripper.kind);
     gripper["source"] = o.plan.gripper;
     gripper["max_span"] = planner::MaxSpan(settings.gripper);
+    // N; null when not configured
+    gripper["grip_force"] =
+        settings.gripper.grip_force > 0.0 ? Json(settings.gripper.grip_force) : Json(nullptr);
     gripper["yaml"] = GripperToYaml(settings.gripper);
     doc["gripper"] = gripper;
     Json params = PlanParamsToJson(o.plan, settings);

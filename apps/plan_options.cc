@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "apps/command_runner.h"
@@ -35,6 +36,88 @@ std::string NodeText(const YAML::Node& node, const std::string& where) {
   }
   throw InputError(where + ": expected a value or a list of values");
 }
+
+/// Reads the keys of a `params` block, keeping the value already there when a key is absent.
+class ParamsReader {
+ public:
+  ParamsReader(const Json& params, const std::string& where) : params_(params), where_(where) {
+    if (!params.is_object()) throw InputError(where + ": expected an object");
+  }
+
+  void Read(const char* key, std::string* value) const {
+    if (const Json* j = Find(key)) {
+      if (!j->is_string()) Fail(key, "a string");
+      *value = j->get<std::string>();
+    }
+  }
+  void Read(const char* key, int* value) const {
+    if (const Json* j = Find(key)) {
+      if (!j->is_number_integer()) Fail(key, "an integer");
+      *value = j->get<int>();
+    }
+  }
+  void Read(const char* key, std::uint64_t* value) const {
+    if (const Json* j = Find(key)) {
+      if (!j->is_number_unsigned()) Fail(key, "an integer >= 0");
+      *value = j->get<std::uint64_t>();
+    }
+  }
+  /// A number, or "inf" when `infinite` allows it.
+  void Read(const char* key, double* value, bool infinite = false) const {
+    if (const Json* j = Find(key)) {
+      if (infinite && j->is_string() && j->get<std::string>() == "inf") {
+        *value = std::numeric_limits<double>::infinity();
+      } else if (j->is_number()) {
+        *value = j->get<double>();
+      } else {
+        Fail(key, infinite ? "a number or \"inf\"" : "a number");
+      }
+    }
+  }
+  /// A number or "inf" as option text.
+  void ReadText(const char* key, std::string* text) const {
+    if (const Json* j = Find(key)) {
+      if (j->is_string() && j->get<std::string>() == "inf") {
+        *text = "inf";
+      } else if (j->is_number()) {
+        *text = FormatNumber(j->get<double>());
+      } else {
+        Fail(key, "a number or \"inf\"");
+      }
+    }
+  }
+  /// A list of `count` numbers as "a,b,c" ("" for null when `nullable`).
+  void ReadList(const char* key, std::size_t count, std::string* text, bool nullable = false) const {
+    const Json* j = Find(key);
+    if (j == nullptr) return;
+    if (nullable && j->is_null()) {
+      *text = "";
+      return;
+    }
+    if (!j->is_array() || j->size() != count) {
+      Fail(key, "a list of " + std::to_string(count) + " numbers" + (nullable ? " or null" : ""));
+    }
+    std::string joined;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!(*j)[i].is_number()) Fail(key, "a list of " + std::to_string(count) + " numbers");
+      joined += (i ? "," : "") + FormatNumber((*j)[i].get<double>());
+    }
+    *text = joined;
+  }
+
+ private:
+  const Json* Find(const char* key) const {
+    const auto it = params_.find(key);
+    return it == params_.end() ? nullptr : &*it;
+  }
+  [[noreturn]] void Fail(const char* key, const std::string& expected) const {
+    throw InputError(where_ + "." + key + ": expected " + expected + ", got " +
+                     OneLine(params_.at(key).dump()));
+  }
+
+  const Json& params_;
+  std::string where_;
+};
 
 }  // namespace
 
@@ -304,6 +387,46 @@ Json PlanParamsToJson(const PlanOptions& o, const PlanSettings& s) {
   params["set_contacts"] = p.contact_set.contacts;
   params["config"] = o.config.empty() ? Json(nullptr) : Json(o.config);
   return params;
+}
+
+PlanOptions PlanOptionsFromParams(const Json& params, const std::string& where) {
+  const ParamsReader r(params, where);
+  PlanOptions o;
+  r.Read("gripper", &o.gripper);
+  r.Read("sampler", &o.sampler);
+  r.Read("samples", &o.samples);
+  r.Read("top", &o.top);
+  r.Read("score", &o.score);
+  r.Read("seed", &o.seed);
+  r.Read("threads", &o.threads);
+
+  // the evaluator's options
+  EvaluatorOptions& e = o.evaluator;
+  r.Read("mu", &e.mu);
+  r.Read("edges", &e.edges);
+  r.ReadText("mu_disturbance", &e.mu_disturbance);
+  r.ReadList("gravity", 3, &e.gravity);
+  r.ReadList("offset_wrench", 6, &e.offset_wrench);
+  r.Read("directions", &e.directions);
+  r.Read("task_region", &e.task_region);
+  r.Read("algorithm", &e.algorithm);
+  r.Read("buckets", &e.buckets);
+
+  // the planner's
+  r.ReadList("table", 4, &o.table, /*nullable=*/true);
+  r.Read("approach_angles", &o.approach_angles);
+  r.Read("opening_margin", &o.opening_margin, /*infinite=*/true);
+  r.Read("pad_rays", &o.pad_rays);
+  r.Read("pad_contacts", &o.pad_contacts);
+  r.Read("pad_tolerance", &o.pad_tolerance);
+  r.Read("clearance", &o.clearance);
+  r.Read("standoff", &o.standoff);
+  r.Read("approach_step", &o.approach_step);
+  r.Read("duplicate_distance", &o.duplicate_distance);
+  r.Read("rotation_weight", &o.rotation_weight);
+  r.Read("set_contacts", &o.set_contacts);
+  if (params.contains("config") && !params["config"].is_null()) r.Read("config", &o.config);
+  return o;
 }
 
 }  // namespace grasp::apps

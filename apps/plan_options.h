@@ -68,4 +68,13 @@ PlanSettings ResolvePlanOptions(const PlanOptions& options);
 /// The `params` block of a plan: every value the run used (enough to reproduce it).
 Json PlanParamsToJson(const PlanOptions& options, const PlanSettings& settings);
 
+/// The options that give a `params` block back (the inverse of PlanParamsToJson): numbers and
+/// lists as the text the options read, "inf" where the block says so. A missing key keeps the
+/// PlanOptions default; the derived keys (total_offset_wrench, torque_origin, pose_symmetry)
+/// and the plan command's mesh and out are ignored; `config` is kept as a name only (its values
+/// are already in the block). `where` names the block in messages (e.g. "plan 'x.json':
+/// params").
+/// @throws InputError naming `where` and the key for a value of the wrong type.
+PlanOptions PlanOptionsFromParams(const Json& params, const std::string& where = "params");
+
 }  // namespace grasp::apps

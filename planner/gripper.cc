@@ -156,6 +156,8 @@ Gripper MakePandaHand() {
   // the back of hand.stl (z = -0.0259, behind the flange plane z = 0) to the front face
   // z = 0.0584; the finger guides at |y| > 0.089 are left out
   jaw.palm_size = Eigen::Vector3d(0.063, 0.204, 0.0843);
+  // Franka's documented continuous grip force
+  gripper.grip_force = 70.0;
   return gripper;
 }
 
@@ -215,6 +217,10 @@ Gripper MakeBuiltinGripper(const std::string& name) {
 
 void ValidateGripper(const Gripper& gripper) {
   if (gripper.name().empty()) Fail("", "name must not be empty");
+  if (!(std::isfinite(gripper.grip_force) && gripper.grip_force >= 0.0)) {
+    Fail(gripper.name(),
+         "grip_force must be a finite number >= 0 (got " + Num(gripper.grip_force) + ")");
+  }
   if (gripper.kind == GripperKind::kParallelJaw) {
     ValidateJaw(gripper.jaw);
   } else {

@@ -87,6 +87,9 @@ struct Gripper {
   GripperKind kind = GripperKind::kParallelJaw;
   ParallelJawParams jaw;
   MultiFingerParams hand;
+  /// N, the total grip normal force the gripper applies: the unit of the evaluator's radii
+  /// (newtons = radius x grip_force). 0 = not configured.
+  double grip_force = 0.0;
 
   const std::string& name() const {
     return kind == GripperKind::kParallelJaw ? jaw.name : hand.name;
@@ -100,7 +103,7 @@ Gripper MakeGenericJaw();
 /// meshes: 80 mm maximum opening, 18 mm wide and 17.4 mm high pads whose centres (the TCP) are
 /// 103.4 mm in front of the flange, 53.7 mm long and 15 mm thick fingers, a 63 x 204 x 84.3 mm
 /// palm (x_G, y_G, z_G) from the back of the hand (25.9 mm behind the flange) to the finger
-/// roots.
+/// roots. Grip force 70 N (Franka's documented continuous force).
 Gripper MakePandaHand();
 
 /// A hand with `fingers` (3 to 5) fingertips evenly spaced about z_G, open at radius
@@ -128,7 +131,8 @@ Gripper MakeBuiltinGripper(const std::string& name);
 /// Checks a gripper: a non-empty name, positive finite sizes (and palm_offset), a finger at
 /// least as long as its pad (finger_length >= pad_height), 3 to 5 fingers, finite fingertip
 /// and root positions, fingertips that move (|open - closed| > 1e-9 m), non-empty collision
-/// meshes with finite vertices, valid triangle indices, a finite pose and scale.
+/// meshes with finite vertices, valid triangle indices, a finite pose and scale, and a finite
+/// grip_force >= 0.
 /// @throws std::invalid_argument naming the gripper and the field.
 void ValidateGripper(const Gripper& gripper);
 

@@ -61,6 +61,7 @@ grasp_add_suite(apps_tests
     apps/help_formatter_test.cc
     apps/json_io_test.cc
     apps/option_parsing_test.cc
+    apps/plan_options_test.cc
     apps/ply_writer_test.cc
     apps/staged_outputs_test.cc
   LIBS grasp::apps)

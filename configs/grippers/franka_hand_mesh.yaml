@@ -7,6 +7,7 @@
 # finger is the same mesh turned by pi about z.
 name: franka_hand_mesh
 type: parallel_jaw
+grip_force: 70
 max_opening: 0.08
 pad_width: 0.018
 pad_height: 0.0174

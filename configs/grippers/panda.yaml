@@ -2,6 +2,7 @@
 # collision meshes (see planner/gripper.cc for the measured bounds).
 name: panda
 type: parallel_jaw
+grip_force: 70           # N, Franka's documented continuous grip force
 max_opening: 0.08        # 2 x 0.04 m finger joint travel
 pad_width: 0.018
 pad_height: 0.0174       # pad centre = TCP, 103.4 mm in front of the flange

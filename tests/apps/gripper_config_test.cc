@@ -29,6 +29,7 @@ void CheckSameGripper(const planner::Gripper& a, const planner::Gripper& b,
                       bool exact_poses = true) {
   REQUIRE(a.kind == b.kind);
   CHECK(a.name() == b.name());
+  CHECK(a.grip_force == b.grip_force);
   if (a.kind == planner::GripperKind::kParallelJaw) {
     const planner::ParallelJawParams &x = a.jaw, &y = b.jaw;
     CHECK(x.name == y.name);
@@ -434,6 +435,32 @@ TEST_CASE("gripper config: franka_hand_mesh.yaml holds the Franka collision mesh
     CHECK(std::abs(finger->col(2).minCoeff() -
                    (0.5 * gripper.jaw.pad_height - gripper.jaw.finger_length)) < kMeshTol);
   }
+}
+
+TEST_CASE("gripper config: grip_force reads, defaults to 0 and round-trips") {
+  CHECK(ParseGripperYaml(kJawHead, "g.yaml", "").grip_force == 0.0);
+  const planner::Gripper jaw =
+      ParseGripperYaml(std::string(kJawHead) + "grip_force: 42.5\n", "g.yaml", "");
+  CHECK(jaw.grip_force == 42.5);
+  CHECK(ParseGripperYaml(GripperToYaml(jaw), "again.yaml", "").grip_force == 42.5);
+  const planner::Gripper hand = ParseGripperYaml(
+      std::string(kHandHead) + "grip_force: 10\nfingers: {count: 3}\n", "h.yaml", "");
+  CHECK(hand.grip_force == 10.0);
+  CHECK(ParseGripperYaml(GripperToYaml(hand), "again.yaml", "").grip_force == 10.0);
+  // the Panda's built-in and file agree on Franka's 70 N
+  CHECK(planner::MakePandaHand().grip_force == 70.0);
+  CHECK(LoadGripper(grasp::testing::SourceFile("configs/grippers/panda.yaml")).grip_force == 70.0);
+}
+
+TEST_CASE("gripper config: bad grip_force values are rejected") {
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: -1\n"),
+               {"bad.yaml", "grip_force", ">= 0", "(got -1)"});
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: .inf\n"),
+               {"bad.yaml", "grip_force", "finite"});
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: strong\n"),
+               {"bad.yaml", "grip_force", "number", "'strong'"});
+  CheckMessage(YamlError(std::string(kHandHead) + "grip_force: [1]\nfingers: {count: 3}\n"),
+               {"bad.yaml", "grip_force", "number"});
 }
 
 }  // namespace

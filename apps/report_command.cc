@@ -1,0 +1,78 @@
+#include "apps/report_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/command_runner.h"
+#include "apps/option_parsing.h"
+
+namespace grasp::apps {
+namespace {
+
+constexpr const char* kCommand = "grasp report";
+
+void Run(ReportCommandOptions& o) {
+  if (o.out.empty()) throw InputError("--out: the directory name is empty");
+  const Json plan = ReadPlanDocument(o.plan);
+  WriteReport({plan}, o.out, o.report);
+  if (!o.quiet) std::cout << "wrote " << o.out << "/index.html and 1 object page" << std::endl;
+}
+
+}  // namespace
+
+Json ReadPlanDocument(const std::string& path) {
+  CheckInputFile(path, "plan file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("plan file '" + path + "' cannot be opened");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError("plan file '" + path + "' cannot be read");
+  Json doc;
+  try {
+    doc = Json::parse(text.str());
+  } catch (const Json::parse_error& e) {
+    throw InputError("plan file '" + path + "' is not valid JSON: " + e.what());
+  }
+  if (!doc.is_object()) {
+    throw InputError("plan file '" + path + "' must hold a JSON object (a grasp plan document)");
+  }
+  return doc;
+}
+
+CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "Write self-contained HTML pages (no external files or network) for a plan: an index of "
+      "the objects and one page per object with its mesh and top grasps in 3-D (drag to "
+      "rotate) and front, side and top views, the best grasp's disturbance-force surface S "
+      "(cross-sections and 3-D) and worst-case disturbance, score histograms and a table.");
+  report->add_option("--plan", o->plan, "A plan document written by 'grasp plan --out FILE.json'.")
+      ->type_name("FILE.json")
+      ->required();
+  report->add_option("--out", o->out,
+                     "Output directory: DIR/index.html and DIR/<object>.html. It must be new, "
+                     "empty or an earlier report (which is replaced).")
+      ->type_name("DIR")
+      ->required();
+  report->add_option("--top", o->report.top,
+                     "Grasps drawn and tabulated per object, best first, >= 1. Default 10.")
+      ->type_name("K");
+  report->add_flag("--quiet", o->quiet, "No summary line.");
+  report->footer(
+      "The object mesh is read from the plan's object.mesh.path (relative to the working "
+      "directory); the best grasp is evaluated again with the plan's params.\n"
+      "The pages are written to a temporary directory and renamed into place only when the run "
+      "succeeded.\n"
+      "Exit codes: 0 success, 2 bad input or option, 1 internal error.\n"
+      "Example: grasp report --plan can_grasps.json --out can_report");
+  return report;
+}
+
+int RunReport(ReportCommandOptions& options) {
+  return RunCommand(
+      kCommand, options.quiet, [&](std::vector<std::string>*) { Run(options); },
+      "a smaller mesh?");
+}
+
+}  // namespace grasp::apps
