@@ -57,12 +57,14 @@ grasp_add_suite(apps_tests
   SOURCES
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
+    apps/grasp_report_test.cc
     apps/gripper_config_test.cc
     apps/help_formatter_test.cc
     apps/json_io_test.cc
     apps/option_parsing_test.cc
     apps/plan_options_test.cc
     apps/ply_writer_test.cc
+    apps/report_test.cc
     apps/staged_outputs_test.cc
   LIBS grasp::apps)
 add_dependencies(apps_tests grasp)

@@ -1,0 +1,285 @@
+// End-to-end tests of `grasp report`: the real binary on a plan of the can and on bad inputs,
+// and the pages in headless Chromium (tests/report/browser_check.py).
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/cli_runner.h"
+#include "test_common.h"
+
+namespace fs = std::filesystem;
+using grasp::apps::testing::Quote;
+using grasp::apps::testing::ReadFile;
+using grasp::apps::testing::Run;
+using grasp::apps::testing::RunGrasp;
+using grasp::apps::testing::Scratch;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kChromium = "/usr/bin/chromium";
+constexpr const char* kChromedriver = "/usr/bin/chromedriver";
+
+/// Plans on `mesh` (small and quick) into in/NAME and returns its path.
+std::string Plan(const Scratch& scratch, const std::string& name, const std::string& mesh,
+                 const std::string& size = "--samples 60 --top 6") {
+  const std::string path = scratch.in(name);
+  const Run run =
+      RunGrasp(scratch, "plan --mesh " + Quote(mesh) + " " + size + " --quiet --out " + Quote(path));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  return path;
+}
+
+std::string CanPlan(const Scratch& scratch) {
+  return Plan(scratch, "can.json", grasp::testing::SourceFile("data/can.obj"));
+}
+
+/// Checks a bad input: exit code 2, one error line naming `expected`, nothing in out/.
+void CheckRejected(const Scratch& scratch, const std::string& args, const std::string& expected) {
+  const Run run = RunGrasp(scratch, "report " + args);
+  INFO("args: " << args << "\nstderr: " << run.err);
+  CHECK(run.code == 2);
+  const std::vector<std::string> lines = run.ErrLines();
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind("grasp report: error: ", 0) == 0);
+  CHECK(lines[0].find(expected) != std::string::npos);
+  CHECK(scratch.OutFiles().empty());
+}
+
+/// What browser_check.py printed for each page, by page path.
+struct BrowserRun {
+  int code = -1;
+  std::string skipped;  ///< the SKIPPED line, if any
+  std::map<std::string, json> pages;
+};
+
+BrowserRun CheckInBrowser(const Scratch& scratch, const std::vector<std::string>& pages,
+                          const std::string& extra = "") {
+  std::string command = "python3 " +
+                        Quote(grasp::testing::SourceFile("tests/report/browser_check.py")) + " " +
+                        extra;
+  for (const std::string& page : pages) command += " " + Quote(page);
+  const std::string out = scratch.root("browser.txt");
+  command += " > " + Quote(out) + " 2> " + Quote(scratch.root("browser_err.txt"));
+  const int status = std::system(command.c_str());
+  BrowserRun run;
+  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::istringstream lines(ReadFile(out));
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind("SKIPPED:", 0) == 0) {
+      run.skipped = line;
+    } else if (!line.empty()) {
+      const json page = json::parse(line);
+      run.pages[page["page"].get<std::string>()] = page;
+    }
+  }
+  INFO("stderr: " << ReadFile(scratch.root("browser_err.txt")));
+  CHECK((run.code == 0 || run.code == 1));
+  return run;
+}
+
+/// The elements the page recorded, by id (or by class and plane/metric).
+std::vector<json> ElementsOf(const json& page, const std::string& cls) {
+  std::vector<json> found;
+  for (const json& e : page["elements"]) {
+    if (e["class"].is_string() && e["class"] == cls) found.push_back(e);
+  }
+  return found;
+}
+
+json ElementById(const json& page, const std::string& id) {
+  for (const json& e : page["elements"]) {
+    if (e["id"].is_string() && e["id"] == id) return e;
+  }
+  return nullptr;
+}
+
+int IntOf(const json& element, const char* key) {
+  if (!element.is_object() || !element.contains(key)) return -1;
+  return std::stoi(element[key].get<std::string>());
+}
+
+bool BrowserInstalled() {
+  return fs::exists(kChromium) && fs::exists(kChromedriver) && std::system("python3 -c '' 2>/dev/null") == 0;
+}
+
+}  // namespace
+
+TEST_CASE("grasp report: a plan of the can gives an index and an object page",
+          "[apps][report]") {
+  Scratch scratch;
+  const std::string plan = CanPlan(scratch);
+  const Run run = RunGrasp(scratch, "report --plan " + Quote(plan) + " --out " +
+                                        Quote(scratch.out("report")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  CHECK(run.err.empty());
+  CHECK(run.out.find("wrote") != std::string::npos);
+  CHECK(fs::is_regular_file(scratch.out("report/index.html")));
+  CHECK(fs::is_regular_file(scratch.out("report/can.html")));
+  CHECK(scratch.OutFiles() == std::vector<std::string>{"report"});
+  const std::string index = ReadFile(scratch.out("report/index.html"));
+  CHECK(index.find("href=\"can.html\"") != std::string::npos);
+  // the Panda's grip force gives newtons
+  CHECK(ReadFile(scratch.out("report/can.html")).find(" N)") != std::string::npos);
+
+  // a second run replaces the report; --quiet prints nothing
+  const Run again = RunGrasp(scratch, "report --quiet --top 2 --plan " + Quote(plan) + " --out " +
+                                          Quote(scratch.out("report")));
+  CHECK(again.code == 0);
+  CHECK(again.out.empty());
+}
+
+TEST_CASE("grasp report: --help names the options", "[apps][report]") {
+  Scratch scratch;
+  const Run run = RunGrasp(scratch, "report --help");
+  CHECK(run.code == 0);
+  for (const char* option : {"--plan", "--out", "--top", "--quiet", "Exit codes"}) {
+    CHECK(run.out.find(option) != std::string::npos);
+  }
+  CHECK(RunGrasp(scratch, "--help").out.find("report") != std::string::npos);
+}
+
+TEST_CASE("grasp report: bad input is one line, exit code 2 and no output", "[apps][report]") {
+  Scratch scratch;
+  const std::string out = " --out " + Quote(scratch.out("report"));
+  CheckRejected(scratch, "--plan " + Quote(scratch.in("missing.json")) + out, "does not exist");
+  CheckRejected(scratch, "--plan " + Quote(scratch.Write("bad.json", "{\"object\": ")) + out,
+                "not valid JSON");
+  CheckRejected(scratch, "--plan " + Quote(scratch.Write("list.json", "[1, 2]")) + out,
+                "JSON object");
+
+  // a plan without grasps, and one whose mesh is gone
+  json doc = json::parse(ReadFile(CanPlan(scratch)));
+  json empty = doc;
+  empty["grasps"] = json::array();
+  CheckRejected(scratch, "--plan " + Quote(scratch.Write("empty.json", empty.dump())) + out,
+                "object 'can': the plan has no grasps");
+  json moved = doc;
+  moved["object"]["mesh"]["path"] = scratch.in("gone.obj");
+  CheckRejected(scratch, "--plan " + Quote(scratch.Write("moved.json", moved.dump())) + out,
+                "object 'can': cannot read mesh '" + scratch.in("gone.obj") + "'");
+
+  // unwritable --out: under a file, and an existing file
+  const std::string good = scratch.Write("good.json", doc.dump());
+  const std::string file = scratch.Write("file.txt", "x");
+  CheckRejected(scratch, "--plan " + Quote(good) + " --out " + Quote(file + "/report"),
+                "does not exist");
+  CheckRejected(scratch, "--plan " + Quote(good) + " --out " + Quote(file), "not a directory");
+  CheckRejected(scratch, "--plan " + Quote(good), "--out is required");
+  CheckRejected(scratch, "--plan " + Quote(good) + " --top 0" + out, "--top 0");
+}
+
+TEST_CASE("grasp report: the pages draw in headless Chromium without console errors",
+          "[apps][report][browser]") {
+  if (!BrowserInstalled()) {
+    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
+              << std::endl;
+    return;
+  }
+  Scratch scratch;
+  const std::string plan = CanPlan(scratch);
+  const json doc = json::parse(ReadFile(plan));
+  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --out " +
+                                        Quote(scratch.out("report")));
+  REQUIRE(run.code == 0);
+  const std::string index = scratch.out("report/index.html");
+  const std::string can = scratch.out("report/can.html");
+  const BrowserRun browser = CheckInBrowser(scratch, {index, can});
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 0);
+  REQUIRE(browser.pages.count(index) == 1);
+  REQUIRE(browser.pages.count(can) == 1);
+  for (const auto& [path, page] : browser.pages) {
+    INFO(page.dump());
+    CHECK(page["ready"] == true);
+    for (const json& entry : page["console"]) {
+      CHECK(entry["level"] != "SEVERE");
+      CHECK(entry["level"] != "WARNING");
+    }
+  }
+  CHECK(IntOf(ElementById(browser.pages.at(index), "objects"), "rows") == 1);
+
+  // what the object page drew
+  const json& page = browser.pages.at(can);
+  INFO(page.dump());
+  const int triangles = doc["object"]["mesh"]["triangles"];
+  const int grasps = static_cast<int>(doc["grasps"].size());
+  REQUIRE(grasps == 6);
+  for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
+    const json view = ElementById(page, id);
+    CHECK(IntOf(view, "triangles") == triangles);
+    CHECK(IntOf(view, "grasps") == grasps);
+    CHECK(IntOf(view, "contacts") == static_cast<int>(doc["grasps"][0]["contacts"].size()));
+    CHECK(IntOf(view, "worst") == 1);
+  }
+  const std::vector<json> sections = ElementsOf(page, "section");
+  REQUIRE(sections.size() == 3);
+  for (const json& section : sections) CHECK(IntOf(section, "points") == 360);
+  CHECK(IntOf(ElementById(page, "surface-3d"), "triangles") > 0);
+  const std::vector<json> histograms = ElementsOf(page, "histogram");
+  REQUIRE(histograms.size() == 3);
+  for (const json& histogram : histograms) CHECK(IntOf(histogram, "bars") > 0);
+  CHECK(IntOf(ElementById(page, "grasp-table"), "rows") == grasps);
+}
+
+TEST_CASE("grasp report: the browser check reports a page whose script throws",
+          "[apps][report][browser]") {
+  if (!BrowserInstalled()) {
+    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
+              << std::endl;
+    return;
+  }
+  Scratch scratch;
+  const std::string broken = scratch.Write(
+      "broken.html",
+      "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\">"
+      "<title>broken</title></head><body><canvas id=\"c\"></canvas><script>"
+      "null.draw(); document.body.dataset.ready = '1';</script></body></html>");
+  const BrowserRun browser = CheckInBrowser(scratch, {broken}, "--timeout 3");
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 1);
+  REQUIRE(browser.pages.count(broken) == 1);
+  const json& page = browser.pages.at(broken);
+  INFO(page.dump());
+  CHECK(page["ready"] == false);
+  bool severe = false;
+  for (const json& entry : page["console"]) {
+    severe = severe || (entry["level"] == "SEVERE" &&
+                        entry["message"].get<std::string>().find("TypeError") != std::string::npos);
+  }
+  CHECK(severe);
+}
+
+TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
+          "[apps][report][browser][shared]") {
+  GRASP_REQUIRE_SHARED(mesh, "meshes/ycb/011_banana/textured.obj");
+  if (!BrowserInstalled()) {
+    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
+              << std::endl;
+    return;
+  }
+  Scratch scratch;
+  const std::string plan = Plan(scratch, "banana.json", mesh, "--samples 40 --top 4");
+  const json doc = json::parse(ReadFile(plan));
+  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --out " +
+                                        Quote(scratch.out("report")));
+  REQUIRE(run.code == 0);
+  const std::string page_path = scratch.out("report/textured.html");
+  const BrowserRun browser = CheckInBrowser(scratch, {page_path});
+  REQUIRE(browser.pages.count(page_path) == 1);
+  const json& page = browser.pages.at(page_path);
+  INFO(page.dump().substr(0, 2000));
+  CHECK(page["ready"] == true);
+  CHECK(page["console"].empty());
+  CHECK(IntOf(ElementById(page, "view-3d"), "triangles") == doc["object"]["mesh"]["triangles"]);
+  CHECK(IntOf(ElementById(page, "grasp-table"), "rows") ==
+        static_cast<int>(doc["grasps"].size()));
+}
