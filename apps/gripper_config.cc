@@ -26,13 +26,11 @@ namespace fs = std::filesystem;
 /// Default span of a generated hand (planner::MakeHand's default argument).
 constexpr double kDefaultSpan = 0.2;
 
-const std::vector<std::string> kJawKeys = {"name",          "type",       "max_opening",
-                                           "pad_width",     "pad_height", "finger_thickness",
-                                           "finger_length", "palm_size",  "meshes",
-                                           "grip_force"};
+const std::vector<std::string> kJawKeys = {
+    "name",          "type",      "max_opening", "pad_width", "pad_height", "finger_thickness",
+    "finger_length", "palm_size", "meshes",      "grip_force"};
 const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_radius", "link_radius",
-                                            "palm_size", "palm_offset", "fingers",
-                                            "grip_force"};
+                                            "palm_size", "palm_offset", "fingers",    "grip_force"};
 const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
 const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
 const std::vector<std::string> kGeneratedKeys = {"count", "span"};

@@ -87,7 +87,8 @@ class ParamsReader {
     }
   }
   /// A list of `count` numbers as "a,b,c" ("" for null when `nullable`).
-  void ReadList(const char* key, std::size_t count, std::string* text, bool nullable = false) const {
+  void ReadList(const char* key, std::size_t count, std::string* text,
+                bool nullable = false) const {
     const Json* j = Find(key);
     if (j == nullptr) return;
     if (nullable && j->is_null()) {

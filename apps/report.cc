@@ -213,9 +213,9 @@ Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
 }
 
 /// The metrics shown per grasp, in table order.
-const char* const kMetricKeys[] = {"status",   "force_closure",    "min_radius",
-                                   "min_radius_exact", "volume", "epsilon",
-                                   "gws_volume", "num_hyperplanes", "closed"};
+const char* const kMetricKeys[] = {"status",           "force_closure",   "min_radius",
+                                   "min_radius_exact", "volume",          "epsilon",
+                                   "gws_volume",       "num_hyperplanes", "closed"};
 
 /// A number from a metrics block (+inf for null radii: the document writes inf as null).
 double MetricValue(const Json& metrics, const char* key, double null_value) {
@@ -229,11 +229,20 @@ std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -287,8 +296,8 @@ class StagedDirectory {
     staging_ = parent / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
     fs::remove_all(staging_, error);
     if (!fs::create_directory(staging_, error)) {
-      throw InputError("--out '" + target + "': cannot create a directory in '" +
-                       parent.string() + "': " + error.message());
+      throw InputError("--out '" + target + "': cannot create a directory in '" + parent.string() +
+                       "': " + error.message());
     }
   }
   ~StagedDirectory() {
@@ -343,8 +352,8 @@ std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_
     // safe characters only
     std::string base;
     for (char c : object) {
-      const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
-                        c == '.';
+      const bool safe =
+          std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
       base += safe ? c : '_';
     }
     if (base.size() > kMaxLength) base.resize(kMaxLength);
@@ -405,8 +414,8 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
 
   // the gripper and the evaluator as the plan used them
   const Json& gripper_json = r.Get(plan, "", "gripper");
-  const planner::Gripper gripper =
-      ParseGripperYaml(r.String(gripper_json, "gripper.", "yaml"), r.where() + ": gripper.yaml", "");
+  const planner::Gripper gripper = ParseGripperYaml(r.String(gripper_json, "gripper.", "yaml"),
+                                                    r.where() + ": gripper.yaml", "");
   planner::GripperModel gripper_model;
   try {
     gripper_model = planner::BuildGripperModel(gripper);
@@ -435,8 +444,8 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   data["score"] = options.score;
   data["num_grasps"] = static_cast<int>(grasps.size());
   data["best_score"] = grasps[0].contains("score") ? grasps[0]["score"] : Json(nullptr);
-  data["best_score_text"] =
-      FormatRadius(MetricValue(grasps[0], "score", kInf), options.score == "min_radius" ? grip_force : 0.0);
+  data["best_score_text"] = FormatRadius(MetricValue(grasps[0], "score", kInf),
+                                         options.score == "min_radius" ? grip_force : 0.0);
   Json mesh;
   mesh["vertices"] = FlatPoints(model.mesh.vertices);
   Json triangles = Json::array();
@@ -462,7 +471,8 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
     out["score"] = g.contains("score") ? g["score"] : Json(nullptr);
     const Json metrics = g.contains("metrics") ? g["metrics"] : Json::object();
     Json m;
-    for (const char* key : kMetricKeys) m[key] = metrics.contains(key) ? metrics[key] : Json(nullptr);
+    for (const char* key : kMetricKeys)
+      m[key] = metrics.contains(key) ? metrics[key] : Json(nullptr);
     out["metrics"] = m;
     Json text;
     text["min_radius"] = FormatRadius(MetricValue(metrics, "min_radius", kInf), grip_force);
@@ -596,8 +606,8 @@ std::string ObjectPageHtml(const Json& data) {
   html += "<title>" + Escape(title) + "</title>\n";
   html += "<style>\n" + std::string(kReportCss) + "</style>\n</head>\n";
   html += "<body>\n" + std::string(kObjectPageBody);
-  html += "<script type=\"application/json\" id=\"report-data\">" + ScriptJson(data) +
-          "</script>\n";
+  html +=
+      "<script type=\"application/json\" id=\"report-data\">" + ScriptJson(data) + "</script>\n";
   html += "<script>\n" + std::string(kObjectPageScript) + "</script>\n</body>\n</html>\n";
   return html;
 }
@@ -617,8 +627,10 @@ std::string IndexPageHtml(const std::vector<Json>& pages) {
   html += "<link rel=\"icon\" href=\"data:,\">\n<title>grasp report</title>\n";
   html += "<style>\n" + std::string(kReportCss) + "</style>\n</head>\n<body>\n";
   html += "<h1>grasp report</h1>\n<table id=\"objects\" class=\"grasps\">\n";
-  html += "<thead><tr><th>object</th><th>grasps</th><th>best score</th><th>page</th></tr>"
-          "</thead>\n<tbody>\n" + rows + "</tbody>\n</table>\n";
+  html +=
+      "<thead><tr><th>object</th><th>grasps</th><th>best score</th><th>page</th></tr>"
+      "</thead>\n<tbody>\n" +
+      rows + "</tbody>\n</table>\n";
   html += "<script>\n" + std::string(kIndexPageScript) + "</script>\n</body>\n</html>\n";
   return html;
 }
@@ -636,9 +648,8 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
   // the page names, then the output directory before any expensive work
   std::vector<std::string> object_names;
   for (const Json& plan : plans) {
-    const bool named = plan.is_object() && plan.contains("object") &&
-                       plan["object"].is_object() && plan["object"].contains("name") &&
-                       plan["object"]["name"].is_string();
+    const bool named = plan.is_object() && plan.contains("object") && plan["object"].is_object() &&
+                       plan["object"].contains("name") && plan["object"]["name"].is_string();
     object_names.push_back(named ? plan["object"]["name"].get<std::string>() : "object");
   }
   const std::vector<std::string> files = ReportFileNames(object_names);

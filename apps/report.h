@@ -15,9 +15,9 @@ namespace grasp::apps {
 
 /// What the pages show.
 struct ReportParams {
-  int top = 10;                   ///< grasps drawn and tabulated per object, best first, >= 1
-  int section_directions = 360;   ///< directions per cross-section circle of S, >= 8
-  int histogram_bins = 12;        ///< bars per score histogram, >= 1
+  int top = 10;                  ///< grasps drawn and tabulated per object, best first, >= 1
+  int section_directions = 360;  ///< directions per cross-section circle of S, >= 8
+  int histogram_bins = 12;       ///< bars per score histogram, >= 1
 };
 
 /// Writes `out_dir`/index.html (a table of the objects: name, grasps, best score, link) and

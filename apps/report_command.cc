@@ -50,13 +50,15 @@ CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
   report->add_option("--plan", o->plan, "A plan document written by 'grasp plan --out FILE.json'.")
       ->type_name("FILE.json")
       ->required();
-  report->add_option("--out", o->out,
-                     "Output directory: DIR/index.html and DIR/<object>.html. It must be new, "
-                     "empty or an earlier report (which is replaced).")
+  report
+      ->add_option("--out", o->out,
+                   "Output directory: DIR/index.html and DIR/<object>.html. It must be new, "
+                   "empty or an earlier report (which is replaced).")
       ->type_name("DIR")
       ->required();
-  report->add_option("--top", o->report.top,
-                     "Grasps drawn and tabulated per object, best first, >= 1. Default 10.")
+  report
+      ->add_option("--top", o->report.top,
+                   "Grasps drawn and tabulated per object, best first, >= 1. Default 10.")
       ->type_name("K");
   report->add_flag("--quiet", o->quiet, "No summary line.");
   report->footer(
@@ -71,8 +73,7 @@ CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
 
 int RunReport(ReportCommandOptions& options) {
   return RunCommand(
-      kCommand, options.quiet, [&](std::vector<std::string>*) { Run(options); },
-      "a smaller mesh?");
+      kCommand, options.quiet, [&](std::vector<std::string>*) { Run(options); }, "a smaller mesh?");
 }
 
 }  // namespace grasp::apps

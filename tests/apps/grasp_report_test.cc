@@ -29,8 +29,8 @@ constexpr const char* kChromedriver = "/usr/bin/chromedriver";
 std::string Plan(const Scratch& scratch, const std::string& name, const std::string& mesh,
                  const std::string& size = "--samples 60 --top 6") {
   const std::string path = scratch.in(name);
-  const Run run =
-      RunGrasp(scratch, "plan --mesh " + Quote(mesh) + " " + size + " --quiet --out " + Quote(path));
+  const Run run = RunGrasp(
+      scratch, "plan --mesh " + Quote(mesh) + " " + size + " --quiet --out " + Quote(path));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   return path;
@@ -61,9 +61,8 @@ struct BrowserRun {
 
 BrowserRun CheckInBrowser(const Scratch& scratch, const std::vector<std::string>& pages,
                           const std::string& extra = "") {
-  std::string command = "python3 " +
-                        Quote(grasp::testing::SourceFile("tests/report/browser_check.py")) + " " +
-                        extra;
+  std::string command =
+      "python3 " + Quote(grasp::testing::SourceFile("tests/report/browser_check.py")) + " " + extra;
   for (const std::string& page : pages) command += " " + Quote(page);
   const std::string out = scratch.root("browser.txt");
   command += " > " + Quote(out) + " 2> " + Quote(scratch.root("browser_err.txt"));
@@ -107,17 +106,17 @@ int IntOf(const json& element, const char* key) {
 }
 
 bool BrowserInstalled() {
-  return fs::exists(kChromium) && fs::exists(kChromedriver) && std::system("python3 -c '' 2>/dev/null") == 0;
+  return fs::exists(kChromium) && fs::exists(kChromedriver) &&
+         std::system("python3 -c '' 2>/dev/null") == 0;
 }
 
 }  // namespace
 
-TEST_CASE("grasp report: a plan of the can gives an index and an object page",
-          "[apps][report]") {
+TEST_CASE("grasp report: a plan of the can gives an index and an object page", "[apps][report]") {
   Scratch scratch;
   const std::string plan = CanPlan(scratch);
-  const Run run = RunGrasp(scratch, "report --plan " + Quote(plan) + " --out " +
-                                        Quote(scratch.out("report")));
+  const Run run =
+      RunGrasp(scratch, "report --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   CHECK(run.err.empty());
@@ -187,8 +186,8 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   Scratch scratch;
   const std::string plan = CanPlan(scratch);
   const json doc = json::parse(ReadFile(plan));
-  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --out " +
-                                        Quote(scratch.out("report")));
+  const Run run = RunGrasp(
+      scratch, "report --quiet --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
   REQUIRE(run.code == 0);
   const std::string index = scratch.out("report/index.html");
   const std::string can = scratch.out("report/can.html");
@@ -269,8 +268,8 @@ TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
   Scratch scratch;
   const std::string plan = Plan(scratch, "banana.json", mesh, "--samples 40 --top 4");
   const json doc = json::parse(ReadFile(plan));
-  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --out " +
-                                        Quote(scratch.out("report")));
+  const Run run = RunGrasp(
+      scratch, "report --quiet --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
   REQUIRE(run.code == 0);
   const std::string page_path = scratch.out("report/textured.html");
   const BrowserRun browser = CheckInBrowser(scratch, {page_path});
@@ -280,6 +279,5 @@ TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
   CHECK(page["ready"] == true);
   CHECK(page["console"].empty());
   CHECK(IntOf(ElementById(page, "view-3d"), "triangles") == doc["object"]["mesh"]["triangles"]);
-  CHECK(IntOf(ElementById(page, "grasp-table"), "rows") ==
-        static_cast<int>(doc["grasps"].size()));
+  CHECK(IntOf(ElementById(page, "grasp-table"), "rows") == static_cast<int>(doc["grasps"].size()));
 }

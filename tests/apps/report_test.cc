@@ -62,12 +62,12 @@ Json BoxPlan(const std::string& name, const planner::Gripper& gripper,
 }
 
 TEST_CASE("report: file names are safe and unique") {
-  const std::vector<std::string> names = ReportFileNames(
-      {"011_banana/textured", "011_banana_textured", "can", "CAN", "index", "", ".hidden",
-       "a b<c>", "can"});
+  const std::vector<std::string> names =
+      ReportFileNames({"011_banana/textured", "011_banana_textured", "can", "CAN", "index", "",
+                       ".hidden", "a b<c>", "can"});
   CHECK(names == std::vector<std::string>{"011_banana_textured", "011_banana_textured_2", "can",
-                                          "CAN_2", "index_2", "object", "object.hidden",
-                                          "a_b_c_", "can_3"});
+                                          "CAN_2", "index_2", "object", "object.hidden", "a_b_c_",
+                                          "can_3"});
   // a long name is cut
   CHECK(ReportFileNames({std::string(500, 'x')})[0].size() == 100);
 }
@@ -167,8 +167,7 @@ TEST_CASE("report: the page data matches independent evaluations") {
     CHECK(std::abs(data["worst"]["point"][k].get<double>() - model.mesh.vertices(vertex, k)) <
           kPageTol);
   }
-  CHECK(std::abs(data["worst"]["value"].get<double>() -
-                 metrics["min_radius_exact"].get<double>()) <
+  CHECK(std::abs(data["worst"]["value"].get<double>() - metrics["min_radius_exact"].get<double>()) <
         kPageTol * metrics["min_radius_exact"].get<double>());
   // the 3-D surface over the document's 614 directions
   CHECK(data["surface"]["radius"].size() == 614);
@@ -227,11 +226,11 @@ TEST_CASE("report: WriteReport writes every page or nothing") {
   CHECK(!fs::exists(out + "/box_a.html"));
 
   // a failing object leaves the earlier report and no temporary
-  CheckMessage(InputErrorOf([&] {
-                 WriteReport({BoxPlan("fine", panda), BoxPlan("bad", panda, "/no/mesh.obj")},
-                             out, {});
-               }),
-               {"object 'bad'", "/no/mesh.obj"});
+  CheckMessage(
+      InputErrorOf([&] {
+        WriteReport({BoxPlan("fine", panda), BoxPlan("bad", panda, "/no/mesh.obj")}, out, {});
+      }),
+      {"object 'bad'", "/no/mesh.obj"});
   CHECK(fs::is_regular_file(out + "/box.html"));
   CHECK(!fs::exists(out + "/fine.html"));
   CHECK(dir.Names() == std::vector<std::string>{"report"});
