@@ -181,6 +181,12 @@ const char* const kObjectPageScript = R"JS(
     return counts;
   }
 
+  // what a canvas drew, as data-* attributes; data-draws counts the redraws
+  function record(canvas, counts) {
+    Object.keys(counts).forEach(function (k) { canvas.dataset[k] = counts[k]; });
+    canvas.dataset.draws = Number(canvas.dataset.draws || 0) + 1;
+  }
+
   function line(ctx, p, q) {
     ctx.beginPath();
     ctx.moveTo(p[0], p[1]);
@@ -299,9 +305,8 @@ const char* const kObjectPageScript = R"JS(
   function drawObjectViews() {
     objectCanvases.forEach(function (entry) {
       var canvas = entry[0];
-      var counts = render(canvas, entry[1](), data.centroid, extent, mesh.vertices,
-                          mesh.triangles, meshColor, drawOverlay);
-      Object.keys(counts).forEach(function (k) { canvas.dataset[k] = counts[k]; });
+      record(canvas, render(canvas, entry[1](), data.centroid, extent, mesh.vertices,
+                            mesh.triangles, meshColor, drawOverlay));
     });
   }
 
@@ -328,8 +333,8 @@ const char* const kObjectPageScript = R"JS(
   }
   rotatable(objectCanvases[0][0], mainView, function () {
     var canvas = objectCanvases[0][0];
-    render(canvas, mainRotation(), data.centroid, extent, mesh.vertices, mesh.triangles,
-           meshColor, drawOverlay);
+    record(canvas, render(canvas, mainRotation(), data.centroid, extent, mesh.vertices,
+                          mesh.triangles, meshColor, drawOverlay));
   });
 
   // ---- the grasp selector and the table
@@ -506,9 +511,8 @@ const char* const kObjectPageScript = R"JS(
   }
   function drawSurface() {
     var R = mul(rotX(sView.pitch), mul(FRONT, rotZ(sView.yaw)));
-    var counts = render(surfaceCanvas, R, [0, 0, 0], 1.15 * sClip, sPositions, sTriangles,
-                        surfaceColor, surfaceOverlay);
-    Object.keys(counts).forEach(function (k) { surfaceCanvas.dataset[k] = counts[k]; });
+    record(surfaceCanvas, render(surfaceCanvas, R, [0, 0, 0], 1.15 * sClip, sPositions,
+                                 sTriangles, surfaceColor, surfaceOverlay));
   }
   rotatable(surfaceCanvas, sView, drawSurface);
   drawSurface();

@@ -191,7 +191,7 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   REQUIRE(run.code == 0);
   const std::string index = scratch.out("report/index.html");
   const std::string can = scratch.out("report/can.html");
-  const BrowserRun browser = CheckInBrowser(scratch, {index, can});
+  const BrowserRun browser = CheckInBrowser(scratch, {index, can}, "--drag");
   REQUIRE(browser.skipped.empty());
   CHECK(browser.code == 0);
   REQUIRE(browser.pages.count(index) == 1);
@@ -227,6 +227,11 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   REQUIRE(histograms.size() == 3);
   for (const json& histogram : histograms) CHECK(IntOf(histogram, "bars") > 0);
   CHECK(IntOf(ElementById(page, "grasp-table"), "rows") == grasps);
+  // dragging the rotatable views redrew them, without console errors (checked above)
+  CHECK(page["dragged"] == json::array({"view-3d", "surface-3d"}));
+  CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
+  CHECK(IntOf(ElementById(page, "surface-3d"), "draws") > 1);
+  CHECK(IntOf(ElementById(page, "view-front"), "draws") == 1);
 }
 
 TEST_CASE("grasp report: the browser check reports a page whose script throws",

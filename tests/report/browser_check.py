@@ -7,7 +7,8 @@ prints one JSON object per page, one per line:
 
 `ready` is whether the page set document.body.dataset.ready = "1" within the timeout;
 `elements` lists every canvas, svg and table with its data-* attributes (what the page script
-recorded it drew).
+recorded it drew). With --drag, every canvas of class "rotatable" is first dragged with the
+mouse (W3C actions), and "dragged" lists their ids.
 
 Exit code 0 when every page got ready without SEVERE or WARNING console entries, 1 otherwise,
 2 for bad usage; when Chromium or chromedriver is missing it prints "SKIPPED: ..." and exits 0.
@@ -101,7 +102,35 @@ class Driver:
             self.process.kill()
 
 
-def check_page(driver, page, timeout):
+ELEMENT = "element-6066-11e4-a52e-4f735466cecf"
+
+
+def drag_rotatables(driver):
+    """Drags the mouse across every canvas.rotatable; returns their ids."""
+    ids = driver.execute("return Array.from(document.querySelectorAll('canvas.rotatable'))"
+                         ".map(function (e) { return e.id; });")
+    for canvas_id in ids:
+        driver.execute("document.getElementById('%s').scrollIntoView({block: 'center'});"
+                       % canvas_id)
+        element = driver.command("POST", "/element",
+                                 {"using": "css selector", "value": "#" + canvas_id})
+        mouse = [
+            {"type": "pointerMove", "duration": 0, "origin": {ELEMENT: element[ELEMENT]},
+             "x": 0, "y": 0},
+            {"type": "pointerDown", "button": 0},
+            {"type": "pointerMove", "duration": 150, "origin": "pointer", "x": 60, "y": 25},
+            {"type": "pointerMove", "duration": 150, "origin": "pointer", "x": -20, "y": 30},
+            {"type": "pointerUp", "button": 0},
+        ]
+        driver.command("POST", "/actions", {"actions": [
+            {"type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
+             "actions": mouse}]})
+    # the redraws wait for an animation frame
+    time.sleep(0.5)
+    return ids
+
+
+def check_page(driver, page, timeout, drag=False):
     """Loads one page and reports what it drew."""
     url = pathlib.Path(page).resolve().as_uri()
     driver.command("POST", "/url", {"url": url})
@@ -112,9 +141,10 @@ def check_page(driver, page, timeout):
             ready = True
             break
         time.sleep(0.1)
+    dragged = drag_rotatables(driver) if drag and ready else []
     console = [{"level": entry.get("level"), "message": entry.get("message")}
                for entry in driver.command("POST", "/se/log", {"type": "browser"}) or []]
-    return {"page": page, "ready": ready, "console": console,
+    return {"page": page, "ready": ready, "console": console, "dragged": dragged,
             "elements": driver.execute(COLLECT_SCRIPT)}
 
 
@@ -123,6 +153,8 @@ def main():
     parser.add_argument("pages", nargs="+", help="HTML files to open")
     parser.add_argument("--timeout", type=float, default=60.0,
                         help="seconds to wait for a page to set its ready flag (default 60)")
+    parser.add_argument("--drag", action="store_true",
+                        help="drag the mouse across every rotatable canvas before reporting")
     parser.add_argument("--chromium", default="/usr/bin/chromium")
     parser.add_argument("--chromedriver", default="/usr/bin/chromedriver")
     args = parser.parse_args()
@@ -139,7 +171,7 @@ def main():
     ok = True
     try:
         for page in args.pages:
-            result = check_page(driver, page, args.timeout)
+            result = check_page(driver, page, args.timeout, args.drag)
             bad = [e for e in result["console"] if e["level"] in ("SEVERE", "WARNING")]
             ok = ok and result["ready"] and not bad
             print(json.dumps(result), flush=True)
