@@ -338,14 +338,12 @@ Json PlanDocumentOf(const database::StoredResult& stored) {
   }
 }
 
-std::vector<Json> ReadPlanDocuments(const std::string& db_path,
-                                    const database::ResultFilter& filter) {
+std::vector<database::StoredResult> ReadStoredResults(const std::string& db_path,
+                                                      const database::ResultFilter& filter) {
   auto db = OpenForReading(db_path);
   database::ResultFilter done = filter;
   done.include_failed = false;
-  std::vector<Json> out;
-  for (const database::StoredResult& r : db->ReadResults(done)) out.push_back(PlanDocumentOf(r));
-  return out;
+  return db->ReadResults(done);
 }
 
 int MergeDatabases(const std::string& out, const std::vector<std::string>& inputs) {

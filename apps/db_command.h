@@ -56,10 +56,10 @@ int RunDb(DbOptions& options);
 /// @throws InputError if the stored JSON is malformed.
 Json PlanDocumentOf(const database::StoredResult& stored);
 
-/// The `grasp plan` documents of a database's completed objects, by object name then run.
+/// The completed results of a database that pass the filter.
 /// @throws InputError naming the file if it is not a readable grasp database.
-std::vector<Json> ReadPlanDocuments(const std::string& db_path,
-                                    const database::ResultFilter& filter);
+std::vector<database::StoredResult> ReadStoredResults(const std::string& db_path,
+                                                      const database::ResultFilter& filter);
 
 /// Copies every run, object and result of the databases `inputs` into a new database `out`
 /// (written to a temporary and renamed when complete). A result present in several inputs

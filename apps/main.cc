@@ -11,6 +11,7 @@
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
+#include "apps/report_command.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -54,6 +55,8 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     bench_options.command_line += (i ? " " : "") + std::string(argv[i]);
   }
+  grasp::apps::ReportCommandOptions report_options;
+  CLI::App* report = grasp::apps::AddReportCommand(app, &report_options);
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -75,5 +78,6 @@ int main(int argc, char** argv) {
   if (plan->parsed()) return grasp::apps::RunPlan(plan_options);
   if (db->parsed()) return grasp::apps::RunDb(db_options);
   if (bench->parsed()) return grasp::apps::RunBench(bench_options);
+  if (report->parsed()) return grasp::apps::RunReport(report_options);
   return 2;
 }

@@ -158,6 +158,8 @@ Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& pla
   gripper_json["type"] = planner::ToString(gripper.kind);
   gripper_json["source"] = input.options->gripper;
   gripper_json["max_span"] = planner::MaxSpan(gripper);
+  // N; null when not configured
+  gripper_json["grip_force"] = gripper.grip_force > 0.0 ? Json(gripper.grip_force) : Json(nullptr);
   gripper_json["yaml"] = GripperToYaml(gripper);
   doc["gripper"] = gripper_json;
   doc["params"] = input.params;
