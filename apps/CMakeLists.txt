@@ -11,6 +11,7 @@ add_library(grasp_apps STATIC
   evaluator_options.cc
   gripper_config.cc
   help_formatter.cc
+  html.cc
   json_io.cc
   mesh_list.cc
   option_parsing.cc

@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/html.h"
+
 namespace grasp::apps {
 namespace {
 
@@ -22,31 +24,6 @@ const char* const kColors[] = {"#4269d0", "#efb118", "#ff725c", "#6cc5b0",
 
 std::string Color(int i) { return kColors[i % 8]; }
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string Num(double v, int digits = 4) {
   std::ostringstream out;
@@ -123,20 +100,20 @@ std::string BarChart(const BenchReport& report, const std::string& name) {
       const double h = std::max(std::abs(y_of(value) - y_of(0.0)), 0.5);
       bars << "<rect class=\"bar\" x=\"" << Num(x0 + c * kBar, 6) << "\" y=\"" << Num(y, 6)
            << "\" width=\"" << kBar - 2 << "\" height=\"" << Num(h, 6) << "\" fill=\"" << Color(c)
-           << "\" data-config=\"" << Escape(report.configs[c].name) << "\" data-object=\""
-           << Escape(report.objects[o].name) << "\" data-value=\"" << Exact(*v) << "\"><title>"
-           << Escape(report.configs[c].name) << " / " << Escape(report.objects[o].name) << ": "
+           << "\" data-config=\"" << HtmlEscape(report.configs[c].name) << "\" data-object=\""
+           << HtmlEscape(report.objects[o].name) << "\" data-value=\"" << Exact(*v) << "\"><title>"
+           << HtmlEscape(report.configs[c].name) << " / " << HtmlEscape(report.objects[o].name) << ": "
            << Num(value) << "</title></rect>\n";
       ++drawn;
     }
     bars << "<text class=\"label\" x=\"" << Num(x0 + configs * kBar / 2, 6) << "\" y=\""
          << Num(kTop + kPlot + 14, 6) << "\" text-anchor=\"middle\">"
-         << Escape(report.objects[o].name) << "</text>\n";
+         << HtmlEscape(report.objects[o].name) << "</text>\n";
   }
   std::ostringstream out;
-  out << "<figure><figcaption>" << Escape(stat.header) << " <code>" << Escape(stat.name)
+  out << "<figure><figcaption>" << HtmlEscape(stat.header) << " <code>" << HtmlEscape(stat.name)
       << "</code></figcaption>\n<svg class=\"chart\" data-chart=\"bars\" data-statistic=\""
-      << Escape(stat.name) << "\" data-bars=\"" << drawn << "\" data-groups=\"" << objects
+      << HtmlEscape(stat.name) << "\" data-bars=\"" << drawn << "\" data-groups=\"" << objects
       << "\" data-series=\"" << configs << "\" width=\"" << Num(width, 6) << "\" height=\""
       << Num(height, 6) << "\" viewBox=\"0 0 " << Num(width, 6) << " " << Num(height, 6)
       << "\" xmlns=\"http://www.w3.org/2000/svg\" role=\"img\">\n";
@@ -197,10 +174,10 @@ std::string Scatter(const BenchReport& report) {
   for (const Point& p : points) {
     out << "<circle class=\"point\" cx=\"" << Num(px(p.x), 6) << "\" cy=\"" << Num(py(p.y), 6)
         << "\" r=\"5\" fill=\"" << Color(p.config) << "\" data-config=\""
-        << Escape(report.configs[p.config].name) << "\" data-object=\""
-        << Escape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x) << "\" data-y=\""
-        << Exact(p.y) << "\"><title>" << Escape(report.configs[p.config].name) << " / "
-        << Escape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, " << Num(p.y)
+        << HtmlEscape(report.configs[p.config].name) << "\" data-object=\""
+        << HtmlEscape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x) << "\" data-y=\""
+        << Exact(p.y) << "\"><title>" << HtmlEscape(report.configs[p.config].name) << " / "
+        << HtmlEscape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, " << Num(p.y)
         << "</title></circle>\n";
   }
   out << "</svg></figure>\n";
@@ -223,22 +200,22 @@ std::string BenchToHtml(const BenchReport& report, const std::string& version) {
          "pre{font-size:12px;background:#f6f6f6;padding:.6em;overflow-x:auto}\n"
          "</style>\n</head>\n<body>\n<h1>grasp bench</h1>\n";
   const Json& m = report.machine;
-  out << "<p>grasp " << Escape(version) << "; CPU "
-      << Escape(m.contains("cpu_model") && m["cpu_model"].is_string()
+  out << "<p>grasp " << HtmlEscape(version) << "; CPU "
+      << HtmlEscape(m.contains("cpu_model") && m["cpu_model"].is_string()
                     ? m["cpu_model"].get<std::string>()
                     : "unknown")
       << ", " << (m.contains("cores") ? m["cores"].dump() : "?") << " cores, "
       << (m.contains("threads_used") ? m["threads_used"].dump() : "?") << " threads; "
       << report.repeats << " repeat(s) per config and object (means drawn).</p>\n"
-      << "<p><code>" << Escape(report.command_line) << "</code></p>\n<p class=\"legend\">";
+      << "<p><code>" << HtmlEscape(report.command_line) << "</code></p>\n<p class=\"legend\">";
   for (std::size_t c = 0; c < report.configs.size(); ++c) {
-    out << "<span data-config=\"" << Escape(report.configs[c].name)
+    out << "<span data-config=\"" << HtmlEscape(report.configs[c].name)
         << "\"><i style=\"background:" << Color(static_cast<int>(c)) << "\"></i>"
-        << Escape(report.configs[c].name) << " (" << Escape(report.configs[c].file) << ")</span>";
+        << HtmlEscape(report.configs[c].name) << " (" << HtmlEscape(report.configs[c].file) << ")</span>";
   }
   out << "</p>\n<div id=\"charts\">\n";
   for (const char* name : kBarCharts) out << BarChart(report, name);
-  out << Scatter(report) << "</div>\n<h2>Table</h2>\n<pre>" << Escape(BenchTable(report))
+  out << Scatter(report) << "</div>\n<h2>Table</h2>\n<pre>" << HtmlEscape(BenchTable(report))
       << "</pre>\n<script>\ndocument.body.dataset.charts = "
          "String(document.querySelectorAll('svg.chart').length);\n"
          "document.body.dataset.ready = \"1\";\n</script>\n</body>\n</html>\n";

@@ -272,7 +272,8 @@ void Run(DbBuildOptions& o, int* exit_code) {
       const double left = elapsed / finished * (static_cast<double>(todo.size()) - finished);
       std::ostringstream line;
       line << kCommand << ": [" << finished << "/" << todo.size() << "] " << job.mesh.name << ": "
-           << (ok ? std::to_string(write.result.grasps.size()) + " grasps"
+           << (ok ? std::to_string(write.result.grasps.size()) +
+                        (write.result.grasps.size() == 1 ? " grasp" : " grasps")
                   : "failed (" + write.result.reason + ")")
            << " in " << Seconds(write.result.seconds) << "; " << std::fixed
            << std::setprecision(1) << grasps_written / std::max(elapsed, 1e-9) << " grasps/s, "

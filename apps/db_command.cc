@@ -105,13 +105,7 @@ void RunQuery(const DbReadOptions& o) {
     }
     text = DumpJson(docs);
   }
-  if (o.out.empty()) {
-    std::cout << text << std::flush;
-    return;
-  }
-  StagedOutputs outputs;
-  outputs.Stage(o.out, text);
-  outputs.Commit();
+  WriteTextOutput(o.out, text);
 }
 
 /// A relative file path for an object name: its '/'-separated parts, each made safe.

@@ -119,14 +119,8 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
     const Json doc = PlanDocument(input, plan);
     text = DumpJson(doc);
   }
-  if (o.out.empty()) {
-    std::cout << text << std::flush;
-    return;
-  }
-  StagedOutputs outputs;
-  outputs.Stage(o.out, text);
-  outputs.Commit();
-  if (!o.quiet) {
+  WriteTextOutput(o.out, text);
+  if (!o.out.empty() && !o.quiet) {
     std::cout << SummaryLine(plan, settings.params) << "\nwrote " << o.out << std::endl;
   }
 }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "apps/html.h"
 #include "apps/evaluator_options.h"
 #include "apps/gripper_config.h"
 #include "apps/option_parsing.h"
@@ -224,29 +225,6 @@ double MetricValue(const Json& metrics, const char* key, double null_value) {
   return j.is_number() ? j.get<double>() : null_value;
 }
 
-/// HTML text with &, <, >, " escaped.
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// JSON text safe inside a <script> element ('<' written as \u003c).
 std::string ScriptJson(const Json& data) {
@@ -603,7 +581,7 @@ std::string ObjectPageHtml(const Json& data) {
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += "<link rel=\"icon\" href=\"data:,\">\n";
-  html += "<title>" + Escape(title) + "</title>\n";
+  html += "<title>" + HtmlEscape(title) + "</title>\n";
   html += "<style>\n" + std::string(kReportCss) + "</style>\n</head>\n";
   html += "<body>\n" + std::string(kObjectPageBody);
   html +=
@@ -616,11 +594,11 @@ std::string IndexPageHtml(const std::vector<Json>& pages) {
   std::string rows;
   for (const Json& page : pages) {
     const std::string file = page.value("file", std::string()) + ".html";
-    rows += "<tr><td>" + Escape(page.value("name", std::string())) + "</td><td>" +
+    rows += "<tr><td>" + HtmlEscape(page.value("name", std::string())) + "</td><td>" +
             std::to_string(page.value("num_grasps", 0)) + "</td><td>" +
-            Escape(page.value("score", std::string())) + " " +
-            Escape(page.value("best_score_text", std::string())) + "</td><td><a href=\"" +
-            Escape(file) + "\">" + Escape(file) + "</a></td></tr>\n";
+            HtmlEscape(page.value("score", std::string())) + " " +
+            HtmlEscape(page.value("best_score_text", std::string())) + "</td><td><a href=\"" +
+            HtmlEscape(file) + "\">" + HtmlEscape(file) + "</a></td></tr>\n";
   }
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";

@@ -557,7 +557,8 @@ const char* const kObjectPageScript = R"JS(
     svgText(svg, w - 10, bottom + 12, fmt(hi), 'end');
     svgText(svg, left - 3, top + 8, String(most), 'end');
     svgText(svg, left - 3, bottom, '0', 'end');
-    svgText(svg, (left + w) / 2, h - 4, (hist.values.length - values.length) + ' n/a');
+    var missing = hist.values.length - values.length;
+    if (missing) svgText(svg, (left + w) / 2, h - 4, missing + ' without a finite value');
     svg.dataset.bars = bars;
     svg.dataset.values = values.length;
     svg.dataset.metric = hist.metric;

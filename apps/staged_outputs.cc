@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <system_error>
 
 #include "apps/option_parsing.h"
@@ -85,6 +86,16 @@ void CheckOutputPath(const std::string& path, const std::string& option) {
     throw InputError(option + " '" + path + "': directory '" + directory.string() +
                      "' does not exist");
   }
+}
+
+void WriteTextOutput(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+    return;
+  }
+  StagedOutputs outputs;
+  outputs.Stage(path, text);
+  outputs.Commit();
 }
 
 }  // namespace grasp::apps

@@ -40,6 +40,11 @@ class StagedOutputs {
   std::vector<Entry> entries_;
 };
 
+/// Writes `text` to standard output when `path` is empty, otherwise to the file `path` through
+/// a temporary renamed into place.
+/// @throws InputError naming `path` if it cannot be written.
+void WriteTextOutput(const std::string& path, const std::string& text);
+
 /// Checks, before any work, that `path` can be an output file: not empty, not a directory, and
 /// its directory exists.
 /// @throws InputError naming `option` and the path.
