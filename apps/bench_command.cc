@@ -269,7 +269,7 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchOptions* o) {
       "succeeded. A mesh that fails to load is reported as failed and the bench goes on.\n"
       "Exit codes: 0 success, 2 bad input or option (one line naming the file and key), 1 "
       "internal error.\n"
-      "Example: grasp bench --objects data --config configs/bench/antipodal.yaml --config "
+      "Example: grasp bench --objects data/planning_objects.txt --config configs/bench/antipodal.yaml --config "
       "configs/bench/contact_set.yaml --html out/bench.html");
   return bench;
 }
