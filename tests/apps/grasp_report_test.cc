@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -377,4 +378,57 @@ TEST_CASE("grasp bench --html: the comparison page draws in headless Chromium",
     CHECK(drawn <= 2);
   }
   CHECK(charts >= 10);
+}
+
+TEST_CASE("every YCB object: database, report, and every page drawn in headless Chromium",
+          "[apps][report][browser][db]") {
+  GRASP_REQUIRE_SHARED(ycb, "meshes/ycb");
+  Scratch scratch;
+  const std::string db = Quote(scratch.out("ycb.sqlite"));
+  const Run build = RunGrasp(scratch, "db build --quiet --meshes " + Quote(ycb) +
+                                          " --ext obj --gripper panda --samples 120 --top 5 "
+                                          "--jobs 2 --db " +
+                                          db);
+  INFO("stderr: " << build.err);
+  REQUIRE(build.code == 0);
+  const Run query = RunGrasp(scratch, "db query --db " + db);
+  REQUIRE(query.code == 0);
+  const json docs = json::parse(query.out);
+  // the mug may get no grasp with so few draws: then it is recorded as failed
+  CHECK(docs.size() >= 11);
+  const Run report = RunGrasp(scratch, "report --quiet --db " + db + " --out " +
+                                           Quote(scratch.out("report")));
+  INFO("report stderr: " << report.err);
+  REQUIRE(report.code == 0);
+  if (!BrowserInstalled()) {
+    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
+              << std::endl;
+    return;
+  }
+  std::vector<std::string> pages;
+  for (const auto& entry : fs::directory_iterator(scratch.out("report"))) {
+    pages.push_back(entry.path().string());
+  }
+  REQUIRE(pages.size() == docs.size() + 1);
+  const BrowserRun browser = CheckInBrowser(scratch, pages, "--timeout 60");
+  CHECK(browser.code == 0);
+  REQUIRE(browser.pages.size() == pages.size());
+  // the pages by object name (the page's title is not needed: triangles identify the object)
+  std::multiset<int> triangles_expected, triangles_drawn;
+  for (const json& doc : docs) triangles_expected.insert(doc["object"]["mesh"]["triangles"].get<int>());
+  for (const auto& [path, page] : browser.pages) {
+    INFO(path);
+    CHECK(page["ready"] == true);
+    for (const json& entry : page["console"]) CHECK(entry["level"] != "SEVERE");
+    if (fs::path(path).filename() == "index.html") {
+      CHECK(IntOf(ElementById(page, "objects"), "rows") == static_cast<int>(docs.size()));
+      continue;
+    }
+    triangles_drawn.insert(IntOf(ElementById(page, "view-3d"), "triangles"));
+    CHECK(IntOf(ElementById(page, "view-3d"), "grasps") >= 1);
+    CHECK(IntOf(ElementById(page, "surface-3d"), "triangles") > 0);
+    const std::vector<json> sections = ElementsOf(page, "section");
+    CHECK(sections.size() == 3);
+  }
+  CHECK(triangles_drawn == triangles_expected);
 }
