@@ -48,6 +48,10 @@ Json PlannedGraspToJson(const planner::PlannedGrasp& grasp) {
   out["opening"] = c.opening > 0.0 ? Json(c.opening) : Json(nullptr);
   out["approach"] = Vector(c.X_OG.linear().col(2));
   out["draw"] = c.draw;
+  // hands: the fingertip centres in G, as checked for collision
+  Json tips = Json::array();
+  for (const Eigen::Vector3d& p_GT : c.p_GTips) tips.push_back(Vector(p_GT));
+  out["fingertips"] = tips;
   Json contacts = Json::array();
   for (const evaluator::Contact& contact : c.contacts) {
     Json j;

@@ -96,6 +96,7 @@ struct DocGrasp {
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
   double opening = 0.0;  ///< jaw opening (or width when the document has none), m
   std::vector<evaluator::Contact> contacts;
+  std::vector<Eigen::Vector3d> p_GTips;  ///< hands: the plan's fingertip centres (may be empty)
 };
 
 DocGrasp ReadGrasp(const Json& g, int index, const DocReader& r) {
@@ -115,6 +116,12 @@ DocGrasp ReadGrasp(const Json& g, int index, const DocReader& r) {
   }
   grasp.X_OG.matrix() = X;
   grasp.opening = r.NumberOr(g, "opening", r.NumberOr(g, "width", 0.0));
+  if (g.contains("fingertips") && g["fingertips"].is_array()) {
+    for (std::size_t t = 0; t < g["fingertips"].size(); ++t) {
+      grasp.p_GTips.push_back(
+          r.Vector3(g["fingertips"][t], at + "fingertips[" + std::to_string(t) + "]"));
+    }
+  }
   const Json& contacts = r.Get(g, at, "contacts");
   if (!contacts.is_array() || contacts.empty()) r.Fail(at + "contacts", "must be a non-empty list");
   for (std::size_t c = 0; c < contacts.size(); ++c) {
@@ -130,9 +137,10 @@ DocGrasp ReadGrasp(const Json& g, int index, const DocReader& r) {
   return grasp;
 }
 
-/// The gripper's collision shapes at a grasp, in G. Hands: each fingertip sits where a
-/// contact puts it (the contact backed off by the tip radius along the outward normal, on the
-/// finger nearest it), the other fingers fully closed.
+/// The gripper's collision shapes at a grasp, in G. Hands: the plan's fingertips when it has
+/// one per finger; otherwise (older documents) each fingertip sits where a contact puts it (the
+/// contact backed off by the tip radius along the outward normal, on the finger nearest it),
+/// the other fingers fully closed.
 std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel& model,
                                                      const DocGrasp& grasp) {
   const planner::Gripper& gripper = model.gripper;
@@ -140,6 +148,7 @@ std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel
     return planner::JawShapes(model, grasp.opening);
   }
   const planner::MultiFingerParams& hand = gripper.hand;
+  if (grasp.p_GTips.size() == hand.fingers.size()) return planner::HandShapes(hand, grasp.p_GTips);
   std::vector<Eigen::Vector3d> p_GTips;
   for (const planner::FingerParams& finger : hand.fingers) p_GTips.push_back(finger.p_GClosed);
   const Eigen::Isometry3d X_GO = grasp.X_OG.inverse();

@@ -181,7 +181,29 @@ TEST_CASE("grasp plan: hands and the contact-set sampler", "[apps][plan]") {
   CHECK(hand["params"]["sampler"] == "multi_finger");
   CHECK(hand["gripper"]["type"] == "multi_finger");
   REQUIRE(!hand["grasps"].empty());
-  for (const json& g : hand["grasps"]) CHECK(g["contacts"].size() >= 3);
+  for (const json& g : hand["grasps"]) {
+    CHECK(g["contacts"].size() >= 3);
+    // one fingertip per finger (in G); each contact touches one of them: between the tip
+    // radius (10 mm) and the tip radius plus the clearance (2 mm) from its centre, in O
+    REQUIRE(g["fingertips"].size() == 3);
+    Eigen::Matrix4d X_OG;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) X_OG(i, j) = g["pose"]["matrix"][i][j];
+    }
+    for (const json& c : g["contacts"]) {
+      const Eigen::Vector3d p_OC(c["position"][0], c["position"][1], c["position"][2]);
+      double nearest = 1e9;
+      for (const json& t : g["fingertips"]) {
+        const Eigen::Vector4d p_GT(t[0], t[1], t[2], 1.0);
+        nearest = std::min(nearest, ((X_OG * p_GT).head<3>() - p_OC).norm());
+      }
+      CHECK(nearest >= 0.010 - 1e-6);
+      CHECK(nearest <= 0.012 + 1e-6);
+    }
+  }
+  const json jaw = PlanCan(scratch, "jaw.json", "--gripper panda", "--samples 40 --top 2");
+  REQUIRE(!jaw["grasps"].empty());
+  CHECK(jaw["grasps"][0]["fingertips"] == json::array());
   const json sets =
       PlanCan(scratch, "sets.json", "--sampler contact_set --set-contacts 4 --mu 0.6");
   CHECK(sets["params"]["sampler"] == "contact_set");

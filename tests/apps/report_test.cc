@@ -245,3 +245,34 @@ TEST_CASE("report: WriteReport writes every page or nothing") {
 
 }  // namespace
 }  // namespace grasp::apps
+
+namespace grasp::apps {
+namespace {
+
+TEST_CASE("report: a hand's fingertips are drawn where the plan put them") {
+  const planner::Gripper hand = planner::MakeHand(4, 3.0);  // spans the 2 x 2 box
+  Json plan = BoxPlan("box", hand);
+  // the fingertips 0.2 out from the four contacts, in G = O (the pose is the identity)
+  const std::vector<Eigen::Vector3d> p_GTips = {
+      {1.2, 0, 0}, {0, 1.2, 0}, {-1.2, 0, 0}, {0, -1.2, 0}};
+  Json tips = Json::array();
+  for (const Eigen::Vector3d& p : p_GTips) tips.push_back({p.x(), p.y(), p.z()});
+  plan["grasps"][0]["fingertips"] = tips;
+  const Json data = ObjectPageData(plan, "box", {});
+  const Json& spheres = data["grasps"][0]["outline"]["spheres"];
+  REQUIRE(spheres.size() == 4);
+  for (int i = 0; i < 4; ++i) {
+    INFO("fingertip " << i);
+    for (int k = 0; k < 3; ++k) {
+      CHECK(std::abs(spheres[i][k].get<double>() - p_GTips[i](k)) < kPageTol);
+    }
+    CHECK(std::abs(spheres[i][3].get<double>() - hand.hand.tip_radius) < kPageTol);
+  }
+  // without them (an older document) each contact gets the nearest finger's tip
+  plan["grasps"][0].erase("fingertips");
+  const Json fallback = ObjectPageData(plan, "box", {});
+  CHECK(fallback["grasps"][0]["outline"]["spheres"].size() == 4);
+}
+
+}  // namespace
+}  // namespace grasp::apps
