@@ -1,5 +1,6 @@
 #include "apps/report_command.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -23,7 +24,20 @@ void Run(ReportCommandOptions& o) {
   }
   std::vector<Json> plans;
   if (!o.plan.empty()) {
-    plans.push_back(ReadPlanDocument(o.plan));
+    Json plan = ReadPlanDocument(o.plan);
+    // a relative mesh path that is not found from here may be relative to the plan's directory
+    if (plan.contains("object") && plan["object"].contains("mesh") &&
+        plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string()) {
+      const std::filesystem::path mesh = plan["object"]["mesh"]["path"].get<std::string>();
+      const std::filesystem::path beside =
+          std::filesystem::path(o.plan).parent_path() / mesh;
+      std::error_code ec;
+      if (mesh.is_relative() && !std::filesystem::exists(mesh, ec) &&
+          std::filesystem::exists(beside, ec)) {
+        plan["object"]["mesh"]["path"] = beside.string();
+      }
+    }
+    plans.push_back(plan);
   } else {
     // the completed objects of one run
     database::ResultFilter filter;
@@ -98,9 +112,10 @@ CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
       ->type_name("K");
   report->add_flag("--quiet", o->quiet, "No summary line.");
   report->footer(
-      "Give --plan or --db. The object mesh is read from the plan's object.mesh.path (relative "
-      "to the working directory; a database stores absolute paths); the best grasp is "
-      "evaluated again with the plan's params.\n"
+      "Give --plan or --db. The object mesh is read from the plan's object.mesh.path (a "
+      "relative path from the working directory, else from the plan file's directory; a "
+      "database stores absolute paths); the best grasp is evaluated again with the plan's "
+      "params.\n"
       "The pages are written to a temporary directory and renamed into place only when the run "
       "succeeded.\n"
       "Exit codes: 0 success, 2 bad input or option, 1 internal error.\n"

@@ -324,11 +324,16 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
     if (!gripper.Step()) throw DatabaseError("no run " + std::to_string(run_id));
     const std::int64_t gripper_id = gripper.Int(0);
 
-    // the result replaces an earlier one of the same run
-    Statement drop_grasps(db, "DELETE FROM grasps WHERE run_id = ?1 AND object_id = ?2");
-    drop_grasps.Bind(1, run_id).Bind(2, object_id).Run();
-    Statement drop_result(db, "DELETE FROM results WHERE run_id = ?1 AND object_id = ?2");
-    drop_result.Bind(1, run_id).Bind(2, object_id).Run();
+    // the result replaces an earlier one of the same run, also one of an earlier version of
+    // the mesh (same name, other content)
+    Statement drop_grasps(db,
+                          "DELETE FROM grasps WHERE run_id = ?1 AND object_id IN (SELECT id FROM "
+                          "objects WHERE name = ?2)");
+    drop_grasps.Bind(1, run_id).Bind(2, o.name).Run();
+    Statement drop_result(db,
+                          "DELETE FROM results WHERE run_id = ?1 AND object_id IN (SELECT id "
+                          "FROM objects WHERE name = ?2)");
+    drop_result.Bind(1, run_id).Bind(2, o.name).Run();
     Statement result(db,
                      "INSERT INTO results(run_id, object_id, status, reason, num_grasps, "
                      "best_score, seconds, plan_json, finished) VALUES (?1, ?2, ?3, ?4, ?5, ?6, "

@@ -163,7 +163,8 @@ class GraspDatabase {
                                          const std::string& content_hash);
 
   /// Writes the object (inserted or updated by name and content hash), its result and its
-  /// grasps in one transaction, replacing an earlier result of the same run.
+  /// grasps in one transaction, replacing an earlier result of the same run for an object of
+  /// that name (also of another content: the mesh file was changed).
   /// @throws DatabaseError if a statement fails (the transaction is rolled back).
   void WriteObject(std::int64_t run_id, const ObjectWrite& write);
 

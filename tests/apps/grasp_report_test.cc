@@ -432,3 +432,19 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
   }
   CHECK(triangles_drawn == triangles_expected);
 }
+
+TEST_CASE("grasp report: a relative mesh path is also looked up beside the plan file",
+          "[apps][report]") {
+  Scratch scratch;
+  fs::copy_file(grasp::testing::SourceFile("data/can.obj"), scratch.in("can.obj"));
+  // planned from in/ with a relative path, reported from elsewhere
+  const std::string plan = "cd " + Quote(scratch.in("")) + " && " + Quote(GRASP_BINARY) +
+                           " plan --quiet --mesh can.obj --samples 40 --top 3 --out plan.json";
+  REQUIRE(std::system(plan.c_str()) == 0);
+  REQUIRE(json::parse(ReadFile(scratch.in("plan.json")))["object"]["mesh"]["path"] == "can.obj");
+  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(scratch.in("plan.json")) +
+                                        " --out " + Quote(scratch.out("report")));
+  INFO("stderr: " << run.err);
+  CHECK(run.code == 0);
+  CHECK(fs::exists(scratch.out("report/can.html")));
+}

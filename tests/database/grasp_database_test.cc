@@ -194,6 +194,30 @@ TEST_CASE("a result is found by run, name and content, and rewriting replaces it
   CHECK(db.ReadResults(done).empty());
 }
 
+TEST_CASE("a changed mesh replaces the result of its earlier version in the run") {
+  TempDb temp;
+  GraspDatabase db(temp.path(), OpenMode::kCreate);
+  const std::int64_t gripper = db.EnsureGripper(MakeGripper());
+  const std::int64_t run = db.EnsureRun(MakeRun("aaaa"), gripper);
+  const std::int64_t other = db.EnsureRun(MakeRun("bbbb"), gripper);
+  ObjectWrite before = MakeObject("mug", 3);
+  db.WriteObject(run, before);
+  db.WriteObject(other, before);
+  ObjectWrite after = MakeObject("mug", 2);
+  after.object.content_hash = std::string(64, 'f');
+  db.WriteObject(run, after);
+  CHECK_FALSE(db.FindResult(run, "mug", before.object.content_hash));
+  CHECK(db.FindResult(run, "mug", after.object.content_hash) == ResultStatus::kDone);
+  // the other run keeps its result of the earlier version
+  CHECK(db.FindResult(other, "mug", before.object.content_hash) == ResultStatus::kDone);
+  ResultFilter filter;
+  filter.run = run;
+  const std::vector<StoredResult> results = db.ReadResults(filter);
+  REQUIRE(results.size() == 1);
+  CHECK(results[0].object.content_hash == after.object.content_hash);
+  CHECK(results[0].result.grasps.size() == 2);
+}
+
 TEST_CASE("the filter selects objects, runs, the top grasps and a minimum score") {
   TempDb temp;
   GraspDatabase db(temp.path(), OpenMode::kCreate);
