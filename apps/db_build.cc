@@ -4,8 +4,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -162,7 +162,8 @@ void Run(DbBuildOptions& o, int* exit_code) {
       BuildDirections(settings.evaluator.directions, "--directions");
   const Shard shard = ParseShard(o.shard);
   if (o.jobs < 1) throw InputError("--jobs " + std::to_string(o.jobs) + ": must be at least 1");
-  const std::vector<MeshEntry> meshes = ListMeshes(o.meshes, ParseExtensions(o.ext, "--ext"), "--meshes");
+  const std::vector<MeshEntry> meshes =
+      ListMeshes(o.meshes, ParseExtensions(o.ext, "--ext"), "--meshes");
   const fs::path db_dir = fs::absolute(o.db).parent_path();
   std::error_code ec;
   if (!fs::is_directory(db_dir, ec)) {
@@ -207,10 +208,9 @@ void Run(DbBuildOptions& o, int* exit_code) {
   std::vector<const Job*> todo;
   int skipped = 0;
   for (const Job& job : jobs) {
-    const auto status = o.resume ? db->FindResult(run_id, job.mesh.name, job.content_hash)
-                                 : std::nullopt;
-    const bool complete =
-        status && (*status == database::ResultStatus::kDone || !o.retry_failed);
+    const auto status =
+        o.resume ? db->FindResult(run_id, job.mesh.name, job.content_hash) : std::nullopt;
+    const bool complete = status && (*status == database::ResultStatus::kDone || !o.retry_failed);
     if (complete) {
       ++skipped;
     } else {
@@ -224,8 +224,7 @@ void Run(DbBuildOptions& o, int* exit_code) {
     if (shard.count > 1) {
       std::cerr << " in shard " << shard.index << "/" << shard.count << " of " << meshes.size();
     }
-    std::cerr << ", " << skipped << " already complete, " << todo.size() << " to plan"
-              << std::endl;
+    std::cerr << ", " << skipped << " already complete, " << todo.size() << " to plan" << std::endl;
   }
 
   // plan: `jobs` objects at once, the threads shared among them; one writer at a time
@@ -252,8 +251,8 @@ void Run(DbBuildOptions& o, int* exit_code) {
       if (i >= todo.size()) return;
       const Job& job = *todo[i];
       std::vector<std::string> warnings;
-      const database::ObjectWrite write = PlanObject(job, o.plan, settings, params, directions,
-                                                     threads_per_object, &warnings);
+      const database::ObjectWrite write =
+          PlanObject(job, o.plan, settings, params, directions, threads_per_object, &warnings);
       std::lock_guard<std::mutex> lock(mutex);
       if (!fatal.empty()) return;
       try {
@@ -275,9 +274,8 @@ void Run(DbBuildOptions& o, int* exit_code) {
            << (ok ? std::to_string(write.result.grasps.size()) +
                         (write.result.grasps.size() == 1 ? " grasp" : " grasps")
                   : "failed (" + write.result.reason + ")")
-           << " in " << Seconds(write.result.seconds) << "; " << std::fixed
-           << std::setprecision(1) << grasps_written / std::max(elapsed, 1e-9) << " grasps/s, "
-           << Seconds(left) << " left";
+           << " in " << Seconds(write.result.seconds) << "; " << std::fixed << std::setprecision(1)
+           << grasps_written / std::max(elapsed, 1e-9) << " grasps/s, " << Seconds(left) << " left";
       if (tty) std::cerr << "\r\033[K";
       std::cerr << line.str() << (tty && finished < static_cast<int>(todo.size()) ? "" : "\n");
       for (const std::string& w : warnings) std::cerr << kCommand << ": warning: " << w << "\n";
@@ -351,33 +349,34 @@ CLI::App* AddDbBuildCommand(CLI::App* db, DbBuildOptions* o) {
       "build",
       "Plan grasps of every object in a directory or list file into a grasp database (SQLite): "
       "one transaction per object, resumable, shardable, interruptible.");
-  build->add_option("--meshes", o->meshes,
-                    "A directory searched recursively for meshes by --ext, or a list file with "
-                    "one mesh path per line (relative to the list file; '#' starts a comment). "
-                    "Object names are the paths relative to it, without extension.")
+  build
+      ->add_option("--meshes", o->meshes,
+                   "A directory searched recursively for meshes by --ext, or a list file with "
+                   "one mesh path per line (relative to the list file; '#' starts a comment). "
+                   "Object names are the paths relative to it, without extension.")
       ->type_name("DIR|LIST")
       ->required();
-  build->add_option("--db", o->db,
-                    "The database file, created if missing; objects are added to it.")
+  build
+      ->add_option("--db", o->db, "The database file, created if missing; objects are added to it.")
       ->type_name("FILE")
       ->required();
   build->add_option("--ext", o->ext, "Mesh extensions searched in a directory.")
       ->type_name("LIST")
       ->capture_default_str();
-  build->add_option("--shard", o->shard,
-                    "Plan only the objects whose content hash is I modulo N (e.g. the Slurm "
-                    "array index); merge the shard databases with 'grasp db merge'.")
+  build
+      ->add_option("--shard", o->shard,
+                   "Plan only the objects whose content hash is I modulo N (e.g. the Slurm "
+                   "array index); merge the shard databases with 'grasp db merge'.")
       ->type_name("I/N");
-  build->add_flag(
-      "--resume", "Skip the objects already complete (done or failed) for the same config (the "
+  build->add_flag("--resume",
+                  "Skip the objects already complete (done or failed) for the same config (the "
                   "default).");
   build->add_flag_callback(
-           "--no-resume", [o]() { o->resume = false; },
-           "Plan every object again, replacing its stored result.");
+      "--no-resume", [o]() { o->resume = false; },
+      "Plan every object again, replacing its stored result.");
   build->add_flag("--retry-failed", o->retry_failed,
                   "With --resume, plan the objects that failed before again.");
-  build->add_option("--jobs", o->jobs,
-                    "Objects planned at once; --threads are shared among them.")
+  build->add_option("--jobs", o->jobs, "Objects planned at once; --threads are shared among them.")
       ->type_name("N")
       ->capture_default_str();
   o->by_key = AddPlanOptions(build, &o->plan);

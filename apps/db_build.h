@@ -15,13 +15,13 @@ namespace grasp::apps {
 
 /// The options of `grasp db build`.
 struct DbBuildOptions {
-  std::string meshes;                 ///< directory or list file
-  std::string db;                     ///< database file
+  std::string meshes;                   ///< directory or list file
+  std::string db;                       ///< database file
   std::string ext = "obj,stl,ply,off";  ///< extensions searched in a directory
-  std::string shard;                  ///< "I/N" or "" (everything)
-  bool resume = true;                 ///< skip objects already complete for this config
-  bool retry_failed = false;          ///< with resume: plan failed objects again
-  int jobs = 1;                       ///< objects planned at once
+  std::string shard;                    ///< "I/N" or "" (everything)
+  bool resume = true;                   ///< skip objects already complete for this config
+  bool retry_failed = false;            ///< with resume: plan failed objects again
+  int jobs = 1;                         ///< objects planned at once
   bool quiet = false;
   PlanOptions plan;
   std::map<std::string, CLI::Option*> by_key;  ///< for the config file

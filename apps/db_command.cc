@@ -150,8 +150,8 @@ void RunExport(const DbReadOptions& o) {
   if (results.empty()) throw InputError("'" + o.db + "': no completed object to export");
 
   // every file into a temporary directory beside the target, renamed when all are written
-  const fs::path staging = out_dir.parent_path() / (out_dir.filename().string() + ".tmp-" +
-                                                    std::to_string(getpid()));
+  const fs::path staging =
+      out_dir.parent_path() / (out_dir.filename().string() + ".tmp-" + std::to_string(getpid()));
   struct Cleanup {
     fs::path dir;
     ~Cleanup() {
@@ -260,8 +260,8 @@ void RunStats(const DbReadOptions& o) {
     if (o.run != 0 && r.id != o.run) continue;
     std::cout << "run " << r.id << ": config " << r.run.config_hash.substr(0, 12) << ", gripper "
               << r.gripper.name << ", seed " << r.run.seed << ", grasp " << r.run.version << ", "
-              << r.created << ": " << r.objects_done << " done, " << r.objects_failed
-              << " failed, " << r.grasps << " grasps\n";
+              << r.created << ": " << r.objects_done << " done, " << r.objects_failed << " failed, "
+              << r.grasps << " grasps\n";
   }
   std::size_t width = 6;
   for (const Row& row : rows) width = std::max(width, row.result->object.name.size());
@@ -297,8 +297,8 @@ void RunMerge(const DbMergeOptions& o) {
     throw InputError(e.what());
   }
   if (!o.quiet) {
-    std::cout << "wrote " << o.out << ": " << copied << " object results from "
-              << o.inputs.size() << " databases" << std::endl;
+    std::cout << "wrote " << o.out << ": " << copied << " object results from " << o.inputs.size()
+              << " databases" << std::endl;
   }
 }
 
@@ -404,11 +404,9 @@ CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
       "the first.\nExample: grasp db merge ycb.sqlite shard-0.sqlite shard-1.sqlite");
 
   o->query_command = db->add_subcommand(
-      "query",
-      "Ranked grasps per object: a JSON array of 'grasp plan' documents, or CSV rows.");
+      "query", "Ranked grasps per object: a JSON array of 'grasp plan' documents, or CSV rows.");
   AddFilterOptions(o->query_command, &o->query, true);
-  o->query_command->add_option("--format", o->query.format, "json or csv.")
-      ->capture_default_str();
+  o->query_command->add_option("--format", o->query.format, "json or csv.")->capture_default_str();
   o->query_command->add_option("--out", o->query.out, "Write to FILE instead of standard output.")
       ->type_name("FILE");
 
@@ -416,8 +414,8 @@ CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
       "export",
       "One ranked list per object: DIR/NAME.json (a 'grasp plan' document) or DIR/NAME.csv.");
   AddFilterOptions(o->export_command, &o->export_, true);
-  o->export_command->add_option("--out", o->export_.out,
-                                "The directory to create (must not exist or be empty).")
+  o->export_command
+      ->add_option("--out", o->export_.out, "The directory to create (must not exist or be empty).")
       ->type_name("DIR")
       ->required();
   o->export_command->add_option("--format", o->export_.format, "json or csv.")
@@ -435,24 +433,20 @@ CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
 int RunDb(DbOptions& o) {
   if (o.build_command->parsed()) return RunDbBuild(o.build);
   if (o.merge_command->parsed()) {
-    return RunCommand("grasp db merge", o.merge.quiet, [&](std::vector<std::string>*) {
-      RunMerge(o.merge);
-    });
+    return RunCommand("grasp db merge", o.merge.quiet,
+                      [&](std::vector<std::string>*) { RunMerge(o.merge); });
   }
   if (o.query_command->parsed()) {
-    return RunCommand("grasp db query", false, [&](std::vector<std::string>*) {
-      RunQuery(o.query);
-    });
+    return RunCommand("grasp db query", false,
+                      [&](std::vector<std::string>*) { RunQuery(o.query); });
   }
   if (o.export_command->parsed()) {
-    return RunCommand("grasp db export", false, [&](std::vector<std::string>*) {
-      RunExport(o.export_);
-    });
+    return RunCommand("grasp db export", false,
+                      [&](std::vector<std::string>*) { RunExport(o.export_); });
   }
   if (o.stats_command->parsed()) {
-    return RunCommand("grasp db stats", false, [&](std::vector<std::string>*) {
-      RunStats(o.stats);
-    });
+    return RunCommand("grasp db stats", false,
+                      [&](std::vector<std::string>*) { RunStats(o.stats); });
   }
   return 2;
 }

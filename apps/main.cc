@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "apps/db_command.h"
 #include "apps/bench_command.h"
+#include "apps/db_command.h"
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
@@ -35,7 +35,8 @@ std::string OneLineFailure(const CLI::App* app, const CLI::Error& e) {
 
 int main(int argc, char** argv) {
   CLI::App app(
-      "Grasp planning and evaluation by disturbance-force rejection (Strandberg & Wahlberg, IEEE T-RO "
+      "Grasp planning and evaluation by disturbance-force rejection (Strandberg & Wahlberg, IEEE "
+      "T-RO "
       "2006).",
       "grasp");
   app.set_version_flag("--version", std::string("grasp ") + GRASP_VERSION,

@@ -96,8 +96,8 @@ std::vector<MeshEntry> ListMeshes(const std::string& source,
       if (file.is_relative()) file = base / file;
       file = file.lexically_normal();
       if (!fs::is_regular_file(file, ec)) {
-        throw InputError(where + " line " + std::to_string(number) + ": '" +
-                         line + "' is not a file");
+        throw InputError(where + " line " + std::to_string(number) + ": '" + line +
+                         "' is not a file");
       }
       out.push_back({NameOf(file, base), file.string()});
     }

@@ -134,8 +134,8 @@ std::string GraspCsvRow(const database::GraspRecord& g) {
   std::ostringstream out;
   out << g.rank << "," << CsvNumber(g.score) << "," << m.status << ","
       << (m.force_closure ? "true" : "false") << "," << CsvNumber(m.min_radius_exact) << ","
-      << CsvNumber(m.min_radius) << "," << CsvNumber(m.volume) << "," << CsvNumber(m.epsilon)
-      << "," << CsvNumber(m.gws_volume) << "," << g.num_contacts << "," << CsvNumber(g.width);
+      << CsvNumber(m.min_radius) << "," << CsvNumber(m.volume) << "," << CsvNumber(m.epsilon) << ","
+      << CsvNumber(m.gws_volume) << "," << g.num_contacts << "," << CsvNumber(g.width);
   for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.p_OG(k));
   for (int k = 0; k < 4; ++k) out << "," << CsvNumber(g.q_OG_wxyz(k));
   for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.approach(k));

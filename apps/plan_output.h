@@ -33,9 +33,9 @@ std::string PlanToCsv(const planner::PlanResult& plan);
 
 /// What a plan document says besides the plan itself.
 struct PlanDocumentInput {
-  std::string version;      ///< program version
-  std::string object_name;  ///< object.name
-  Json mesh;                ///< object.mesh (MeshToJson)
+  std::string version;                     ///< program version
+  std::string object_name;                 ///< object.name
+  Json mesh;                               ///< object.mesh (MeshToJson)
   const PlanOptions* options = nullptr;    ///< the gripper as given (gripper.source)
   const PlanSettings* settings = nullptr;  ///< the resolved gripper
   Json params;                             ///< the params block

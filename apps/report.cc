@@ -15,9 +15,9 @@
 
 #include <Eigen/Geometry>
 
-#include "apps/html.h"
 #include "apps/evaluator_options.h"
 #include "apps/gripper_config.h"
+#include "apps/html.h"
 #include "apps/option_parsing.h"
 #include "apps/plan_options.h"
 #include "apps/report_assets.h"
@@ -233,7 +233,6 @@ double MetricValue(const Json& metrics, const char* key, double null_value) {
   const Json& j = metrics[key];
   return j.is_number() ? j.get<double>() : null_value;
 }
-
 
 /// JSON text safe inside a <script> element ('<' written as \u003c).
 std::string ScriptJson(const Json& data) {

@@ -29,8 +29,7 @@ void Run(ReportCommandOptions& o) {
     if (plan.contains("object") && plan["object"].contains("mesh") &&
         plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string()) {
       const std::filesystem::path mesh = plan["object"]["mesh"]["path"].get<std::string>();
-      const std::filesystem::path beside =
-          std::filesystem::path(o.plan).parent_path() / mesh;
+      const std::filesystem::path beside = std::filesystem::path(o.plan).parent_path() / mesh;
       std::error_code ec;
       if (mesh.is_relative() && !std::filesystem::exists(mesh, ec) &&
           std::filesystem::exists(beside, ec)) {
@@ -94,8 +93,9 @@ CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
       "(cross-sections and 3-D) and worst-case disturbance, score histograms and a table.");
   report->add_option("--plan", o->plan, "A plan document written by 'grasp plan --out FILE.json'.")
       ->type_name("FILE.json");
-  report->add_option("--db", o->db,
-                     "A grasp database ('grasp db build'): a page per completed object of one run.")
+  report
+      ->add_option("--db", o->db,
+                   "A grasp database ('grasp db build'): a page per completed object of one run.")
       ->type_name("FILE");
   report->add_option("--run", o->run, "With --db: the run (needed when it holds several).")
       ->type_name("ID");

@@ -12,11 +12,11 @@ namespace grasp::apps {
 
 /// The options of `grasp report`.
 struct ReportCommandOptions {
-  std::string plan;  ///< a `grasp plan` JSON document (or db)
-  std::string db;    ///< a grasp database (or plan)
-  std::int64_t run = 0;   ///< with db: the run (0 = the only one)
-  std::string object;     ///< with db: only this object ("" = all)
-  std::string out;   ///< output directory
+  std::string plan;      ///< a `grasp plan` JSON document (or db)
+  std::string db;        ///< a grasp database (or plan)
+  std::int64_t run = 0;  ///< with db: the run (0 = the only one)
+  std::string object;    ///< with db: only this object ("" = all)
+  std::string out;       ///< output directory
   bool quiet = false;
   ReportParams report;
 };

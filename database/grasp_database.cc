@@ -101,8 +101,8 @@ class Statement {
   Statement& operator=(const Statement&) = delete;
 
   Statement& Bind(int i, const std::string& text) {
-    Check(sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()),
-                            SQLITE_TRANSIENT));
+    Check(
+        sqlite3_bind_text(stmt_, i, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT));
     return *this;
   }
   Statement& Bind(int i, double value) {
@@ -234,15 +234,17 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
     if (empty) {
       Exec(db, "BEGIN IMMEDIATE");
       Exec(db, kSchema);
-      Statement meta(db, "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
-                         "('schema_version', ?1)");
+      Statement meta(db,
+                     "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
+                     "('schema_version', ?1)");
       meta.Bind(1, std::to_string(kSchemaVersion)).Run();
       Exec(db, "COMMIT");
     }
   } catch (const DatabaseError& e) {
     const std::string message = e.what();
     // SQLite says "no such table: meta" for another SQLite file, and "file is not a database"
-    if (message.rfind("no such table", 0) == 0) throw DatabaseError(where + "is not a grasp database");
+    if (message.rfind("no such table", 0) == 0)
+      throw DatabaseError(where + "is not a grasp database");
     throw DatabaseError(where + message);
   }
 }
@@ -392,7 +394,8 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
                    "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, "
                    "contacts_json, status, force_closure, offset_resistible, closed, "
                    "num_hyperplanes, epsilon, gws_volume, min_radius, min_radius_exact, volume, "
-                   "grasp_json, approach_x, approach_y, approach_z, draw FROM grasps WHERE run_id = ?1 AND object_id = ?2 "
+                   "grasp_json, approach_x, approach_y, approach_z, draw FROM grasps WHERE run_id "
+                   "= ?1 AND object_id = ?2 "
                    "AND (?3 IS NULL OR score >= ?3) ORDER BY rank LIMIT ?4");
   std::vector<StoredResult> out;
   while (results.Step()) {
@@ -428,8 +431,8 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
       g.rank = static_cast<int>(grasps.Int(0));
       g.score = grasps.Double(1);
       g.p_OG = Eigen::Vector3d(grasps.Double(2), grasps.Double(3), grasps.Double(4));
-      g.q_OG_wxyz = Eigen::Vector4d(grasps.Double(5), grasps.Double(6), grasps.Double(7),
-                                    grasps.Double(8));
+      g.q_OG_wxyz =
+          Eigen::Vector4d(grasps.Double(5), grasps.Double(6), grasps.Double(7), grasps.Double(8));
       g.width = grasps.Double(9);
       g.num_contacts = static_cast<int>(grasps.Int(10));
       g.contacts_json = grasps.Text(11);

@@ -31,7 +31,7 @@ struct ObjectRecord {
   std::string content_hash;  ///< SHA-256 of the file's bytes (of the path when unreadable)
   std::optional<int> num_vertices;
   std::optional<int> num_faces;
-  std::optional<double> volume;    ///< m^3 (closed meshes; the signed volume otherwise)
+  std::optional<double> volume;             ///< m^3 (closed meshes; the signed volume otherwise)
   std::optional<Eigen::Vector3d> bbox_min;  ///< axis-aligned box in O, m
   std::optional<Eigen::Vector3d> bbox_max;
 };
@@ -68,17 +68,17 @@ struct GraspMetrics {
 
 /// One ranked grasp of an object.
 struct GraspRecord {
-  int rank = 0;        ///< 0 = best
-  double score = 0.0;  ///< the run's ranking metric
-  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();             ///< gripper origin in O, m
-  Eigen::Vector4d q_OG_wxyz = Eigen::Vector4d(1, 0, 0, 0);    ///< gripper orientation in O
-  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();        ///< z_G in O
-  double width = 0.0;                                         ///< m
-  long draw = 0;                                              ///< the sampler draw
+  int rank = 0;                                             ///< 0 = best
+  double score = 0.0;                                       ///< the run's ranking metric
+  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();           ///< gripper origin in O, m
+  Eigen::Vector4d q_OG_wxyz = Eigen::Vector4d(1, 0, 0, 0);  ///< gripper orientation in O
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();      ///< z_G in O
+  double width = 0.0;                                       ///< m
+  long draw = 0;                                            ///< the sampler draw
   int num_contacts = 0;
   std::string contacts_json;  ///< [{position, normal, tangent}, ...]
   GraspMetrics metrics;
-  std::string grasp_json;     ///< the grasp exactly as `grasp plan` writes it
+  std::string grasp_json;  ///< the grasp exactly as `grasp plan` writes it
 };
 
 /// How an object's planning ended.
@@ -90,9 +90,9 @@ const char* ToString(ResultStatus status);
 /// The outcome of planning one object in one run.
 struct ObjectResult {
   ResultStatus status = ResultStatus::kDone;
-  std::string reason;      ///< why it failed ("" when done)
-  double seconds = 0.0;    ///< planning wall time
-  std::string plan_json;   ///< the `grasp plan` document without its grasps ("" when failed early)
+  std::string reason;     ///< why it failed ("" when done)
+  double seconds = 0.0;   ///< planning wall time
+  std::string plan_json;  ///< the `grasp plan` document without its grasps ("" when failed early)
   std::vector<GraspRecord> grasps;  ///< by rank
 };
 

@@ -176,8 +176,9 @@ TEST_CASE("grasp db build: query and export give the grasps of grasp plan") {
   const std::map<std::string, json> docs = Query(scratch, "grasps.sqlite");
   REQUIRE(docs.size() == 3);
 
-  const Run json_export = RunGrasp(scratch, "db export --db " + Quote(scratch.out("grasps.sqlite")) +
-                                                " --out " + Quote(scratch.out("json")));
+  const Run json_export =
+      RunGrasp(scratch, "db export --db " + Quote(scratch.out("grasps.sqlite")) + " --out " +
+                            Quote(scratch.out("json")));
   REQUIRE(json_export.code == 0);
   const Run csv_export =
       RunGrasp(scratch, "db export --format csv --db " + Quote(scratch.out("grasps.sqlite")) +
@@ -209,17 +210,17 @@ TEST_CASE("grasp db build: query and export give the grasps of grasp plan") {
   }
 
   // --top, --min-score and --object select from the stored grasps
-  const Run top = RunGrasp(scratch, "db query --db " + Quote(scratch.out("grasps.sqlite")) +
-                                        " --object box --top 2");
+  const Run top = RunGrasp(
+      scratch, "db query --db " + Quote(scratch.out("grasps.sqlite")) + " --object box --top 2");
   REQUIRE(top.code == 0);
   const json top_docs = json::parse(top.out);
   REQUIRE(top_docs.size() == 1);
   CHECK(top_docs[0]["grasps"] ==
         json::array({docs.at("box")["grasps"][0], docs.at("box")["grasps"][1]}));
   const double threshold = docs.at("cylinder")["grasps"][1]["score"];
-  const Run min_score =
-      RunGrasp(scratch, "db query --format csv --db " + Quote(scratch.out("grasps.sqlite")) +
-                            " --object cylinder --min-score " + std::to_string(threshold * 0.999999));
+  const Run min_score = RunGrasp(
+      scratch, "db query --format csv --db " + Quote(scratch.out("grasps.sqlite")) +
+                   " --object cylinder --min-score " + std::to_string(threshold * 0.999999));
   REQUIRE(min_score.code == 0);
   int rows = 0;
   for (char c : min_score.out) rows += c == '\n';
@@ -258,9 +259,9 @@ TEST_CASE("grasp db build: a corrupt mesh is recorded as failed and the rest suc
   const json stats = Stats(scratch, "grasps.sqlite");
   const std::map<std::string, std::string> statuses = Statuses(stats);
   CHECK(statuses == std::map<std::string, std::string>{{"box", "done"},
-                                                        {"corrupt", "failed"},
-                                                        {"cylinder", "done"},
-                                                        {"shapes/lshape", "done"}});
+                                                       {"corrupt", "failed"},
+                                                       {"cylinder", "done"},
+                                                       {"shapes/lshape", "done"}});
   for (const json& o : stats["objects"]) {
     if (o["object"] != "corrupt") continue;
     CHECK(o["reason"].get<std::string>().find("corrupt.obj") != std::string::npos);
@@ -279,9 +280,10 @@ TEST_CASE("grasp db build: interrupted runs resume to the uninterrupted result")
   REQUIRE(Build(scratch, "whole.sqlite", "--jobs 1").code == 0);
   const std::map<std::string, json> whole = Query(scratch, "whole.sqlite");
   REQUIRE(whole.size() == 6);
-  std::vector<std::string> args = {"db", "build", "--meshes", scratch.in("objects"), "--db", "",
-                                   "--jobs", "1", "--gripper", "panda", "--samples", "60", "--top",
-                                   "5", "--seed", "3"};
+  std::vector<std::string> args = {"db",        "build", "--meshes",  scratch.in("objects"),
+                                   "--db",      "",      "--jobs",    "1",
+                                   "--gripper", "panda", "--samples", "60",
+                                   "--top",     "5",     "--seed",    "3"};
 
   for (const int signal : {SIGINT, SIGTERM, SIGKILL}) {
     const std::string db = "interrupted_" + std::to_string(signal) + ".sqlite";
@@ -336,14 +338,14 @@ TEST_CASE("grasp db merge: the merged shards equal the unsharded run") {
     shards += " " + Quote(scratch.out(db));
   }
   CHECK(total == 6);
-  const Run merge =
-      RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + shards);
+  const Run merge = RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + shards);
   INFO("stderr: " << merge.err);
   REQUIRE(merge.code == 0);
   CHECK(Query(scratch, "merged.sqlite") == Query(scratch, "whole.sqlite"));
   const json stats = Stats(scratch, "merged.sqlite");
   REQUIRE(stats["runs"].size() == 1);
-  CHECK(stats["runs"][0]["config_hash"] == Stats(scratch, "whole.sqlite")["runs"][0]["config_hash"]);
+  CHECK(stats["runs"][0]["config_hash"] ==
+        Stats(scratch, "whole.sqlite")["runs"][0]["config_hash"]);
 
   // merging twice the same results keeps one copy; a bad input leaves no output
   const Run twice = RunGrasp(scratch, "db merge " + Quote(scratch.out("twice.sqlite")) + " " +
@@ -367,16 +369,16 @@ TEST_CASE("the shipped Slurm and Kubernetes jobs build shards that merge into th
   WriteObjects(scratch, 4);
   REQUIRE(Build(scratch, "whole.sqlite").code == 0);
   const std::string repo = GRASP_SOURCE_DIR;
-  const std::string common = "MESHES=" + Quote(scratch.in("objects")) + " OUT_DIR=" +
-                             Quote(scratch.out("shards")) + " GRASP=" + Quote(GRASP_BINARY) +
-                             " SCRATCH=" + Quote(scratch.root("scratch")) + " ";
+  const std::string common =
+      "MESHES=" + Quote(scratch.in("objects")) + " OUT_DIR=" + Quote(scratch.out("shards")) +
+      " GRASP=" + Quote(GRASP_BINARY) + " SCRATCH=" + Quote(scratch.root("scratch")) + " ";
 
   // shard 0 of 2 as Slurm array task 0 runs it
   const std::string slurm = common +
                             "SLURM_ARRAY_TASK_ID=0 SLURM_ARRAY_TASK_MAX=1 SLURM_CPUS_PER_TASK=2 "
                             "SLURM_SUBMIT_DIR=" +
-                            Quote(repo) + " bash " + Quote(repo + "/scripts/cluster/slurm_db_build.sbatch") +
-                            " " + kPlan;
+                            Quote(repo) + " bash " +
+                            Quote(repo + "/scripts/cluster/slurm_db_build.sbatch") + " " + kPlan;
   CHECK(std::system((slurm + " 2> " + Quote(scratch.root("slurm.txt"))).c_str()) == 0);
 
   // shard 1 of 2 as the Kubernetes pod with completion index 1 runs it, with its arguments
@@ -397,7 +399,8 @@ TEST_CASE("the shipped Slurm and Kubernetes jobs build shards that merge into th
                           Quote(repo + "/" + container["command"][1].as<std::string>()) + args +
                           " --samples 60 --top 5 --seed 3";
   CHECK(std::system((pod + " 2> " + Quote(scratch.root("pod.txt"))).c_str()) == 0);
-  INFO("slurm: " << ReadFile(scratch.root("slurm.txt")) << "\npod: " << ReadFile(scratch.root("pod.txt")));
+  INFO("slurm: " << ReadFile(scratch.root("slurm.txt"))
+                 << "\npod: " << ReadFile(scratch.root("pod.txt")));
   REQUIRE(fs::exists(scratch.out("shards/shard-0-of-2.sqlite")));
   REQUIRE(fs::exists(scratch.out("shards/shard-1-of-2.sqlite")));
   const Run merge = RunGrasp(scratch, "db merge " + Quote(scratch.out("merged.sqlite")) + " " +
@@ -456,11 +459,11 @@ TEST_CASE("grasp db: bad input is one line, exit code 2 and no database") {
   REQUIRE(RunGrasp(scratch, "db build --meshes " + objects + " --db " + grasps +
                                 " --gripper panda --samples 40 --top 3")
               .code == 0);
-  CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out " +
-                                      Quote(scratch.out("export"))),
-                "--run");
-  CHECK(RunGrasp(scratch, "db export --run 2 --db " + grasps + " --out " +
-                              Quote(scratch.out("export")))
+  CheckBadInput(
+      RunGrasp(scratch, "db export --db " + grasps + " --out " + Quote(scratch.out("export"))),
+      "--run");
+  CHECK(RunGrasp(scratch,
+                 "db export --run 2 --db " + grasps + " --out " + Quote(scratch.out("export")))
             .code == 0);
   CHECK(fs::exists(scratch.out("export/box.json")));
 }

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <set>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -296,8 +296,8 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
   fs::copy_file(grasp::testing::SourceFile("data/bracket.obj"),
                 scratch.in("objects/parts/bracket.obj"));
   const std::string db = Quote(scratch.out("grasps.sqlite"));
-  REQUIRE(RunGrasp(scratch, "db build --quiet --meshes " + Quote(scratch.in("objects")) +
-                                " --db " + db + " --samples 60 --top 4")
+  REQUIRE(RunGrasp(scratch, "db build --quiet --meshes " + Quote(scratch.in("objects")) + " --db " +
+                                db + " --samples 60 --top 4")
               .code == 0);
   const Run run = RunGrasp(scratch, "report --db " + db + " --out " + Quote(scratch.out("report")));
   INFO("stderr: " << run.err);
@@ -308,8 +308,8 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
            {"--object nothing", "named 'nothing'"},
            {"--run 5", "in run 5"},
            {"--plan x.json", "either --plan or --db"}}) {
-    const Run bad = RunGrasp(scratch, "report --db " + db + " " + args + " --out " +
-                                          Quote(scratch.out("r2")));
+    const Run bad =
+        RunGrasp(scratch, "report --db " + db + " " + args + " --out " + Quote(scratch.out("r2")));
     INFO(args << ": " << bad.err);
     CHECK(bad.code == 2);
     CHECK(bad.ErrLines().size() == 1);
@@ -355,11 +355,10 @@ TEST_CASE("grasp bench --html: the comparison page draws in headless Chromium",
   Scratch scratch;
   std::ofstream(scratch.in("jaw.yaml")) << "gripper: panda\nsamples: 40\ntop: 4\n";
   std::ofstream(scratch.in("sets.yaml")) << "sampler: contact_set\nsamples: 40\ntop: 4\n";
-  const Run run = RunGrasp(scratch, "bench --quiet --objects " +
-                                        Quote(grasp::testing::SourceFile("data/can.obj")) +
-                                        " --config " + Quote(scratch.in("jaw.yaml")) +
-                                        " --config " + Quote(scratch.in("sets.yaml")) +
-                                        " --html " + Quote(scratch.out("bench.html")));
+  const Run run = RunGrasp(
+      scratch, "bench --quiet --objects " + Quote(grasp::testing::SourceFile("data/can.obj")) +
+                   " --config " + Quote(scratch.in("jaw.yaml")) + " --config " +
+                   Quote(scratch.in("sets.yaml")) + " --html " + Quote(scratch.out("bench.html")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   const BrowserRun browser = CheckInBrowser(scratch, {scratch.out("bench.html")});
@@ -396,8 +395,8 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
   const json docs = json::parse(query.out);
   // the mug may get no grasp with so few draws: then it is recorded as failed
   CHECK(docs.size() >= 11);
-  const Run report = RunGrasp(scratch, "report --quiet --db " + db + " --out " +
-                                           Quote(scratch.out("report")));
+  const Run report =
+      RunGrasp(scratch, "report --quiet --db " + db + " --out " + Quote(scratch.out("report")));
   INFO("report stderr: " << report.err);
   REQUIRE(report.code == 0);
   if (!BrowserInstalled()) {
@@ -415,7 +414,8 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
   REQUIRE(browser.pages.size() == pages.size());
   // the pages by object name (the page's title is not needed: triangles identify the object)
   std::multiset<int> triangles_expected, triangles_drawn;
-  for (const json& doc : docs) triangles_expected.insert(doc["object"]["mesh"]["triangles"].get<int>());
+  for (const json& doc : docs)
+    triangles_expected.insert(doc["object"]["mesh"]["triangles"].get<int>());
   for (const auto& [path, page] : browser.pages) {
     INFO(path);
     CHECK(page["ready"] == true);

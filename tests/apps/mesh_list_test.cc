@@ -27,7 +27,8 @@ TEST_CASE("a directory is searched recursively by extension, sorted") {
                            "meshes/b/readme.txt", "meshes/b/part.ply"}) {
     std::ofstream(scratch.in(name)) << "x";
   }
-  const std::vector<MeshEntry> all = ListMeshes(scratch.in("meshes"), {"obj", "stl", "ply"}, "--meshes");
+  const std::vector<MeshEntry> all =
+      ListMeshes(scratch.in("meshes"), {"obj", "stl", "ply"}, "--meshes");
   CHECK(Names(all) == std::vector<std::string>{"a", "b/deep/c", "b/part", "z"});
   for (const MeshEntry& e : all) CHECK(fs::path(e.path).is_absolute());
   CHECK(fs::path(all[0].path).filename() == "a.STL");
@@ -43,9 +44,10 @@ TEST_CASE("a list file names meshes relative to itself, with comments") {
   fs::create_directories(scratch.root("elsewhere/mug"));
   std::ofstream(scratch.in("lists/box.obj")) << "x";
   std::ofstream(scratch.root("elsewhere/mug/textured.obj")) << "x";
-  std::ofstream(scratch.in("lists/list.txt"))
-      << "# objects\n\n  box.obj  \n" << scratch.root("elsewhere/mug/textured.obj") << "\n";
-  const std::vector<MeshEntry> listed = ListMeshes(scratch.in("lists/list.txt"), {"obj"}, "--meshes");
+  std::ofstream(scratch.in("lists/list.txt")) << "# objects\n\n  box.obj  \n"
+                                              << scratch.root("elsewhere/mug/textured.obj") << "\n";
+  const std::vector<MeshEntry> listed =
+      ListMeshes(scratch.in("lists/list.txt"), {"obj"}, "--meshes");
   CHECK(Names(listed) == std::vector<std::string>{"box", "mug/textured"});
   CHECK(listed[0].path == fs::absolute(scratch.in("lists/box.obj")).lexically_normal().string());
 
@@ -71,8 +73,7 @@ TEST_CASE("one mesh file is one object named by its stem") {
 }
 
 TEST_CASE("extensions are parsed case-insensitively, with or without dots") {
-  CHECK(ParseExtensions("obj, .STL,ply", "--ext") ==
-        std::vector<std::string>{"obj", "stl", "ply"});
+  CHECK(ParseExtensions("obj, .STL,ply", "--ext") == std::vector<std::string>{"obj", "stl", "ply"});
   CHECK_THROWS_WITH(ParseExtensions("obj,,stl", "--ext"), Catch::Contains("--ext"));
   CHECK_THROWS_AS(ParseExtensions("", "--ext"), InputError);
 }

@@ -21,9 +21,8 @@ class TempDb {
  public:
   TempDb() {
     static std::atomic<int> counter{0};
-    path_ = (fs::temp_directory_path() /
-             ("grasp_db_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) +
-              ".sqlite"))
+    path_ = (fs::temp_directory_path() / ("grasp_db_test_" + std::to_string(::getpid()) + "_" +
+                                          std::to_string(counter++) + ".sqlite"))
                 .string();
     Remove();
   }
@@ -281,8 +280,8 @@ TEST_CASE("files that are not grasp databases are refused with their name") {
     { GraspDatabase db(temp.path(), OpenMode::kCreate); }
     sqlite3* raw = nullptr;
     REQUIRE(sqlite3_open(temp.path().c_str(), &raw) == SQLITE_OK);
-    REQUIRE(sqlite3_exec(raw, "UPDATE meta SET value = '99' WHERE key = 'schema_version'",
-                         nullptr, nullptr, nullptr) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(raw, "UPDATE meta SET value = '99' WHERE key = 'schema_version'", nullptr,
+                         nullptr, nullptr) == SQLITE_OK);
     sqlite3_close(raw);
     CHECK_THROWS_WITH(GraspDatabase(temp.path(), OpenMode::kReadOnly),
                       Catch::Contains("schema version 99"));
@@ -305,16 +304,16 @@ TEST_CASE("a new database is in WAL mode with the documented tables") {
   REQUIRE(sqlite3_step(stmt) == SQLITE_ROW);
   CHECK(std::string(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0))) == "wal");
   sqlite3_finalize(stmt);
-  sqlite3_prepare_v2(raw, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name",
-                     -1, &stmt, nullptr);
+  sqlite3_prepare_v2(raw, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name", -1,
+                     &stmt, nullptr);
   std::vector<std::string> tables;
   while (sqlite3_step(stmt) == SQLITE_ROW) {
     tables.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0)));
   }
   sqlite3_finalize(stmt);
   sqlite3_close(raw);
-  CHECK(tables == std::vector<std::string>{"grasps", "grippers", "meta", "objects", "results",
-                                           "runs"});
+  CHECK(tables ==
+        std::vector<std::string>{"grasps", "grippers", "meta", "objects", "results", "runs"});
 }
 
 }  // namespace
