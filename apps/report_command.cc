@@ -87,7 +87,8 @@ Json ReadPlanDocument(const std::string& path) {
 CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
   CLI::App* report = app.add_subcommand(
       "report",
-      "Write self-contained HTML pages (no external files or network) for a plan: an index of "
+      "Write self-contained HTML pages (no external files or network) for a plan or a grasp "
+      "database: an index of "
       "the objects and one page per object with its mesh and top grasps in 3-D (drag to "
       "rotate) and front, side and top views, the best grasp's disturbance-force surface S "
       "(cross-sections and 3-D) and worst-case disturbance, score histograms and a table.");
