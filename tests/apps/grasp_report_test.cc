@@ -113,6 +113,14 @@ bool BrowserInstalled() {
 
 }  // namespace
 
+/// Returns from the test, printing SKIPPED, when Chromium, its driver or python3 is missing.
+#define GRASP_REQUIRE_BROWSER()                                                          \
+  if (!BrowserInstalled()) {                                                             \
+    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3" \
+              << std::endl;                                                              \
+    return;                                                                              \
+  }
+
 TEST_CASE("grasp report: a plan of the can gives an index and an object page", "[apps][report]") {
   Scratch scratch;
   const std::string plan = CanPlan(scratch);
@@ -179,11 +187,7 @@ TEST_CASE("grasp report: bad input is one line, exit code 2 and no output", "[ap
 
 TEST_CASE("grasp report: the pages draw in headless Chromium without console errors",
           "[apps][report][browser]") {
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   Scratch scratch;
   const std::string plan = CanPlan(scratch);
   const json doc = json::parse(ReadFile(plan));
@@ -237,11 +241,7 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
 
 TEST_CASE("grasp report: the browser check reports a page whose script throws",
           "[apps][report][browser]") {
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   Scratch scratch;
   const std::string broken = scratch.Write(
       "broken.html",
@@ -266,11 +266,7 @@ TEST_CASE("grasp report: the browser check reports a page whose script throws",
 TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
           "[apps][report][browser][shared]") {
   GRASP_REQUIRE_SHARED(mesh, "meshes/ycb/011_banana/textured.obj");
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   Scratch scratch;
   const std::string plan = Plan(scratch, "banana.json", mesh, "--samples 40 --top 4");
   const json doc = json::parse(ReadFile(plan));
@@ -316,11 +312,7 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
     CHECK(bad.err.find(expected) != std::string::npos);
     CHECK_FALSE(fs::exists(scratch.out("r2")));
   }
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   std::vector<std::string> pages = {scratch.out("report/index.html")};
   for (const auto& entry : fs::directory_iterator(scratch.out("report"))) {
     if (entry.path().filename() != "index.html") pages.push_back(entry.path().string());
@@ -347,11 +339,7 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
 
 TEST_CASE("grasp bench --html: the comparison page draws in headless Chromium",
           "[apps][bench][browser]") {
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   Scratch scratch;
   std::ofstream(scratch.in("jaw.yaml")) << "gripper: panda\nsamples: 40\ntop: 4\n";
   std::ofstream(scratch.in("sets.yaml")) << "sampler: contact_set\nsamples: 40\ntop: 4\n";
@@ -399,11 +387,7 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
       RunGrasp(scratch, "report --quiet --db " + db + " --out " + Quote(scratch.out("report")));
   INFO("report stderr: " << report.err);
   REQUIRE(report.code == 0);
-  if (!BrowserInstalled()) {
-    std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3"
-              << std::endl;
-    return;
-  }
+  GRASP_REQUIRE_BROWSER();
   std::vector<std::string> pages;
   for (const auto& entry : fs::directory_iterator(scratch.out("report"))) {
     pages.push_back(entry.path().string());
