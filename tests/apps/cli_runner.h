@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
+
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -90,6 +92,19 @@ inline Run RunGrasp(const Scratch& scratch, const std::string& args) {
   run.out = ReadFile(out);
   run.err = ReadFile(err);
   return run;
+}
+
+/// Checks a rejected run: exit code 2 and exactly one stderr line, starting with `prefix`
+/// (e.g. "grasp plan: error: ", or "grasp db" for any db subcommand), saying ": error: " and
+/// naming `expected`.
+inline void CheckErrorLine(const Run& run, const std::string& prefix, const std::string& expected) {
+  INFO("stdout: " << run.out << "\nstderr: " << run.err);
+  CHECK(run.code == 2);
+  const std::vector<std::string> lines = run.ErrLines();
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].rfind(prefix, 0) == 0);
+  CHECK(lines[0].find(": error: ") != std::string::npos);
+  CHECK(lines[0].find(expected) != std::string::npos);
 }
 
 }  // namespace grasp::apps::testing

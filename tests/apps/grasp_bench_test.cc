@@ -48,11 +48,7 @@ void CheckRejected(const Scratch& scratch, const std::string& args, const std::s
                                         " --csv " + Quote(scratch.out("b.csv")) + " --html " +
                                         Quote(scratch.out("b.html")));
   INFO("args: " << args << "\nstderr: " << run.err);
-  CHECK(run.code == 2);
-  const std::vector<std::string> lines = run.ErrLines();
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("grasp bench: error: ", 0) == 0);
-  CHECK(lines[0].find(expected) != std::string::npos);
+  grasp::apps::testing::CheckErrorLine(run, "grasp bench: error: ", expected);
   CHECK(run.out.empty());
   CHECK(scratch.OutFiles().empty());
 }

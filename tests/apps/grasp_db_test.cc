@@ -157,13 +157,9 @@ std::string IntegrityCheck(const std::string& path) {
   return result;
 }
 
-/// Checks a bad input: exit code 2, one error line naming `expected`.
+/// Checks a bad input: exit code 2, one "grasp db ...: error: ..." line naming `expected`.
 void CheckBadInput(const Run& run, const std::string& expected) {
-  INFO("stdout: " << run.out << "\nstderr: " << run.err);
-  CHECK(run.code == 2);
-  REQUIRE(run.ErrLines().size() == 1);
-  CHECK(run.ErrLines()[0].find(": error: ") != std::string::npos);
-  CHECK(run.ErrLines()[0].find(expected) != std::string::npos);
+  grasp::apps::testing::CheckErrorLine(run, "grasp db ", expected);
 }
 
 TEST_CASE("grasp db build: query and export give the grasps of grasp plan") {

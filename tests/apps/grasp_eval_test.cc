@@ -90,11 +90,7 @@ void CheckRejected(const Scratch& scratch, const std::string& args, const std::s
                               Quote(scratch.out("scene.ply"));
   const Run run = RunGrasp(scratch, args + outputs);
   INFO("args: " << args << "\nstderr: " << run.err);
-  CHECK(run.code == 2);
-  const std::vector<std::string> lines = run.ErrLines();
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("grasp eval: error: ", 0) == 0);
-  CHECK(lines[0].find(expected) != std::string::npos);
+  grasp::apps::testing::CheckErrorLine(run, "grasp eval: error: ", expected);
   CHECK(run.out.empty());
   CHECK_FALSE(fs::exists(scratch.out("result.json")));
   CHECK_FALSE(fs::exists(scratch.out("surface.ply")));

@@ -41,11 +41,7 @@ json PlanCan(const Scratch& scratch, const std::string& name, const std::string&
 void CheckRejected(const Scratch& scratch, const std::string& args, const std::string& expected) {
   const Run run = RunGrasp(scratch, "plan " + args + " --out " + Quote(scratch.out("plan.json")));
   INFO("args: " << args << "\nstderr: " << run.err);
-  CHECK(run.code == 2);
-  const std::vector<std::string> lines = run.ErrLines();
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("grasp plan: error: ", 0) == 0);
-  CHECK(lines[0].find(expected) != std::string::npos);
+  grasp::apps::testing::CheckErrorLine(run, "grasp plan: error: ", expected);
   CHECK(scratch.OutFiles().empty());
 }
 

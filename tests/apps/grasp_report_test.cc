@@ -45,11 +45,7 @@ std::string CanPlan(const Scratch& scratch) {
 void CheckRejected(const Scratch& scratch, const std::string& args, const std::string& expected) {
   const Run run = RunGrasp(scratch, "report " + args);
   INFO("args: " << args << "\nstderr: " << run.err);
-  CHECK(run.code == 2);
-  const std::vector<std::string> lines = run.ErrLines();
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].rfind("grasp report: error: ", 0) == 0);
-  CHECK(lines[0].find(expected) != std::string::npos);
+  grasp::apps::testing::CheckErrorLine(run, "grasp report: error: ", expected);
   CHECK(scratch.OutFiles().empty());
 }
 
@@ -114,11 +110,11 @@ bool BrowserInstalled() {
 }  // namespace
 
 /// Returns from the test, printing SKIPPED, when Chromium, its driver or python3 is missing.
-#define GRASP_REQUIRE_BROWSER()                                                          \
-  if (!BrowserInstalled()) {                                                             \
+#define GRASP_REQUIRE_BROWSER()                                                            \
+  if (!BrowserInstalled()) {                                                               \
     std::cout << "SKIPPED: needs " << kChromium << ", " << kChromedriver << " and python3" \
-              << std::endl;                                                              \
-    return;                                                                              \
+              << std::endl;                                                                \
+    return;                                                                                \
   }
 
 TEST_CASE("grasp report: a plan of the can gives an index and an object page", "[apps][report]") {
@@ -306,10 +302,8 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
            {"--plan x.json", "either --plan or --db"}}) {
     const Run bad =
         RunGrasp(scratch, "report --db " + db + " " + args + " --out " + Quote(scratch.out("r2")));
-    INFO(args << ": " << bad.err);
-    CHECK(bad.code == 2);
-    CHECK(bad.ErrLines().size() == 1);
-    CHECK(bad.err.find(expected) != std::string::npos);
+    INFO(args);
+    grasp::apps::testing::CheckErrorLine(bad, "grasp report: error: ", expected);
     CHECK_FALSE(fs::exists(scratch.out("r2")));
   }
   GRASP_REQUIRE_BROWSER();
