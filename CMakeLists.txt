@@ -12,6 +12,7 @@ endif()
 
 option(GRASP_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark suite (opt-in)" OFF)
+option(GRASP_ENABLE_ASSERTS "GRASP_ASSERT checks in every build type (always on in Debug)" OFF)
 set(GRASP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only shared data (meshes, grippers) used by some tests and benchmarks")
 
@@ -30,10 +31,15 @@ pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# modules, lowest first (README.md, "Layout"; the layering test checks the order)
+add_subdirectory(common)
 add_subdirectory(geometry)
+add_subdirectory(database)
 add_subdirectory(evaluator)
 add_subdirectory(planner)
-add_subdirectory(database)
+add_subdirectory(io)
+add_subdirectory(report)
+add_subdirectory(bench)
 add_subdirectory(apps)
 
 if(GRASP_BUILD_TESTS)

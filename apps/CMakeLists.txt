@@ -1,35 +1,22 @@
-# everything but main.cc, so that the unit tests can link it
+# The command-line front end: main, the command runner, and one file per command that maps
+# options to library calls. Everything but main.cc is a library so that tests can link it.
 add_library(grasp_apps STATIC
   bench_command.cc
-  bench_html.cc
-  bench_report.cc
-  bench_stats.cc
+  cli_params.cc
   command_runner.cc
-  db_build.cc
+  db_build_command.cc
   db_command.cc
   eval_command.cc
-  evaluator_options.cc
-  gripper_config.cc
   help_formatter.cc
-  html.cc
-  json_io.cc
-  mesh_list.cc
-  option_parsing.cc
   plan_command.cc
-  plan_options.cc
-  plan_output.cc
-  ply_writer.cc
-  report.cc
-  report_assets.cc
   report_command.cc
-  staged_outputs.cc
 )
 add_library(grasp::apps ALIAS grasp_apps)
 target_include_directories(grasp_apps PUBLIC ${PROJECT_SOURCE_DIR})
-# the headers include CLI11 (help_formatter.h, eval_command.h) and nlohmann_json (json_io.h)
-target_link_libraries(grasp_apps PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json CLI11::CLI11
-                      PRIVATE OpenMP::OpenMP_CXX yaml-cpp)
-# eval_command.cc, plan_command.cc and bench_command.cc write the version into the results
+# the headers include CLI11 (cli_params.h, help_formatter.h)
+target_link_libraries(grasp_apps PUBLIC grasp::report grasp::bench CLI11::CLI11
+                      PRIVATE OpenMP::OpenMP_CXX)
+# the commands write the version into their outputs
 target_compile_definitions(grasp_apps PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
 
 add_executable(grasp main.cc)

@@ -11,16 +11,13 @@
 #include <sstream>
 #include <thread>
 
-#include "apps/bench_html.h"
-#include "apps/mesh_list.h"
-#include "apps/bench_report.h"
-#include "apps/bench_stats.h"
 #include "apps/command_runner.h"
-#include "apps/plan_options.h"
-#include "apps/staged_outputs.h"
-#include "evaluator/object_model.h"
-#include "geometry/mesh_io.h"
-#include "planner/planner_model.h"
+#include "bench/html.h"
+#include "bench/report.h"
+#include "bench/run.h"
+#include "io/input_error.h"
+#include "io/mesh_list.h"
+#include "io/staged_outputs.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -29,67 +26,7 @@
 namespace grasp::apps {
 namespace {
 
-namespace fs = std::filesystem;
-
 constexpr const char* kCommand = "grasp bench";
-
-/// A planning config resolved as `grasp plan --config FILE` resolves it.
-struct ResolvedConfig {
-  BenchConfigInfo info;
-  PlanSettings settings;
-  geometry::DirectionSet directions;
-};
-
-/// Builds the options of config file `path` through AddPlanOptions, ApplyPlanConfig and
-/// ResolvePlanOptions, with the bench-level options of `o` given as on the command line.
-/// @throws InputError naming the file.
-ResolvedConfig ResolveConfig(const std::string& path, const BenchOptions& o) {
-  const std::string where = "config '" + path + "'";
-  CLI::App app;
-  PlanOptions plan;
-  const std::map<std::string, CLI::Option*> by_key = AddPlanOptions(&app, &plan);
-  std::string args;
-  if (o.threads_option && o.threads_option->count() > 0) {
-    args += " --threads " + std::to_string(o.threads);
-  }
-  if (o.seed_option && o.seed_option->count() > 0) args += " --seed " + std::to_string(o.seed);
-  try {
-    app.parse(args, false);
-  } catch (const CLI::Error& e) {
-    throw InputError(where + ": " + OneLine(e.what()));
-  }
-  plan.config = path;
-  ApplyPlanConfig(by_key, path);
-  ResolvedConfig c;
-  try {
-    c.settings = ResolvePlanOptions(plan);
-    c.directions = BuildDirections(c.settings.evaluator.directions, "directions");
-  } catch (const InputError& e) {
-    throw InputError(where + ": " + e.what());
-  }
-  c.info.name = fs::path(path).stem().string();
-  c.info.file = path;
-  c.info.params = PlanParamsToJson(plan, c.settings);
-  c.info.threads_used =
-      c.settings.params.threads > 0 ? c.settings.params.threads : omp_get_max_threads();
-  return c;
-}
-
-/// The CPU model from /proc/cpuinfo ("" when unknown).
-std::string CpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon == std::string::npos) break;
-      std::string model = line.substr(colon + 1);
-      model.erase(0, model.find_first_not_of(" \t"));
-      return model;
-    }
-  }
-  return "";
-}
 
 /// "grasp bench: config 1/2 antipodal, object 3/4 can, run 1/1" on one refreshed line.
 void PrintProgress(int config, int configs, const std::string& config_name, int object, int objects,
@@ -101,116 +38,53 @@ void PrintProgress(int config, int configs, const std::string& config_name, int 
 
 void Run(BenchOptions& o, std::vector<std::string>* warnings) {
   // options, configs, objects and outputs before any planning
-  if (o.repeats < 1) throw InputError("--repeats " + std::to_string(o.repeats) + ": must be >= 1");
-  const std::vector<std::string> extensions = ParseExtensions(o.ext, "--ext");
+  if (o.repeats < 1) {
+    throw io::InputError("--repeats " + std::to_string(o.repeats) + ": must be >= 1");
+  }
+  const std::vector<std::string> extensions = io::ParseExtensions(o.ext, "--ext");
   const std::pair<const std::string*, const char*> outputs[] = {
       {&o.json, "--json"}, {&o.csv, "--csv"}, {&o.html, "--html"}};
   for (const auto& [path, option] : outputs) {
-    if (!path->empty()) CheckOutputPath(*path, option);
+    if (!path->empty()) io::CheckOutputPath(*path, option);
   }
-  std::vector<ResolvedConfig> configs;
+  std::map<std::string, std::string> overrides;
+  if (o.threads_option->count() > 0) overrides["threads"] = o.threads;
+  if (o.seed_option->count() > 0) overrides["seed"] = o.seed;
+  std::vector<bench::BenchConfig> configs;
   for (const std::string& path : o.configs) {
-    configs.push_back(ResolveConfig(path, o));
+    configs.push_back(bench::LoadBenchConfig(path, overrides));
     for (std::size_t i = 0; i + 1 < configs.size(); ++i) {
       if (configs[i].info.name == configs.back().info.name) {
-        throw InputError("config '" + path + "': another config is also named '" +
-                         configs.back().info.name + "' (" + configs[i].info.file +
-                         "); config names are file stems");
+        throw io::InputError("config '" + path + "': another config is also named '" +
+                             configs.back().info.name + "' (" + configs[i].info.file +
+                             "); config names are file stems");
       }
     }
   }
-  BenchReport report;
-  report.objects = ListMeshes(o.objects, extensions, "--objects");
-  report.repeats = o.repeats;
+  const std::vector<io::MeshEntry> objects = io::ListMeshes(o.objects, extensions, "--objects");
+
+  // every config on every object
+  const bool tty = !o.quiet && isatty(STDERR_FILENO);
+  bench::BenchProgress progress;
+  if (tty) {
+    progress = [&](int config, int object, int run) {
+      PrintProgress(config, static_cast<int>(configs.size()), configs[config].info.name, object,
+                    static_cast<int>(objects.size()), objects[object].name, run, o.repeats);
+    };
+  }
+  bench::BenchReport report = bench::RunBench(configs, objects, o.repeats, progress, warnings);
+  if (tty) std::cerr << "\r\033[K" << std::flush;
   report.command_line = o.command_line;
   report.objects_source = o.objects;
-  int threads_used = 1;
-  for (const ResolvedConfig& c : configs) {
-    report.configs.push_back(c.info);
-    threads_used = std::max(threads_used, c.info.threads_used);
-  }
-  const std::string cpu = CpuModel();
-  report.machine["cpu_model"] = cpu.empty() ? Json(nullptr) : Json(cpu);
-  report.machine["cores"] = std::thread::hardware_concurrency();
-  report.machine["threads_used"] = threads_used;
-
-  // per object: load once, then every config
-  const int num_configs = static_cast<int>(configs.size());
-  const int num_objects = static_cast<int>(report.objects.size());
-  std::vector<std::vector<BenchEntry>> entries(num_configs, std::vector<BenchEntry>(num_objects));
-  const bool progress = !o.quiet && isatty(STDERR_FILENO);
-  for (int j = 0; j < num_objects; ++j) {
-    const MeshEntry& item = report.objects[j];
-    for (int i = 0; i < num_configs; ++i) {
-      entries[i][j].config = i;
-      entries[i][j].object = j;
-    }
-    if (progress)
-      PrintProgress(0, num_configs, configs[0].info.name, j, num_objects, item.name, 0, o.repeats);
-    std::optional<evaluator::ObjectModel> object;
-    std::string failure;
-    try {
-      CheckInputFile(item.path, "mesh file");
-      geometry::LoadedMesh loaded = geometry::LoadMesh(item.path);
-      object = evaluator::BuildObjectModel(std::move(loaded.mesh), item.path);
-    } catch (const InputError& e) {
-      failure = e.what();
-    } catch (const geometry::MeshError& e) {
-      failure = e.what();
-    } catch (const std::invalid_argument& e) {
-      failure = e.what();
-    }
-    if (!object) {
-      failure = OneLine(failure);
-      warnings->push_back("object '" + item.name + "' failed: " + failure);
-      for (int i = 0; i < num_configs; ++i) entries[i][j].error = failure;
-      continue;
-    }
-    if (object->r_max > 2.0) {
-      std::ostringstream reach;
-      reach << std::setprecision(3) << object->r_max;
-      warnings->push_back("mesh '" + item.path + "' reaches " + reach.str() +
-                          " units from its centroid: lengths are taken as meters (is it in "
-                          "millimetres?)");
-    }
-    for (int i = 0; i < num_configs; ++i) {
-      BenchEntry& entry = entries[i][j];
-      const ResolvedConfig& c = configs[i];
-      try {
-        const planner::PlannerModel model(*object, c.settings.gripper);
-        for (int r = 0; r < o.repeats; ++r) {
-          if (progress) {
-            PrintProgress(i, num_configs, c.info.name, j, num_objects, item.name, r, o.repeats);
-          }
-          planner::PlanRequest request;
-          request.params = c.settings.params;
-          request.params.seed += static_cast<std::uint64_t>(r);
-          request.directions = &c.directions;
-          const planner::PlanResult plan = planner::Plan(model, request);
-          entry.runs.push_back(ComputeRunStats(plan, request.params));
-        }
-        entry.ok = true;
-      } catch (const std::invalid_argument& e) {
-        entry.runs.clear();
-        entry.error = OneLine(e.what());
-        warnings->push_back("config '" + c.info.name + "' on object '" + item.name +
-                            "' failed: " + entry.error);
-      }
-    }
-  }
-  if (progress) std::cerr << "\r\033[K" << std::flush;
-  for (auto& row : entries) {
-    for (BenchEntry& e : row) report.entries.push_back(std::move(e));
-  }
 
   // outputs together, after every run succeeded
-  StagedOutputs staged;
-  if (!o.json.empty()) staged.Stage(o.json, DumpJson(BenchToJson(report, GRASP_VERSION)));
-  if (!o.csv.empty()) staged.Stage(o.csv, BenchToCsv(report));
-  if (!o.html.empty()) staged.Stage(o.html, BenchToHtml(report, GRASP_VERSION));
+  io::StagedOutputs staged;
+  if (!o.json.empty()) staged.Stage(o.json, io::DumpJson(bench::BenchToJson(report, GRASP_VERSION)));
+  if (!o.csv.empty()) staged.Stage(o.csv, bench::BenchToCsv(report));
+  if (!o.html.empty()) staged.Stage(o.html, bench::BenchToHtml(report, GRASP_VERSION));
   const std::vector<std::string> targets = staged.Targets();
   staged.Commit();
-  std::cout << BenchTable(report);
+  std::cout << bench::BenchTable(report);
   if (!o.quiet) {
     for (const std::string& target : targets) std::cout << "wrote " << target << "\n";
   }

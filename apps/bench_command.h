@@ -4,7 +4,6 @@
 /// under every metric, diversity and rank agreement.
 
 #include <CLI/CLI.hpp>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,8 +18,8 @@ struct BenchOptions {
   std::string json;  ///< output files ("" = none)
   std::string csv;
   std::string html;
-  int threads = 0;         ///< every config's --threads, when threads_option was given
-  std::uint64_t seed = 0;  ///< every config's --seed, when seed_option was given
+  std::string threads;  ///< every config's threads, when given (text of the option)
+  std::string seed;     ///< every config's seed, when given
   CLI::Option* threads_option = nullptr;
   CLI::Option* seed_option = nullptr;
   bool quiet = false;

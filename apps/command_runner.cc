@@ -5,8 +5,9 @@
 #include <new>
 #include <stdexcept>
 
-#include "apps/option_parsing.h"
+#include "database/grasp_database.h"
 #include "geometry/mesh_io.h"
+#include "io/input_error.h"
 
 namespace grasp::apps {
 
@@ -26,10 +27,13 @@ int RunCommand(const std::string& command, bool quiet,
   int code = 0;
   try {
     body(&warnings);
-  } catch (const InputError& e) {
+  } catch (const io::InputError& e) {
     error = e.what();
     code = 2;
   } catch (const geometry::MeshError& e) {
+    error = e.what();
+    code = 2;
+  } catch (const database::DatabaseError& e) {
     error = e.what();
     code = 2;
   } catch (const std::invalid_argument& e) {

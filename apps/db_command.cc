@@ -12,23 +12,27 @@
 #include <sstream>
 
 #include "apps/command_runner.h"
-#include "apps/option_parsing.h"
-#include "apps/plan_output.h"
-#include "apps/staged_outputs.h"
+#include "bench/stats.h"
+#include "database/grasp_database.h"
+#include "database/merge.h"
+#include "io/csv.h"
+#include "io/database_records.h"
+#include "io/input_error.h"
+#include "io/json.h"
+#include "io/plan_csv.h"
+#include "io/staged_outputs.h"
 
 namespace grasp::apps {
 namespace {
 
 namespace fs = std::filesystem;
+using io::InputError;
+using io::Json;
 
 /// Opens an existing database for reading.
 std::unique_ptr<database::GraspDatabase> OpenForReading(const std::string& path) {
   if (path.empty()) throw InputError("--db: no database file given");
-  try {
-    return std::make_unique<database::GraspDatabase>(path, database::OpenMode::kReadOnly);
-  } catch (const database::DatabaseError& e) {
-    throw InputError(e.what());
-  }
+  return std::make_unique<database::GraspDatabase>(path, database::OpenMode::kReadOnly);
 }
 
 /// The filter of a read command, checking that a named object or run exists.
@@ -59,27 +63,6 @@ database::ResultFilter FilterOf(const DbReadOptions& o, database::GraspDatabase&
   return filter;
 }
 
-/// A CSV field: quoted when it holds a comma, quote or line break.
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-/// The ranked grasps of the completed results as CSV (object and run columns first).
-std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object) {
-  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader() + "\n";
-  for (const database::StoredResult& r : results) {
-    if (r.result.status != database::ResultStatus::kDone) continue;
-    for (const database::GraspRecord& g : r.result.grasps) {
-      if (with_object) out += CsvField(r.object.name) + "," + std::to_string(r.run_id) + ",";
-      out += GraspCsvRow(g) + "\n";
-    }
-  }
-  return out;
-}
-
 void CheckFormat(const std::string& format, std::initializer_list<const char*> allowed) {
   std::string list;
   for (const char* a : allowed) {
@@ -91,21 +74,21 @@ void CheckFormat(const std::string& format, std::initializer_list<const char*> a
 
 void RunQuery(const DbReadOptions& o) {
   CheckFormat(o.format, {"json", "csv"});
-  if (!o.out.empty()) CheckOutputPath(o.out, "--out");
+  if (!o.out.empty()) io::CheckOutputPath(o.out, "--out");
   auto db = OpenForReading(o.db);
   database::ResultFilter filter = FilterOf(o, *db);
   filter.include_failed = false;
   std::string text;
   if (o.format == "csv") {
-    text = ResultsCsv(db->ReadResults(filter), true);
+    text = io::ResultsCsv(db->ReadResults(filter), true);
   } else {
     Json docs = Json::array();
     for (const database::StoredResult& r : db->ReadResults(filter)) {
-      docs.push_back(PlanDocumentOf(r));
+      docs.push_back(io::PlanDocumentOf(r));
     }
-    text = DumpJson(docs);
+    text = io::DumpJson(docs);
   }
-  WriteTextOutput(o.out, text);
+  io::WriteTextOutput(o.out, text);
 }
 
 /// A relative file path for an object name: its '/'-separated parts, each made safe.
@@ -128,15 +111,6 @@ fs::path ObjectFile(const std::string& name, const std::string& extension) {
 void RunExport(const DbReadOptions& o) {
   CheckFormat(o.format, {"json", "csv"});
   if (o.out.empty()) throw InputError("--out: no directory given");
-  const fs::path out_dir = fs::absolute(o.out).lexically_normal();
-  std::error_code ec;
-  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
-    throw InputError("--out '" + o.out + "': exists and is not an empty directory");
-  }
-  if (!fs::is_directory(out_dir.parent_path(), ec)) {
-    throw InputError("--out '" + o.out + "': directory '" + out_dir.parent_path().string() +
-                     "' does not exist");
-  }
   auto db = OpenForReading(o.db);
   database::ResultFilter filter = FilterOf(o, *db);
   filter.include_failed = false;
@@ -149,40 +123,16 @@ void RunExport(const DbReadOptions& o) {
   }
   if (results.empty()) throw InputError("'" + o.db + "': no completed object to export");
 
-  // every file into a temporary directory beside the target, renamed when all are written
-  const fs::path staging =
-      out_dir.parent_path() / (out_dir.filename().string() + ".tmp-" + std::to_string(getpid()));
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ignored;
-      if (!dir.empty()) fs::remove_all(dir, ignored);
-    }
-  } cleanup{staging};
-  fs::remove_all(staging, ec);
+  // every file into a staging directory beside the target, renamed when all are written
+  io::StagedDirectory out(o.out);
   const std::string extension = o.format == "csv" ? ".csv" : ".json";
   for (const database::StoredResult& r : results) {
-    const fs::path file = staging / ObjectFile(r.object.name, extension);
-    fs::create_directories(file.parent_path(), ec);
-    std::ofstream out(file, std::ios::binary);
-    out << (o.format == "csv" ? ResultsCsv({r}, false) : DumpJson(PlanDocumentOf(r)));
-    out.close();
-    if (!out) throw InputError("--out '" + o.out + "': cannot write '" + file.string() + "'");
+    out.Write(ObjectFile(r.object.name, extension).string(),
+              o.format == "csv" ? io::ResultsCsv({r}, false) : io::DumpJson(io::PlanDocumentOf(r)));
   }
-  if (fs::exists(out_dir, ec)) fs::remove(out_dir, ec);
-  fs::rename(staging, out_dir, ec);
-  if (ec) throw InputError("--out '" + o.out + "': cannot create (" + ec.message() + ")");
-  cleanup.dir.clear();
+  out.Commit();
   std::cout << "wrote " << results.size() << " " << extension.substr(1) << " files to " << o.out
             << std::endl;
-}
-
-/// The median of `values` (NaN when empty).
-double Median(std::vector<double> values) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 void RunStats(const DbReadOptions& o) {
@@ -201,7 +151,7 @@ void RunStats(const DbReadOptions& o) {
   for (const database::StoredResult& r : results) {
     std::vector<double> scores;
     for (const database::GraspRecord& g : r.result.grasps) scores.push_back(g.score);
-    rows.push_back({&r, scores.empty() ? std::nan("") : scores.front(), Median(scores)});
+    rows.push_back({&r, scores.empty() ? std::nan("") : scores.front(), bench::Median(scores)});
   }
   if (o.format == "json") {
     Json out;
@@ -231,26 +181,26 @@ void RunStats(const DbReadOptions& o) {
       j["status"] = database::ToString(r.result.status);
       j["reason"] = r.result.reason.empty() ? Json(nullptr) : Json(r.result.reason);
       j["grasps"] = r.result.grasps.size();
-      j["best_score"] = Number(row.best);
-      j["median_score"] = Number(row.median);
-      j["seconds"] = Number(r.result.seconds);
+      j["best_score"] = io::Number(row.best);
+      j["median_score"] = io::Number(row.median);
+      j["seconds"] = io::Number(r.result.seconds);
       j["path"] = r.object.path;
       j["content_hash"] = r.object.content_hash;
       objects.push_back(j);
     }
     out["objects"] = objects;
-    std::cout << DumpJson(out) << std::flush;
+    std::cout << io::DumpJson(out) << std::flush;
     return;
   }
   if (o.format == "csv") {
     std::cout << "object,run,status,grasps,best_score,median_score,seconds,reason\n";
     for (const Row& row : rows) {
       const database::StoredResult& r = *row.result;
-      std::cout << CsvField(r.object.name) << "," << r.run_id << ","
+      std::cout << io::CsvField(r.object.name) << "," << r.run_id << ","
                 << database::ToString(r.result.status) << "," << r.result.grasps.size() << ","
                 << (std::isfinite(row.best) ? FormatNumber(row.best) : "") << ","
                 << (std::isfinite(row.median) ? FormatNumber(row.median) : "") << ","
-                << FormatNumber(r.result.seconds) << "," << CsvField(r.result.reason) << "\n";
+                << FormatNumber(r.result.seconds) << "," << io::CsvField(r.result.reason) << "\n";
     }
     std::cout << std::flush;
     return;
@@ -290,12 +240,7 @@ void RunStats(const DbReadOptions& o) {
 }
 
 void RunMerge(const DbMergeOptions& o) {
-  int copied = 0;
-  try {
-    copied = MergeDatabases(o.out, o.inputs);
-  } catch (const database::DatabaseError& e) {
-    throw InputError(e.what());
-  }
+  const int copied = database::MergeDatabases(o.out, o.inputs);
   if (!o.quiet) {
     std::cout << "wrote " << o.out << ": " << copied << " object results from " << o.inputs.size()
               << " databases" << std::endl;
@@ -317,82 +262,7 @@ void AddFilterOptions(CLI::App* command, DbReadOptions* o, bool grasps) {
 
 }  // namespace
 
-Json PlanDocumentOf(const database::StoredResult& stored) {
-  try {
-    Json doc = Json::parse(stored.result.plan_json);
-    Json grasps = Json::array();
-    for (const database::GraspRecord& g : stored.result.grasps) {
-      grasps.push_back(Json::parse(g.grasp_json));
-    }
-    doc["grasps"] = grasps;
-    return doc;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("object '" + stored.object.name + "': stored JSON is malformed (" +
-                     std::string(e.what()) + ")");
-  }
-}
-
-std::vector<database::StoredResult> ReadStoredResults(const std::string& db_path,
-                                                      const database::ResultFilter& filter) {
-  auto db = OpenForReading(db_path);
-  database::ResultFilter done = filter;
-  done.include_failed = false;
-  return db->ReadResults(done);
-}
-
-int MergeDatabases(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw InputError("no input database given");
-  std::error_code ec;
-  if (fs::exists(out, ec)) throw InputError("'" + out + "' exists: merge writes a new database");
-  CheckOutputPath(out, "OUT");
-  // read every input first, so that a bad one fails before anything is written
-  std::vector<std::unique_ptr<database::GraspDatabase>> sources;
-  std::set<std::string> seen;
-  for (const std::string& in : inputs) {
-    const std::string key = fs::weakly_canonical(in, ec).string();
-    if (!seen.insert(key).second) throw InputError("'" + in + "' is given twice");
-    if (key == fs::weakly_canonical(out, ec).string()) {
-      throw InputError("'" + in + "' is also the output");
-    }
-    sources.push_back(OpenForReading(in));
-  }
-  const std::string temporary = out + ".tmp-" + std::to_string(getpid());
-  struct Cleanup {
-    std::string path;
-    ~Cleanup() {
-      if (path.empty()) return;
-      std::error_code ignored;
-      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path + suffix, ignored);
-    }
-  } cleanup{temporary};
-  int copied = 0;
-  {
-    database::GraspDatabase merged(temporary, database::OpenMode::kCreate);
-    for (auto& source : sources) {
-      std::map<std::int64_t, std::int64_t> run_ids;  // source run id -> merged run id
-      for (const database::StoredRun& r : source->ReadRuns()) {
-        run_ids[r.id] = merged.EnsureRun(r.run, merged.EnsureGripper(r.gripper));
-      }
-      for (const database::StoredResult& r : source->ReadResults({})) {
-        const std::int64_t run_id = run_ids.at(r.run_id);
-        if (merged.FindResult(run_id, r.object.name, r.object.content_hash)) continue;
-        merged.WriteObject(run_id, {r.object, r.result});
-        ++copied;
-      }
-    }
-  }
-  fs::rename(temporary, out, ec);
-  if (ec) throw InputError("'" + out + "': cannot create (" + ec.message() + ")");
-  cleanup.path.clear();
-  return copied;
-}
-
-CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
-  CLI::App* db = app.add_subcommand(
-      "db", "Grasp databases: build one over many objects, merge shards, query, export, stats.");
-  db->require_subcommand(1);
-  o->build_command = AddDbBuildCommand(db, &o->build);
-
+void AddDbCommands(CLI::App* db, DbOptions* o) {
   o->merge_command = db->add_subcommand(
       "merge", "Merge databases (e.g. the shards of a run) into a new database.");
   o->merge_command->add_option("OUT", o->merge.out, "The new database (must not exist).")
@@ -427,11 +297,9 @@ CLI::App* AddDbCommand(CLI::App& app, DbOptions* o) {
   o->stats.format = "table";
   o->stats_command->add_option("--format", o->stats.format, "table, json or csv.")
       ->capture_default_str();
-  return db;
 }
 
 int RunDb(DbOptions& o) {
-  if (o.build_command->parsed()) return RunDbBuild(o.build);
   if (o.merge_command->parsed()) {
     return RunCommand("grasp db merge", o.merge.quiet,
                       [&](std::vector<std::string>*) { RunMerge(o.merge); });
@@ -448,7 +316,7 @@ int RunDb(DbOptions& o) {
     return RunCommand("grasp db stats", false,
                       [&](std::vector<std::string>*) { RunStats(o.stats); });
   }
-  return 2;
+  return -1;
 }
 
 }  // namespace grasp::apps

@@ -1,15 +1,13 @@
 #pragma once
 /// @file
-/// `grasp db`: build (apps/db_build.h), merge, query, export and stats of grasp databases.
+/// `grasp db merge`, `query`, `export` and `stats`: combining and reading grasp databases
+/// (`grasp db build` is apps/db_build_command.h).
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "apps/db_build.h"
-#include "apps/json_io.h"
-#include "database/grasp_database.h"
 
 namespace grasp::apps {
 
@@ -31,41 +29,24 @@ struct DbMergeOptions {
   bool quiet = false;
 };
 
-/// Every `grasp db` subcommand's options.
+/// The options of merge, query, export and stats.
 struct DbOptions {
-  DbBuildOptions build;
   DbMergeOptions merge;
   DbReadOptions query;
   DbReadOptions export_;
   DbReadOptions stats;
-  CLI::App* build_command = nullptr;
   CLI::App* merge_command = nullptr;
   CLI::App* query_command = nullptr;
   CLI::App* export_command = nullptr;
   CLI::App* stats_command = nullptr;
 };
 
-/// Adds `db` and its subcommands to `app`.
-CLI::App* AddDbCommand(CLI::App& app, DbOptions* options);
+/// Adds merge, query, export and stats to the `db` command.
+void AddDbCommands(CLI::App* db, DbOptions* options);
 
-/// Runs the parsed `db` subcommand. Never throws.
-/// @returns the subcommand's exit code (0 success, 2 bad input, 1 internal error).
+/// Runs the parsed subcommand. Never throws.
+/// @returns its exit code (0 success, 2 bad input, 1 internal error), or -1 when none of them
+///          was parsed.
 int RunDb(DbOptions& options);
-
-/// A stored result as a `grasp plan` document (its grasps as selected by the filter).
-/// @throws InputError if the stored JSON is malformed.
-Json PlanDocumentOf(const database::StoredResult& stored);
-
-/// The completed results of a database that pass the filter.
-/// @throws InputError naming the file if it is not a readable grasp database.
-std::vector<database::StoredResult> ReadStoredResults(const std::string& db_path,
-                                                      const database::ResultFilter& filter);
-
-/// Copies every run, object and result of the databases `inputs` into a new database `out`
-/// (written to a temporary and renamed when complete). A result present in several inputs
-/// (same config hash, object name and content hash) is taken from the first.
-/// @returns the number of results copied.
-/// @throws InputError if `out` exists or an input is not a grasp database.
-int MergeDatabases(const std::string& out, const std::vector<std::string>& inputs);
 
 }  // namespace grasp::apps

@@ -13,16 +13,16 @@
 #include <vector>
 
 #include "apps/command_runner.h"
-#include "apps/json_io.h"
-#include "apps/option_parsing.h"
-#include "apps/ply_writer.h"
-#include "apps/staged_outputs.h"
 #include "evaluator/disturbance.h"
 #include "evaluator/evaluate.h"
-#include "evaluator/object_model.h"
-#include "geometry/mesh_check.h"
-#include "geometry/mesh_io.h"
 #include "geometry/sphere_directions.h"
+#include "io/contacts_file.h"
+#include "io/eval_json.h"
+#include "io/input_error.h"
+#include "io/object_loader.h"
+#include "io/params_io.h"
+#include "io/ply_writer.h"
+#include "io/staged_outputs.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -34,14 +34,23 @@ namespace {
 constexpr const char* kCommand = "grasp eval";
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// Turns the option values into parameters.
-/// @throws InputError naming the option and value.
-EvaluatorSettings ParseSettings(const EvalOptions& o) {
-  if (o.threads < 0) {
-    throw InputError("--threads " + std::to_string(o.threads) + ": must be >= 0");
+using io::InputError;
+using io::Json;
+
+/// The options of the run itself (not evaluator parameters).
+struct EvalRunParams {
+  int threads = 0;
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(FieldInfo("threads",
+                       "Grasps of a grasps file evaluated in parallel (OpenMP, one workspace per "
+                       "thread); 0 uses every core. The output does not depend on it")
+                 .In(Range::AtLeast(0))
+                 .Placeholder("N"),
+             &threads);
   }
-  return ParseEvaluatorOptions(o.evaluator);
-}
+};
 
 /// `path` for grasp `index` of `count`: unchanged for one grasp, else "stem_INDEX.ext".
 std::string IndexedPath(const std::string& path, std::size_t index, std::size_t count) {
@@ -52,17 +61,19 @@ std::string IndexedPath(const std::string& path, std::size_t index, std::size_t 
 }
 
 /// The `params` block: every value the run used.
-Json ParamsToJson(const EvalOptions& o, const EvaluatorSettings& s, int num_directions) {
-  Json params;
-  params["mesh"] = o.mesh;
-  params["contacts"] = o.contacts;
-  EvaluatorParamsToJson(s, &params);
-  params["num_directions"] = num_directions;
-  params["threads"] = o.threads;
-  params["json"] = o.json_out.empty() ? Json(nullptr) : Json(o.json_out);
-  params["surface_out"] = o.surface_out.empty() ? Json(nullptr) : Json(o.surface_out);
-  params["scene_out"] = o.scene_out.empty() ? Json(nullptr) : Json(o.scene_out);
-  return params;
+Json ParamsToJson(const EvalOptions& o, const evaluator::EvalParams& params, int threads,
+                  int num_directions) {
+  Json block;
+  block["mesh"] = o.mesh;
+  block["contacts"] = o.contacts;
+  const Json fields = io::ParamsToJson(params);
+  for (const auto& [key, value] : fields.items()) block[key] = value;
+  block["num_directions"] = num_directions;
+  block["threads"] = threads;
+  block["json"] = o.json_out.empty() ? Json(nullptr) : Json(o.json_out);
+  block["surface_out"] = o.surface_out.empty() ? Json(nullptr) : Json(o.surface_out);
+  block["scene_out"] = o.scene_out.empty() ? Json(nullptr) : Json(o.scene_out);
+  return block;
 }
 
 /// The surface PLY of one result; warns (prefixed with `label`) when S is open or degenerate.
@@ -72,12 +83,12 @@ std::string SurfacePlyText(const evaluator::EvalResult& result,
                            std::vector<std::string>* warnings) {
   std::ostringstream ply;
   if (radius.size() != directions.size()) {
-    WriteSurfacePly(ply, directions, Eigen::VectorXd::Constant(directions.size(), kInfinity));
-    warnings->push_back(label + "status " + ToString(result.status) +
+    io::WriteSurfacePly(ply, directions, Eigen::VectorXd::Constant(directions.size(), kInfinity));
+    warnings->push_back(label + "status " + evaluator::ToString(result.status) +
                         ": no surface was computed; '" + path + "' is empty");
     return ply.str();
   }
-  const SurfacePlyStats stats = WriteSurfacePly(ply, directions, radius);
+  const io::SurfacePlyStats stats = io::WriteSurfacePly(ply, directions, radius);
   if (stats.open_directions > 0) {
     warnings->push_back(label + "S is open: " + std::to_string(stats.open_directions) + " of " +
                         std::to_string(directions.size()) +
@@ -86,7 +97,7 @@ std::string SurfacePlyText(const evaluator::EvalResult& result,
                         " faces touching them are omitted from '" + path + "'");
   }
   if (result.status != evaluator::EvalStatus::kOk) {
-    warnings->push_back(label + "status " + ToString(result.status) + ": S is zero everywhere; '" +
+    warnings->push_back(label + "status " + evaluator::ToString(result.status) + ": S is zero everywhere; '" +
                         path + "' is degenerate");
   }
   return ply.str();
@@ -113,10 +124,14 @@ std::string SummaryLine(const evaluator::EvalResult& r, const std::string& direc
 /// The run itself; errors propagate as exceptions, warnings are collected.
 void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   // options, then output paths, before any expensive work
-  const EvaluatorSettings settings = ParseSettings(o);
-  if (!o.json_out.empty()) CheckOutputPath(o.json_out, "--json");
-  if (!o.surface_out.empty()) CheckOutputPath(o.surface_out, "--surface-out");
-  if (!o.scene_out.empty()) CheckOutputPath(o.scene_out, "--scene-out");
+  evaluator::EvalParams params;
+  o.eval.Apply(&params);
+  ValidateFields(params);
+  EvalRunParams run;
+  o.run.Apply(&run);
+  if (!o.json_out.empty()) io::CheckOutputPath(o.json_out, "--json");
+  if (!o.surface_out.empty()) io::CheckOutputPath(o.surface_out, "--surface-out");
+  if (!o.scene_out.empty()) io::CheckOutputPath(o.scene_out, "--scene-out");
   {
     std::vector<std::string> outputs;
     for (const std::string* path : {&o.json_out, &o.surface_out, &o.scene_out}) {
@@ -131,29 +146,27 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
       outputs.push_back(*path);
     }
   }
-  const geometry::DirectionSet directions = BuildDirections(settings.directions, "--directions");
+  const geometry::DirectionSet directions = geometry::BuildDirectionSet(params.directions);
 
   // inputs
-  const ContactsFile contacts = ReadContactsFile(o.contacts);
-  CheckInputFile(o.mesh, "mesh file");
-  geometry::LoadedMesh loaded = geometry::LoadMesh(o.mesh);
-  const geometry::MeshLoadReport report = loaded.report;
-  const evaluator::ObjectModel model = evaluator::BuildObjectModel(std::move(loaded.mesh), o.mesh);
-  const std::string topology = geometry::TopologyWarning(model.topology);
-  if (!topology.empty()) warnings->push_back("mesh '" + o.mesh + "': " + topology);
+  const io::ContactsFile contacts = io::ReadContactsFile(o.contacts);
+  const io::LoadedObject object = io::LoadObject(o.mesh);
+  const evaluator::ObjectModel& model = object.model;
+  for (const std::string& warning : object.warnings) warnings->push_back(warning);
 
   // the disturbance set once, then every grasp
   evaluator::DisturbanceSet set;
   try {
-    set = evaluator::BuildDisturbanceSet(model, settings.params.disturbance);
+    set = evaluator::BuildDisturbanceSet(model, params.disturbance);
   } catch (const std::invalid_argument& e) {
-    throw InputError("--task-region '" + o.evaluator.task_region + "': " + e.what());
+    throw InputError("--task-region '" + io::FormatText(params.disturbance.region) + "': " +
+                     e.what());
   }
   // grasps in parallel, one workspace per thread; results keep the input order
   const std::size_t count = contacts.grasps.size();
   std::vector<evaluator::EvalResult> evaluated(count);
   std::vector<std::exception_ptr> failures(count);
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  const int threads = run.threads > 0 ? run.threads : omp_get_max_threads();
 #pragma omp parallel num_threads(threads)
   {
     evaluator::EvalWorkspace workspace;
@@ -163,7 +176,7 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
         evaluator::EvalRequest request;
         request.contacts = contacts.grasps[g].contacts;
         request.directions = &directions;
-        request.params = settings.params;
+        request.params = params;
         evaluated[g] = evaluator::Evaluate(model, set, workspace, request);
       } catch (...) {
         failures[g] = std::current_exception();
@@ -171,10 +184,10 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
     }
   }
 
-  StagedOutputs outputs;
+  io::StagedOutputs outputs;
   Json results = Json::array();
   for (std::size_t g = 0; g < count; ++g) {
-    const GraspInput& grasp = contacts.grasps[g];
+    const io::GraspInput& grasp = contacts.grasps[g];
     if (failures[g]) {
       try {
         std::rethrow_exception(failures[g]);
@@ -184,8 +197,8 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
       }
     }
     const evaluator::EvalResult& result = evaluated[g];
-    const Eigen::VectorXd radius = SurfaceRadius(result, directions);
-    Json json = ResultToJson(result, grasp, directions, radius);
+    const Eigen::VectorXd radius = io::SurfaceRadius(result, directions);
+    Json json = io::ResultToJson(result, grasp, directions, radius);
     const std::string label = contacts.many ? "grasp " + std::to_string(g) + ": " : "";
 
     // the surface as PLY
@@ -199,7 +212,7 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
     if (!o.scene_out.empty()) {
       const std::string path = IndexedPath(o.scene_out, g, count);
       std::ostringstream ply;
-      WriteScenePly(ply, model.mesh, grasp.contacts, DefaultArrowLength(model.mesh));
+      io::WriteScenePly(ply, model.mesh, grasp.contacts, io::DefaultArrowLength(model.mesh));
       outputs.Stage(path, ply.str());
       json["scene_file"] = path;
     }
@@ -209,15 +222,15 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   // the document: shared blocks, then one result or the list
   Json doc;
   doc["grasp_version"] = GRASP_VERSION;
-  doc["mesh"] = MeshToJson(o.mesh, report, model);
-  doc["params"] = ParamsToJson(o, settings, directions.size());
+  doc["mesh"] = io::MeshToJson(object);
+  doc["params"] = ParamsToJson(o, params, run.threads, directions.size());
   if (contacts.many) {
     doc["num_grasps"] = static_cast<int>(count);
     doc["results"] = std::move(results);
   } else {
     for (auto& [key, value] : results[0].items()) doc[key] = value;
   }
-  const std::string text = DumpJson(doc);
+  const std::string text = io::DumpJson(doc);
   if (!o.json_out.empty()) outputs.Stage(o.json_out, text);
   std::vector<std::string> written = outputs.Targets();
   outputs.Commit();
@@ -229,7 +242,7 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   if (o.quiet) return;
   for (std::size_t g = 0; g < count; ++g) {
     std::cout << (contacts.many ? "grasp " + std::to_string(g) + ": " : "")
-              << SummaryLine(evaluated[g], ToString(settings.directions)) << "\n";
+              << SummaryLine(evaluated[g], io::FormatText(params.directions)) << "\n";
   }
   std::cout << "wrote";
   for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : " ") << written[i];
@@ -255,11 +268,8 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "first friction-pyramid edge.")
       ->type_name("FILE")
       ->required();
-  AddEvaluatorOptions(eval, &o->evaluator);
-  eval->add_option("--threads", o->threads,
-                   "Grasps evaluated in parallel (OpenMP), >= 0; 0 uses every core. The output "
-                   "does not depend on it. Default 0.")
-      ->type_name("N");
+  o->eval.Add(eval, evaluator::EvalParams{});
+  o->run.Add(eval, EvalRunParams{});
   eval->add_option("--json", o->json_out,
                    "Write the results (JSON) to FILE instead of standard output, which then gets "
                    "a one-line summary per grasp and the files written.")

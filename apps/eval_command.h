@@ -5,21 +5,20 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "apps/evaluator_options.h"
+#include "apps/cli_params.h"
 
 namespace grasp::apps {
 
-/// The options of `grasp eval` as given on the command line (text where the syntax is ours).
-/// Defaults here are the defaults documented in `grasp eval --help` and README.md.
+/// The options of `grasp eval` as given on the command line.
 struct EvalOptions {
-  std::string mesh;            ///< object mesh file
-  std::string contacts;        ///< contacts JSON file
-  EvaluatorOptions evaluator;  ///< friction, disturbances, offset, directions
-  int threads = 0;             ///< grasps evaluated in parallel; 0 = all cores
-  std::string json_out;        ///< "" = standard output
-  std::string surface_out;     ///< "" = no surface PLY
-  std::string scene_out;       ///< "" = no scene PLY
-  bool quiet = false;          ///< no warnings on stderr
+  std::string mesh;         ///< object mesh file
+  std::string contacts;     ///< contacts JSON file
+  CliParams eval;           ///< evaluator::EvalParams' fields
+  CliParams run;            ///< threads
+  std::string json_out;     ///< "" = standard output
+  std::string surface_out;  ///< "" = no surface PLY
+  std::string scene_out;    ///< "" = no scene PLY
+  bool quiet = false;       ///< no warnings on stderr
 };
 
 /// Adds the `eval` subcommand with every option to `app`, storing values in `options`.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "apps/bench_command.h"
+#include "apps/db_build_command.h"
 #include "apps/db_command.h"
 #include "apps/eval_command.h"
 #include "apps/help_formatter.h"
@@ -49,8 +50,13 @@ int main(int argc, char** argv) {
   CLI::App* eval = grasp::apps::AddEvalCommand(app, &eval_options);
   grasp::apps::PlanCommandOptions plan_options;
   CLI::App* plan = grasp::apps::AddPlanCommand(app, &plan_options);
+  CLI::App* db = app.add_subcommand(
+      "db", "Grasp databases: build one over many objects, merge shards, query, export, stats.");
+  db->require_subcommand(1);
+  grasp::apps::DbBuildOptions db_build_options;
+  CLI::App* db_build = grasp::apps::AddDbBuildCommand(db, &db_build_options);
   grasp::apps::DbOptions db_options;
-  CLI::App* db = grasp::apps::AddDbCommand(app, &db_options);
+  grasp::apps::AddDbCommands(db, &db_options);
   grasp::apps::BenchOptions bench_options;
   CLI::App* bench = grasp::apps::AddBenchCommand(app, &bench_options);
   for (int i = 0; i < argc; ++i) {
@@ -77,7 +83,11 @@ int main(int argc, char** argv) {
   }
   if (eval->parsed()) return grasp::apps::RunEval(eval_options);
   if (plan->parsed()) return grasp::apps::RunPlan(plan_options);
-  if (db->parsed()) return grasp::apps::RunDb(db_options);
+  if (db_build->parsed()) return grasp::apps::RunDbBuild(db_build_options);
+  if (db->parsed()) {
+    const int code = grasp::apps::RunDb(db_options);
+    return code >= 0 ? code : 2;
+  }
   if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   if (report->parsed()) return grasp::apps::RunReport(report_options);
   return 2;

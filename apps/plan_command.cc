@@ -9,13 +9,12 @@
 #include <sstream>
 
 #include "apps/command_runner.h"
-#include "apps/gripper_config.h"
-#include "apps/json_io.h"
-#include "apps/plan_output.h"
-#include "apps/staged_outputs.h"
-#include "evaluator/object_model.h"
-#include "geometry/mesh_check.h"
-#include "geometry/mesh_io.h"
+#include "io/input_error.h"
+#include "io/object_loader.h"
+#include "io/plan_config.h"
+#include "io/plan_csv.h"
+#include "io/plan_document.h"
+#include "io/staged_outputs.h"
 #include "planner/planner_model.h"
 
 #ifndef GRASP_VERSION
@@ -55,47 +54,32 @@ std::string SummaryLine(const planner::PlanResult& plan, const planner::PlanPara
 
 void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // options and outputs before any expensive work
-  ApplyPlanConfig(o.by_key, o.plan.config);
-  const PlanSettings settings = ResolvePlanOptions(o.plan);
-  const bool csv = std::filesystem::path(o.out).extension() == ".csv";
+  io::PlanSetup setup;
+  if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
+  o.plan.Apply(&setup);
+  const io::PlanSettings settings = io::ResolvePlanSetup(setup);
+  const std::string ext = std::filesystem::path(o.out).extension().string();
   if (!o.out.empty()) {
-    CheckOutputPath(o.out, "--out");
-    const std::string ext = std::filesystem::path(o.out).extension().string();
+    io::CheckOutputPath(o.out, "--out");
     if (ext != ".json" && ext != ".csv") {
-      throw InputError("--out '" + o.out + "': the name must end in .json or .csv");
+      throw io::InputError("--out '" + o.out + "': the name must end in .json or .csv");
     }
   }
-  const geometry::DirectionSet directions =
-      BuildDirections(settings.evaluator.directions, "--directions");
 
   // the object
-  CheckInputFile(o.mesh, "mesh file");
-  geometry::LoadedMesh loaded = geometry::LoadMesh(o.mesh);
-  const geometry::MeshLoadReport report = loaded.report;
-  evaluator::ObjectModel object = evaluator::BuildObjectModel(std::move(loaded.mesh), o.mesh);
-  const std::string topology = geometry::TopologyWarning(object.topology);
-  if (!topology.empty()) warnings->push_back("mesh '" + o.mesh + "': " + topology);
-  if (object.r_max > 2.0 && settings.gripper.kind != planner::GripperKind::kMultiFinger) {
-    std::ostringstream reach;
-    reach << std::setprecision(3) << object.r_max;
-    warnings->push_back("mesh '" + o.mesh + "' reaches " + reach.str() +
-                        " units from its centroid: lengths are taken as meters (is it in "
-                        "millimetres?)");
-  }
-  const Json mesh_json = MeshToJson(o.mesh, report, object);
-  const planner::PlannerModel model(std::move(object), settings.gripper);
+  io::ObjectLoadParams load;
+  load.meters = true;
+  io::LoadedObject object = io::LoadObject(o.mesh, load);
+  for (const std::string& warning : object.warnings) warnings->push_back(warning);
+  const io::Json mesh_json = io::MeshToJson(object);
+  const planner::PlannerModel model(std::move(object.model), settings.gripper);
 
   // plan
   planner::PlanRequest request;
   request.params = settings.params;
-  request.directions = &directions;
+  request.directions = &settings.directions;
   if (!o.quiet && isatty(STDERR_FILENO)) request.progress = PrintProgress;
-  planner::PlanResult plan;
-  try {
-    plan = planner::Plan(model, request);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  const planner::PlanResult plan = planner::Plan(model, request);
   if (plan.grasps.empty()) {
     warnings->push_back(
         "no force-closure, collision-free grasp was found (try more --samples, "
@@ -104,22 +88,21 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
 
   // the document
   std::string text;
-  if (csv) {
-    text = PlanToCsv(plan);
+  if (ext == ".csv") {
+    text = io::PlanToCsv(plan);
   } else {
-    PlanDocumentInput input;
+    io::PlanDocumentInput input;
     input.version = GRASP_VERSION;
     input.object_name = std::filesystem::path(o.mesh).stem().string();
     input.mesh = mesh_json;
-    input.options = &o.plan;
-    input.settings = &settings;
-    input.params = PlanParamsToJson(o.plan, settings);
+    input.gripper_source = setup.gripper;
+    input.gripper = &settings.gripper;
+    input.params = io::PlanParamsToJson(setup, settings);
     input.params["mesh"] = o.mesh;
-    input.params["out"] = o.out.empty() ? Json(nullptr) : Json(o.out);
-    const Json doc = PlanDocument(input, plan);
-    text = DumpJson(doc);
+    input.params["out"] = o.out.empty() ? io::Json(nullptr) : io::Json(o.out);
+    text = io::DumpJson(io::PlanDocument(input, plan));
   }
-  WriteTextOutput(o.out, text);
+  io::WriteTextOutput(o.out, text);
   if (!o.out.empty() && !o.quiet) {
     std::cout << SummaryLine(plan, settings.params) << "\nwrote " << o.out << std::endl;
   }
@@ -142,7 +125,12 @@ CLI::App* AddPlanCommand(CLI::App& app, PlanCommandOptions* o) {
                    "row per grasp) instead of JSON on standard output; standard output then "
                    "gets a summary.")
       ->type_name("FILE.json|FILE.csv");
-  o->by_key = AddPlanOptions(plan, &o->plan);
+  o->plan.Add(plan, io::PlanSetup{});
+  plan->add_option("--config", o->config,
+                   "Planning config (YAML): the options above by long name with '_' for '-', "
+                   "e.g. 'samples: 2000' or 'gravity: [0, 0, -0.1]'. Options on the command "
+                   "line win.")
+      ->type_name("FILE.yaml");
   plan->add_flag("--quiet", o->quiet, "No progress bar, warnings or summary.");
   plan->footer(
       "The output is written to a temporary file and renamed into place only when the run "

@@ -3,20 +3,19 @@
 /// `grasp plan`: samples, collision-checks, evaluates and ranks grasps of one object.
 
 #include <CLI/CLI.hpp>
-#include <map>
 #include <string>
 
-#include "apps/plan_options.h"
+#include "apps/cli_params.h"
 
 namespace grasp::apps {
 
 /// The options of `grasp plan`.
 struct PlanCommandOptions {
-  std::string mesh;  ///< object mesh file (meters)
-  std::string out;   ///< FILE.json or FILE.csv; "" = JSON on standard output
+  std::string mesh;    ///< object mesh file (meters)
+  std::string out;     ///< FILE.json or FILE.csv; "" = JSON on standard output
+  std::string config;  ///< planning config YAML ("" = none)
   bool quiet = false;
-  PlanOptions plan;
-  std::map<std::string, CLI::Option*> by_key;  ///< for the config file
+  CliParams plan;  ///< io::PlanSetup's fields
 };
 
 /// Adds the `plan` subcommand to `app`, storing values in `options`.

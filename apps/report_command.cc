@@ -8,13 +8,18 @@
 #include <set>
 
 #include "apps/command_runner.h"
-#include "apps/db_command.h"
-#include "apps/option_parsing.h"
+#include "io/database_records.h"
+#include "io/input_error.h"
+#include "io/plan_document.h"
+#include "report/pages.h"
 
 namespace grasp::apps {
 namespace {
 
 constexpr const char* kCommand = "grasp report";
+
+using io::InputError;
+using io::Json;
 
 void Run(ReportCommandOptions& o) {
   if (o.out.empty()) throw InputError("--out: the directory name is empty");
@@ -24,7 +29,7 @@ void Run(ReportCommandOptions& o) {
   }
   std::vector<Json> plans;
   if (!o.plan.empty()) {
-    Json plan = ReadPlanDocument(o.plan);
+    Json plan = io::ReadPlanDocument(o.plan);
     // a relative mesh path that is not found from here may be relative to the plan's directory
     if (plan.contains("object") && plan["object"].contains("mesh") &&
         plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string()) {
@@ -42,21 +47,21 @@ void Run(ReportCommandOptions& o) {
     database::ResultFilter filter;
     if (o.run != 0) filter.run = o.run;
     if (!o.object.empty()) filter.object = o.object;
-    const std::vector<database::StoredResult> results = ReadStoredResults(o.db, filter);
+    const std::vector<database::StoredResult> results = io::ReadCompletedResults(o.db, filter);
     std::set<std::int64_t> runs;
     for (const database::StoredResult& r : results) runs.insert(r.run_id);
     if (runs.size() > 1) {
       throw InputError("'" + o.db + "' holds " + std::to_string(runs.size()) +
                        " runs: pick one with --run ID (see 'grasp db stats')");
     }
-    for (const database::StoredResult& r : results) plans.push_back(PlanDocumentOf(r));
+    for (const database::StoredResult& r : results) plans.push_back(io::PlanDocumentOf(r));
     if (plans.empty()) {
       throw InputError("'" + o.db + "': no completed object" +
                        (o.object.empty() ? std::string() : " named '" + o.object + "'") +
                        (o.run ? " in run " + std::to_string(o.run) : std::string()));
     }
   }
-  WriteReport(plans, o.out, o.report);
+  report::WriteReport(plans, o.out, o.report);
   if (!o.quiet) {
     std::cout << "wrote " << o.out << "/index.html and " << plans.size() << " object page"
               << (plans.size() == 1 ? "" : "s") << std::endl;
@@ -64,25 +69,6 @@ void Run(ReportCommandOptions& o) {
 }
 
 }  // namespace
-
-Json ReadPlanDocument(const std::string& path) {
-  CheckInputFile(path, "plan file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("plan file '" + path + "' cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError("plan file '" + path + "' cannot be read");
-  Json doc;
-  try {
-    doc = Json::parse(text.str());
-  } catch (const Json::parse_error& e) {
-    throw InputError("plan file '" + path + "' is not valid JSON: " + e.what());
-  }
-  if (!doc.is_object()) {
-    throw InputError("plan file '" + path + "' must hold a JSON object (a grasp plan document)");
-  }
-  return doc;
-}
 
 CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
   CLI::App* report = app.add_subcommand(

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "apps/report.h"
+#include "report/page_data.h"
 
 namespace grasp::apps {
 
@@ -18,16 +18,11 @@ struct ReportCommandOptions {
   std::string object;    ///< with db: only this object ("" = all)
   std::string out;       ///< output directory
   bool quiet = false;
-  ReportParams report;
+  report::ReportParams report;
 };
 
 /// Adds the `report` subcommand to `app`, storing values in `options`.
 CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* options);
-
-/// Reads a `grasp plan` JSON document.
-/// @throws InputError naming the file for a missing or unreadable file, malformed JSON or a
-///         document that is not a JSON object.
-Json ReadPlanDocument(const std::string& path);
 
 /// Runs `grasp report`. Never throws.
 /// @returns 0 on success, 2 for bad input or an unwritable output, 1 for an internal error.

@@ -1,6 +1,8 @@
 add_library(grasp_database
   grasp_database.cc
+  merge.cc
   sha256.cc
+  shard.cc
 )
 add_library(grasp::database ALIAS grasp_database)
 target_include_directories(grasp_database PUBLIC ${PROJECT_SOURCE_DIR})

@@ -154,6 +154,10 @@ class Statement {
   std::optional<double> OptionalDouble(int i) const {
     return IsNull(i) ? std::nullopt : std::optional<double>(Double(i));
   }
+  void Read(int i, std::string* value) const { *value = Text(i); }
+  void Read(int i, double* value) const { *value = Double(i); }
+  void Read(int i, int* value) const { *value = static_cast<int>(Int(i)); }
+  void Read(int i, bool* value) const { *value = Int(i) != 0; }
   std::optional<int> OptionalInt(int i) const {
     return IsNull(i) ? std::nullopt : std::optional<int>(static_cast<int>(Int(i)));
   }
@@ -345,29 +349,31 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
     result.Bind(6, r.grasps.empty() ? std::nullopt : std::optional<double>(r.grasps[0].score));
     result.Bind(7, r.seconds).Bind(8, r.plan_json).Run();
 
-    // the grasps
-    Statement grasp(db,
-                    "INSERT INTO grasps(run_id, object_id, gripper_id, rank, score, x, y, z, "
-                    "qw, qx, qy, qz, width, num_contacts, contacts_json, status, force_closure, "
-                    "offset_resistible, closed, num_hyperplanes, epsilon, gws_volume, "
-                    "min_radius, min_radius_exact, volume, grasp_json, approach_x, approach_y, "
-                    "approach_z, draw) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, "
-                    "?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, "
-                    "?27, ?28, ?29, ?30)");
+    // the grasps; the scores' columns by name
+    std::string score_columns, score_values;
+    int next = 21;
+    GraspScores{}.ForEach([&](const char* name, const auto&) {
+      score_columns += std::string(", ") + name;
+      score_values += ", ?" + std::to_string(next++);
+    });
+    const std::string insert =
+        "INSERT INTO grasps(run_id, object_id, gripper_id, rank, score, x, y, z, qw, qx, qy, "
+        "qz, width, num_contacts, contacts_json, grasp_json, approach_x, approach_y, "
+        "approach_z, draw" + score_columns + ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
+        "?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20" + score_values + ")";
+    Statement grasp(db, insert.c_str());
     for (const GraspRecord& g : r.grasps) {
-      const GraspMetrics& m = g.metrics;
       grasp.Reset();
       grasp.Bind(1, run_id).Bind(2, object_id).Bind(3, gripper_id).Bind(4, g.rank);
       grasp.Bind(5, g.score);
       for (int k = 0; k < 3; ++k) grasp.Bind(6 + k, g.p_OG(k));
       for (int k = 0; k < 4; ++k) grasp.Bind(9 + k, g.q_OG_wxyz(k));
       grasp.Bind(13, g.width).Bind(14, g.num_contacts).Bind(15, g.contacts_json);
-      grasp.Bind(16, m.status).Bind(17, m.force_closure).Bind(18, m.offset_resistible);
-      grasp.Bind(19, m.closed).Bind(20, m.num_hyperplanes).Bind(21, m.epsilon);
-      grasp.Bind(22, m.gws_volume).Bind(23, m.min_radius).Bind(24, m.min_radius_exact);
-      grasp.Bind(25, m.volume).Bind(26, g.grasp_json);
-      for (int k = 0; k < 3; ++k) grasp.Bind(27 + k, g.approach(k));
-      grasp.Bind(30, static_cast<std::int64_t>(g.draw));
+      grasp.Bind(16, g.grasp_json);
+      for (int k = 0; k < 3; ++k) grasp.Bind(17 + k, g.approach(k));
+      grasp.Bind(20, static_cast<std::int64_t>(g.draw));
+      int column = 21;
+      g.scores.ForEach([&](const char*, const auto& value) { grasp.Bind(column++, value); });
       grasp.Run();
     }
     Exec(db, "COMMIT");
@@ -390,13 +396,15 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
       "WHERE (?1 IS NULL OR o.name = ?1) AND (?2 IS NULL OR r.run_id = ?2) "
       "AND (?3 OR r.status = 'done') ORDER BY o.name, o.content_hash, r.run_id");
   results.Bind(1, filter.object).Bind(2, filter.run).Bind(3, filter.include_failed);
-  Statement grasps(db,
-                   "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, "
-                   "contacts_json, status, force_closure, offset_resistible, closed, "
-                   "num_hyperplanes, epsilon, gws_volume, min_radius, min_radius_exact, volume, "
-                   "grasp_json, approach_x, approach_y, approach_z, draw FROM grasps WHERE run_id "
-                   "= ?1 AND object_id = ?2 "
-                   "AND (?3 IS NULL OR score >= ?3) ORDER BY rank LIMIT ?4");
+  std::string score_columns;
+  GraspScores{}.ForEach(
+      [&](const char* name, const auto&) { score_columns += std::string(", ") + name; });
+  const std::string select =
+      "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, contacts_json, "
+      "grasp_json, approach_x, approach_y, approach_z, draw" + score_columns +
+      " FROM grasps WHERE run_id = ?1 AND object_id = ?2 AND (?3 IS NULL OR score >= ?3) "
+      "ORDER BY rank LIMIT ?4";
+  Statement grasps(db, select.c_str());
   std::vector<StoredResult> out;
   while (results.Step()) {
     StoredResult s;
@@ -436,19 +444,11 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
       g.width = grasps.Double(9);
       g.num_contacts = static_cast<int>(grasps.Int(10));
       g.contacts_json = grasps.Text(11);
-      g.metrics.status = grasps.Text(12);
-      g.metrics.force_closure = grasps.Int(13) != 0;
-      g.metrics.offset_resistible = grasps.Int(14) != 0;
-      g.metrics.closed = grasps.Int(15) != 0;
-      g.metrics.num_hyperplanes = static_cast<int>(grasps.Int(16));
-      g.metrics.epsilon = grasps.Double(17);
-      g.metrics.gws_volume = grasps.Double(18);
-      g.metrics.min_radius = grasps.Double(19);
-      g.metrics.min_radius_exact = grasps.Double(20);
-      g.metrics.volume = grasps.Double(21);
-      g.grasp_json = grasps.Text(22);
-      g.approach = Eigen::Vector3d(grasps.Double(23), grasps.Double(24), grasps.Double(25));
-      g.draw = static_cast<long>(grasps.Int(26));
+      g.grasp_json = grasps.Text(12);
+      g.approach = Eigen::Vector3d(grasps.Double(13), grasps.Double(14), grasps.Double(15));
+      g.draw = static_cast<long>(grasps.Int(16));
+      int column = 17;
+      g.scores.ForEach([&](const char*, auto& value) { grasps.Read(column++, &value); });
       s.result.grasps.push_back(std::move(g));
     }
     out.push_back(std::move(s));

@@ -13,6 +13,8 @@
 
 #include <Eigen/Core>
 
+#include "database/grasp_scores.h"
+
 namespace grasp::database {
 
 /// A database that cannot be opened, is not a grasp database, or a statement that failed.
@@ -52,20 +54,6 @@ struct RunRecord {
   std::uint64_t seed = 0;
 };
 
-/// The scalar metrics of a grasp's full evaluation (columns of `grasps`).
-struct GraspMetrics {
-  std::string status;  ///< evaluator status text ("ok", ...)
-  bool force_closure = false;
-  bool offset_resistible = false;
-  bool closed = false;
-  int num_hyperplanes = 0;
-  double epsilon = 0.0;
-  double gws_volume = 0.0;
-  double min_radius = 0.0;
-  double min_radius_exact = 0.0;
-  double volume = 0.0;
-};
-
 /// One ranked grasp of an object.
 struct GraspRecord {
   int rank = 0;                                             ///< 0 = best
@@ -77,7 +65,7 @@ struct GraspRecord {
   long draw = 0;                                            ///< the sampler draw
   int num_contacts = 0;
   std::string contacts_json;  ///< [{position, normal, tangent}, ...]
-  GraspMetrics metrics;
+  GraspScores scores;
   std::string grasp_json;  ///< the grasp exactly as `grasp plan` writes it
 };
 

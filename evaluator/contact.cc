@@ -69,24 +69,10 @@ Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
   return wrenches;
 }
 
+void ValidateFriction(const FrictionParams& friction) { ValidateFields(friction); }
+
 void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams& friction) {
-  // friction parameters
-  if (!std::isfinite(friction.mu)) {
-    std::ostringstream out;
-    out << "mu must be finite (got " << friction.mu << ")";
-    Fail(out.str());
-  }
-  if (friction.mu < 0.0) {
-    std::ostringstream out;
-    out << "mu must be >= 0 (got " << friction.mu << ")";
-    Fail(out.str());
-  }
-  if (friction.edges < 3 || friction.edges > kMaxEdges) {
-    std::ostringstream out;
-    out << "edges must be between 3 and " << kMaxEdges << " (got " << friction.edges << ")";
-    Fail(out.str());
-  }
-  // contacts
+  ValidateFriction(friction);
   if (contacts.empty()) Fail("no contacts");
   for (size_t i = 0; i < contacts.size(); ++i) {
     if (!contacts[i].p_OC.allFinite()) Fail(ContactMessage(i, "point is not finite"));

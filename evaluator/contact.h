@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "common/param_field.h"
 #include "geometry/types.h"
 
 namespace grasp::evaluator {
@@ -28,7 +29,22 @@ constexpr int kMaxEdges = 64;
 struct FrictionParams {
   double mu = 0.3;  ///< friction coefficient (>= 0)
   int edges = 8;    ///< pyramid edges per contact (3 to kMaxEdges)
+
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(FieldInfo("mu", "Coulomb friction coefficient of the contacts")
+                 .In(Range::AtLeast(0.0))
+                 .Placeholder("X"),
+             &mu);
+    a->Visit(FieldInfo("edges", "Edges of each contact's linearised friction cone (pyramid)")
+                 .In(Range::Between(3, kMaxEdges))
+                 .Placeholder("N"),
+             &edges);
+  }
 };
+
+/// @throws std::invalid_argument "mu -1: must be a finite number >= 0" and the like.
+void ValidateFriction(const FrictionParams& friction);
 
 /// A deterministic right-handed tangent basis (t1, t2) of the unit normal `n`: t1 lies along
 /// n x e, e the coordinate axis of the smallest |n| component (ties to the lowest index), so
@@ -46,8 +62,7 @@ Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
                                   const FrictionParams& friction, const Eigen::Vector3d& p_OR);
 
 /// @throws std::invalid_argument naming the contact and field if a point or normal is not
-///         finite, a normal is (near) zero, or the list is empty; or if mu < 0 or not finite,
-///         or edges is outside [3, kMaxEdges].
+///         finite, a normal is (near) zero, or the list is empty; or as ValidateFriction.
 void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams& friction);
 
 }  // namespace grasp::evaluator

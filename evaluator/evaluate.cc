@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 namespace grasp::evaluator {
@@ -33,29 +33,24 @@ bool AllDirectionsEligible(const DisturbanceSet& set, const Eigen::Ref<const Poi
 }
 
 void ValidateRequest(const EvalRequest& request) {
-  const EvalParams& params = request.params;
-  ValidateContacts(request.contacts, params.friction);
-  if (!params.offset_wrench.allFinite()) {
-    throw std::invalid_argument("offset wrench (gravity) must be finite");
-  }
-  if (params.surface.buckets < 0) {
-    std::ostringstream out;
-    out << "buckets must be >= 0 (got " << params.surface.buckets << ")";
-    throw std::invalid_argument(out.str());
-  }
-  if (params.compute_surface && request.directions == nullptr) {
-    throw std::invalid_argument("a direction set is required to compute the surface");
+  ValidateContacts(request.contacts, request.params.friction);
+  ValidateFields(request.params);
+  if (request.wrenches != nullptr &&
+      request.wrenches->rows() !=
+          static_cast<Eigen::Index>(request.contacts.size()) * request.params.friction.edges) {
+    throw std::invalid_argument("wrenches: expected one row per contact and pyramid edge");
   }
 }
 
 /// Fills the scores of a grasp whose S is zero everywhere (nothing resistible).
-void SetZeroSurface(const DisturbanceSet& set, const EvalRequest& request, EvalResult* result) {
+void SetZeroSurface(const DisturbanceSet& set, const geometry::DirectionSet* direction_set,
+                    EvalResult* result) {
   result->min_radius = 0.0;
   result->min_radius_exact = 0.0;
   result->volume = 0.0;
   result->volume_method = VolumeMethod::kNone;
-  if (request.directions != nullptr) {
-    const auto& directions = request.directions->directions;
+  if (direction_set != nullptr) {
+    const auto& directions = direction_set->directions;
     result->closed = AllDirectionsEligible(set, directions);
     result->surface.radius.setZero(directions.rows());
     result->surface.worst_point.assign(directions.rows(), -1);
@@ -102,16 +97,26 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
                     const EvalRequest& request) {
   ValidateRequest(request);
   const EvalParams& params = request.params;
+  std::optional<geometry::DirectionSet> built;
+  const geometry::DirectionSet* directions = request.directions;
+  if (directions == nullptr && params.compute_surface) {
+    built = geometry::BuildDirectionSet(params.directions);
+    directions = &*built;
+  }
 
   EvalResult result;
   result.centroid = model.p_OR;
   result.num_vertices = set.size();
-  result.num_directions = params.compute_surface ? request.directions->size() : 0;
+  result.num_directions = params.compute_surface ? directions->size() : 0;
   result.torque_scale = model.r_max > 0.0 ? 1.0 / model.r_max : 1.0;
 
   // the unit grasp wrench space, torques scaled by 1 / r_max
   const auto hull_start = Clock::now();
-  const Wrenches wrenches = ComputePrimitiveWrenches(request.contacts, params.friction, model.p_OR);
+  Wrenches computed;
+  if (request.wrenches == nullptr) {
+    computed = ComputePrimitiveWrenches(request.contacts, params.friction, model.p_OR);
+  }
+  const Wrenches& wrenches = request.wrenches != nullptr ? *request.wrenches : computed;
   WrenchHullParams hull_params;
   hull_params.torque_scale = result.torque_scale;
   hull_params.compute_volume = params.compute_gws_volume;
@@ -120,7 +125,7 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
     result.status = hull.status == WrenchHullStatus::kRankDeficient ? EvalStatus::kWrenchSetFlat
                                                                     : EvalStatus::kHullFailed;
     result.message = hull.message;
-    SetZeroSurface(set, request, &result);
+    SetZeroSurface(set, directions, &result);
     workspace.timings.hull += SecondsSince(hull_start);
     return result;
   }
@@ -131,12 +136,12 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   result.epsilon = result.force_closure ? min_offset : std::min(min_offset, 0.0);
 
   // the offset wrench shifts the hyperplanes; S exists only when it is resistible
-  const Hyperplanes planes = ShiftHyperplanes(hull, params.offset_wrench);
+  const Hyperplanes planes = ShiftHyperplanes(hull, params.total_offset_wrench());
   result.offset_resistible = planes.beta.minCoeff() > kInsideTolerance;
   if (!result.offset_resistible) {
     result.status = EvalStatus::kOffsetNotResistible;
     result.message = "the grasp cannot resist the offset wrench: S is zero everywhere";
-    SetZeroSurface(set, request, &result);
+    SetZeroSurface(set, directions, &result);
     workspace.timings.hull += SecondsSince(hull_start);
     return result;
   }
@@ -145,14 +150,14 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   workspace.timings.hull += std::chrono::duration<double>(scores_start - hull_start).count();
 
   if (params.compute_surface) {
-    result.surface = ComputeSurface(planes, set, request.directions->directions, params.surface,
+    result.surface = ComputeSurface(planes, set, directions->directions, params.surface,
                                     workspace.surface);
     result.closed = result.surface.closed();
     result.min_radius = kInf;
     for (int d = 0; d < result.num_directions; ++d) {
       if (result.surface.radius(d) < result.min_radius) {
         result.min_radius = result.surface.radius(d);
-        result.worst_direction = request.directions->directions.row(d).transpose();
+        result.worst_direction = directions->directions.row(d).transpose();
         result.worst_vertex = set.mesh_vertex[result.surface.worst_point[d]];
       }
     }
@@ -178,7 +183,7 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
       }
     }
     if (result.volume_method == VolumeMethod::kNone && params.compute_surface && result.closed) {
-      result.volume = ComputeQuadratureVolume(result.surface, request.directions->weights);
+      result.volume = ComputeQuadratureVolume(result.surface, directions->weights);
       result.volume_method = VolumeMethod::kQuadrature;
     }
   }

@@ -23,19 +23,87 @@ struct EvalParams {
   FrictionParams friction;        ///< mu 0.3, 8 edges
   DisturbanceParams disturbance;  ///< mu_d 1.5, all vertices
   SurfaceParams surface;          ///< fast algorithm
-  /// Offset wrench acting on the object, [force; torque about R = model.p_OR], in units of the
-  /// total grip normal force (gravity m g at the centroid has zero torque).
+  /// Force acting on the object at its centroid (its weight), in units of the total grip
+  /// normal force.
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  /// A further wrench acting on the object, [force; torque about R = model.p_OR], added to
+  /// `gravity`: force in units of the total grip normal force, torque in those units times
+  /// mesh length units.
   Vector6d offset_wrench = Vector6d::Zero();
+  /// The directions S is tabulated on when the request brings no direction set.
+  geometry::DirectionSpec directions;
   bool compute_surface = true;     ///< S on the direction set (min_radius, quadrature volume)
   bool compute_exact = true;       ///< exact minimum radius
   bool compute_volume = true;      ///< enclosed volume (exact when unrestricted)
   bool compute_gws_volume = true;  ///< 6-D volume of P
+
+  /// The wrench the grasp must resist: offset_wrench plus gravity at the centroid.
+  Vector6d total_offset_wrench() const {
+    Vector6d w = offset_wrench;
+    w.head<3>() += gravity;
+    return w;
+  }
+
+  /// The fields, in the order of the `params` block (common/param_field.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    friction.Serialize(a);
+    a->Visit(FieldInfo("mu_disturbance",
+                       "Disturbance friction coefficient mu_d: a force may push at a vertex along "
+                       "u when u is within atan(mu_d) of one of the vertex's inward cone axes; "
+                       "inf makes every vertex eligible for every direction")
+                 .In(Range::AtLeast(0.0).OrInfinity())
+                 .Placeholder("X|inf"),
+             &disturbance.mu_d);
+    a->Visit(FieldInfo("gravity",
+                       "Force acting on the object at its centroid (e.g. its weight 0,0,-0.1), in "
+                       "units of the total grip normal force")
+                 .Placeholder("FX,FY,FZ"),
+             &gravity);
+    a->Visit(FieldInfo("offset_wrench",
+                       "Further wrench acting on the object, added to gravity: force in units of "
+                       "the total grip normal force, torque about the centroid in those units "
+                       "times mesh length units")
+                 .Placeholder("FX,FY,FZ,TX,TY,TZ"),
+             &offset_wrench);
+    a->Derived("total_offset_wrench", total_offset_wrench());
+    a->Derived("torque_origin", std::string("centroid"));
+    a->Visit(FieldInfo("directions",
+                       "Directions S is computed on. grid:DEG: polar angles DEG, 2 DEG, ... < 180 "
+                       "times azimuths 0, DEG, ... < 360, plus both poles (DEG must divide 180; "
+                       "grid:10 gives 614). geodesic:LEVEL: icosahedron subdivided LEVEL (0..8) "
+                       "times, 10*4^LEVEL+2 directions")
+                 .Placeholder("grid:DEG|geodesic:LEVEL"),
+             &directions);
+    a->Visit(FieldInfo("task_region",
+                       "Where disturbances may push: the mesh vertices inside the region (in O, "
+                       "mesh units). all, box:X0,Y0,Z0,X1,Y1,Z1 (corners), sphere:X,Y,Z,R or "
+                       "vertices:I,J,... (0-based mesh vertex indices after loading). An empty "
+                       "region is an error")
+                 .Placeholder("SPEC"),
+             &disturbance.region);
+    a->Visit(FieldInfo("algorithm",
+                       "Surface algorithm: fast (support functions), paper (the paper's "
+                       "Algorithm 1) or naive (every hyperplane); all give the same S"),
+             &surface.algorithm);
+    a->Visit(FieldInfo("buckets",
+                       "paper algorithm only: number N of sorted hyperplane orderings (0 = no "
+                       "sorting)")
+                 .In(Range::AtLeast(0))
+                 .Placeholder("N"),
+             &surface.buckets);
+  }
 };
 
 /// One grasp: its contacts (in O) and the directions to tabulate S on.
 struct EvalRequest {
   std::vector<Contact> contacts;
-  const geometry::DirectionSet* directions = nullptr;  ///< required when compute_surface
+  /// The directions of S; when null (and compute_surface), built from params.directions for
+  /// this call (pass a prebuilt set when evaluating many grasps).
+  const geometry::DirectionSet* directions = nullptr;
+  /// The contacts' primitive wrenches about model.p_OR with params.friction
+  /// (ComputePrimitiveWrenches), when the caller already has them; computed here when null.
+  const Wrenches* wrenches = nullptr;
   EvalParams params;
 };
 
@@ -92,7 +160,8 @@ struct EvalWorkspace {
 
 /// Evaluates one grasp of the object. Thread-safe for distinct workspaces.
 /// @throws std::invalid_argument for invalid contacts, friction or disturbance parameters, a
-///         missing direction set, or a non-finite offset wrench (messages name the field).
+///         field out of its range (ValidateFields), a direction spec the library rejects, or
+///         wrenches of the wrong shape (messages name the field).
 EvalResult Evaluate(const ObjectModel& model, EvalWorkspace& workspace, const EvalRequest& request);
 
 /// Builds the disturbance set once and evaluates many grasps with it (same model and params).

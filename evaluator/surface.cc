@@ -439,4 +439,16 @@ Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
   return surface;
 }
 
+const char* ToString(SurfaceAlgorithm algorithm) {
+  switch (algorithm) {
+    case SurfaceAlgorithm::kNaive:
+      return "naive";
+    case SurfaceAlgorithm::kPaper:
+      return "paper";
+    case SurfaceAlgorithm::kFast:
+      return "fast";
+  }
+  return "unknown";
+}
+
 }  // namespace grasp::evaluator

@@ -7,6 +7,7 @@
 /// eligible point on the hyperplanes' dual graph, the polar polytope's edges, in place of the
 /// per-point 3-D hulls of 3.4).
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -37,6 +38,14 @@ Hyperplanes ShiftHyperplanes(const WrenchHull& hull, const Vector6d& w_RO);
 
 /// Which surface algorithm to run.
 enum class SurfaceAlgorithm { kNaive, kPaper, kFast };
+
+/// "naive", "paper", "fast".
+const char* ToString(SurfaceAlgorithm algorithm);
+
+/// Every algorithm, in the order names are listed in messages.
+constexpr std::array<SurfaceAlgorithm, 3> AllValues(SurfaceAlgorithm) {
+  return {SurfaceAlgorithm::kFast, SurfaceAlgorithm::kPaper, SurfaceAlgorithm::kNaive};
+}
 
 /// Parameters of ComputeSurface.
 struct SurfaceParams {

@@ -1,6 +1,5 @@
 add_library(grasp_geometry
   convex_hull.cc
-  format.cc
   mass_properties.cc
   mesh_check.cc
   mesh_io.cc
@@ -10,4 +9,4 @@ add_library(grasp_geometry
 )
 add_library(grasp::geometry ALIAS grasp_geometry)
 target_include_directories(grasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(grasp_geometry PUBLIC Eigen3::Eigen PRIVATE Qhull::qhull_r assimp::assimp)
+target_link_libraries(grasp_geometry PUBLIC grasp::common PRIVATE Qhull::qhull_r assimp::assimp)

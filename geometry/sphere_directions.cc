@@ -160,4 +160,26 @@ DirectionSet GeodesicDome(int level) {
   return set;
 }
 
+void ValidateDirectionSpec(const DirectionSpec& spec) {
+  if (spec.kind == DirectionSpec::Kind::kGeodesic) {
+    if (spec.level < 0 || spec.level > 8) {
+      throw std::invalid_argument("geodesic level must be an integer 0..8, got " +
+                                  std::to_string(spec.level));
+    }
+    return;
+  }
+  const double rings = 180.0 / spec.step_deg;
+  if (!(spec.step_deg > 0.0 && spec.step_deg <= 90.0) ||
+      !(std::abs(rings - std::round(rings)) <= kIntegerTolerance)) {
+    throw std::invalid_argument(
+        "grid step must be a number of degrees in (0, 90] dividing 180");
+  }
+}
+
+DirectionSet BuildDirectionSet(const DirectionSpec& spec) {
+  ValidateDirectionSpec(spec);
+  if (spec.kind == DirectionSpec::Kind::kGeodesic) return GeodesicDome(spec.level);
+  return SphericalGrid(spec.step_deg);
+}
+
 }  // namespace grasp::geometry

@@ -32,4 +32,20 @@ DirectionSet SphericalGrid(double step_deg);
 /// @pre 0 <= level <= 8. @throws std::invalid_argument otherwise.
 DirectionSet GeodesicDome(int level);
 
+/// A direction set by name: the spherical grid at a step, or a geodesic dome at a level.
+struct DirectionSpec {
+  enum class Kind { kGrid, kGeodesic };
+  Kind kind = Kind::kGrid;
+  double step_deg = 10.0;  ///< kGrid: the grid step, degrees
+  int level = 0;           ///< kGeodesic: subdivisions of the icosahedron
+};
+
+/// @throws std::invalid_argument unless the grid step lies in (0, 90] and divides 180 (within
+///         1e-9), or the geodesic level in [0, 8].
+void ValidateDirectionSpec(const DirectionSpec& spec);
+
+/// SphericalGrid(spec.step_deg) or GeodesicDome(spec.level).
+/// @throws std::invalid_argument as ValidateDirectionSpec.
+DirectionSet BuildDirectionSet(const DirectionSpec& spec);
+
 }  // namespace grasp::geometry

@@ -2,10 +2,13 @@ add_library(grasp_planner
   antipodal_sampler.cc
   collision.cc
   contact_set_sampler.cc
+  grasp_candidate.cc
+  grasp_collision.cc
   gripper.cc
   gripper_geometry.cc
   multi_finger_sampler.cc
   plan.cc
+  plan_params.cc
   planner_model.cc
   pose_distance.cc
   random.cc

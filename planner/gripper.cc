@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "geometry/format.h"
+#include "common/format.h"
 
 namespace grasp::planner {
 namespace {
@@ -15,7 +15,7 @@ constexpr double kMinFingerTravel = 1e-9;
 constexpr int kMinFingers = 3;
 constexpr int kMaxFingers = 5;
 
-std::string Num(double value) { return geometry::FormatNumber(value); }
+std::string Num(double value) { return FormatNumber(value); }
 
 std::string Num(const Eigen::Vector3d& v) {
   return "[" + Num(v.x()) + ", " + Num(v.y()) + ", " + Num(v.z()) + "]";

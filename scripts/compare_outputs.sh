@@ -121,7 +121,7 @@ PY
 
 # Removes what depends on the clock, so that two runs of the same binary compare equal.
 normalise() {
-  "$python" - "$1" <<'PY'
+  "$python" - "$1" "$2" <<'PY'
 import json, os, re, sys
 timing = {"seconds", "search_seconds", "final_seconds", "first_force_closure_seconds",
           "candidates_per_second", "evaluated_per_second", "cpu_seconds", "wall_seconds",
@@ -138,7 +138,7 @@ for root, _, files in os.walk(sys.argv[1]):
     for f in files:
         path = os.path.join(root, f)
         text = open(path, encoding="utf-8", errors="replace").read()
-        text = text.replace(sys.argv[1], "OUT")
+        text = text.replace(sys.argv[1], "OUT").replace(sys.argv[2], "GRASP")
         base = os.path.basename(path)
         if base.endswith(".err"):
             # progress lines and timings on stderr
@@ -172,8 +172,8 @@ PY
 echo "compare_outputs: old $old, new $new, outputs in $work"
 run_all "$old" "$work/old"
 run_all "$new" "$work/new"
-normalise "$work/old"
-normalise "$work/new"
+normalise "$work/old" "$old"
+normalise "$work/new" "$new"
 if diff -r "$work/old" "$work/new" >"$work/diff.txt"; then
   echo "compare_outputs: no difference in $(cat "$work/new/cases")"
   exit 0

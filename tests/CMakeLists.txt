@@ -17,6 +17,12 @@ function(grasp_add_suite name)
     PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300)
 endfunction()
 
+grasp_add_suite(common_tests
+  SOURCES
+    common/format_test.cc
+    common/param_field_test.cc
+  LIBS grasp::common)
+
 grasp_add_suite(geometry_tests
   SOURCES
     geometry/convex_hull_test.cc
@@ -46,43 +52,74 @@ grasp_add_suite(planner_tests
     planner/antipodal_sampler_test.cc
     planner/collision_test.cc
     planner/contact_set_sampler_test.cc
+    planner/grasp_collision_test.cc
+    planner/gripper_geometry_test.cc
     planner/gripper_test.cc
     planner/multi_finger_sampler_test.cc
+    planner/plan_params_test.cc
     planner/plan_test.cc
+    planner/planner_model_test.cc
     planner/pose_distance_test.cc
+    planner/random_test.cc
     planner/ray_caster_test.cc
+    planner/surface_sampler_test.cc
   LIBS grasp::planner)
 
 grasp_add_suite(database_tests
   SOURCES
     database/grasp_database_test.cc
+    database/merge_test.cc
     database/sha256_test.cc
+    database/shard_test.cc
   LIBS grasp::database PkgConfig::SQLITE3)
+
+grasp_add_suite(io_tests
+  SOURCES
+    io/contacts_file_test.cc
+    io/document_reader_test.cc
+    io/eval_json_test.cc
+    io/gripper_yaml_test.cc
+    io/json_test.cc
+    io/mesh_list_test.cc
+    io/object_loader_test.cc
+    io/plan_config_test.cc
+    io/plan_document_test.cc
+    io/ply_writer_test.cc
+    io/staged_outputs_test.cc
+    io/text_values_test.cc
+    io/yaml_test.cc
+  LIBS grasp::io yaml-cpp)
+
+grasp_add_suite(report_tests
+  SOURCES
+    report/page_data_test.cc
+  LIBS grasp::report)
+
+grasp_add_suite(bench_tests
+  SOURCES
+    bench/stats_test.cc
+  LIBS grasp::bench)
 
 grasp_add_suite(apps_tests
   SOURCES
-    apps/bench_stats_test.cc
+    apps/cli_params_test.cc
     apps/grasp_bench_test.cc
     apps/grasp_db_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
     apps/grasp_report_test.cc
-    apps/gripper_config_test.cc
     apps/help_formatter_test.cc
-    apps/json_io_test.cc
-    apps/mesh_list_test.cc
-    apps/option_parsing_test.cc
-    apps/plan_options_test.cc
-    apps/ply_writer_test.cc
-    apps/report_test.cc
-    apps/staged_outputs_test.cc
-  LIBS grasp::apps PkgConfig::SQLITE3 yaml-cpp)
+  LIBS grasp::apps PkgConfig::SQLITE3)
 add_dependencies(apps_tests grasp)
 
-# module layering: no upward #include, no third-party header in a public header
+# module layering: no upward or sideways #include, no hidden third-party header in a public header
 add_test(NAME layering
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 # the checker itself must reject an upward include
 add_test(NAME layering_rejects_upward_include
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering_rejects_upward_include PROPERTIES PASS_REGULAR_EXPRESSION "geometry/bad.h.*includes evaluator/")
+# ... and an include between modules of one level (report and bench are independent)
+add_test(NAME layering_rejects_same_level_include
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture_same_level -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+set_tests_properties(layering_rejects_same_level_include PROPERTIES PASS_REGULAR_EXPRESSION "report/bad.h.*includes bench/")

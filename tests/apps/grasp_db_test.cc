@@ -448,7 +448,7 @@ TEST_CASE("grasp db: bad input is one line, exit code 2 and no database") {
   CheckBadInput(RunGrasp(scratch, "db query --db " + grasps + " --run 7"), "--run 7");
   CheckBadInput(RunGrasp(scratch, "db query --db " + grasps + " --format xml"), "--format 'xml'");
   CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out " + Quote(scratch.in(""))),
-                "not an empty directory");
+                "holds files (choose an empty or new one)");
   CheckBadInput(RunGrasp(scratch, "db export --db " + grasps + " --out /nonexistent/dir/x"),
                 "/nonexistent/dir");
   // a second config makes a second run: export needs --run

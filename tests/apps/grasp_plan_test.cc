@@ -153,7 +153,7 @@ TEST_CASE("grasp plan: CSV has one row per grasp with the JSON's scalars", "[app
   CHECK(rows == doc["grasps"].size());
 }
 
-TEST_CASE("grasp plan: a planning config sets options; the command line wins", "[apps][plan]") {
+TEST_CASE("grasp plan: a planning config sets options, the command line wins", "[apps][plan]") {
   Scratch scratch;
   const std::string config =
       scratch.Write("plan.yaml", "samples: 40\ntop: 3\ngravity: [0, 0, -0.1]\n");

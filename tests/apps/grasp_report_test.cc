@@ -156,7 +156,7 @@ TEST_CASE("grasp report: bad input is one line, exit code 2 and no output", "[ap
   const std::string out = " --out " + Quote(scratch.out("report"));
   CheckRejected(scratch, "--plan " + Quote(scratch.in("missing.json")) + out, "does not exist");
   CheckRejected(scratch, "--plan " + Quote(scratch.Write("bad.json", "{\"object\": ")) + out,
-                "not valid JSON");
+                "invalid JSON");
   CheckRejected(scratch, "--plan " + Quote(scratch.Write("list.json", "[1, 2]")) + out,
                 "JSON object");
 

@@ -11,31 +11,14 @@
 #include <fstream>
 #include <limits>
 
+#include "database/database_test_common.h"
+
 namespace grasp::database {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A temporary database path, removed (with its WAL files) at the end.
-class TempDb {
- public:
-  TempDb() {
-    static std::atomic<int> counter{0};
-    path_ = (fs::temp_directory_path() / ("grasp_db_test_" + std::to_string(::getpid()) + "_" +
-                                          std::to_string(counter++) + ".sqlite"))
-                .string();
-    Remove();
-  }
-  ~TempDb() { Remove(); }
-  const std::string& path() const { return path_; }
-
- private:
-  void Remove() {
-    std::error_code ignored;
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path_ + suffix, ignored);
-  }
-  std::string path_;
-};
+using testing::TempDb;
 
 GraspRecord MakeGrasp(int rank, double score) {
   GraspRecord g;
@@ -48,15 +31,15 @@ GraspRecord MakeGrasp(int rank, double score) {
   g.draw = 17 + rank;
   g.num_contacts = 2;
   g.contacts_json = "[{\"position\":[0,0,0]}]";
-  g.metrics.status = "ok";
-  g.metrics.force_closure = true;
-  g.metrics.closed = rank % 2 == 0;
-  g.metrics.num_hyperplanes = 40 + rank;
-  g.metrics.epsilon = 0.01;
-  g.metrics.gws_volume = 1e-6;
-  g.metrics.min_radius = score * 1.01;
-  g.metrics.min_radius_exact = score;
-  g.metrics.volume = std::numeric_limits<double>::infinity();  // an open surface
+  g.scores.status = "ok";
+  g.scores.force_closure = true;
+  g.scores.closed = rank % 2 == 0;
+  g.scores.num_hyperplanes = 40 + rank;
+  g.scores.epsilon = 0.01;
+  g.scores.gws_volume = 1e-6;
+  g.scores.min_radius = score * 1.01;
+  g.scores.min_radius_exact = score;
+  g.scores.volume = std::numeric_limits<double>::infinity();  // an open surface
   g.grasp_json = "{\"rank\":" + std::to_string(rank) + "}";
   return g;
 }
@@ -98,16 +81,16 @@ void CheckEqual(const GraspRecord& a, const GraspRecord& b) {
   CHECK(a.draw == b.draw);
   CHECK(a.num_contacts == b.num_contacts);
   CHECK(a.contacts_json == b.contacts_json);
-  CHECK(a.metrics.status == b.metrics.status);
-  CHECK(a.metrics.force_closure == b.metrics.force_closure);
-  CHECK(a.metrics.offset_resistible == b.metrics.offset_resistible);
-  CHECK(a.metrics.closed == b.metrics.closed);
-  CHECK(a.metrics.num_hyperplanes == b.metrics.num_hyperplanes);
-  CHECK(a.metrics.epsilon == b.metrics.epsilon);
-  CHECK(a.metrics.gws_volume == b.metrics.gws_volume);
-  CHECK(a.metrics.min_radius == b.metrics.min_radius);
-  CHECK(a.metrics.min_radius_exact == b.metrics.min_radius_exact);
-  CHECK(a.metrics.volume == b.metrics.volume);
+  CHECK(a.scores.status == b.scores.status);
+  CHECK(a.scores.force_closure == b.scores.force_closure);
+  CHECK(a.scores.offset_resistible == b.scores.offset_resistible);
+  CHECK(a.scores.closed == b.scores.closed);
+  CHECK(a.scores.num_hyperplanes == b.scores.num_hyperplanes);
+  CHECK(a.scores.epsilon == b.scores.epsilon);
+  CHECK(a.scores.gws_volume == b.scores.gws_volume);
+  CHECK(a.scores.min_radius == b.scores.min_radius);
+  CHECK(a.scores.min_radius_exact == b.scores.min_radius_exact);
+  CHECK(a.scores.volume == b.scores.volume);
   CHECK(a.grasp_json == b.grasp_json);
 }
 
@@ -144,7 +127,7 @@ TEST_CASE("a written object reads back field for field") {
   CHECK(!r.finished.empty());
   REQUIRE(r.result.grasps.size() == 3);
   for (int i = 0; i < 3; ++i) CheckEqual(r.result.grasps[i], written.result.grasps[i]);
-  CHECK(std::isinf(r.result.grasps[0].metrics.volume));
+  CHECK(std::isinf(r.result.grasps[0].scores.volume));
 }
 
 TEST_CASE("runs and grippers are identified by their hashes") {

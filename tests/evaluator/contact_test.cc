@@ -160,14 +160,14 @@ TEST_CASE("ValidateContacts names the contact and field", "[contact]") {
   }
   SECTION("negative mu") {
     CHECK_THROWS_WITH(ValidateContacts(contacts, FrictionParams{-1.0, 8}),
-                      "mu must be >= 0 (got -1)");
+                      "mu -1: must be a finite number >= 0");
   }
   SECTION("mu not finite") {
     CHECK_THROWS_AS(ValidateContacts(contacts, FrictionParams{nan, 8}), std::invalid_argument);
   }
   SECTION("too few edges") {
     CHECK_THROWS_WITH(ValidateContacts(contacts, FrictionParams{0.3, 2}),
-                      "edges must be between 3 and 64 (got 2)");
+                      "edges 2: must be between 3 and 64");
   }
   SECTION("no contacts") { CHECK_THROWS_WITH(ValidateContacts({}, friction), "no contacts"); }
 }

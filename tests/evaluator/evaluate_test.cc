@@ -80,7 +80,7 @@ TEST_CASE("S is invariant under rigid motion and scale", "[evaluate]") {
   }
 }
 
-TEST_CASE("S does not depend on the torque origin; epsilon does", "[evaluate]") {
+TEST_CASE("S does not depend on the torque origin, epsilon does", "[evaluate]") {
   const ObjectModel model = BuildObjectModel(geometry::MakeLShape(), "L");
   const geometry::DirectionSet dome = geometry::GeodesicDome(2);
   for (double mu_d : {1.5, kInf}) {
@@ -211,9 +211,36 @@ TEST_CASE("bad input is rejected with a message naming it", "[evaluate]") {
   empty_region.params.disturbance.region.center = Eigen::Vector3d(100, 0, 0);
   empty_region.params.disturbance.region.radius = 1.0;
   CHECK_THROWS_WITH(Evaluate(box, workspace, empty_region), Catch::Contains("no mesh vertex"));
-  auto no_directions = request;
-  no_directions.directions = nullptr;
-  CHECK_THROWS_AS(Evaluate(box, workspace, no_directions), std::invalid_argument);
+  auto bad_spec = request;
+  bad_spec.directions = nullptr;
+  bad_spec.params.directions.step_deg = 7.0;  // does not divide 180
+  CHECK_THROWS_AS(Evaluate(box, workspace, bad_spec), std::invalid_argument);
+}
+
+TEST_CASE("without a direction set the params' directions are built", "[evaluate]") {
+  const ObjectModel box = testing::PaperBox();
+  const geometry::DirectionSet grid = geometry::SphericalGrid(10.0);
+  EvalWorkspace workspace;
+  const auto with_set = testing::PaperRequest(testing::PaperBoxContacts(), grid);
+  auto without = with_set;
+  without.directions = nullptr;
+  const EvalResult a = Evaluate(box, workspace, with_set);
+  const EvalResult b = Evaluate(box, workspace, without);
+  CHECK(b.num_directions == 614);
+  CHECK(a.surface.radius == b.surface.radius);
+  CHECK(a.volume == b.volume);
+  // and the primitive wrenches, when the caller has them, give the same result
+  const Wrenches wrenches =
+      ComputePrimitiveWrenches(with_set.contacts, with_set.params.friction, box.p_OR);
+  auto given = with_set;
+  given.wrenches = &wrenches;
+  const EvalResult c = Evaluate(box, workspace, given);
+  CHECK(c.num_hyperplanes == a.num_hyperplanes);
+  CHECK(c.min_radius_exact == a.min_radius_exact);
+  CHECK(c.surface.radius == a.surface.radius);
+  Wrenches short_rows = wrenches.topRows(8);
+  given.wrenches = &short_rows;
+  CHECK_THROWS_WITH(Evaluate(box, workspace, given), Catch::Contains("wrenches"));
 }
 
 }  // namespace

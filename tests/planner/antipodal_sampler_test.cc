@@ -7,6 +7,7 @@
 
 #include "planner/plan.h"
 #include "planner/random.h"
+#include "planner/grasp_collision.h"
 #include "planner_fixtures.h"
 #include "test_common.h"
 
@@ -87,7 +88,7 @@ TEST_CASE("antipodal: pads closed face-on onto a box touch at the pad corners") 
   CHECK(three.candidate->contacts.size() == 6);
 }
 
-TEST_CASE("antipodal: a pad patch on an edge is two contacts; a pad starting inside is refused") {
+TEST_CASE("antipodal: a pad patch on an edge is two contacts, a pad starting inside is refused") {
   const auto model = MakePlannerModel(testing::SmallBox(), MakePandaHand());
   AntipodalParams params;
   // closing along the box's diagonal in xy: each pad meets a vertical edge
@@ -98,12 +99,24 @@ TEST_CASE("antipodal: a pad patch on an edge is two contacts; a pad starting ins
   CHECK(edge.candidate->contacts.size() == 4);
   CHECK(edge.candidate->width == Approx(std::hypot(0.04, 0.06)).margin(1e-9));
 
-  // closing along z (100 mm > 80 mm opening): the pads start inside the box
+  // closing along z (100 mm > 80 mm opening): the pads start inside the box, and no ray meets
+  // a face within the opening (the far face is farther than twice a pad's depth)
   const Eigen::Isometry3d along_z =
       PoseFrom(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ());
   const PadClosing inside = ClosePads(*model, params, along_z);
   CHECK_FALSE(inside.candidate);
-  CHECK(inside.reason == Rejection::kPadInside);
+  CHECK(inside.reason == Rejection::kTooFewContacts);
+
+  // the left pad inside a box that spans y in [0, 0.05]: its rays meet the box's y = 0 face
+  // from behind
+  geometry::TriangleMesh offset_box = geometry::MakeBox({0.04, 0.05, 0.04});
+  offset_box.vertices.col(1).array() += 0.025;
+  const auto offset_model = MakePlannerModel(offset_box, MakePandaHand());
+  const Eigen::Isometry3d across_y =
+      PoseFrom(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY());
+  const PadClosing behind = ClosePads(*offset_model, params, across_y);
+  CHECK_FALSE(behind.candidate);
+  CHECK(behind.reason == Rejection::kPadInside);
 
   // far from the object: nothing to touch
   const Eigen::Isometry3d away =

@@ -6,6 +6,7 @@
 
 #include "planner/plan.h"
 #include "planner/random.h"
+#include "planner/grasp_collision.h"
 #include "planner_fixtures.h"
 #include "test_common.h"
 

@@ -9,6 +9,7 @@
 
 #include "evaluator/evaluate.h"
 #include "geometry/mesh_io.h"
+#include "planner/grasp_collision.h"
 #include "planner_fixtures.h"
 #include "test_common.h"
 
@@ -121,48 +122,6 @@ TEST_CASE("plan: re-evaluating a planned grasp's contacts reproduces its metrics
   }
 }
 
-TEST_CASE("plan: a gripper through the object, on a blocked approach or below the table collides") {
-  const auto model = MakePlannerModel(testing::SmallBox(), MakePandaHand());
-  CollisionParams params;
-  GraspCandidate c;
-  c.width = 0.04;
-  // a proper grasp across x from above
-  c.X_OG =
-      PoseFrom(Eigen::Vector3d(0, 0, 0.04), -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
-  CHECK_FALSE(CheckCollision(*model, c, params));
-  // pushed down 60 mm: the palm is in the box
-  GraspCandidate through = c;
-  through.X_OG.translation().z() = -0.02;
-  CHECK(CheckCollision(*model, through, params) == Rejection::kCollisionGrasp);
-  // entirely inside a big box: no surface is crossed, the inside test catches it
-  const auto big = MakePlannerModel(geometry::MakeBox({1, 1, 1}), MakePandaHand());
-  CHECK(CheckCollision(*big, c, params) == Rejection::kCollisionGrasp);
-  // the fingers' closing stroke sweeps through the box when the width is too small
-  GraspCandidate narrow = c;
-  narrow.width = 0.01;
-  CHECK(CheckCollision(*model, narrow, params) == Rejection::kCollisionGrasp);
-  // a table 1 cm below the grasp centre: the fingertips reach below it
-  params.table = Plane{Eigen::Vector3d::UnitZ(), 0.035};
-  CHECK(CheckCollision(*model, c, params) == Rejection::kTable);
-  params.table = Plane{Eigen::Vector3d::UnitZ(), -0.05};  // the box stands on it
-  CHECK_FALSE(CheckCollision(*model, c, params));
-  // approaching along the box's long axis from below through a shelf: blocked on the approach
-  params.table.reset();
-  geometry::TriangleMesh shelf = testing::SmallBox();
-  geometry::TriangleMesh plate = geometry::MakeBox({0.3, 0.3, 0.01});
-  for (int i = 0; i < plate.num_vertices(); ++i)
-    plate.vertices(i, 2) += 0.19;  // above the palm (top at 0.169)
-  const int offset = shelf.num_vertices();
-  shelf.vertices.conservativeResize(offset + plate.num_vertices(), 3);
-  shelf.vertices.bottomRows(plate.num_vertices()) = plate.vertices;
-  shelf.triangles.conservativeResize(shelf.num_triangles() + plate.num_triangles(), 3);
-  shelf.triangles.bottomRows(plate.num_triangles()) = plate.triangles.array() + offset;
-  const auto blocked = MakePlannerModel(shelf, MakePandaHand());
-  CHECK(CheckCollision(*blocked, c, params) == Rejection::kCollisionApproach);
-  params.standoff = 0.0;
-  CHECK_FALSE(CheckCollision(*blocked, c, params));
-}
-
 TEST_CASE("plan: bad parameters are refused with the field named") {
   const auto model = MakePlannerModel(testing::SmallBox(), MakePandaHand());
   testing::PlanFixture fixture(*model, 10);
@@ -179,9 +138,7 @@ TEST_CASE("plan: bad parameters are refused with the field named") {
   fixture.request.params.collision.approach_step = 0.0;
   refused("approach_step");
   fixture.request.params.antipodal.max_pad_contacts = 1;
-  refused("max_pad_contacts");
-  fixture.request.directions = nullptr;
-  refused("direction");
+  refused("pad_contacts 1: must be between 2 and 16");
   fixture.request.params.eval.friction.mu = -1;
   refused("mu");
   const auto hand = MakePlannerModel(testing::SmallBox(), MakeHand(3));

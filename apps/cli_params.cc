@@ -1,0 +1,42 @@
+#include "apps/cli_params.h"
+
+namespace grasp::apps {
+
+std::string OptionName(const std::string& key) {
+  std::string name = "--" + key;
+  for (char& c : name) {
+    if (c == '_') c = '-';
+  }
+  return name;
+}
+
+std::string FieldHelp(const io::FieldDoc& field) {
+  std::string help = field.help;
+  std::string details = field.unit;
+  if (!field.range.empty()) details += (details.empty() ? "" : ", ") + field.range;
+  if (!details.empty()) help += " (" + details + ")";
+  return help + ". Default " + (field.default_text.empty() ? "none" : field.default_text) + ".";
+}
+
+void CliParams::AddField(CLI::App* command, const io::FieldDoc& field) {
+  entries_.push_back({field.key, OptionName(field.key), "", nullptr});
+  Entry& entry = entries_.back();
+  entry.option = command->add_option(entry.option_name, entry.text, FieldHelp(field))
+                     ->type_name(field.placeholder);
+}
+
+bool CliParams::Given(const std::string& key) const {
+  for (const Entry& entry : entries_) {
+    if (entry.key == key) return entry.option->count() > 0;
+  }
+  return false;
+}
+
+std::string CliParams::Text(const std::string& key) const {
+  for (const Entry& entry : entries_) {
+    if (entry.key == key && entry.option->count() > 0) return entry.text;
+  }
+  return "";
+}
+
+}  // namespace grasp::apps

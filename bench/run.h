@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Running planning configs over a set of objects: what `grasp bench` measures.
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bench/report.h"
+#include "io/mesh_list.h"
+#include "io/plan_config.h"
+
+namespace grasp::bench {
+
+/// A planning config of a bench, resolved as `grasp plan --config FILE` resolves it.
+struct BenchConfig {
+  BenchConfigInfo info;
+  io::PlanSettings settings;
+};
+
+/// Reads and resolves the planning config `path`; `overrides` are option texts by key (e.g.
+/// {"threads": "2"}) applied after the file, as the command line would be.
+/// @throws io::InputError naming the file (and the key) for a config that does not read or
+///         resolve.
+BenchConfig LoadBenchConfig(const std::string& path,
+                            const std::map<std::string, std::string>& overrides);
+
+/// Called before each run with (config, object, repeat) indices, for progress output.
+using BenchProgress = std::function<void(int config, int object, int repeat)>;
+
+/// Runs every config on every object `repeats` times with seeds seed, seed + 1, ..., loading
+/// each object once. An object that does not load, or a config that fails on an object, is
+/// recorded as a failed entry with its error and a warning; the others go on. Fills the
+/// machine block (CPU model, cores, threads used).
+BenchReport RunBench(const std::vector<BenchConfig>& configs,
+                     const std::vector<io::MeshEntry>& objects, int repeats,
+                     const BenchProgress& progress, std::vector<std::string>* warnings);
+
+}  // namespace grasp::bench

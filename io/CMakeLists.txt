@@ -1,0 +1,28 @@
+# The project's file formats and text values (nlohmann_json is part of the interface: documents
+# are JSON values; yaml-cpp stays inside).
+add_library(grasp_io
+  contacts_file.cc
+  csv.cc
+  database_records.cc
+  document_reader.cc
+  eval_json.cc
+  gripper_yaml.cc
+  html.cc
+  input_file.cc
+  json.cc
+  mesh_list.cc
+  object_loader.cc
+  params_io.cc
+  plan_config.cc
+  plan_csv.cc
+  plan_document.cc
+  ply_writer.cc
+  scores.cc
+  staged_outputs.cc
+  text_values.cc
+  yaml.cc
+)
+add_library(grasp::io ALIAS grasp_io)
+target_include_directories(grasp_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(grasp_io PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp)

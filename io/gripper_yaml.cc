@@ -1,0 +1,304 @@
+#include "io/gripper_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "common/format.h"
+#include "geometry/mesh_io.h"
+#include "io/input_error.h"
+#include "io/input_file.h"
+#include "io/yaml.h"
+
+namespace grasp::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Default span of a generated hand (planner::MakeHand's default argument).
+constexpr double kDefaultSpan = 0.2;
+
+const std::vector<std::string> kJawKeys = {
+    "name",          "type",      "max_opening", "pad_width", "pad_height", "finger_thickness",
+    "finger_length", "palm_size", "meshes",      "grip_force"};
+const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_radius", "link_radius",
+                                            "palm_size", "palm_offset", "fingers",    "grip_force"};
+const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
+const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
+const std::vector<std::string> kGeneratedKeys = {"count", "span"};
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+/// The member `key` of a map. @throws InputError "required key 'KEY' is missing (HINT)".
+DocumentNode Require(const DocumentNode& map, const std::string& key, const std::string& hint) {
+  if (!map.Has(key)) {
+    map.Fail("required key '" + key + "' is missing" + (hint.empty() ? "" : " (" + hint + ")"));
+  }
+  return map.Get(key);
+}
+
+/// A map with only `allowed` keys; `what` describes it for a value that is not a map.
+void CheckMap(const DocumentNode& node, const std::vector<std::string>& allowed,
+              const std::string& what) {
+  if (!node.IsObject()) node.Fail("must be " + what + ", got " + node.Describe());
+  node.CheckKeys(allowed);
+}
+
+void ReadOptional(const DocumentNode& map, const std::string& key, double* value) {
+  if (const auto node = map.Find(key)) *value = node->Number();
+}
+
+void ReadOptional(const DocumentNode& map, const std::string& key, Eigen::Vector3d* value) {
+  if (const auto node = map.Find(key)) *value = node->Vector3();
+}
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's fixed-axis roll-pitch-yaw).
+Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+/// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll); roll = 0 at gimbal lock.
+Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  Eigen::Vector3d rpy(0.0, pitch, std::atan2(-R(0, 1), R(1, 1)));
+  if (std::abs(R(2, 0)) < 1.0 - 1e-12) {
+    rpy = Eigen::Vector3d(std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0)));
+  }
+  // no "-0" in the output
+  return rpy.array() + 0.0;
+}
+
+planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_dir) {
+  CheckMap(map, kMeshKeys, "a map with part and file");
+  planner::GripperMesh part;
+
+  // which part
+  const DocumentNode part_node = Require(map, "part", "palm, left_finger or right_finger");
+  const std::string name = part_node.String();
+  bool known = false;
+  for (planner::JawPart candidate :
+       {planner::JawPart::kPalm, planner::JawPart::kLeftFinger, planner::JawPart::kRightFinger}) {
+    if (name == planner::ToString(candidate)) {
+      part.part = candidate;
+      known = true;
+    }
+  }
+  if (!known) {
+    part_node.Fail("unknown part '" + name + "' (expected palm, left_finger or right_finger)");
+  }
+
+  // pose and scale
+  ReadOptional(map, "scale", &part.scale);
+  if (!(part.scale > 0.0)) {
+    map.Get("scale").Fail("must be a positive number, got " + FormatNumber(part.scale));
+  }
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+  ReadOptional(map, "xyz", &xyz);
+  ReadOptional(map, "rpy", &rpy);
+  part.X_GP = Eigen::Isometry3d::Identity();
+  part.X_GP.translation() = xyz;
+  part.X_GP.linear() = RotationFromRpy(rpy);
+
+  // the file, relative to the config's directory
+  const DocumentNode file_node = Require(map, "file", "a mesh file");
+  const std::string file = file_node.String();
+  if (file.empty()) file_node.Fail("must name a mesh file");
+  fs::path path(file);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  std::error_code error;
+  fs::path absolute = fs::absolute(path, error);
+  if (!error) path = absolute;
+  part.source = path.lexically_normal().string();
+  try {
+    part.mesh = geometry::LoadMesh(part.source).mesh;
+  } catch (const geometry::MeshError& e) {
+    file_node.Fail(e.what());
+  }
+  part.mesh.vertices *= part.scale;
+  return part;
+}
+
+void ReadJaw(const DocumentNode& map, const std::string& base_dir,
+             planner::ParallelJawParams* jaw) {
+  ReadOptional(map, "max_opening", &jaw->max_opening);
+  ReadOptional(map, "pad_width", &jaw->pad_width);
+  ReadOptional(map, "pad_height", &jaw->pad_height);
+  ReadOptional(map, "finger_thickness", &jaw->finger_thickness);
+  ReadOptional(map, "finger_length", &jaw->finger_length);
+  ReadOptional(map, "palm_size", &jaw->palm_size);
+  const auto meshes = map.Find("meshes");
+  if (!meshes) return;
+  for (std::size_t i = 0; i < meshes->Size("a list of meshes"); ++i) {
+    jaw->meshes.push_back(ReadMesh(meshes->At(i), base_dir));
+  }
+}
+
+void ReadHand(const DocumentNode& map, planner::MultiFingerParams* hand) {
+  const DocumentNode fingers = Require(map, "fingers", "a list of fingers or {count: N, span: S}");
+
+  // generated fingers: the other keys default to MakeHand's values
+  if (fingers.IsObject()) {
+    CheckMap(fingers, kGeneratedKeys, "a map {count: N, span: S}");
+    const DocumentNode count_node = Require(fingers, "count", "3, 4 or 5");
+    const int count = count_node.Int();
+    if (count < 3 || count > 5) count_node.Fail("must be 3, 4 or 5, got " + std::to_string(count));
+    double span = kDefaultSpan;
+    ReadOptional(fingers, "span", &span);
+    if (!(span > 0.0)) {
+      fingers.Get("span").Fail("must be a positive number, got " + FormatNumber(span));
+    }
+    const std::string name = hand->name;
+    *hand = planner::MakeHand(count, span).hand;
+    hand->name = name;
+    ReadOptional(map, "tip_radius", &hand->tip_radius);
+    ReadOptional(map, "link_radius", &hand->link_radius);
+    ReadOptional(map, "palm_size", &hand->palm_size);
+    ReadOptional(map, "palm_offset", &hand->palm_offset);
+    hand->fingers =
+        planner::MakeHandFingers(count, span, -hand->palm_offset + 0.5 * hand->palm_size.z());
+    return;
+  }
+
+  // listed fingers
+  ReadOptional(map, "tip_radius", &hand->tip_radius);
+  ReadOptional(map, "link_radius", &hand->link_radius);
+  ReadOptional(map, "palm_size", &hand->palm_size);
+  ReadOptional(map, "palm_offset", &hand->palm_offset);
+  const std::size_t count = fingers.Size("a list of fingers or {count: N, span: S}");
+  for (std::size_t i = 0; i < count; ++i) {
+    const DocumentNode finger = fingers.At(i);
+    CheckMap(finger, kFingerKeys, "a map {open: [x, y, z], closed: [x, y, z], base: [x, y, z]}");
+    planner::FingerParams params;
+    for (const std::string& name : kFingerKeys) Require(finger, name, "[x, y, z] in G, meters");
+    params.p_GOpen = finger.Get("open").Vector3();
+    params.p_GClosed = finger.Get("closed").Vector3();
+    params.p_GBase = finger.Get("base").Vector3();
+    hand->fingers.push_back(params);
+  }
+}
+
+/// A string as a YAML scalar (plain when that reads back the same, quoted otherwise).
+std::string YamlString(const std::string& text) {
+  YAML::Emitter out;
+  out << text;
+  return out.c_str();
+}
+
+std::string YamlVector(const Eigen::Vector3d& v) {
+  return "[" + FormatNumber(v.x()) + ", " + FormatNumber(v.y()) + ", " + FormatNumber(v.z()) + "]";
+}
+
+}  // namespace
+
+planner::Gripper ParseGripperYaml(const std::string& text, const std::string& source_name,
+                                  const std::string& base_dir) {
+  const YamlDocument yaml = ParseYaml(text, source_name);
+  const DocumentNode top = yaml.Top(source_name);
+  if (top.IsNull()) throw InputError(source_name + ": is empty (expected name and type keys)");
+  if (!top.IsObject()) {
+    throw InputError(source_name + ": expected a map of gripper keys, got " + top.Describe());
+  }
+
+  // the type decides the allowed keys
+  planner::Gripper gripper;
+  const DocumentNode type_node = Require(top, "type", "parallel_jaw or multi_finger");
+  const std::string type = type_node.String();
+  if (type == planner::ToString(planner::GripperKind::kParallelJaw)) {
+    gripper.kind = planner::GripperKind::kParallelJaw;
+  } else if (type == planner::ToString(planner::GripperKind::kMultiFinger)) {
+    gripper.kind = planner::GripperKind::kMultiFinger;
+  } else {
+    type_node.Fail("unknown type '" + type + "' (expected parallel_jaw or multi_finger)");
+  }
+  const bool jaw = gripper.kind == planner::GripperKind::kParallelJaw;
+  top.CheckKeys(jaw ? kJawKeys : kHandKeys);
+  const std::string name = Require(top, "name", "").String();
+
+  // the parameters of that kind
+  ReadOptional(top, "grip_force", &gripper.grip_force);
+  try {
+    if (jaw) {
+      gripper.jaw.name = name;
+      ReadJaw(top, base_dir, &gripper.jaw);
+    } else {
+      gripper.hand.name = name;
+      ReadHand(top, &gripper.hand);
+    }
+    planner::ValidateGripper(gripper);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source_name + ": " + e.what());
+  }
+  return gripper;
+}
+
+planner::Gripper LoadGripper(const std::string& name_or_path) {
+  // built-in names first
+  const std::vector<std::string> names = planner::BuiltinGripperNames();
+  if (std::find(names.begin(), names.end(), name_or_path) != names.end()) {
+    return planner::MakeBuiltinGripper(name_or_path);
+  }
+
+  // else a file
+  const std::string& file = name_or_path;
+  std::error_code error;
+  if (!fs::exists(file, error)) {
+    throw InputError("gripper '" + file + "': no such file, nor a built-in gripper (" +
+                     JoinNames(names) + ")");
+  }
+  const std::string text = ReadInputFile(file, "gripper file");
+  return ParseGripperYaml(text, file, fs::path(file).parent_path().string());
+}
+
+std::string GripperToYaml(const planner::Gripper& gripper) {
+
+  std::ostringstream out;
+  out << "name: " << YamlString(gripper.name()) << "\n";
+  out << "type: " << planner::ToString(gripper.kind) << "\n";
+  out << "grip_force: " << FormatNumber(gripper.grip_force) << "\n";
+  if (gripper.kind == planner::GripperKind::kParallelJaw) {
+    // jaw sizes, then the collision meshes
+    const planner::ParallelJawParams& jaw = gripper.jaw;
+    out << "max_opening: " << FormatNumber(jaw.max_opening) << "\n";
+    out << "pad_width: " << FormatNumber(jaw.pad_width) << "\n";
+    out << "pad_height: " << FormatNumber(jaw.pad_height) << "\n";
+    out << "finger_thickness: " << FormatNumber(jaw.finger_thickness) << "\n";
+    out << "finger_length: " << FormatNumber(jaw.finger_length) << "\n";
+    out << "palm_size: " << YamlVector(jaw.palm_size) << "\n";
+    if (!jaw.meshes.empty()) out << "meshes:\n";
+    for (const planner::GripperMesh& part : jaw.meshes) {
+      out << "  - part: " << planner::ToString(part.part) << "\n";
+      out << "    file: " << YamlString(part.source) << "\n";
+      out << "    scale: " << FormatNumber(part.scale) << "\n";
+      out << "    xyz: " << YamlVector(part.X_GP.translation()) << "\n";
+      out << "    rpy: " << YamlVector(RpyFromRotation(part.X_GP.linear())) << "\n";
+    }
+  } else {
+    // hand sizes, then the fingers as a list
+    const planner::MultiFingerParams& hand = gripper.hand;
+    out << "tip_radius: " << FormatNumber(hand.tip_radius) << "\n";
+    out << "link_radius: " << FormatNumber(hand.link_radius) << "\n";
+    out << "palm_size: " << YamlVector(hand.palm_size) << "\n";
+    out << "palm_offset: " << FormatNumber(hand.palm_offset) << "\n";
+    out << "fingers:" << (hand.fingers.empty() ? " []" : "") << "\n";
+    for (const planner::FingerParams& finger : hand.fingers) {
+      out << "  - {open: " << YamlVector(finger.p_GOpen)
+          << ", closed: " << YamlVector(finger.p_GClosed)
+          << ", base: " << YamlVector(finger.p_GBase) << "}\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace grasp::io

@@ -1,0 +1,78 @@
+#include "io/plan_csv.h"
+
+#include <cmath>
+#include <sstream>
+#include <type_traits>
+
+#include "io/csv.h"
+#include "io/database_records.h"
+
+namespace grasp::io {
+namespace {
+
+/// 17 significant digits; "" for NaN (an empty CSV field), "inf" and "-inf".
+std::string CsvNumber(double value) {
+  if (!std::isfinite(value)) return std::isinf(value) ? (value > 0 ? "inf" : "-inf") : "";
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+std::string PlanCsvHeader() {
+  std::string header = "rank,score";
+  int column = 0;
+  database::GraspScores{}.ForEach([&](const char* name, const auto&) {
+    if (column++ < database::GraspScores::kCsvScores) header += std::string(",") + name;
+  });
+  return header +
+         ",num_contacts,width,x,y,z,qw,qx,qy,qz,approach_x,approach_y,approach_z,draw";
+}
+
+std::string GraspCsvRow(const database::GraspRecord& g) {
+  std::ostringstream out;
+  out << g.rank << "," << CsvNumber(g.score);
+  int column = 0;
+  g.scores.ForEach([&](const char*, const auto& value) {
+    if (column++ >= database::GraspScores::kCsvScores) return;
+    using T = std::decay_t<decltype(value)>;
+    out << ",";
+    if constexpr (std::is_same_v<T, double>) {
+      out << CsvNumber(value);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      out << (value ? "true" : "false");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      out << CsvField(value);
+    } else {
+      out << value;
+    }
+  });
+  out << "," << g.num_contacts << "," << CsvNumber(g.width);
+  for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.p_OG(k));
+  for (int k = 0; k < 4; ++k) out << "," << CsvNumber(g.q_OG_wxyz(k));
+  for (int k = 0; k < 3; ++k) out << "," << CsvNumber(g.approach(k));
+  out << "," << g.draw;
+  return out.str();
+}
+
+std::string PlanToCsv(const planner::PlanResult& plan) {
+  std::string out = PlanCsvHeader() + "\n";
+  for (const planner::PlannedGrasp& g : plan.grasps) out += GraspCsvRow(GraspRecordOf(g)) + "\n";
+  return out;
+}
+
+std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object) {
+  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader() + "\n";
+  for (const database::StoredResult& r : results) {
+    if (r.result.status != database::ResultStatus::kDone) continue;
+    for (const database::GraspRecord& g : r.result.grasps) {
+      if (with_object) out += CsvField(r.object.name) + "," + std::to_string(r.run_id) + ",";
+      out += GraspCsvRow(g) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace grasp::io

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Plans as CSV: one row per grasp with its scores (database::GraspScores, the first
+/// kCsvScores), pose, approach and draw.
+
+#include <string>
+#include <vector>
+
+#include "database/grasp_database.h"
+#include "planner/plan.h"
+
+namespace grasp::io {
+
+/// The header line of a plan CSV (no newline).
+std::string PlanCsvHeader();
+
+/// One CSV line (no newline) with the columns of PlanCsvHeader.
+std::string GraspCsvRow(const database::GraspRecord& grasp);
+
+/// The header line, then one row per grasp.
+std::string PlanToCsv(const planner::PlanResult& plan);
+
+/// The grasps of the completed results: the header (with "object,run," first when
+/// `with_object`), then a row per grasp.
+std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object);
+
+}  // namespace grasp::io

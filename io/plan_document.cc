@@ -1,0 +1,165 @@
+#include "io/plan_document.h"
+
+#include <cmath>
+
+#include "io/eval_json.h"
+#include "io/gripper_yaml.h"
+#include "io/input_error.h"
+#include "io/input_file.h"
+
+namespace grasp::io {
+
+Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X_OG) {
+  Eigen::Quaterniond q(X_OG.linear());
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+}
+
+Json PlannedGraspToJson(const planner::PlannedGrasp& grasp) {
+  const planner::GraspCandidate& c = grasp.candidate;
+  Json out;
+  out["rank"] = grasp.rank;
+  out["score"] = Number(grasp.score);
+  out["metrics"] = MetricsToJson(grasp.metrics, static_cast<int>(c.contacts.size()));
+  Json pose;
+  Json matrix = Json::array();
+  const Eigen::Matrix4d X = c.X_OG.matrix();
+  for (int i = 0; i < 4; ++i) matrix.push_back(Vector(X.row(i).transpose()));
+  pose["matrix"] = matrix;
+  pose["position"] = Vector(c.X_OG.translation());
+  pose["quaternion_wxyz"] = Vector(QuaternionWxyz(c.X_OG));
+  out["pose"] = pose;
+  out["width"] = Number(c.width);
+  out["opening"] = c.opening > 0.0 ? Json(c.opening) : Json(nullptr);
+  out["approach"] = Vector(c.X_OG.linear().col(2));
+  out["draw"] = c.draw;
+  // hands: the fingertip centres in G, as checked for collision
+  Json tips = Json::array();
+  for (const Eigen::Vector3d& p_GT : c.p_GTips) tips.push_back(Vector(p_GT));
+  out["fingertips"] = tips;
+  Json contacts = Json::array();
+  for (const evaluator::Contact& contact : c.contacts) {
+    Json j;
+    j["position"] = Vector(contact.p_OC);
+    j["normal"] = Vector(contact.n_C);
+    j["tangent"] = Vector(contact.t_C);
+    contacts.push_back(j);
+  }
+  out["contacts"] = contacts;
+  return out;
+}
+
+Json PlanStatsToJson(const planner::PlanStats& s) {
+  Json out;
+  out["draws"] = s.draws;
+  out["candidates"] = s.candidates;
+  out["collision_free"] = s.collision_free;
+  out["force_closure"] = s.force_closure;
+  out["scored"] = s.scored;
+  out["duplicates"] = s.duplicates;
+  out["seconds"] = s.seconds;
+  out["search_seconds"] = s.search_seconds;
+  out["final_seconds"] = s.final_seconds;
+  out["first_force_closure_seconds"] =
+      s.first_force_closure_seconds >= 0.0 ? Json(s.first_force_closure_seconds) : Json(nullptr);
+  out["candidates_per_second"] =
+      s.search_seconds > 0.0 ? Json(s.candidates / s.search_seconds) : Json(nullptr);
+  out["evaluated_per_second"] =
+      s.search_seconds > 0.0 ? Json(s.collision_free / s.search_seconds) : Json(nullptr);
+  Json rejections;
+  for (int i = 0; i < planner::kNumRejections; ++i) {
+    rejections[planner::ToString(static_cast<planner::Rejection>(i))] = s.rejections[i];
+  }
+  out["rejections"] = rejections;
+  Json cpu;
+  cpu["sampling"] = s.sampling_seconds;
+  cpu["collision"] = s.collision_seconds;
+  cpu["hull"] = s.hull_seconds;
+  cpu["scores"] = s.score_seconds;
+  out["cpu_seconds"] = cpu;
+  return out;
+}
+
+Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& plan) {
+  Json doc;
+  doc["grasp_version"] = input.version;
+  Json object;
+  object["name"] = input.object_name;
+  object["mesh"] = input.mesh;
+  doc["object"] = object;
+  const planner::Gripper& gripper = *input.gripper;
+  Json gripper_json;
+  gripper_json["name"] = gripper.name();
+  gripper_json["type"] = planner::ToString(gripper.kind);
+  gripper_json["source"] = input.gripper_source;
+  gripper_json["max_span"] = planner::MaxSpan(gripper);
+  // N; null when not configured
+  gripper_json["grip_force"] = gripper.grip_force > 0.0 ? Json(gripper.grip_force) : Json(nullptr);
+  gripper_json["yaml"] = GripperToYaml(gripper);
+  doc["gripper"] = gripper_json;
+  doc["params"] = input.params;
+  doc["stats"] = PlanStatsToJson(plan.stats);
+  Json grasps = Json::array();
+  for (const planner::PlannedGrasp& g : plan.grasps) grasps.push_back(PlannedGraspToJson(g));
+  doc["grasps"] = grasps;
+  return doc;
+}
+
+Json ReadPlanDocument(const std::string& path) {
+  const std::string text = ReadInputFile(path, "plan file");
+  Json doc = ParseJson(text, "plan file '" + path + "'");
+  if (!doc.is_object()) {
+    throw InputError("plan file '" + path + "' must hold a JSON object (a grasp plan document)");
+  }
+  return doc;
+}
+
+planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_rank) {
+  planner::PlannedGrasp grasp;
+  planner::GraspCandidate& c = grasp.candidate;
+  grasp.rank = g.Has("rank") ? g.Get("rank").Int() : fallback_rank;
+  if (const auto score = g.Find("score"); score && !score->IsNull()) grasp.score = score->Number();
+
+  // the pose
+  const DocumentNode matrix = g.Get("pose").Get("matrix");
+  if (matrix.Size("4 rows") != 4) matrix.Fail("must be 4 rows");
+  Eigen::Matrix4d X;
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<double> row = matrix.At(i).Numbers(4);
+    for (int j = 0; j < 4; ++j) X(i, j) = row[j];
+  }
+  c.X_OG.matrix() = X;
+
+  // the jaw's opening (or its width in documents without one), the draw and the fingertips
+  if (const auto width = g.Find("width"); width && width->json().is_number()) {
+    c.width = width->Number();
+  }
+  if (const auto opening = g.Find("opening"); opening && opening->json().is_number()) {
+    c.opening = opening->Number();
+  }
+  if (const auto draw = g.Find("draw"); draw && draw->json().is_number_integer()) {
+    c.draw = draw->Int();
+  }
+  if (const auto tips = g.Find("fingertips"); tips && tips->IsArray()) {
+    for (std::size_t t = 0; t < tips->Size(); ++t) c.p_GTips.push_back(tips->At(t).Vector3());
+  }
+
+  // the contacts
+  const DocumentNode contacts = g.Get("contacts");
+  if (contacts.Size("a non-empty list") == 0) contacts.Fail("must be a non-empty list");
+  for (std::size_t i = 0; i < contacts.Size(); ++i) {
+    const DocumentNode node = contacts.At(i);
+    evaluator::Contact contact;
+    contact.p_OC = node.Get("position").Vector3();
+    contact.n_C = node.Get("normal").Vector3();
+    if (const auto tangent = node.Find("tangent")) contact.t_C = tangent->Vector3();
+    c.contacts.push_back(contact);
+  }
+  if (const auto metrics = g.Find("metrics"); metrics && metrics->IsObject()) {
+    grasp.metrics = MetricsFromJson(*metrics);
+  }
+  return grasp;
+}
+
+}  // namespace grasp::io

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// The `grasp plan` document (README.md lists every field), written from the planner's
+/// result and read back into it.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "io/document_reader.h"
+#include "io/json.h"
+#include "io/plan_config.h"
+#include "planner/gripper.h"
+#include "planner/plan.h"
+
+namespace grasp::io {
+
+/// The rotation of X_OG as a unit quaternion (w, x, y, z) with w >= 0.
+Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X_OG);
+
+/// One kept grasp: rank, score, metrics (the `grasp eval` field names), pose (matrix: X_OG as
+/// 4 rows of 4; position; quaternion_wxyz with w >= 0), width, opening, approach (z_G in O),
+/// draw, fingertips (hands, in G) and contacts (position, inward normal, tangent) in the form
+/// `grasp eval --contacts` reads.
+Json PlannedGraspToJson(const planner::PlannedGrasp& grasp);
+
+/// The `stats` block: counters, rejections by reason, wall and CPU seconds.
+Json PlanStatsToJson(const planner::PlanStats& stats);
+
+/// What a plan document says besides the plan itself.
+struct PlanDocumentInput {
+  std::string version;           ///< program version
+  std::string object_name;       ///< object.name
+  Json mesh;                     ///< object.mesh (MeshToJson)
+  std::string gripper_source;    ///< the gripper as given (gripper.source)
+  const planner::Gripper* gripper = nullptr;  ///< the loaded gripper
+  Json params;                   ///< the params block (PlanParamsToJson)
+};
+
+/// The document: grasp_version, object {name, mesh}, gripper {name, type, source, max_span,
+/// grip_force, yaml}, params, stats and grasps.
+Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& plan);
+
+/// Reads a plan document file.
+/// @throws InputError naming the file for a missing or unreadable file, malformed JSON or a
+///         document that is not a JSON object.
+Json ReadPlanDocument(const std::string& path);
+
+/// A grasp of a document read back: rank, score, pose, width, opening, draw, contacts,
+/// fingertips and metrics (MetricsFromJson; absent metrics stay EvalResult's defaults).
+/// `fallback_rank` is used when the grasp has no rank.
+/// @throws InputError naming the field for a missing pose or contacts, or a malformed value.
+planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& grasp, int fallback_rank);
+
+}  // namespace grasp::io

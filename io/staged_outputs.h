@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// Outputs that appear whole or not at all: files renamed into place together, directories
+/// built beside their target and renamed onto it.
+
+#include <string>
+#include <vector>
+
+namespace grasp::io {
+
+/// Output files written to temporaries beside their targets (same directory, so the rename is
+/// atomic) and renamed into place together by Commit. Temporaries not committed are removed
+/// when the object is destroyed, so a failed run leaves no partial file.
+class StagedOutputs {
+ public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  /// Writes `contents` to a temporary file beside `path`.
+  /// @throws InputError naming `path` if it is a directory, is already staged (also under
+  ///         another spelling), or the temporary cannot be written.
+  void Stage(const std::string& path, const std::string& contents);
+
+  /// The staged targets, in the order staged.
+  std::vector<std::string> Targets() const;
+
+  /// Renames every staged temporary onto its target, in the order staged, after checking that
+  /// no target has become a directory (then nothing is renamed).
+  /// @throws InputError naming the target if a check or a rename fails (the temporaries not
+  ///         renamed are removed; only a rename failing for another reason, such as a
+  ///         permission changed during the run, leaves the earlier targets renamed).
+  void Commit();
+
+ private:
+  struct Entry {
+    std::string target;
+    std::string temporary;
+  };
+  std::vector<Entry> entries_;
+};
+
+/// Writes `text` to standard output when `path` is empty, otherwise to the file `path` through
+/// a temporary renamed into place.
+/// @throws InputError naming `path` if it cannot be written.
+void WriteTextOutput(const std::string& path, const std::string& text);
+
+/// Checks, before any work, that `path` can be an output file: not empty, not a directory, and
+/// its directory exists.
+/// @throws InputError naming `option` and the path.
+void CheckOutputPath(const std::string& path, const std::string& option);
+
+/// Which existing directories a StagedDirectory may replace.
+struct StagedDirectoryParams {
+  std::string option = "--out";  ///< names the target in messages
+  /// A non-empty existing directory is replaced only when it holds this file (e.g.
+  /// "index.html": an earlier report); "" accepts only a new or an empty directory.
+  std::string replaceable_if_holds;
+  std::string holds_what;  ///< what that file means, for messages ("a report")
+};
+
+/// A directory written in a hidden staging directory beside its target and renamed onto it by
+/// Commit (an earlier one, when allowed, is replaced); removed unless committed.
+class StagedDirectory {
+ public:
+  /// Checks the target and creates the staging directory.
+  /// @throws InputError naming the option if the target's directory does not exist, the
+  ///         target is not a directory, or it is a non-empty directory it may not replace.
+  StagedDirectory(const std::string& target, const StagedDirectoryParams& params = {});
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  /// Writes a file at `relative` (sub-directories are created) into the staging directory.
+  /// @throws InputError naming the file if it cannot be written.
+  void Write(const std::string& relative, const std::string& contents);
+
+  /// Moves the staged directory onto the target (an earlier one is removed).
+  /// @throws InputError naming the target if a rename fails (an earlier target is restored).
+  void Commit();
+
+ private:
+  std::string target_;
+  std::string staging_;
+  StagedDirectoryParams params_;
+};
+
+}  // namespace grasp::io

@@ -1,0 +1,253 @@
+#pragma once
+/// @file
+/// The parameters of a planning run, each field listed once with its key, help, unit and
+/// range (PlanParams::Serialize), their validation, and the choices the planner derives from
+/// the gripper (ResolvePlanParams).
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+#include "common/param_field.h"
+#include "evaluator/evaluate.h"
+#include "planner/collision.h"
+#include "planner/gripper.h"
+#include "planner/pose_distance.h"
+
+namespace grasp::planner {
+
+/// Which sampler proposes candidates.
+enum class SamplerKind {
+  kAuto,         ///< antipodal for a parallel jaw, multi_finger for a hand (ResolvePlanParams)
+  kAntipodal,    ///< parallel jaw: antipodal point pairs, pads closed by rays
+  kMultiFinger,  ///< hand: approach, roll and depth, fingertips closed along their paths
+  kContactSet,   ///< no gripper (and no collision check): k surface points whose normals oppose
+};
+/// "auto", "antipodal", "multi_finger", "contact_set".
+const char* ToString(SamplerKind kind);
+/// Every sampler kind, in the order names are listed in messages.
+constexpr std::array<SamplerKind, 4> AllValues(SamplerKind) {
+  return {SamplerKind::kAuto, SamplerKind::kAntipodal, SamplerKind::kMultiFinger,
+          SamplerKind::kContactSet};
+}
+
+/// The score grasps are ranked by (larger is better).
+enum class ScoreKind {
+  kMinRadius,  ///< exact minimum disturbance-force radius (min_radius_exact)
+  kVolume,     ///< volume enclosed by S
+  kEpsilon,    ///< Ferrari-Canny epsilon of the unit grasp wrench space
+};
+/// "min_radius", "volume", "epsilon".
+const char* ToString(ScoreKind kind);
+/// Every score, in the order names are listed in messages.
+constexpr std::array<ScoreKind, 3> AllValues(ScoreKind) {
+  return {ScoreKind::kMinRadius, ScoreKind::kVolume, ScoreKind::kEpsilon};
+}
+
+/// Antipodal sampler (parallel jaw).
+struct AntipodalParams {
+  int approach_angles = 4;  ///< gripper poses per antipodal pair, evenly about the axis
+  /// m: the jaw approaches opened to the antipodal pair's distance plus twice this (at most its
+  /// maximum opening), as a position-controlled gripper would; +inf opens it fully.
+  double opening_margin = 0.01;
+  int pad_rays = 5;              ///< rays per side of each pad (a pad_rays^2 grid)
+  double pad_tolerance = 0.001;  ///< m, hits this close to the first touch are contacts
+  /// Point contacts per pad at most: the patch polygon is thinned to this many corners (the
+  /// hull, and its cost, grows steeply with the contacts).
+  int max_pad_contacts = 3;
+};
+
+/// Multi-finger sampler.
+struct HandSamplerParams {
+  double approach_cone = M_PI;  ///< rad, approach within this of the inward normal (pi: any)
+  /// The approach axis passes within this fraction of r_max of the object's centroid.
+  double axis_offset = 0.2;
+  double min_depth = 0.2;         ///< closing plane depth into the object, as a fraction ...
+  double max_depth = 0.8;         ///< ... of the object's extent along the approach
+  int min_contacts = 3;           ///< fingertips that must touch
+  double touch_tolerance = 1e-5;  ///< m, a fingertip touches at this distance
+};
+
+/// Contact-set sampler (no gripper).
+struct ContactSetParams {
+  int contacts = 3;               ///< points per set (2 to 8)
+  double max_mean_normal = 0.35;  ///< |mean of the unit normals| at most this
+  double min_spacing = 0.005;     ///< m, contacts at least this far apart
+};
+
+/// Collision checking.
+struct CollisionParams {
+  double clearance = 0.002;      ///< m, pads / fingertips backed off from the touch
+  double standoff = 0.05;        ///< m, pre-grasp distance the approach starts from, along -z_G
+  double approach_step = 0.004;  ///< m, step of the approach check for meshes and hands
+  std::optional<Plane> table;    ///< support plane in O, when given
+};
+
+/// Everything a planning run needs besides the model.
+struct PlanParams {
+  SamplerKind sampler = SamplerKind::kAuto;
+  int samples = 500;  ///< sampler draws (each proposes up to approach_angles candidates)
+  int top = 20;       ///< grasps kept
+  ScoreKind score = ScoreKind::kMinRadius;
+  std::uint64_t seed = 0;
+  int threads = 0;  ///< OpenMP threads; 0 = every core
+  AntipodalParams antipodal;
+  HandSamplerParams hand;
+  ContactSetParams contact_set;
+  CollisionParams collision;
+  /// Pose metric of near-duplicates; its symmetry is derived from the gripper and sampler
+  /// (ResolvePlanParams).
+  PoseDistanceParams distance;
+  double duplicate_distance = 0.01;  ///< m (with rotations weighted): closer grasps are merged
+  /// Evaluator parameters (friction, disturbance, offset wrench, surface algorithm, directions).
+  /// The compute_* flags are set by the planner: the score only while ranking, everything for
+  /// the kept grasps.
+  evaluator::EvalParams eval;
+
+  /// The fields, in the order of the `params` block (common/param_field.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(FieldInfo("sampler",
+                       "Candidate sampler: antipodal (parallel jaw), multi_finger (hand), "
+                       "contact_set (no gripper: set_contacts surface points with opposing "
+                       "normals, no collision check) or auto (antipodal for a parallel jaw, "
+                       "multi_finger for a hand)")
+                 .Placeholder("NAME"),
+             &sampler);
+    a->Visit(FieldInfo("samples",
+                       "Sampler draws; an antipodal draw proposes up to approach_angles "
+                       "candidates")
+                 .In(Range::Between(1, 100000000))
+                 .Placeholder("N"),
+             &samples);
+    a->Visit(FieldInfo("top", "Grasps kept after merging near-duplicates")
+                 .In(Range::AtLeast(1))
+                 .Placeholder("K"),
+             &top);
+    a->Visit(FieldInfo("score",
+                       "Ranking score: min_radius (exact minimum disturbance-force radius), "
+                       "volume (enclosed by S; slow with restricted disturbances on large "
+                       "meshes) or epsilon (Ferrari-Canny)"),
+             &score);
+    a->Visit(FieldInfo("seed", "Random seed; the same seed gives the same grasps for any threads")
+                 .In(Range::AtLeast(0))
+                 .Placeholder("S"),
+             &seed);
+    a->Visit(FieldInfo("threads", "OpenMP threads; 0 uses every core")
+                 .In(Range::AtLeast(0))
+                 .Placeholder("N"),
+             &threads);
+    eval.Serialize(a);
+    a->Visit(FieldInfo("table",
+                       "Support plane NX*x + NY*y + NZ*z = D in the object frame; the side the "
+                       "normal points away from is solid, and grippers reaching into it are "
+                       "rejected")
+                 .Placeholder("NX,NY,NZ,D"),
+             &collision.table);
+    a->Visit(FieldInfo("approach_angles",
+                       "Antipodal: approach directions tried about each grasp axis")
+                 .In(Range::Between(1, 360))
+                 .Placeholder("N"),
+             &antipodal.approach_angles);
+    a->Visit(FieldInfo("opening_margin",
+                       "Antipodal: the jaw approaches opened to the antipodal pair's distance "
+                       "plus twice this, at most its maximum opening; inf opens it fully")
+                 .In(Range::AtLeast(0.0).OrInfinity())
+                 .Unit("m")
+                 .Placeholder("M|inf"),
+             &antipodal.opening_margin);
+    a->Visit(FieldInfo("pad_rays", "Antipodal: rays per side of each pad's ray grid")
+                 .In(Range::Between(1, 64))
+                 .Placeholder("N"),
+             &antipodal.pad_rays);
+    a->Visit(FieldInfo("pad_contacts",
+                       "Antipodal: point contacts per pad at most (the corners of the pad's "
+                       "contact patch, dropping those that lose the least area; the hull grows "
+                       "steeply with them)")
+                 .In(Range::Between(2, 16))
+                 .Placeholder("N"),
+             &antipodal.max_pad_contacts);
+    a->Visit(FieldInfo("pad_tolerance",
+                       "Antipodal: pad hits within this distance of the first touch make the "
+                       "contact patch")
+                 .In(Range::AtLeast(0.0))
+                 .Unit("m")
+                 .Placeholder("M"),
+             &antipodal.pad_tolerance);
+    a->Visit(FieldInfo("clearance",
+                       "Gap the pads or fingertips are backed off from their touch for the "
+                       "collision check")
+                 .In(Range::AtLeast(0.0))
+                 .Unit("m")
+                 .Placeholder("M"),
+             &collision.clearance);
+    a->Visit(FieldInfo("standoff", "Pre-grasp distance along -z_G the straight approach starts from")
+                 .In(Range::AtLeast(0.0))
+                 .Unit("m")
+                 .Placeholder("M"),
+             &collision.standoff);
+    a->Visit(FieldInfo("approach_step",
+                       "Step of the approach check for mesh grippers and hands (box grippers "
+                       "sweep exactly)")
+                 .In(Range::Above(0.0))
+                 .Unit("m")
+                 .Placeholder("M"),
+             &collision.approach_step);
+    a->Visit(FieldInfo("duplicate_distance",
+                       "Grasps whose poses are closer than this (translation plus "
+                       "rotation_weight times the angle) are merged")
+                 .In(Range::AtLeast(0.0))
+                 .Unit("m")
+                 .Placeholder("M"),
+             &duplicate_distance);
+    a->Visit(FieldInfo("rotation_weight", "Meters per radian of rotation in the pose distance")
+                 .In(Range::AtLeast(0.0))
+                 .Unit("m/rad")
+                 .Placeholder("M"),
+             &distance.rotation_weight);
+    a->Visit(FieldInfo("pose_symmetry",
+                       "Order of the gripper's rotational symmetry about z_G in the pose "
+                       "distance (derived: 2 for a parallel jaw planned antipodally, else 1)")
+                 .In(Range::AtLeast(1))
+                 .Use(FieldUse::kOutput),
+             &distance.symmetry);
+    a->Visit(FieldInfo("set_contacts", "contact_set sampler: contacts per set")
+                 .In(Range::Between(2, 8))
+                 .Placeholder("K"),
+             &contact_set.contacts);
+    // not options (yet): validated only
+    a->Visit(FieldInfo("approach_cone", "").In(Range::Between(0.0, M_PI)).Use(FieldUse::kInternal),
+             &hand.approach_cone);
+    a->Visit(FieldInfo("axis_offset", "").In(Range::AtLeast(0.0)).Use(FieldUse::kInternal),
+             &hand.axis_offset);
+    a->Visit(FieldInfo("min_depth", "").In(Range::Between(0.0, 1.0)).Use(FieldUse::kInternal),
+             &hand.min_depth);
+    a->Visit(FieldInfo("max_depth", "").In(Range::Between(0.0, 1.0)).Use(FieldUse::kInternal),
+             &hand.max_depth);
+    a->Visit(FieldInfo("min_contacts", "").In(Range::AtLeast(1)).Use(FieldUse::kInternal),
+             &hand.min_contacts);
+    a->Visit(FieldInfo("touch_tolerance", "").In(Range::Above(0.0)).Use(FieldUse::kInternal),
+             &hand.touch_tolerance);
+    a->Visit(FieldInfo("max_mean_normal", "").In(Range::AtLeast(0.0)).Use(FieldUse::kInternal),
+             &contact_set.max_mean_normal);
+    a->Visit(FieldInfo("min_spacing", "").In(Range::Above(0.0)).Use(FieldUse::kInternal),
+             &contact_set.min_spacing);
+  }
+};
+
+/// Checks every field against its range (ValidateFields), the fields that depend on each other
+/// (max_depth >= min_depth), the table (a unit, finite normal and a finite offset) and the
+/// friction (evaluator::ValidateFriction).
+/// @throws std::invalid_argument naming the field, e.g. "samples 0: must be between 1 and
+///         100000000".
+void ValidatePlanParams(const PlanParams& params);
+
+/// `params` with what the gripper decides filled in: an auto sampler becomes antipodal for a
+/// parallel jaw and multi_finger for a hand, and distance.symmetry is 2 for a parallel jaw
+/// planned antipodally (its fingers swap), else 1.
+/// @throws std::invalid_argument for a sampler that does not fit the gripper (antipodal needs a
+///         parallel jaw, multi_finger a hand).
+PlanParams ResolvePlanParams(const PlanParams& params, const Gripper& gripper);
+
+}  // namespace grasp::planner

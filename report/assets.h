@@ -1,0 +1,23 @@
+#pragma once
+/// @file
+/// The report pages' assets, embedded at build time from report/assets/ (embed_assets.cmake).
+
+namespace grasp::report::assets {
+
+/// report.css: the style sheet of every page.
+extern const char kReportCss[];
+
+/// object_page.html: the body of an object page up to its data and script: headings,
+/// canvases, SVG holders, the grasp selector and the table.
+extern const char kObjectPageBody[];
+
+/// object_page.js: reads the JSON in #report-data and draws the views, the cross-sections of S,
+/// the histograms and the table; records what it drew in data-* attributes (data-triangles,
+/// data-grasps, data-contacts, data-points, data-bars, data-rows) and sets
+/// document.body.dataset.ready = "1" when done.
+extern const char kObjectPageScript[];
+
+/// index_page.js: records the index's rows (data-rows) and sets the ready flag.
+extern const char kIndexPageScript[];
+
+}  // namespace grasp::report::assets

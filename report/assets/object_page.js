@@ -1,0 +1,496 @@
+(function () {
+  'use strict';
+  var data = JSON.parse(document.getElementById('report-data').textContent);
+  var SVG_NS = 'http://www.w3.org/2000/svg';
+  var selected = 0;
+
+  // ---- formatting
+  function fmt(v) {
+    if (v === null || v === undefined) return 'n/a';
+    if (typeof v === 'boolean') return v ? 'yes' : 'no';
+    if (typeof v === 'string') return v;
+    if (v === 0) return '0';
+    var a = Math.abs(v);
+    return a >= 1e5 || a < 1e-3 ? v.toExponential(3) : String(Number(v.toPrecision(4)));
+  }
+  function fmtVec(v) {
+    return '[' + v.map(function (x) { return x === null ? 'n/a' : x.toFixed(4); }).join(', ') + ']';
+  }
+  function svgEl(name, attrs, parent) {
+    var el = document.createElementNS(SVG_NS, name);
+    Object.keys(attrs).forEach(function (k) { el.setAttribute(k, attrs[k]); });
+    if (parent) parent.appendChild(el);
+    return el;
+  }
+  function svgText(parent, x, y, text, anchor) {
+    var t = svgEl('text', {x: x, y: y, 'text-anchor': anchor || 'middle'}, parent);
+    t.textContent = text;
+    return t;
+  }
+
+  // ---- 3-D views: a rotation whose rows are (right, up, toward the viewer), orthographic
+  function mul(a, b) {
+    var c = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
+    for (var i = 0; i < 3; i++)
+      for (var j = 0; j < 3; j++)
+        for (var k = 0; k < 3; k++) c[i][j] += a[i][k] * b[k][j];
+    return c;
+  }
+  function rotX(t) {
+    var c = Math.cos(t), s = Math.sin(t);
+    return [[1, 0, 0], [0, c, -s], [0, s, c]];
+  }
+  function rotZ(t) {
+    var c = Math.cos(t), s = Math.sin(t);
+    return [[c, -s, 0], [s, c, 0], [0, 0, 1]];
+  }
+  var FRONT = [[1, 0, 0], [0, 0, 1], [0, -1, 0]];
+  var SIDE = [[0, 1, 0], [0, 0, 1], [1, 0, 0]];
+  var TOP = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+
+  // Draws triangles shaded by their normals, farthest first (painter's algorithm), then the
+  // overlay; returns the number of triangles drawn and what the overlay reports.
+  function render(canvas, R, centre, extent, positions, indices, colorOf, overlay) {
+    var ctx = canvas.getContext('2d');
+    var w = canvas.width, h = canvas.height;
+    var s = 0.48 * Math.min(w, h) / extent;
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, w, h);
+    function project(p) {
+      var x = p[0] - centre[0], y = p[1] - centre[1], z = p[2] - centre[2];
+      return [w / 2 + s * (R[0][0] * x + R[0][1] * y + R[0][2] * z),
+              h / 2 - s * (R[1][0] * x + R[1][1] * y + R[1][2] * z),
+              R[2][0] * x + R[2][1] * y + R[2][2] * z];
+    }
+    var nv = positions.length / 3;
+    var sx = new Float64Array(nv), sy = new Float64Array(nv), sz = new Float64Array(nv);
+    for (var i = 0; i < nv; i++) {
+      var q = project([positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]]);
+      sx[i] = q[0]; sy[i] = q[1]; sz[i] = s * q[2];
+    }
+    var nt = indices.length / 3;
+    var depth = new Float64Array(nt), order = new Uint32Array(nt);
+    for (var t = 0; t < nt; t++) {
+      depth[t] = sz[indices[3 * t]] + sz[indices[3 * t + 1]] + sz[indices[3 * t + 2]];
+      order[t] = t;
+    }
+    order.sort(function (p, q) { return depth[p] - depth[q]; });
+    ctx.lineWidth = 0.6;
+    for (var k = 0; k < nt; k++) {
+      var f = order[k];
+      var a = indices[3 * f], b = indices[3 * f + 1], c = indices[3 * f + 2];
+      // view-space normal (screen y points down)
+      var ux = sx[b] - sx[a], uy = sy[a] - sy[b], uz = sz[b] - sz[a];
+      var vx = sx[c] - sx[a], vy = sy[a] - sy[c], vz = sz[c] - sz[a];
+      var nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+      var len = Math.sqrt(nx * nx + ny * ny + nz * nz) || 1;
+      var shade = 0.35 + 0.65 * Math.abs(nz / len);
+      var rgb = colorOf(f);
+      var color = 'rgb(' + Math.round(rgb[0] * shade) + ',' + Math.round(rgb[1] * shade) + ',' +
+                  Math.round(rgb[2] * shade) + ')';
+      ctx.fillStyle = color;
+      ctx.strokeStyle = color;
+      ctx.beginPath();
+      ctx.moveTo(sx[a], sy[a]);
+      ctx.lineTo(sx[b], sy[b]);
+      ctx.lineTo(sx[c], sy[c]);
+      ctx.closePath();
+      ctx.fill();
+      ctx.stroke();
+    }
+    var counts = overlay ? overlay(ctx, project, s) : {};
+    counts.triangles = nt;
+    return counts;
+  }
+
+  // what a canvas drew, as data-* attributes; data-draws counts the redraws
+  function record(canvas, counts) {
+    Object.keys(counts).forEach(function (k) { canvas.dataset[k] = counts[k]; });
+    canvas.dataset.draws = Number(canvas.dataset.draws || 0) + 1;
+  }
+
+  function line(ctx, p, q) {
+    ctx.beginPath();
+    ctx.moveTo(p[0], p[1]);
+    ctx.lineTo(q[0], q[1]);
+    ctx.stroke();
+  }
+  // An arrow from p to q (screen points), head at q; a ring when it points at the viewer.
+  function arrow(ctx, p, q) {
+    var dx = q[0] - p[0], dy = q[1] - p[1], len = Math.sqrt(dx * dx + dy * dy);
+    if (len < 3) {
+      ctx.beginPath();
+      ctx.arc(q[0], q[1], 5, 0, 2 * Math.PI);
+      ctx.stroke();
+      return;
+    }
+    line(ctx, p, q);
+    var ux = dx / len, uy = dy / len, head = Math.min(10, 0.4 * len);
+    for (var side = -1; side <= 1; side += 2) {
+      var c = Math.cos(0.45), s = side * Math.sin(0.45);
+      line(ctx, q, [q[0] - head * (c * ux - s * uy), q[1] - head * (s * ux + c * uy)]);
+    }
+  }
+  function at(list, k) { return [list[3 * k], list[3 * k + 1], list[3 * k + 2]]; }
+  function add(p, v, t) { return [p[0] + t * v[0], p[1] + t * v[1], p[2] + t * v[2]]; }
+
+  // ---- the object views
+  var mesh = data.mesh;
+  var rMax = data.r_max || 1;
+  var extent = rMax;
+  data.grasps.forEach(function (g) {
+    var pts = [];
+    if (g.outline) {
+      g.outline.boxes.forEach(function (b) { for (var k = 0; k < 8; k++) pts.push(at(b, k)); });
+      g.outline.segments.forEach(function (s) { pts.push(at(s, 0), at(s, 1)); });
+      g.outline.spheres.forEach(function (s) { pts.push(at(s, 0)); });
+    }
+    if (g.arrow) pts.push(g.arrow[0]);
+    pts.forEach(function (p) {
+      var d = Math.hypot(p[0] - data.centroid[0], p[1] - data.centroid[1], p[2] - data.centroid[2]);
+      extent = Math.max(extent, d);
+    });
+  });
+  function meshColor() { return [190, 198, 215]; }
+
+  function drawOverlay(ctx, project, scale) {
+    var counts = {grasps: 0, contacts: 0, worst: 0};
+    data.grasps.forEach(function (g, i) {
+      if (i === selected || !g.outline) return;
+      drawGripper(ctx, project, scale, g, 'rgba(90, 90, 90, 0.45)', 1);
+      counts.grasps++;
+    });
+    var g = data.grasps[selected];
+    if (g.outline) {
+      drawGripper(ctx, project, scale, g, '#d62728', 2);
+      counts.grasps++;
+      ctx.strokeStyle = '#1f77b4';
+      ctx.lineWidth = 2;
+      arrow(ctx, project(g.arrow[0]), project(g.arrow[1]));
+    } else {
+      counts.grasps = data.grasps.length;  // contact sets: the contacts are the grasp
+    }
+    // the highlighted grasp's contacts with their inward normals
+    g.contacts.forEach(function (c) {
+      var p = project(c[0]);
+      ctx.strokeStyle = '#2ca02c';
+      ctx.lineWidth = 2;
+      arrow(ctx, p, project(add(c[0], c[1], 0.3 * rMax)));
+      ctx.fillStyle = '#2ca02c';
+      ctx.beginPath();
+      ctx.arc(p[0], p[1], 4, 0, 2 * Math.PI);
+      ctx.fill();
+      counts.contacts++;
+    });
+    // the worst-case disturbance of the best grasp: a force along u pushing at the vertex
+    if (data.worst) {
+      ctx.strokeStyle = '#9467bd';
+      ctx.lineWidth = 2.5;
+      var tip = project(data.worst.point);
+      arrow(ctx, project(add(data.worst.point, data.worst.direction, -0.7 * rMax)), tip);
+      ctx.fillStyle = '#9467bd';
+      ctx.fillText('S = ' + data.worst.text, tip[0] + 6, tip[1] - 6);
+      counts.worst = 1;
+    }
+    return counts;
+  }
+  function drawGripper(ctx, project, scale, g, color, width) {
+    ctx.strokeStyle = color;
+    ctx.lineWidth = width;
+    g.outline.boxes.forEach(function (b) {
+      var p = [];
+      for (var k = 0; k < 8; k++) p.push(project(at(b, k)));
+      for (var a = 0; a < 8; a++)
+        for (var bit = 1; bit < 8; bit <<= 1)
+          if (!(a & bit)) line(ctx, p[a], p[a | bit]);
+    });
+    g.outline.segments.forEach(function (s) {
+      ctx.lineWidth = Math.max(width, 2 * s[6] * scale);
+      line(ctx, project(at(s, 0)), project(at(s, 1)));
+      ctx.lineWidth = width;
+    });
+    g.outline.spheres.forEach(function (s) {
+      var c = project(at(s, 0));
+      ctx.beginPath();
+      ctx.arc(c[0], c[1], Math.max(2, s[3] * scale), 0, 2 * Math.PI);
+      ctx.stroke();
+    });
+  }
+
+  var mainView = {yaw: -0.6, pitch: 0.45};
+  function mainRotation() { return mul(rotX(mainView.pitch), mul(FRONT, rotZ(mainView.yaw))); }
+  var objectCanvases = [
+    [document.getElementById('view-3d'), mainRotation],
+    [document.getElementById('view-front'), function () { return FRONT; }],
+    [document.getElementById('view-side'), function () { return SIDE; }],
+    [document.getElementById('view-top'), function () { return TOP; }]];
+  function drawObjectViews() {
+    objectCanvases.forEach(function (entry) {
+      var canvas = entry[0];
+      record(canvas, render(canvas, entry[1](), data.centroid, extent, mesh.vertices,
+                            mesh.triangles, meshColor, drawOverlay));
+    });
+  }
+
+  // drag to rotate; redraws at most once per frame
+  function rotatable(canvas, view, redraw) {
+    var last = null, pending = false;
+    canvas.addEventListener('pointerdown', function (e) {
+      last = [e.clientX, e.clientY];
+      canvas.setPointerCapture(e.pointerId);
+    });
+    canvas.addEventListener('pointermove', function (e) {
+      if (!last) return;
+      view.yaw += 0.01 * (e.clientX - last[0]);
+      view.pitch = Math.max(-1.57, Math.min(1.57, view.pitch + 0.01 * (e.clientY - last[1])));
+      last = [e.clientX, e.clientY];
+      if (!pending) {
+        pending = true;
+        requestAnimationFrame(function () { pending = false; redraw(); });
+      }
+    });
+    function stop() { last = null; }
+    canvas.addEventListener('pointerup', stop);
+    canvas.addEventListener('pointercancel', stop);
+  }
+  rotatable(objectCanvases[0][0], mainView, function () {
+    var canvas = objectCanvases[0][0];
+    record(canvas, render(canvas, mainRotation(), data.centroid, extent, mesh.vertices,
+                          mesh.triangles, meshColor, drawOverlay));
+  });
+
+  // ---- the grasp selector and the table
+  var gf = data.grip_force;
+  var select = document.getElementById('grasp-select');
+  data.grasps.forEach(function (g, i) {
+    var option = document.createElement('option');
+    option.value = i;
+    option.textContent = '#' + g.rank + ' (score ' + fmt(g.score) + ')' + (i === 0 ? ', best' : '');
+    select.appendChild(option);
+  });
+  select.addEventListener('change', function () { choose(Number(select.value)); });
+
+  var columns = [
+    ['rank', function (g) { return g.rank; }],
+    ['score', function (g) { return fmt(g.score); }],
+    ['status', function (g) { return fmt(g.metrics.status); }],
+    ['force closure', function (g) { return fmt(g.metrics.force_closure); }],
+    ['min_radius', function (g) { return g.text.min_radius; }],
+    ['min_radius_exact', function (g) { return g.text.min_radius_exact; }],
+    ['volume', function (g) { return fmt(g.metrics.volume); }],
+    ['epsilon', function (g) { return fmt(g.metrics.epsilon); }],
+    ['gws_volume', function (g) { return fmt(g.metrics.gws_volume); }],
+    ['hyperplanes', function (g) { return fmt(g.metrics.num_hyperplanes); }],
+    ['S closed', function (g) { return fmt(g.metrics.closed); }],
+    ['width (m)', function (g) { return fmt(g.width); }],
+    ['position (m)', function (g) { return fmtVec(g.position); }],
+    ['approach z_G', function (g) { return fmtVec(g.approach); }]];
+  var table = document.getElementById('grasp-table');
+  var head = document.createElement('tr');
+  columns.forEach(function (c) {
+    var th = document.createElement('th');
+    th.textContent = c[0];
+    head.appendChild(th);
+  });
+  table.tHead.appendChild(head);
+  var body = table.tBodies[0];
+  data.grasps.forEach(function (g, i) {
+    var tr = document.createElement('tr');
+    columns.forEach(function (c) {
+      var td = document.createElement('td');
+      td.textContent = c[1](g);
+      tr.appendChild(td);
+    });
+    tr.addEventListener('click', function () { choose(i); });
+    body.appendChild(tr);
+  });
+  table.dataset.rows = body.rows.length;
+  if (gf) document.getElementById('newton-note').textContent = ' (in brackets: newtons at ' + fmt(gf) + ' N)';
+
+  function choose(i) {
+    selected = i;
+    select.value = String(i);
+    for (var r = 0; r < body.rows.length; r++) body.rows[r].className = r === i ? 'selected' : '';
+    var g = data.grasps[i];
+    document.getElementById('grasp-info').textContent =
+        'min_radius_exact ' + g.text.min_radius_exact + ', width ' + fmt(g.width) + ' m, ' +
+        g.contacts.length + ' contacts, approach ' + fmtVec(g.approach);
+    drawObjectViews();
+  }
+
+  // ---- header and the worst disturbance
+  document.getElementById('title').textContent = data.name;
+  document.getElementById('summary').textContent =
+      'Mesh ' + data.mesh_path + ' (' + mesh.num_triangles + ' triangles); gripper ' + data.gripper +
+      (gf ? ' (grip force ' + fmt(gf) + ' N)' : ' (grip force not configured)') + '; ' +
+      data.num_grasps + ' grasps ranked by ' + data.score + ', the best ' + data.grasps.length +
+      ' drawn' + (data.draw_gripper ? '' : ' (contact sets: no gripper)') + '.';
+  document.getElementById('worst-text').textContent = data.worst ?
+      'Worst-case disturbance of the best grasp: a force of S = ' + data.worst.text +
+      ' along ' + fmtVec(data.worst.direction) + ' at mesh vertex ' + data.worst.vertex + ' ' +
+      fmtVec(data.worst.point) + ' (purple arrow).' :
+      'The best grasp has no worst-case disturbance point (S is open in every direction or not computed).';
+
+  // ---- S: cross-sections as polar curves
+  var sections = data.sections;
+  var maxFinite = 0, anyOpen = false;
+  sections.forEach(function (sec) {
+    sec.radius.forEach(function (r) {
+      if (r === null) anyOpen = true; else maxFinite = Math.max(maxFinite, r);
+    });
+  });
+  if (!(maxFinite > 0)) maxFinite = 1;
+  var clip = anyOpen ? 1.2 * maxFinite : maxFinite;
+  var axisNames = ['x', 'y', 'z'];
+  sections.forEach(function (sec) {
+    var figure = document.getElementById('section-' + sec.plane);
+    var size = 280, c = size / 2, R = 115, scale = R / clip;
+    var svg = svgEl('svg', {width: size, height: size, viewBox: '0 0 ' + size + ' ' + size});
+    figure.insertBefore(svg, figure.firstChild);
+    for (var k = 1; k <= 4; k++) {
+      svgEl('circle', {cx: c, cy: c, r: R * k / 4, 'class': 'grid'}, svg);
+      svgText(svg, c + 2, c - R * k / 4 - 2, fmt(clip * k / 4), 'start');
+    }
+    svgEl('line', {x1: c - R - 8, y1: c, x2: c + R + 8, y2: c, 'class': 'axis'}, svg);
+    svgEl('line', {x1: c, y1: c - R - 8, x2: c, y2: c + R + 8, 'class': 'axis'}, svg);
+    svgText(svg, c + R + 8, c + 12, axisNames[sec.axes[0]], 'end');
+    svgText(svg, c + 8, c - R - 2, axisNames[sec.axes[1]], 'start');
+    var n = sec.radius.length, path = '', open = 0, minIndex = -1;
+    for (var i = 0; i < n; i++) {
+      var r = sec.radius[i];
+      var t = 2 * Math.PI * i / n;
+      var rr = r === null ? clip : Math.min(r, clip);
+      var x = c + scale * rr * Math.cos(t), y = c - scale * rr * Math.sin(t);
+      path += (i ? 'L' : 'M') + x.toFixed(2) + ' ' + y.toFixed(2);
+      if (r === null) {
+        open++;
+        svgEl('circle', {cx: x.toFixed(2), cy: y.toFixed(2), r: 1.5, 'class': 'open'}, svg);
+      } else if (minIndex < 0 || r < sec.radius[minIndex]) {
+        minIndex = i;
+      }
+    }
+    if (n) svgEl('path', {d: path + 'Z', 'class': 'curve'}, svg);
+    if (minIndex >= 0) {
+      var tm = 2 * Math.PI * minIndex / n, rm = sec.radius[minIndex];
+      var mx = c + scale * rm * Math.cos(tm), my = c - scale * rm * Math.sin(tm);
+      svgEl('circle', {cx: mx, cy: my, r: 4, 'class': 'minimum'}, svg);
+      svgText(svg, c, size - 6, 'min ' + sec.min_text + ' at ' + Math.round(360 * minIndex / n) + '\u00b0');
+    }
+    svg.dataset.points = n;
+    svg.dataset.open = open;
+    svg.dataset.plane = sec.plane;
+    svg.classList.add('section');
+  });
+
+  // ---- S over the direction set as a closed surface r(u) u (open directions clipped)
+  var surface = data.surface;
+  var surfaceCanvas = document.getElementById('surface-3d');
+  var sView = {yaw: -0.6, pitch: 0.45};
+  var sPositions = [], sOpen = [], sMax = 0, sMin = Infinity, sMinIndex = -1, sOpenCount = 0;
+  var nd = surface.radius.length;
+  for (var d = 0; d < nd; d++) {
+    var r = surface.radius[d];
+    if (r !== null) {
+      sMax = Math.max(sMax, r);
+      if (r < sMin) { sMin = r; sMinIndex = d; }
+    } else {
+      sOpenCount++;
+    }
+  }
+  if (!(sMax > 0)) sMax = 1;
+  var sClip = sOpenCount ? 1.2 * sMax : sMax;
+  for (var e = 0; e < nd; e++) {
+    var re = surface.radius[e] === null ? sClip : surface.radius[e];
+    sOpen.push(surface.radius[e] === null);
+    for (var k2 = 0; k2 < 3; k2++) sPositions.push(re * surface.directions[3 * e + k2]);
+  }
+  var sTriangles = nd ? surface.triangles : [];
+  function surfaceColor(f) {
+    var a = sTriangles[3 * f], b = sTriangles[3 * f + 1], c = sTriangles[3 * f + 2];
+    if (sOpen[a] || sOpen[b] || sOpen[c]) return [200, 200, 200];
+    var t = (surface.radius[a] + surface.radius[b] + surface.radius[c]) / (3 * sMax);
+    return [Math.round(60 + 195 * t), Math.round(110 + 60 * (1 - Math.abs(2 * t - 1))), Math.round(255 - 195 * t)];
+  }
+  function surfaceOverlay(ctx, project) {
+    var o = project([0, 0, 0]);
+    var colors = ['#d62728', '#2ca02c', '#1f77b4'];
+    for (var k = 0; k < 3; k++) {
+      var p = [0, 0, 0];
+      p[k] = 1.1 * sClip;
+      ctx.strokeStyle = colors[k];
+      ctx.lineWidth = 1.5;
+      arrow(ctx, o, project(p));
+    }
+    if (sMinIndex >= 0) {
+      var m = project([sMin * surface.directions[3 * sMinIndex], sMin * surface.directions[3 * sMinIndex + 1],
+                       sMin * surface.directions[3 * sMinIndex + 2]]);
+      ctx.fillStyle = '#000';
+      ctx.beginPath();
+      ctx.arc(m[0], m[1], 4, 0, 2 * Math.PI);
+      ctx.fill();
+    }
+    return {open: sOpenCount};
+  }
+  function drawSurface() {
+    var R = mul(rotX(sView.pitch), mul(FRONT, rotZ(sView.yaw)));
+    record(surfaceCanvas, render(surfaceCanvas, R, [0, 0, 0], 1.15 * sClip, sPositions,
+                                 sTriangles, surfaceColor, surfaceOverlay));
+  }
+  rotatable(surfaceCanvas, sView, drawSurface);
+  drawSurface();
+  var sectionOpen = 0;
+  sections.forEach(function (sec) { sec.radius.forEach(function (r) { if (r === null) sectionOpen++; }); });
+  document.getElementById('surface-note').textContent =
+      'S(u) is the smallest disturbance force along u, pushing at an eligible mesh vertex, that ' +
+      'the grasp cannot resist, in units of the total grip normal force' +
+      (gf ? ' (times ' + fmt(gf) + ' N = newtons)' : '') + '; status ' + surface.status +
+      ', minimum over the plan\'s ' + nd + ' directions ' + surface.min_radius_text + ' (black dot). ' +
+      'Cross-sections: ' + (sections.length ? sections[0].radius.length : 0) + ' directions per plane, ' +
+      'minimum marked red' +
+      (sectionOpen ? '; ' + sectionOpen + ' section directions are open (no vertex can be pushed ' +
+       'that way: S = +inf), drawn clipped at ' + fmt(clip) + ' (red dots)' : '') +
+      (sOpenCount ? '; ' + sOpenCount + ' of the surface\'s directions are open, drawn grey at ' + fmt(sClip) : '') +
+      (nd ? '' : '; S is not known for this grasp') + '.';
+
+  // ---- histograms of the scores over every grasp of the object
+  var holder = document.getElementById('histograms');
+  data.histograms.forEach(function (hist) {
+    var values = hist.values.filter(function (v) { return v !== null; });
+    var figure = document.createElement('figure');
+    var w = 320, h = 170, left = 34, bottom = 140, top = 12, bins = data.bins;
+    var svg = svgEl('svg', {width: w, height: h, viewBox: '0 0 ' + w + ' ' + h}, figure);
+    var lo = Math.min.apply(null, values), hi = Math.max.apply(null, values);
+    if (!values.length) { lo = 0; hi = 1; }
+    if (!(hi > lo)) { hi = lo + (Math.abs(lo) || 1) * 1e-3; }
+    var counts = new Array(bins).fill(0);
+    values.forEach(function (v) { counts[Math.min(bins - 1, Math.floor(bins * (v - lo) / (hi - lo)))]++; });
+    var most = Math.max.apply(null, counts) || 1, bw = (w - left - 10) / bins, bars = 0;
+    counts.forEach(function (count, b) {
+      if (!count) return;
+      var bh = (bottom - top) * count / most;
+      var rect = svgEl('rect', {x: left + b * bw + 1, y: bottom - bh, width: bw - 2, height: bh, 'class': 'bar'}, svg);
+      var title = svgEl('title', {}, rect);
+      title.textContent = fmt(lo + b * (hi - lo) / bins) + ' to ' + fmt(lo + (b + 1) * (hi - lo) / bins) + ': ' + count;
+      bars++;
+    });
+    svgEl('line', {x1: left, y1: bottom, x2: w - 10, y2: bottom, 'class': 'axis'}, svg);
+    svgEl('line', {x1: left, y1: top, x2: left, y2: bottom, 'class': 'axis'}, svg);
+    svgText(svg, left, bottom + 12, fmt(lo), 'start');
+    svgText(svg, w - 10, bottom + 12, fmt(hi), 'end');
+    svgText(svg, left - 3, top + 8, String(most), 'end');
+    svgText(svg, left - 3, bottom, '0', 'end');
+    var missing = hist.values.length - values.length;
+    if (missing) svgText(svg, (left + w) / 2, h - 4, missing + ' without a finite value');
+    svg.dataset.bars = bars;
+    svg.dataset.values = values.length;
+    svg.dataset.metric = hist.metric;
+    svg.classList.add('histogram');
+    var caption = document.createElement('figcaption');
+    caption.textContent = hist.label + ', ' + values.length + ' grasps';
+    figure.appendChild(caption);
+    holder.appendChild(figure);
+  });
+
+  choose(0);
+  document.body.dataset.ready = '1';
+})();

@@ -1,0 +1,359 @@
+#include "report/page_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "evaluator/evaluate.h"
+#include "io/document_reader.h"
+#include "io/eval_json.h"
+#include "io/gripper_yaml.h"
+#include "io/input_error.h"
+#include "io/object_loader.h"
+#include "io/plan_config.h"
+#include "io/plan_document.h"
+#include "io/scores.h"
+
+namespace grasp::report {
+namespace {
+
+using io::InputError;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A number rounded to 7 significant digits (short in the page, exact enough to draw);
+/// null when not finite.
+Json Rounded(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.7g", value);
+  return std::strtod(text, nullptr);
+}
+
+/// Points as one flat list x0, y0, z0, x1, ... .
+Json FlatPoints(const Eigen::Ref<const Points3>& points) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    for (int k = 0; k < 3; ++k) out.push_back(Rounded(points(i, k)));
+  }
+  return out;
+}
+
+Json Point(const Eigen::Vector3d& p) {
+  return Json::array({Rounded(p.x()), Rounded(p.y()), Rounded(p.z())});
+}
+
+/// A number of a JSON object, or `fallback` when absent or not a number (null radii: +inf).
+double NumberOr(const Json& object, const char* key, double fallback) {
+  if (!object.is_object() || !object.contains(key)) return fallback;
+  const Json& j = object[key];
+  return j.is_number() ? j.get<double>() : fallback;
+}
+
+}  // namespace
+
+geometry::DirectionSet CircleDirections(int a, int b, int count) {
+  geometry::DirectionSet set;
+  set.directions.setZero(count, 3);
+  set.weights = Eigen::VectorXd::Constant(count, 4.0 * M_PI / count);
+  for (int i = 0; i < count; ++i) {
+    const double t = 2.0 * M_PI * i / count;
+    set.directions(i, a) = std::cos(t);
+    set.directions(i, b) = std::sin(t);
+  }
+  return set;
+}
+
+std::string FormatRadius(double radius, double grip_force) {
+  if (std::isinf(radius)) return "inf (open)";
+  if (std::isnan(radius)) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.4g", radius);
+  std::string out = text;
+  if (grip_force > 0.0) {
+    std::snprintf(text, sizeof(text), " (%.4g N)", radius * grip_force);
+    out += text;
+  }
+  return out;
+}
+
+std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel& model,
+                                                     const planner::GraspCandidate& grasp) {
+  const planner::Gripper& gripper = model.gripper;
+  if (gripper.kind == planner::GripperKind::kParallelJaw) {
+    return planner::JawShapes(model, grasp.opening > 0.0 ? grasp.opening : grasp.width);
+  }
+  const planner::MultiFingerParams& hand = gripper.hand;
+  if (grasp.p_GTips.size() == hand.fingers.size()) return planner::HandShapes(hand, grasp.p_GTips);
+  std::vector<Eigen::Vector3d> p_GTips;
+  for (const planner::FingerParams& finger : hand.fingers) p_GTips.push_back(finger.p_GClosed);
+  const Eigen::Isometry3d X_GO = grasp.X_OG.inverse();
+  for (const evaluator::Contact& contact : grasp.contacts) {
+    const Eigen::Vector3d p_GT = X_GO * (contact.p_OC - hand.tip_radius * contact.n_C.normalized());
+    // the finger whose closing stroke passes nearest
+    int best = 0;
+    double best_distance = kInf;
+    for (std::size_t i = 0; i < hand.fingers.size(); ++i) {
+      const Eigen::Vector3d a = hand.fingers[i].p_GOpen, b = hand.fingers[i].p_GClosed;
+      const double t = std::clamp((p_GT - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      const double distance = (a + t * (b - a) - p_GT).norm();
+      if (distance < best_distance) {
+        best_distance = distance;
+        best = static_cast<int>(i);
+      }
+    }
+    p_GTips[best] = p_GT;
+  }
+  return planner::HandShapes(hand, p_GTips);
+}
+
+Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
+                    const Eigen::Isometry3d& X_OG) {
+  Json boxes = Json::array(), segments = Json::array(), spheres = Json::array();
+  auto add_box = [&](const Eigen::Isometry3d& X_OS, const Eigen::Vector3d& lo,
+                     const Eigen::Vector3d& hi) {
+    Json corners = Json::array();
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d p_S((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                                (i & 4) ? hi.z() : lo.z());
+      for (const Json& v : Point(X_OS * p_S)) corners.push_back(v);
+    }
+    boxes.push_back(corners);
+  };
+  for (const planner::CollisionShape& shape : shapes) {
+    const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+    switch (shape.kind) {
+      case planner::ShapeKind::kBox:
+        add_box(X_OS, -0.5 * shape.size, 0.5 * shape.size);
+        break;
+      case planner::ShapeKind::kSphere: {
+        Json sphere = Point(X_OS.translation());
+        sphere.push_back(Rounded(shape.size.x()));
+        spheres.push_back(sphere);
+        break;
+      }
+      case planner::ShapeKind::kCapsule: {
+        const Eigen::Vector3d half(0.0, 0.0, 0.5 * shape.size.y());
+        Json segment = Point(X_OS * (-half));
+        for (const Json& v : Point(X_OS * half)) segment.push_back(v);
+        segment.push_back(Rounded(shape.size.x()));
+        segments.push_back(segment);
+        break;
+      }
+      case planner::ShapeKind::kMesh:
+        if (shape.mesh != nullptr && shape.mesh->mesh().num_vertices() > 0) {
+          const Points3& v = shape.mesh->mesh().vertices;
+          add_box(X_OS, v.colwise().minCoeff().transpose(), v.colwise().maxCoeff().transpose());
+        }
+        break;
+    }
+  }
+  Json out;
+  out["boxes"] = boxes;
+  out["segments"] = segments;
+  out["spheres"] = spheres;
+  return out;
+}
+
+Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params) {
+  // the object's name and mesh
+  if (!plan.is_object()) throw InputError("a plan document must be a JSON object");
+  const std::string name = io::DocumentNode(plan, "plan document").Get("object").Get("name").String();
+  const std::string where = "object '" + name + "'";
+  const io::DocumentNode doc(plan, where);
+  const std::string mesh_path = doc.Get("object").Get("mesh").Get("path").String();
+  const io::DocumentNode grasps = doc.Get("grasps");
+  if (!grasps.IsArray() || grasps.Size() == 0) {
+    throw InputError(where + ": the plan has no grasps (nothing to report)");
+  }
+  evaluator::ObjectModel model;
+  try {
+    model = io::LoadObject(mesh_path).model;
+  } catch (const std::exception& e) {
+    throw InputError(where + ": cannot read mesh '" + mesh_path + "': " + e.what());
+  }
+
+  // the gripper and the evaluator as the plan used them
+  const planner::Gripper gripper =
+      io::ParseGripperYaml(doc.Get("gripper").Get("yaml").String(), where + ": gripper.yaml", "");
+  planner::GripperModel gripper_model;
+  try {
+    gripper_model = planner::BuildGripperModel(gripper);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": gripper.yaml: " + e.what());
+  }
+  const io::PlanSetup setup = io::PlanSetupFromJson(doc.Get("params").json(), where + ": params");
+  const evaluator::EvalParams& eval = setup.params.eval;
+  const geometry::DirectionSet directions = geometry::BuildDirectionSet(eval.directions);
+  const double grip_force = gripper.grip_force;
+  const bool draw_gripper = setup.params.sampler != planner::SamplerKind::kContactSet;
+  const bool min_radius = setup.params.score == planner::ScoreKind::kMinRadius;
+
+  Json data;
+  data["name"] = name;
+  data["file"] = file;
+  data["mesh_path"] = mesh_path;
+  data["gripper"] = gripper.name();
+  data["grip_force"] = grip_force > 0.0 ? Json(grip_force) : Json(nullptr);
+  data["score"] = planner::ToString(setup.params.score);
+  data["num_grasps"] = static_cast<int>(grasps.Size());
+  const Json& best = grasps.At(0).json();
+  data["best_score"] = best.contains("score") ? best["score"] : Json(nullptr);
+  data["best_score_text"] =
+      FormatRadius(NumberOr(best, "score", kInf), min_radius ? grip_force : 0.0);
+  Json mesh;
+  mesh["vertices"] = FlatPoints(model.mesh.vertices);
+  Json triangles = Json::array();
+  for (int f = 0; f < model.mesh.num_triangles(); ++f) {
+    for (int k = 0; k < 3; ++k) triangles.push_back(model.mesh.triangles(f, k));
+  }
+  mesh["triangles"] = triangles;
+  mesh["num_triangles"] = model.mesh.num_triangles();
+  data["mesh"] = mesh;
+  data["centroid"] = Point(model.p_OR);
+  data["r_max"] = Rounded(model.r_max);
+
+  // every grasp, read back into the planner's types
+  std::vector<planner::PlannedGrasp> planned;
+  for (std::size_t i = 0; i < grasps.Size(); ++i) {
+    planned.push_back(io::PlannedGraspFromJson(grasps.At(i), static_cast<int>(i)));
+  }
+
+  // the top grasps: outline, contacts, approach, scores
+  Json shown = Json::array();
+  const int count = std::min<int>(params.top, static_cast<int>(planned.size()));
+  for (int i = 0; i < count; ++i) {
+    const planner::PlannedGrasp& grasp = planned[i];
+    const planner::GraspCandidate& c = grasp.candidate;
+    const Json& g = grasps.At(i).json();
+    Json out;
+    out["rank"] = grasp.rank;
+    out["score"] = g.contains("score") ? g["score"] : Json(nullptr);
+    out["metrics"] = io::ScoresToJson(io::ScoresOf(grasp.metrics));
+    Json text;
+    text["min_radius"] = FormatRadius(grasp.metrics.min_radius, grip_force);
+    text["min_radius_exact"] = FormatRadius(grasp.metrics.min_radius_exact, grip_force);
+    out["text"] = text;
+    out["width"] = g.contains("width") ? g["width"] : Json(nullptr);
+    out["position"] = Point(c.X_OG.translation());
+    const Eigen::Vector3d z_G = c.X_OG.linear().col(2);
+    out["approach"] = Point(z_G);
+    if (draw_gripper) {
+      out["outline"] = GripperOutline(GripperShapesAt(gripper_model, c), c.X_OG);
+      // the arrow ends at the grasp centre, coming along +z_G
+      const Eigen::Vector3d tip = c.X_OG.translation();
+      out["arrow"] = Json::array({Point(tip - 1.5 * model.r_max * z_G), Point(tip)});
+    }
+    Json contacts = Json::array();
+    for (const evaluator::Contact& contact : c.contacts) {
+      contacts.push_back(Json::array({Point(contact.p_OC), Point(contact.n_C.normalized())}));
+    }
+    out["contacts"] = contacts;
+    shown.push_back(out);
+  }
+  data["grasps"] = shown;
+  data["draw_gripper"] = draw_gripper;
+
+  // every grasp's scores, for the histograms
+  Json histograms = Json::array();
+  const std::pair<const char*, const char*> metrics[] = {
+      {"min_radius_exact", "min_radius (exact minimum of S)"},
+      {"volume", "volume (enclosed by S)"},
+      {"epsilon", "epsilon (Ferrari-Canny)"}};
+  for (const auto& [key, label] : metrics) {
+    Json values = Json::array();
+    for (const planner::PlannedGrasp& grasp : planned) {
+      values.push_back(Rounded(NumberOr(io::ScoresToJson(io::ScoresOf(grasp.metrics)), key, kInf)));
+    }
+    Json h;
+    h["metric"] = key;
+    h["label"] = label;
+    h["values"] = values;
+    histograms.push_back(h);
+  }
+  data["histograms"] = histograms;
+  data["bins"] = params.histogram_bins;
+
+  // the best grasp's S over the document's directions, in full
+  evaluator::EvalWorkspace workspace;
+  evaluator::EvalRequest request;
+  request.contacts = planned.front().candidate.contacts;
+  request.directions = &directions;
+  request.params = eval;
+  request.params.compute_gws_volume = false;
+  evaluator::EvalResult full;
+  try {
+    full = evaluator::Evaluate(model, workspace, request);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(where + ": grasps[0]: " + e.what());
+  }
+  const Eigen::VectorXd radius = io::SurfaceRadius(full, directions);
+  Json surface;
+  surface["status"] = evaluator::ToString(full.status);
+  surface["directions"] = FlatPoints(directions.directions);
+  Json surface_triangles = Json::array();
+  for (int f = 0; f < directions.triangles.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) surface_triangles.push_back(directions.triangles(f, k));
+  }
+  surface["triangles"] = surface_triangles;
+  Json radii = Json::array();
+  for (Eigen::Index d = 0; d < radius.size(); ++d) radii.push_back(Rounded(radius(d)));
+  surface["radius"] = radii;  // null where open
+  surface["min_radius_text"] = FormatRadius(full.min_radius, grip_force);
+  data["surface"] = surface;
+
+  // the worst-case disturbance
+  if (full.worst_vertex >= 0 && full.worst_vertex < model.mesh.num_vertices() &&
+      full.worst_direction.norm() > 0.0) {
+    Json worst;
+    worst["vertex"] = full.worst_vertex;
+    worst["point"] = Point(model.mesh.vertices.row(full.worst_vertex).transpose());
+    worst["direction"] = Point(full.worst_direction.normalized());
+    worst["value"] = Rounded(full.min_radius_exact);
+    worst["text"] = FormatRadius(full.min_radius_exact, grip_force);
+    data["worst"] = worst;
+  } else {
+    data["worst"] = nullptr;
+  }
+
+  // cross-sections of S in the xy, xz and yz planes, one evaluation of all three circles
+  const int n = params.section_directions;
+  const int planes[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  const char* const plane_names[3] = {"xy", "xz", "yz"};
+  geometry::DirectionSet circles;
+  circles.directions.resize(3 * n, 3);
+  circles.weights = Eigen::VectorXd::Constant(3 * n, 4.0 * M_PI / (3 * n));
+  for (int p = 0; p < 3; ++p) {
+    circles.directions.middleRows(p * n, n) =
+        CircleDirections(planes[p][0], planes[p][1], n).directions;
+  }
+  request.directions = &circles;
+  request.params.compute_exact = false;
+  request.params.compute_volume = false;
+  const evaluator::EvalResult section = evaluator::Evaluate(model, workspace, request);
+  const Eigen::VectorXd section_radius = io::SurfaceRadius(section, circles);
+  Json sections = Json::array();
+  for (int p = 0; p < 3; ++p) {
+    Json s;
+    s["plane"] = plane_names[p];
+    s["axes"] = Json::array({planes[p][0], planes[p][1]});
+    Json values = Json::array();
+    for (int i = 0; i < n && section_radius.size() == 3 * n; ++i) {
+      values.push_back(Rounded(section_radius(p * n + i)));
+    }
+    s["radius"] = values;  // at angles 2 pi i / n; null where open
+    double min_value = kInf;
+    for (int i = 0; i < n && section_radius.size() == 3 * n; ++i) {
+      min_value = std::min(min_value, section_radius(p * n + i));
+    }
+    s["min_text"] = FormatRadius(min_value, grip_force);
+    sections.push_back(s);
+  }
+  data["sections"] = sections;
+  return data;
+}
+
+}  // namespace grasp::report

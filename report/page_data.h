@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// The data an object page of `grasp report` draws, from a `grasp plan` document.
+
+#include <string>
+#include <vector>
+
+#include "geometry/sphere_directions.h"
+#include "io/json.h"
+#include "planner/gripper_geometry.h"
+#include "planner/plan.h"
+
+namespace grasp::report {
+
+using io::Json;
+
+/// What the pages show.
+struct ReportParams {
+  int top = 10;                  ///< grasps drawn and tabulated per object, best first, >= 1
+  int section_directions = 360;  ///< directions per cross-section circle of S, >= 8
+  int histogram_bins = 12;       ///< bars per score histogram, >= 1
+};
+
+/// `count` unit directions on the circle of the object-frame plane spanned by axes `a` and
+/// `b` (0 = x, 1 = y, 2 = z): u_i = cos(t_i) e_a + sin(t_i) e_b, t_i = 2 pi i / count; equal
+/// weights summing to 4 pi, no triangles (for S only, not its volume).
+/// @pre 0 <= a, b <= 2, a != b, count >= 1.
+geometry::DirectionSet CircleDirections(int a, int b, int count);
+
+/// A radius of S (units of the total grip normal force) as text, 4 significant digits, with
+/// newtons when the grip force (N) is configured (> 0): "0.4213 (29.49 N)"; "inf (open)" when
+/// infinite.
+std::string FormatRadius(double radius, double grip_force);
+
+/// The gripper's collision shapes at a planned grasp, in G. Hands: the plan's fingertips when
+/// it has one per finger; otherwise (older documents) each fingertip sits where a contact puts
+/// it (the contact backed off by the tip radius along the outward normal, on the finger nearest
+/// it), the other fingers fully closed. Jaws: at the grasp's opening (its width when none).
+std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel& model,
+                                                     const planner::GraspCandidate& grasp);
+
+/// The outline of shapes posed by X_OG, in O: {"boxes": [8 corners each (corner i has the +x
+/// half when bit 0 is set, +y for bit 1, +z for bit 2)], "segments": [capsule axis ends and
+/// radius], "spheres": [centre and radius]}. Mesh parts are drawn as their bounding boxes.
+Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
+                    const Eigen::Isometry3d& X_OG);
+
+/// The data one object page draws: the mesh, the top grasps' gripper outlines, contacts and
+/// approach arrows, the best grasp's S (cross-sections in the xy, xz and yz planes and over
+/// the document's direction set) re-evaluated with the document's `params`, its worst-case
+/// disturbance, and the scores of every grasp. `file` is the page's file name.
+/// @throws io::InputError, one line naming the object and field, for a document without grasps
+///         or a field it needs, a mesh that cannot be read, or a gripper that does not parse.
+Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params);
+
+}  // namespace grasp::report

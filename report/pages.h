@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// `grasp report` pages: self-contained HTML views of `grasp plan` documents (no external
+/// assets: the CSS and script are inline, the data is embedded as JSON).
+
+#include <string>
+#include <vector>
+
+#include "io/json.h"
+#include "report/page_data.h"
+
+namespace grasp::report {
+
+/// Writes `out_dir`/index.html (a table of the objects: name, grasps, best score, link) and
+/// one page per plan, `out_dir`/<ReportFileNames>.html. Each `plans` entry is one `grasp plan`
+/// document (README.md lists its fields); object meshes are read from `object.mesh.path`.
+/// The pages are written into a hidden directory beside `out_dir` and renamed into place at
+/// the end, so a failure leaves nothing behind; an existing `out_dir` is replaced only when it
+/// is empty or holds a report (an index.html).
+/// @throws io::InputError, one line naming the object and field, as ObjectPageData, or for an
+///         output directory that cannot be written.
+void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
+                 const ReportParams& params);
+
+/// Page file names (without ".html") for object names: characters other than letters,
+/// digits, '-', '_' and '.' become '_' ("011_banana/textured" -> "011_banana_textured"), a
+/// leading '.' or an empty name gets "object" in front, "index" is reserved, and names that
+/// clash (ignoring case) get "_2", "_3", ... . Same order as the input.
+std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_names);
+
+/// The object page for ObjectPageData's data.
+std::string ObjectPageHtml(const Json& data);
+
+/// The index page: one row per object page (the data of ObjectPageData).
+std::string IndexPageHtml(const std::vector<Json>& pages);
+
+}  // namespace grasp::report

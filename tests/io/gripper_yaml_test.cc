@@ -1,0 +1,467 @@
+#include "io/gripper_yaml.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/input_error.h"
+#include "io/io_test_common.h"
+#include "test_common.h"
+
+namespace grasp::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Catch::Contains;
+using testing::CheckMessage;
+using testing::InputErrorOf;
+using testing::ScratchDir;
+
+constexpr double kPoseTol = 1e-12;
+constexpr double kPi = 3.14159265358979323846;
+
+/// CHECKs that two grippers are equal field by field, bit for bit (mesh poses to kPoseTol
+/// when `exact_poses` is false).
+void CheckSameGripper(const planner::Gripper& a, const planner::Gripper& b,
+                      bool exact_poses = true) {
+  REQUIRE(a.kind == b.kind);
+  CHECK(a.name() == b.name());
+  CHECK(a.grip_force == b.grip_force);
+  if (a.kind == planner::GripperKind::kParallelJaw) {
+    const planner::ParallelJawParams &x = a.jaw, &y = b.jaw;
+    CHECK(x.name == y.name);
+    CHECK(x.max_opening == y.max_opening);
+    CHECK(x.pad_width == y.pad_width);
+    CHECK(x.pad_height == y.pad_height);
+    CHECK(x.finger_thickness == y.finger_thickness);
+    CHECK(x.finger_length == y.finger_length);
+    CHECK(x.palm_size == y.palm_size);
+    REQUIRE(x.meshes.size() == y.meshes.size());
+    for (std::size_t i = 0; i < x.meshes.size(); ++i) {
+      INFO("mesh " << i);
+      CHECK(x.meshes[i].part == y.meshes[i].part);
+      CHECK(x.meshes[i].source == y.meshes[i].source);
+      CHECK(x.meshes[i].scale == y.meshes[i].scale);
+      CHECK(x.meshes[i].mesh.vertices == y.meshes[i].mesh.vertices);
+      CHECK(x.meshes[i].mesh.triangles == y.meshes[i].mesh.triangles);
+      if (exact_poses) {
+        CHECK(x.meshes[i].X_GP.matrix() == y.meshes[i].X_GP.matrix());
+      } else {
+        CHECK_ALL_CLOSE(x.meshes[i].X_GP.matrix(), y.meshes[i].X_GP.matrix(), kPoseTol);
+      }
+    }
+  } else {
+    const planner::MultiFingerParams &x = a.hand, &y = b.hand;
+    CHECK(x.name == y.name);
+    CHECK(x.tip_radius == y.tip_radius);
+    CHECK(x.link_radius == y.link_radius);
+    CHECK(x.palm_size == y.palm_size);
+    CHECK(x.palm_offset == y.palm_offset);
+    REQUIRE(x.fingers.size() == y.fingers.size());
+    for (std::size_t i = 0; i < x.fingers.size(); ++i) {
+      INFO("finger " << i);
+      CHECK(x.fingers[i].p_GOpen == y.fingers[i].p_GOpen);
+      CHECK(x.fingers[i].p_GClosed == y.fingers[i].p_GClosed);
+      CHECK(x.fingers[i].p_GBase == y.fingers[i].p_GBase);
+    }
+  }
+}
+
+/// The error ParseGripperYaml gives for `text` under the name "bad.yaml".
+std::string YamlError(const std::string& text) {
+  return InputErrorOf([&] { ParseGripperYaml(text, "bad.yaml", ""); });
+}
+
+/// A closed tetrahedron as ASCII STL, in millimetres (10 mm legs).
+const char* kTetrahedronStl = R"(solid tet
+facet normal 0 0 -1
+ outer loop
+  vertex 0 0 0
+  vertex 0 10 0
+  vertex 10 0 0
+ endloop
+endfacet
+facet normal 0 -1 0
+ outer loop
+  vertex 0 0 0
+  vertex 10 0 0
+  vertex 0 0 10
+ endloop
+endfacet
+facet normal -1 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 0 0 10
+  vertex 0 10 0
+ endloop
+endfacet
+facet normal 1 1 1
+ outer loop
+  vertex 10 0 0
+  vertex 0 10 0
+  vertex 0 0 10
+ endloop
+endfacet
+endsolid tet
+)";
+
+const char* kJawHead = "name: test\ntype: parallel_jaw\n";
+const char* kHandHead = "name: test\ntype: multi_finger\n";
+
+TEST_CASE("gripper config: each configs/grippers file equals its built-in") {
+  for (const std::string& name : planner::BuiltinGripperNames()) {
+    INFO(name);
+    const std::string path = grasp::testing::SourceFile("configs/grippers/" + name + ".yaml");
+    REQUIRE(fs::exists(path));
+    CheckSameGripper(LoadGripper(path), planner::MakeBuiltinGripper(name));
+  }
+}
+
+TEST_CASE("gripper config: built-in names load the built-ins") {
+  for (const std::string& name : planner::BuiltinGripperNames()) {
+    INFO(name);
+    CheckSameGripper(LoadGripper(name), planner::MakeBuiltinGripper(name));
+  }
+}
+
+TEST_CASE("gripper config: GripperToYaml round-trips every built-in exactly") {
+  for (const std::string& name : planner::BuiltinGripperNames()) {
+    INFO(name);
+    const planner::Gripper gripper = planner::MakeBuiltinGripper(name);
+    const std::string yaml = GripperToYaml(gripper);
+    INFO(yaml);
+    CheckSameGripper(ParseGripperYaml(yaml, "roundtrip.yaml", ""), gripper);
+  }
+}
+
+TEST_CASE("gripper config: GripperToYaml round-trips awkward names and numbers") {
+  planner::Gripper hand = planner::MakeHand(5, 0.0937);
+  hand.hand.name = "my hand: #1 \"quoted\"";
+  hand.hand.tip_radius = 0.1 + 0.2;  // 0.30000000000000004
+  hand.hand.fingers[1].p_GClosed = Eigen::Vector3d(1e-300, -3.5e-7, 1.0 / 3.0);
+  CheckSameGripper(ParseGripperYaml(GripperToYaml(hand), "rt.yaml", ""), hand);
+
+  planner::Gripper jaw = planner::MakePandaHand();
+  jaw.jaw.name = "- dash";
+  jaw.jaw.pad_width = std::nextafter(0.018, 1.0);
+  CheckSameGripper(ParseGripperYaml(GripperToYaml(jaw), "rt.yaml", ""), jaw);
+
+  planner::Gripper number_name = planner::MakeGenericJaw();
+  number_name.jaw.name = "123";
+  CheckSameGripper(ParseGripperYaml(GripperToYaml(number_name), "rt.yaml", ""), number_name);
+}
+
+TEST_CASE("gripper config: omitted jaw keys take the ParallelJawParams defaults") {
+  const planner::Gripper gripper = ParseGripperYaml("name: generic\ntype: parallel_jaw\n", "g", "");
+  CheckSameGripper(gripper, planner::MakeGenericJaw());
+  const planner::Gripper partial =
+      ParseGripperYaml(std::string(kJawHead) + "max_opening: 0.07\n", "g", "");
+  CHECK(partial.jaw.max_opening == 0.07);
+  CHECK(partial.jaw.pad_width == planner::ParallelJawParams{}.pad_width);
+}
+
+TEST_CASE("gripper config: listed and generated fingers") {
+  // a list of fingers
+  const planner::Gripper listed = ParseGripperYaml(std::string(kHandHead) +
+                                                       "fingers:\n"
+                                                       "  - {open: [0.05, 0, 0], closed: [0.01, "
+                                                       "0, 0], base: [0.02, 0, -0.05]}\n"
+                                                       "  - {open: [0, 0.05, 0], closed: [0, 0, "
+                                                       "0], base: [0, 0.02, -0.05]}\n"
+                                                       "  - open: [0, -0.05, 0.01]\n"
+                                                       "    closed: [0, 0, 0]\n"
+                                                       "    base: [0, -0.02, -0.05]\n",
+                                                   "h.yaml", "");
+  REQUIRE(listed.hand.fingers.size() == 3);
+  CHECK(listed.hand.fingers[0].p_GClosed == Eigen::Vector3d(0.01, 0, 0));
+  CHECK(listed.hand.fingers[2].p_GOpen == Eigen::Vector3d(0, -0.05, 0.01));
+  CHECK(listed.hand.tip_radius == planner::MultiFingerParams{}.tip_radius);
+
+  // generated: the default span, and the link roots follow a moved palm
+  CheckSameGripper(
+      ParseGripperYaml("name: hand4\ntype: multi_finger\nfingers: {count: 4}\n", "h.yaml", ""),
+      planner::MakeHand(4));
+  const planner::Gripper moved = ParseGripperYaml(
+      std::string(kHandHead) + "palm_offset: 0.1\nfingers: {count: 3, span: 0.2}\n", "h.yaml", "");
+  const planner::Gripper expected = planner::MakeHand(3, 0.2);
+  CHECK(moved.hand.palm_size == expected.hand.palm_size);
+  for (const planner::FingerParams& finger : moved.hand.fingers) {
+    CHECK(finger.p_GBase.z() == -0.1 + 0.5 * moved.hand.palm_size.z());
+  }
+}
+
+TEST_CASE("gripper config: unknown keys are named with the allowed ones") {
+  const std::string message = YamlError(std::string(kJawHead) + "pad_widht: 0.02\n");
+  CheckMessage(message, {"bad.yaml", "pad_widht", "line 3", "unknown key", "allowed:", "pad_width",
+                         "finger_length"});
+  // a hand key in a jaw file
+  CheckMessage(YamlError(std::string(kJawHead) + "tip_radius: 0.01\n"),
+               {"bad.yaml", "tip_radius", "unknown key"});
+  // nested
+  CheckMessage(YamlError(std::string(kJawHead) +
+                         "meshes:\n  - part: palm\n    file: a.stl\n    offset: [0, 0, 0]\n"),
+               {"bad.yaml", "meshes[0].offset", "line 6", "unknown key", "rpy"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: {count: 3, radius: 0.1}\n"),
+               {"bad.yaml", "fingers.radius", "unknown key", "count, span"});
+  CheckMessage(YamlError(std::string(kHandHead) +
+                         "fingers:\n  - {open: [1, 0, 0], closed: [0, 0, 0], base: [0, 0, 0], "
+                         "tip: 1}\n"),
+               {"bad.yaml", "fingers[0].tip", "unknown key"});
+  // repeated
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: 0.02\npad_width: 0.03\n"),
+               {"bad.yaml", "pad_width", "line 4", "repeated"});
+}
+
+TEST_CASE("gripper config: wrong types name the key") {
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: [1, 2]\n"),
+               {"bad.yaml", "pad_width", "line 3", "must be a number", "a list"});
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: wide\n"),
+               {"bad.yaml", "pad_width", "must be a number", "'wide'"});
+  for (const char* value : {".inf", "-.Inf", ".NaN", "inf", "nan"}) {
+    CheckMessage(YamlError(std::string(kJawHead) + "pad_width: " + value + "\n"),
+                 {"bad.yaml", "pad_width", "must be a finite number", value});
+  }
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: 1e999\n"),
+               {"bad.yaml", "pad_width", "must be a finite number", "'1e999'"});
+  CheckMessage(YamlError(std::string(kJawHead) + "palm_size: 0.1\n"),
+               {"bad.yaml", "palm_size", "list of 3 numbers", "'0.1'"});
+  CheckMessage(YamlError(std::string(kJawHead) + "palm_size: [0.1, 0.2]\n"),
+               {"bad.yaml", "palm_size", "list of 3 numbers", "a list of 2"});
+  CheckMessage(YamlError(std::string(kJawHead) + "palm_size: [0.1, x, 0.2]\n"),
+               {"bad.yaml", "palm_size[1]", "must be a number", "'x'"});
+  CheckMessage(YamlError(std::string(kJawHead) + "meshes: palm.stl\n"),
+               {"bad.yaml", "meshes", "list of meshes"});
+  CheckMessage(YamlError(std::string(kJawHead) + "meshes:\n  - palm.stl\n"),
+               {"bad.yaml", "meshes[0]", "must be a map"});
+  CheckMessage(YamlError("name: [a, b]\ntype: parallel_jaw\n"),
+               {"bad.yaml", "name", "must be a string"});
+  CheckMessage(YamlError("name: x\ntype: {a: 1}\n"), {"bad.yaml", "type", "must be a string"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: {count: 3.5}\n"),
+               {"bad.yaml", "fingers.count", "integer", "'3.5'"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: 3\n"),
+               {"bad.yaml", "fingers", "list of fingers"});
+  CheckMessage(YamlError(std::string(kHandHead) +
+                         "fingers:\n  - {open: here, closed: [0, 0, 0], base: [0, 0, 0]}\n"),
+               {"bad.yaml", "fingers[0].open", "list of 3 numbers"});
+}
+
+TEST_CASE("gripper config: missing required keys") {
+  CheckMessage(YamlError("type: parallel_jaw\npad_width: 0.02\n"),
+               {"bad.yaml", "'name'", "missing"});
+  CheckMessage(YamlError("name: x\npad_width: 0.02\n"),
+               {"bad.yaml", "'type'", "missing", "parallel_jaw or multi_finger"});
+  CheckMessage(YamlError(std::string(kHandHead) + "tip_radius: 0.01\n"),
+               {"bad.yaml", "'fingers'", "missing"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: {span: 0.1}\n"),
+               {"bad.yaml", "fingers", "'count'", "missing"});
+  CheckMessage(
+      YamlError(std::string(kHandHead) + "fingers:\n  - {open: [1, 0, 0], closed: [0, 0, 0]}\n"),
+      {"bad.yaml", "fingers[0]", "line 4", "'base'", "missing"});
+  CheckMessage(YamlError(std::string(kJawHead) + "meshes:\n  - {file: a.stl}\n"),
+               {"bad.yaml", "meshes[0]", "'part'", "missing"});
+  CheckMessage(YamlError(std::string(kJawHead) + "meshes:\n  - {part: palm}\n"),
+               {"bad.yaml", "meshes[0]", "'file'", "missing"});
+}
+
+TEST_CASE("gripper config: bad values") {
+  CheckMessage(YamlError("name: x\ntype: robotiq\n"),
+               {"bad.yaml", "type", "line 2", "'robotiq'", "parallel_jaw or multi_finger"});
+  CheckMessage(YamlError(std::string(kJawHead) + "meshes:\n  - {part: thumb, file: a.stl}\n"),
+               {"bad.yaml", "meshes[0].part", "line 4", "'thumb'", "palm, left_finger"});
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: -1\n"),
+               {"bad.yaml", "gripper 'test'", "pad_width", "positive", "(got -1)"});
+  CheckMessage(YamlError(std::string(kJawHead) + "palm_size: [0.1, 0, 0.1]\n"),
+               {"bad.yaml", "palm_size[1]", "positive"});
+  CheckMessage(YamlError(std::string(kHandHead) + "tip_radius: 0\nfingers: {count: 3}\n"),
+               {"bad.yaml", "tip_radius", "positive"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: {count: 6}\n"),
+               {"bad.yaml", "fingers.count", "3, 4 or 5", "got 6"});
+  CheckMessage(YamlError(std::string(kHandHead) + "fingers: {count: 3, span: -0.1}\n"),
+               {"bad.yaml", "fingers.span", "positive"});
+  CheckMessage(YamlError(std::string(kHandHead) +
+                         "fingers:\n  - {open: [1, 0, 0], closed: [0, 0, 0], base: [0, 0, 0]}\n"),
+               {"bad.yaml", "fingers", "3 to 5", "got 1"});
+  CheckMessage(
+      YamlError(std::string(kJawHead) + "meshes:\n  - {part: palm, file: a.stl, scale: 0}\n"),
+      {"bad.yaml", "meshes[0].scale", "positive"});
+}
+
+TEST_CASE("gripper config: YAML syntax errors and odd documents") {
+  CheckMessage(YamlError("name: test\ntype: parallel_jaw\npalm_size: [0.1, 0.2\n"),
+               {"bad.yaml", "YAML syntax error", "line "});
+  CheckMessage(YamlError(""), {"bad.yaml", "empty"});
+  CheckMessage(YamlError("- a\n- b\n"), {"bad.yaml", "expected a map", "a list"});
+  CheckMessage(YamlError("just text"), {"bad.yaml", "expected a map"});
+}
+
+TEST_CASE("gripper config: LoadGripper file errors") {
+  ScratchDir dir;
+  const std::string missing = dir.path("missing.yaml");
+  CheckMessage(InputErrorOf([&] { LoadGripper(missing); }),
+               {missing, "no such file", "generic, panda, hand3, hand4, hand5"});
+  CheckMessage(InputErrorOf([&] { LoadGripper(dir.root()); }), {dir.root(), "directory"});
+  const std::string bad = dir.Write("bad.yaml", std::string(kJawHead) + "pad_height: x\n");
+  CheckMessage(InputErrorOf([&] { LoadGripper(bad); }), {bad, "pad_height", "line 3"});
+}
+
+TEST_CASE("gripper config: mesh files are loaded, scaled and posed") {
+  ScratchDir dir;
+  fs::create_directories(dir.path("meshes"));
+  dir.Write("meshes/tet_mm.stl", kTetrahedronStl);
+  const std::string yaml = dir.Write("g.yaml", std::string(kJawHead) +
+                                                   "meshes:\n"
+                                                   "  - part: left_finger\n"
+                                                   "    file: meshes/tet_mm.stl\n"
+                                                   "    scale: 0.001\n"
+                                                   "    xyz: [0.01, 0.02, -0.03]\n"
+                                                   "    rpy: [0.1, -0.2, 0.3]\n"
+                                                   "  - part: palm\n"
+                                                   "    file: meshes/tet_mm.stl\n");
+  const planner::Gripper gripper = LoadGripper(yaml);
+  REQUIRE(gripper.jaw.meshes.size() == 2);
+  const planner::GripperMesh& finger = gripper.jaw.meshes[0];
+  CHECK(finger.part == planner::JawPart::kLeftFinger);
+  CHECK(finger.scale == 0.001);
+  CHECK(fs::path(finger.source).is_absolute());
+  CHECK(fs::equivalent(finger.source, dir.path("meshes/tet_mm.stl")));
+  CHECK(finger.mesh.num_triangles() == 4);
+  CHECK(finger.mesh.vertices.maxCoeff() == 10.0 * 0.001);
+  CHECK(finger.X_GP.translation() == Eigen::Vector3d(0.01, 0.02, -0.03));
+  // roll about x, then pitch about y, then yaw about z, all fixed axes
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  CHECK_ALL_CLOSE(finger.X_GP.linear(), R, 1e-15);
+  const planner::GripperMesh& palm = gripper.jaw.meshes[1];
+  CHECK(palm.part == planner::JawPart::kPalm);
+  CHECK(palm.scale == 1.0);
+  CHECK(palm.X_GP.matrix() == Eigen::Matrix4d::Identity());
+  CHECK(palm.mesh.vertices.maxCoeff() == 10.0);
+
+  // written back and read from elsewhere: the same gripper (poses to rounding)
+  const std::string text = GripperToYaml(gripper);
+  INFO(text);
+  CheckSameGripper(ParseGripperYaml(text, "written.yaml", "/"), gripper, false);
+
+  // rotations near gimbal lock and by pi survive the roll-pitch-yaw trip
+  planner::Gripper turned = gripper;
+  turned.jaw.meshes[0].X_GP.linear() =
+      Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  turned.jaw.meshes[1].X_GP.linear() =
+      Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  CheckSameGripper(ParseGripperYaml(GripperToYaml(turned), "written.yaml", "/"), turned, false);
+}
+
+TEST_CASE("gripper config: a mesh file that does not load") {
+  ScratchDir dir;
+  const std::string yaml =
+      dir.Write("g.yaml", std::string(kJawHead) + "meshes:\n  - {part: palm, file: nope.stl}\n");
+  CheckMessage(InputErrorOf([&] { LoadGripper(yaml); }),
+               {yaml, "meshes[0].file", "line 4", "nope.stl", "not found"});
+  dir.Write("empty.stl", "");
+  const std::string empty =
+      dir.Write("e.yaml", std::string(kJawHead) + "meshes:\n  - {part: palm, file: empty.stl}\n");
+  CheckMessage(InputErrorOf([&] { LoadGripper(empty); }), {empty, "meshes[0].file", "empty.stl"});
+}
+
+TEST_CASE("gripper config: franka_hand_mesh.yaml holds the Franka collision meshes in meters") {
+  GRASP_REQUIRE_SHARED(urdf, "grippers/franka_hand/franka_hand.urdf");
+  const std::string config = grasp::testing::SourceFile("configs/grippers/franka_hand_mesh.yaml");
+  // the config reaches the meshes by a path relative to the repository
+  const fs::path relative = fs::path(config).parent_path() /
+                            "../../../shared/grippers/franka_hand/meshes/collision/hand.stl";
+  if (!fs::exists(relative)) {
+    WARN("SKIPPED: the shared folder is not beside the repository (" << relative.string() << ")");
+    return;
+  }
+  const planner::Gripper gripper = LoadGripper(config);
+  CHECK(gripper.name() == "franka_hand_mesh");
+
+  // the boxes are the panda's
+  planner::Gripper boxes = gripper;
+  boxes.jaw.meshes.clear();
+  boxes.jaw.name = "panda";
+  CheckSameGripper(boxes, planner::MakePandaHand());
+
+  REQUIRE(gripper.jaw.meshes.size() == 3);
+  CHECK(gripper.jaw.meshes[0].part == planner::JawPart::kPalm);
+  CHECK(gripper.jaw.meshes[1].part == planner::JawPart::kLeftFinger);
+  CHECK(gripper.jaw.meshes[2].part == planner::JawPart::kRightFinger);
+  std::vector<Points3> p_G;
+  for (const planner::GripperMesh& part : gripper.jaw.meshes) {
+    INFO(part.source);
+    CHECK(fs::path(part.source).is_absolute());
+    REQUIRE(part.mesh.num_triangles() > 0);
+    // in G at zero opening
+    Points3 points = (part.mesh.vertices * part.X_GP.linear().transpose()).rowwise() +
+                     part.X_GP.translation().transpose();
+    // meters: a hand is well under 0.3 m
+    const Eigen::RowVector3d extent = points.colwise().maxCoeff() - points.colwise().minCoeff();
+    CHECK(extent.maxCoeff() < 0.3);
+    CHECK(points.cwiseAbs().maxCoeff() < 0.3);
+    p_G.push_back(points);
+  }
+
+  // the palm spans the flange (z_G = -0.1293 to -0.0374) and matches the palm box's footprint
+  constexpr double kMeshTol = 1e-3;
+  const Points3& palm = p_G[0];
+  CHECK(std::abs(palm.col(2).minCoeff() - (-0.1293)) < kMeshTol);
+  CHECK(std::abs(palm.col(0).maxCoeff() - 0.5 * gripper.jaw.palm_size.x()) < kMeshTol);
+  CHECK(std::abs(palm.col(1).maxCoeff() - palm.col(1).minCoeff() - gripper.jaw.palm_size.y()) <
+        kMeshTol);
+
+  // finger inner faces on y_G = 0 at zero opening, fingers on their own side
+  constexpr double kFaceTol = 1e-5;
+  const Points3& left = p_G[1];
+  const Points3& right = p_G[2];
+  CHECK(std::abs(left.col(1).minCoeff()) < kFaceTol);
+  CHECK(std::abs(right.col(1).maxCoeff()) < kFaceTol);
+  // the pad face (the vertices on y_G = 0) is centred on z_G = 0 and ends at the box fingertip
+  for (const Points3* finger : {&left, &right}) {
+    double z_min = 1.0, z_max = -1.0;
+    for (Eigen::Index i = 0; i < finger->rows(); ++i) {
+      if (std::abs((*finger)(i, 1)) > kFaceTol) continue;
+      z_min = std::min(z_min, (*finger)(i, 2));
+      z_max = std::max(z_max, (*finger)(i, 2));
+    }
+    CHECK(std::abs(z_max - 0.5 * gripper.jaw.pad_height) < 1e-4);
+    CHECK(std::abs(z_min + 0.5 * gripper.jaw.pad_height) < 1e-4);
+    // the finger root on the joint plane, finger_length behind the fingertip
+    CHECK(std::abs(finger->col(2).minCoeff() -
+                   (0.5 * gripper.jaw.pad_height - gripper.jaw.finger_length)) < kMeshTol);
+  }
+}
+
+TEST_CASE("gripper config: grip_force reads, defaults to 0 and round-trips") {
+  CHECK(ParseGripperYaml(kJawHead, "g.yaml", "").grip_force == 0.0);
+  const planner::Gripper jaw =
+      ParseGripperYaml(std::string(kJawHead) + "grip_force: 42.5\n", "g.yaml", "");
+  CHECK(jaw.grip_force == 42.5);
+  CHECK(ParseGripperYaml(GripperToYaml(jaw), "again.yaml", "").grip_force == 42.5);
+  const planner::Gripper hand = ParseGripperYaml(
+      std::string(kHandHead) + "grip_force: 10\nfingers: {count: 3}\n", "h.yaml", "");
+  CHECK(hand.grip_force == 10.0);
+  CHECK(ParseGripperYaml(GripperToYaml(hand), "again.yaml", "").grip_force == 10.0);
+  // the Panda's built-in and file agree on Franka's 70 N
+  CHECK(planner::MakePandaHand().grip_force == 70.0);
+  CHECK(LoadGripper(grasp::testing::SourceFile("configs/grippers/panda.yaml")).grip_force == 70.0);
+}
+
+TEST_CASE("gripper config: bad grip_force values are rejected") {
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: -1\n"),
+               {"bad.yaml", "grip_force", ">= 0", "(got -1)"});
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: .inf\n"),
+               {"bad.yaml", "grip_force", "finite"});
+  CheckMessage(YamlError(std::string(kJawHead) + "grip_force: strong\n"),
+               {"bad.yaml", "grip_force", "number", "'strong'"});
+  CheckMessage(YamlError(std::string(kHandHead) + "grip_force: [1]\nfingers: {count: 3}\n"),
+               {"bad.yaml", "grip_force", "number"});
+}
+
+}  // namespace
+}  // namespace grasp::io
