@@ -79,7 +79,8 @@ void Run(BenchOptions& o, std::vector<std::string>* warnings) {
 
   // outputs together, after every run succeeded
   io::StagedOutputs staged;
-  if (!o.json.empty()) staged.Stage(o.json, io::DumpJson(bench::BenchToJson(report, GRASP_VERSION)));
+  if (!o.json.empty())
+    staged.Stage(o.json, io::DumpJson(bench::BenchToJson(report, GRASP_VERSION)));
   if (!o.csv.empty()) staged.Stage(o.csv, bench::BenchToCsv(report));
   if (!o.html.empty()) staged.Stage(o.html, bench::BenchToHtml(report, GRASP_VERSION));
   const std::vector<std::string> targets = staged.Targets();
@@ -143,7 +144,8 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchOptions* o) {
       "succeeded. A mesh that fails to load is reported as failed and the bench goes on.\n"
       "Exit codes: 0 success, 2 bad input or option (one line naming the file and key), 1 "
       "internal error.\n"
-      "Example: grasp bench --objects data/planning_objects.txt --config configs/bench/antipodal.yaml --config "
+      "Example: grasp bench --objects data/planning_objects.txt --config "
+      "configs/bench/antipodal.yaml --config "
       "configs/bench/contact_set.yaml --html out/bench.html");
   return bench;
 }

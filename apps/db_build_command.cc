@@ -93,8 +93,8 @@ std::string Seconds(double seconds) {
 
 /// Plans one object; every failure becomes a failed result.
 database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
-                                 const io::PlanSettings& settings, const Json& params,
-                                 int threads, std::vector<std::string>* warnings) {
+                                 const io::PlanSettings& settings, const Json& params, int threads,
+                                 std::vector<std::string>* warnings) {
   database::ObjectWrite write;
   write.object.name = job.mesh.name;
   write.object.path = job.mesh.path;
@@ -341,9 +341,10 @@ CLI::App* AddDbBuildCommand(CLI::App* db, DbBuildOptions* o) {
       ->type_name("N")
       ->capture_default_str();
   o->plan.Add(build, io::PlanSetup{});
-  build->add_option("--config", o->config,
-                    "Planning config (YAML), as 'grasp plan --config' reads it; options on the "
-                    "command line win.")
+  build
+      ->add_option("--config", o->config,
+                   "Planning config (YAML), as 'grasp plan --config' reads it; options on the "
+                   "command line win.")
       ->type_name("FILE.yaml");
   build->add_flag("--quiet", o->quiet, "No progress, warnings or summary.");
   build->footer(

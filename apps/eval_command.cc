@@ -97,8 +97,8 @@ std::string SurfacePlyText(const evaluator::EvalResult& result,
                         " faces touching them are omitted from '" + path + "'");
   }
   if (result.status != evaluator::EvalStatus::kOk) {
-    warnings->push_back(label + "status " + evaluator::ToString(result.status) + ": S is zero everywhere; '" +
-                        path + "' is degenerate");
+    warnings->push_back(label + "status " + evaluator::ToString(result.status) +
+                        ": S is zero everywhere; '" + path + "' is degenerate");
   }
   return ply.str();
 }
@@ -159,8 +159,8 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   try {
     set = evaluator::BuildDisturbanceSet(model, params.disturbance);
   } catch (const std::invalid_argument& e) {
-    throw InputError("--task-region '" + io::FormatText(params.disturbance.region) + "': " +
-                     e.what());
+    throw InputError("--task-region '" + io::FormatText(params.disturbance.region) +
+                     "': " + e.what());
   }
   // grasps in parallel, one workspace per thread; results keep the input order
   const std::size_t count = contacts.grasps.size();

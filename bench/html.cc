@@ -26,7 +26,6 @@ const char* const kColors[] = {"#4269d0", "#efb118", "#ff725c", "#6cc5b0",
 
 std::string Color(int i) { return kColors[i % 8]; }
 
-
 std::string Num(double v, int digits = 4) {
   std::ostringstream out;
   if (std::abs(v) >= 1000.0)
@@ -104,8 +103,8 @@ std::string BarChart(const BenchReport& report, const std::string& name) {
            << "\" width=\"" << kBar - 2 << "\" height=\"" << Num(h, 6) << "\" fill=\"" << Color(c)
            << "\" data-config=\"" << HtmlEscape(report.configs[c].name) << "\" data-object=\""
            << HtmlEscape(report.objects[o].name) << "\" data-value=\"" << Exact(*v) << "\"><title>"
-           << HtmlEscape(report.configs[c].name) << " / " << HtmlEscape(report.objects[o].name) << ": "
-           << Num(value) << "</title></rect>\n";
+           << HtmlEscape(report.configs[c].name) << " / " << HtmlEscape(report.objects[o].name)
+           << ": " << Num(value) << "</title></rect>\n";
       ++drawn;
     }
     bars << "<text class=\"label\" x=\"" << Num(x0 + configs * kBar / 2, 6) << "\" y=\""
@@ -177,10 +176,10 @@ std::string Scatter(const BenchReport& report) {
     out << "<circle class=\"point\" cx=\"" << Num(px(p.x), 6) << "\" cy=\"" << Num(py(p.y), 6)
         << "\" r=\"5\" fill=\"" << Color(p.config) << "\" data-config=\""
         << HtmlEscape(report.configs[p.config].name) << "\" data-object=\""
-        << HtmlEscape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x) << "\" data-y=\""
-        << Exact(p.y) << "\"><title>" << HtmlEscape(report.configs[p.config].name) << " / "
-        << HtmlEscape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, " << Num(p.y)
-        << "</title></circle>\n";
+        << HtmlEscape(report.objects[p.object].name) << "\" data-x=\"" << Exact(p.x)
+        << "\" data-y=\"" << Exact(p.y) << "\"><title>" << HtmlEscape(report.configs[p.config].name)
+        << " / " << HtmlEscape(report.objects[p.object].name) << ": " << Num(p.x) << " cand/s, "
+        << Num(p.y) << "</title></circle>\n";
   }
   out << "</svg></figure>\n";
   return out.str();
@@ -204,8 +203,8 @@ std::string BenchToHtml(const BenchReport& report, const std::string& version) {
   const Json& m = report.machine;
   out << "<p>grasp " << HtmlEscape(version) << "; CPU "
       << HtmlEscape(m.contains("cpu_model") && m["cpu_model"].is_string()
-                    ? m["cpu_model"].get<std::string>()
-                    : "unknown")
+                        ? m["cpu_model"].get<std::string>()
+                        : "unknown")
       << ", " << (m.contains("cores") ? m["cores"].dump() : "?") << " cores, "
       << (m.contains("threads_used") ? m["threads_used"].dump() : "?") << " threads; "
       << report.repeats << " repeat(s) per config and object (means drawn).</p>\n"
@@ -213,7 +212,8 @@ std::string BenchToHtml(const BenchReport& report, const std::string& version) {
   for (std::size_t c = 0; c < report.configs.size(); ++c) {
     out << "<span data-config=\"" << HtmlEscape(report.configs[c].name)
         << "\"><i style=\"background:" << Color(static_cast<int>(c)) << "\"></i>"
-        << HtmlEscape(report.configs[c].name) << " (" << HtmlEscape(report.configs[c].file) << ")</span>";
+        << HtmlEscape(report.configs[c].name) << " (" << HtmlEscape(report.configs[c].file)
+        << ")</span>";
   }
   out << "</p>\n<div id=\"charts\">\n";
   for (const char* name : kBarCharts) out << BarChart(report, name);

@@ -260,8 +260,7 @@ Json BenchToJson(const BenchReport& report, const std::string& version) {
   }
   doc["configs"] = configs;
   Json objects = Json::array();
-  for (const MeshEntry& o : report.objects)
-    objects.push_back({{"name", o.name}, {"mesh", o.path}});
+  for (const MeshEntry& o : report.objects) objects.push_back({{"name", o.name}, {"mesh", o.path}});
   doc["objects"] = objects;
   Json results = Json::array();
   for (const BenchEntry& e : report.entries) {

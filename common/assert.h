@@ -16,8 +16,8 @@ namespace grasp::internal {
 
 #if !defined(NDEBUG) || defined(GRASP_ENABLE_ASSERTS)
 #define GRASP_ASSERTS_ACTIVE 1
-#define GRASP_ASSERT(condition) \
-  ((condition) ? static_cast<void>(0)     \
+#define GRASP_ASSERT(condition)       \
+  ((condition) ? static_cast<void>(0) \
                : ::grasp::internal::AssertionFailed(#condition, __FILE__, __LINE__))
 #else
 #define GRASP_ASSERTS_ACTIVE 0

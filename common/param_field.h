@@ -71,11 +71,11 @@ enum class FieldUse {
 
 /// What is known of a field besides its value.
 struct FieldInfo {
-  const char* key = "";         ///< YAML and JSON key; on the command line `--key` with '-'
-  const char* help = "";        ///< its meaning, without default or range (help adds them)
-  const char* unit = "";        ///< "m", "N", "rad", "deg" or "" (dimensionless or counted)
-  const char* placeholder = ""; ///< --help placeholder (e.g. "N", "M|inf"); "" picks one
-  Range range;                  ///< numeric fields: the accepted values
+  const char* key = "";          ///< YAML and JSON key; on the command line `--key` with '-'
+  const char* help = "";         ///< its meaning, without default or range (help adds them)
+  const char* unit = "";         ///< "m", "N", "rad", "deg" or "" (dimensionless or counted)
+  const char* placeholder = "";  ///< --help placeholder (e.g. "N", "M|inf"); "" picks one
+  Range range;                   ///< numeric fields: the accepted values
   FieldUse use = FieldUse::kOption;
 
   FieldInfo(const char* key_, const char* help_) : key(key_), help(help_) {}
@@ -126,8 +126,8 @@ class FieldValidator {
   }
   [[noreturn]] static void Fail(const FieldInfo& info, const std::string& value,
                                 const std::string& problem) {
-    throw std::invalid_argument(std::string(info.key) + (value.empty() ? "" : " " + value) +
-                                ": " + problem);
+    throw std::invalid_argument(std::string(info.key) + (value.empty() ? "" : " " + value) + ": " +
+                                problem);
   }
 };
 

@@ -359,8 +359,11 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
     const std::string insert =
         "INSERT INTO grasps(run_id, object_id, gripper_id, rank, score, x, y, z, qw, qx, qy, "
         "qz, width, num_contacts, contacts_json, grasp_json, approach_x, approach_y, "
-        "approach_z, draw" + score_columns + ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
-        "?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20" + score_values + ")";
+        "approach_z, draw" +
+        score_columns +
+        ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, "
+        "?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20" +
+        score_values + ")";
     Statement grasp(db, insert.c_str());
     for (const GraspRecord& g : r.grasps) {
       grasp.Reset();
@@ -401,7 +404,8 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
       [&](const char* name, const auto&) { score_columns += std::string(", ") + name; });
   const std::string select =
       "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, contacts_json, "
-      "grasp_json, approach_x, approach_y, approach_z, draw" + score_columns +
+      "grasp_json, approach_x, approach_y, approach_z, draw" +
+      score_columns +
       " FROM grasps WHERE run_id = ?1 AND object_id = ?2 AND (?3 IS NULL OR score >= ?3) "
       "ORDER BY rank LIMIT ?4";
   Statement grasps(db, select.c_str());

@@ -40,9 +40,8 @@ struct GraspScores {
   }
   template <typename F>
   void ForEach(F&& f) const {
-    const_cast<GraspScores*>(this)->ForEach([&f](const char* name, const auto& value) {
-      f(name, value);
-    });
+    const_cast<GraspScores*>(this)->ForEach(
+        [&f](const char* name, const auto& value) { f(name, value); });
   }
 };
 

@@ -18,8 +18,7 @@ int MergeDatabases(const std::string& out, const std::vector<std::string>& input
   if (fs::exists(out, ec)) throw DatabaseError("'" + out + "' exists: merge writes a new database");
   const fs::path directory = fs::path(out).has_parent_path() ? fs::path(out).parent_path() : ".";
   if (out.empty() || !fs::is_directory(directory, ec)) {
-    throw DatabaseError("OUT '" + out + "': directory '" + directory.string() +
-                        "' does not exist");
+    throw DatabaseError("OUT '" + out + "': directory '" + directory.string() + "' does not exist");
   }
   // every input opened first, so that a bad one fails before anything is written
   std::vector<std::unique_ptr<GraspDatabase>> sources;

@@ -150,8 +150,8 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   workspace.timings.hull += std::chrono::duration<double>(scores_start - hull_start).count();
 
   if (params.compute_surface) {
-    result.surface = ComputeSurface(planes, set, directions->directions, params.surface,
-                                    workspace.surface);
+    result.surface =
+        ComputeSurface(planes, set, directions->directions, params.surface, workspace.surface);
     result.closed = result.surface.closed();
     result.min_radius = kInf;
     for (int d = 0; d < result.num_directions; ++d) {

@@ -171,8 +171,7 @@ void ValidateDirectionSpec(const DirectionSpec& spec) {
   const double rings = 180.0 / spec.step_deg;
   if (!(spec.step_deg > 0.0 && spec.step_deg <= 90.0) ||
       !(std::abs(rings - std::round(rings)) <= kIntegerTolerance)) {
-    throw std::invalid_argument(
-        "grid step must be a number of degrees in (0, 90] dividing 180");
+    throw std::invalid_argument("grid step must be a number of degrees in (0, 90] dividing 180");
   }
 }
 

@@ -99,7 +99,8 @@ double DocumentNode::Number() const {
 int DocumentNode::Int() const {
   if (!value_->is_number_integer()) Fail("must be an integer, got " + Describe());
   const auto value = value_->get<std::int64_t>();
-  if (value_->is_number_unsigned() && value_->get<std::uint64_t>() > std::numeric_limits<int>::max()) {
+  if (value_->is_number_unsigned() &&
+      value_->get<std::uint64_t>() > std::numeric_limits<int>::max()) {
     Fail("is too large, got " + Describe());
   }
   if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {

@@ -262,7 +262,6 @@ planner::Gripper LoadGripper(const std::string& name_or_path) {
 }
 
 std::string GripperToYaml(const planner::Gripper& gripper) {
-
   std::ostringstream out;
   out << "name: " << YamlString(gripper.name()) << "\n";
   out << "type: " << planner::ToString(gripper.kind) << "\n";

@@ -32,8 +32,8 @@
 /// # then default to MakeHand's values and the link roots follow the palm's front face:
 /// # fingers: {count: 3, span: 0.2}
 /// @endcode
-/// Keys are checked: an unknown or repeated key, a value of the wrong type, a missing required key or an
-/// invalid gripper (planner::ValidateGripper) is an error.
+/// Keys are checked: an unknown or repeated key, a value of the wrong type, a missing required key
+/// or an invalid gripper (planner::ValidateGripper) is an error.
 
 #include <string>
 

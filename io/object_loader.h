@@ -21,9 +21,9 @@ struct ObjectLoadParams {
 
 /// An object ready to evaluate or plan.
 struct LoadedObject {
-  std::string path;                ///< the mesh file as given
-  evaluator::ObjectModel model;    ///< in O, the mesh file's frame
-  geometry::MeshLoadReport report; ///< what the loader merged and dropped
+  std::string path;                 ///< the mesh file as given
+  evaluator::ObjectModel model;     ///< in O, the mesh file's frame
+  geometry::MeshLoadReport report;  ///< what the loader merged and dropped
   /// One line each: an open or non-manifold mesh; a mesh too large for meters.
   std::vector<std::string> warnings;
 };

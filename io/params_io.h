@@ -158,9 +158,9 @@ struct FieldDoc {
   std::string key;
   std::string help;
   std::string unit;
-  std::string range;        ///< Range::Describe(); "" for non-numeric fields
-  std::string placeholder;  ///< FieldInfo::placeholder, or the choices for a choice field
-  std::string default_text; ///< FormatText of the value in the struct given to ListFields
+  std::string range;         ///< Range::Describe(); "" for non-numeric fields
+  std::string placeholder;   ///< FieldInfo::placeholder, or the choices for a choice field
+  std::string default_text;  ///< FormatText of the value in the struct given to ListFields
 };
 
 namespace internal {

@@ -27,8 +27,7 @@ std::string PlanCsvHeader() {
   database::GraspScores{}.ForEach([&](const char* name, const auto&) {
     if (column++ < database::GraspScores::kCsvScores) header += std::string(",") + name;
   });
-  return header +
-         ",num_contacts,width,x,y,z,qw,qx,qy,qz,approach_x,approach_y,approach_z,draw";
+  return header + ",num_contacts,width,x,y,z,qw,qx,qy,qz,approach_x,approach_y,approach_z,draw";
 }
 
 std::string GraspCsvRow(const database::GraspRecord& g) {

@@ -30,12 +30,12 @@ Json PlanStatsToJson(const planner::PlanStats& stats);
 
 /// What a plan document says besides the plan itself.
 struct PlanDocumentInput {
-  std::string version;           ///< program version
-  std::string object_name;       ///< object.name
-  Json mesh;                     ///< object.mesh (MeshToJson)
-  std::string gripper_source;    ///< the gripper as given (gripper.source)
+  std::string version;                        ///< program version
+  std::string object_name;                    ///< object.name
+  Json mesh;                                  ///< object.mesh (MeshToJson)
+  std::string gripper_source;                 ///< the gripper as given (gripper.source)
   const planner::Gripper* gripper = nullptr;  ///< the loaded gripper
-  Json params;                   ///< the params block (PlanParamsToJson)
+  Json params;                                ///< the params block (PlanParamsToJson)
 };
 
 /// The document: grasp_version, object {name, mesh}, gripper {name, type, source, max_span,

@@ -118,10 +118,10 @@ StagedDirectory::StagedDirectory(const std::string& target, const StagedDirector
     const bool replaceable = !params.replaceable_if_holds.empty() &&
                              fs::exists(path / params.replaceable_if_holds, error);
     if (!fs::is_empty(path, error) && !replaceable) {
-      throw InputError(option + " '" + target + "' is a directory that holds " +
-                       (params.holds_what.empty() ? std::string("files")
-                                                  : "no " + params.holds_what) +
-                       " (choose an empty or new one)");
+      throw InputError(
+          option + " '" + target + "' is a directory that holds " +
+          (params.holds_what.empty() ? std::string("files") : "no " + params.holds_what) +
+          " (choose an empty or new one)");
     }
   }
   const fs::path staging =
@@ -147,8 +147,7 @@ void StagedDirectory::Write(const std::string& relative, const std::string& cont
   out << contents;
   out.close();
   if (!out) {
-    throw InputError("cannot write '" + (fs::path(target_) / relative).string() +
-                     "' (disk full?)");
+    throw InputError("cannot write '" + (fs::path(target_) / relative).string() + "' (disk full?)");
   }
 }
 

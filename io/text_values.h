@@ -65,8 +65,9 @@ void ParseText(const std::string& text, const std::string& what, const FieldInfo
 template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
 void ParseText(const std::string& text, const std::string& what, const FieldInfo&, E* value) {
   const auto first = text.find_first_not_of(" \t");
-  const std::string name =
-      first == std::string::npos ? "" : text.substr(first, text.find_last_not_of(" \t") - first + 1);
+  const std::string name = first == std::string::npos
+                               ? ""
+                               : text.substr(first, text.find_last_not_of(" \t") - first + 1);
   std::string names;
   const auto all = AllValues(E{});
   for (std::size_t i = 0; i < all.size(); ++i) {

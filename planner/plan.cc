@@ -53,12 +53,12 @@ std::vector<GraspCandidate> Propose(const PlannerModel& model, const PlanParams&
   std::vector<GraspCandidate> candidates;
   switch (params.sampler) {
     case SamplerKind::kAntipodal:
-      candidates = SampleAntipodal(model, params.antipodal, params.eval.friction.mu, rng, draw,
-                                   rejections);
+      candidates =
+          SampleAntipodal(model, params.antipodal, params.eval.friction.mu, rng, draw, rejections);
       break;
     case SamplerKind::kMultiFinger:
-      if (auto c = SampleHand(model, params.hand, params.collision.clearance, rng, draw,
-                              rejections)) {
+      if (auto c =
+              SampleHand(model, params.hand, params.collision.clearance, rng, draw, rejections)) {
         candidates.push_back(std::move(*c));
       }
       break;

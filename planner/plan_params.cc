@@ -44,7 +44,8 @@ void ValidatePlanParams(const PlanParams& params) {
       throw std::invalid_argument("table: the normal must be a finite unit vector (norm " +
                                   FormatNumber(table.normal.norm()) + ")");
     }
-    if (!std::isfinite(table.offset)) throw std::invalid_argument("table: the offset is not finite");
+    if (!std::isfinite(table.offset))
+      throw std::invalid_argument("table: the offset is not finite");
   }
 }
 
@@ -56,7 +57,8 @@ PlanParams ResolvePlanParams(const PlanParams& params, const Gripper& gripper) {
   }
   if (resolved.sampler == SamplerKind::kAntipodal && !jaw) {
     throw std::invalid_argument("sampler antipodal needs a parallel-jaw gripper; '" +
-                                gripper.name() + "' is a multi-finger hand (use multi_finger or auto)");
+                                gripper.name() +
+                                "' is a multi-finger hand (use multi_finger or auto)");
   }
   if (resolved.sampler == SamplerKind::kMultiFinger && jaw) {
     throw std::invalid_argument("sampler multi_finger needs a multi-finger hand; '" +

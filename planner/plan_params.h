@@ -145,11 +145,11 @@ struct PlanParams {
                        "rejected")
                  .Placeholder("NX,NY,NZ,D"),
              &collision.table);
-    a->Visit(FieldInfo("approach_angles",
-                       "Antipodal: approach directions tried about each grasp axis")
-                 .In(Range::Between(1, 360))
-                 .Placeholder("N"),
-             &antipodal.approach_angles);
+    a->Visit(
+        FieldInfo("approach_angles", "Antipodal: approach directions tried about each grasp axis")
+            .In(Range::Between(1, 360))
+            .Placeholder("N"),
+        &antipodal.approach_angles);
     a->Visit(FieldInfo("opening_margin",
                        "Antipodal: the jaw approaches opened to the antipodal pair's distance "
                        "plus twice this, at most its maximum opening; inf opens it fully")
@@ -182,11 +182,12 @@ struct PlanParams {
                  .Unit("m")
                  .Placeholder("M"),
              &collision.clearance);
-    a->Visit(FieldInfo("standoff", "Pre-grasp distance along -z_G the straight approach starts from")
-                 .In(Range::AtLeast(0.0))
-                 .Unit("m")
-                 .Placeholder("M"),
-             &collision.standoff);
+    a->Visit(
+        FieldInfo("standoff", "Pre-grasp distance along -z_G the straight approach starts from")
+            .In(Range::AtLeast(0.0))
+            .Unit("m")
+            .Placeholder("M"),
+        &collision.standoff);
     a->Visit(FieldInfo("approach_step",
                        "Step of the approach check for mesh grippers and hands (box grippers "
                        "sweep exactly)")

@@ -161,7 +161,8 @@ Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
 Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params) {
   // the object's name and mesh
   if (!plan.is_object()) throw InputError("a plan document must be a JSON object");
-  const std::string name = io::DocumentNode(plan, "plan document").Get("object").Get("name").String();
+  const std::string name =
+      io::DocumentNode(plan, "plan document").Get("object").Get("name").String();
   const std::string where = "object '" + name + "'";
   const io::DocumentNode doc(plan, where);
   const std::string mesh_path = doc.Get("object").Get("mesh").Get("path").String();

@@ -229,7 +229,8 @@ TEST_CASE("grasp bench: bad input is one line, exit code 2 and no output", "[app
   CheckRejected(scratch, objects + " " + Configs(b) + " --config " + Quote(unknown), "sampels");
   const std::string bad_value = scratch.Write("value.yaml", "samples: 0\n");
   CheckRejected(scratch, objects + " --config " + Quote(bad_value), "value.yaml");
-  CheckRejected(scratch, objects + " --config " + Quote(bad_value), "samples (line 1): must be between 1 and 100000000");
+  CheckRejected(scratch, objects + " --config " + Quote(bad_value),
+                "samples (line 1): must be between 1 and 100000000");
   CheckRejected(scratch, "--objects " + Quote(scratch.in("nosuch")) + " " + Configs(b),
                 "no such file or directory");
   CheckRejected(scratch, objects + " " + Configs(b) + " --repeats 0", "--repeats");

@@ -48,7 +48,9 @@ TEST_CASE("document_reader: a wrong type names the document, the path and the va
                {"a.v: must be a list of 2 numbers, got a list of 3"});
   CheckMessage(InputErrorOf([&] { a.Get("s").Size(); }), {"a.s: must be a list"});
   CheckMessage(InputErrorOf([&] { a.Get("u").Int(); }), {"a.u: is too large"});
-  CheckMessage(InputErrorOf([&] { a.CheckKeys({"b", "n", "u", "v"}); }),
+  CheckMessage(InputErrorOf([&] {
+                 a.CheckKeys({"b", "n", "u", "v"});
+               }),
                {"a.s: unknown key (allowed: b, n, u, v)"});
 }
 

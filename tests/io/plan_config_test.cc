@@ -41,15 +41,38 @@ TEST_CASE("plan config: the params block lists every documented key in order") {
   std::vector<std::string> keys;
   const Json params = ParamsOf(PlanSetup{});
   for (const auto& item : params.items()) keys.push_back(item.key());
-  CHECK(keys == std::vector<std::string>{
-                    "gripper",         "sampler",        "samples",        "top",
-                    "score",           "seed",           "threads",        "mu",
-                    "edges",           "mu_disturbance", "gravity",        "offset_wrench",
-                    "total_offset_wrench", "torque_origin", "directions",  "task_region",
-                    "algorithm",       "buckets",        "table",          "approach_angles",
-                    "opening_margin",  "pad_rays",       "pad_contacts",   "pad_tolerance",
-                    "clearance",       "standoff",       "approach_step",  "duplicate_distance",
-                    "rotation_weight", "pose_symmetry",  "set_contacts",   "config"});
+  CHECK(keys == std::vector<std::string>{"gripper",
+                                         "sampler",
+                                         "samples",
+                                         "top",
+                                         "score",
+                                         "seed",
+                                         "threads",
+                                         "mu",
+                                         "edges",
+                                         "mu_disturbance",
+                                         "gravity",
+                                         "offset_wrench",
+                                         "total_offset_wrench",
+                                         "torque_origin",
+                                         "directions",
+                                         "task_region",
+                                         "algorithm",
+                                         "buckets",
+                                         "table",
+                                         "approach_angles",
+                                         "opening_margin",
+                                         "pad_rays",
+                                         "pad_contacts",
+                                         "pad_tolerance",
+                                         "clearance",
+                                         "standoff",
+                                         "approach_step",
+                                         "duplicate_distance",
+                                         "rotation_weight",
+                                         "pose_symmetry",
+                                         "set_contacts",
+                                         "config"});
 }
 
 TEST_CASE("plan config: PlanSetupFromJson inverts PlanParamsToJson") {
@@ -180,7 +203,8 @@ TEST_CASE("plan config: bad configs name the file, key and line") {
   CheckMessage(error("seed: -1\n"), {"seed (line 1)", "an integer >= 0"});
   CheckMessage(error("mu: .nan\n"), {"mu (line 1)", "finite number"});
   CheckMessage(error("gravity: [0, 0]\n"), {"gravity (line 1)", "3 numbers"});
-  CheckMessage(error("score: best\n"), {"score", "'best'", "expected min_radius, volume or epsilon"});
+  CheckMessage(error("score: best\n"),
+               {"score", "'best'", "expected min_radius, volume or epsilon"});
   CheckMessage(error("[1, 2]\n"), {"expected a mapping"});
   CheckMessage(error("samples: [1\n"), {"YAML syntax error"});
   CheckMessage(InputErrorOf([&] {

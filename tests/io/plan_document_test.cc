@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "io/io_test_common.h"
 #include "io/eval_json.h"
+#include "io/io_test_common.h"
 #include "io/json.h"
 #include "test_common.h"
 

@@ -266,8 +266,7 @@ TEST_CASE("StagedDirectory replaces only what it may", "[io][staged]") {
   dir.Write("file", "x");
   CheckMessage(InputErrorOf([&] { StagedDirectory out(dir.path("file")); }),
                {"exists and is not a directory"});
-  CheckMessage(InputErrorOf([&] { StagedDirectory out(dir.path("no/such")); }),
-               {"does not exist"});
+  CheckMessage(InputErrorOf([&] { StagedDirectory out(dir.path("no/such")); }), {"does not exist"});
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "io/io_test_common.h"
 #include "evaluator/surface.h"
+#include "io/io_test_common.h"
 #include "test_common.h"
 
 namespace grasp::io {

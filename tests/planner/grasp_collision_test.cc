@@ -12,7 +12,9 @@ namespace {
 using testing::MakePlannerModel;
 using testing::PoseFrom;
 
-TEST_CASE("grasp_collision: a gripper through the object, on a blocked approach or below the table collides") {
+TEST_CASE(
+    "grasp_collision: a gripper through the object, on a blocked approach or below the table "
+    "collides") {
   const auto model = MakePlannerModel(testing::SmallBox(), MakePandaHand());
   CollisionParams params;
   GraspCandidate c;
@@ -60,7 +62,8 @@ TEST_CASE("grasp_collision: a hand's fingertips in the object collide, apart fro
   CollisionParams params;
   GraspCandidate c;
   // approaching the cylinder's top from above, the closing plane 3 cm below its top face
-  c.X_OG = PoseFrom(Eigen::Vector3d(0, 0, 0.02), -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY());
+  c.X_OG =
+      PoseFrom(Eigen::Vector3d(0, 0, 0.02), -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY());
   // fingertips at the surface, backed off by the tip radius and the clearance: free
   for (const FingerParams& finger : hand.fingers) {
     const Eigen::Vector3d radial = finger.p_GOpen.normalized();

@@ -34,8 +34,7 @@ TEST_CASE("gripper_geometry: jaw boxes put the pad faces at +-opening / 2") {
   const CollisionShape& palm = Shape(shapes, kLabelPalm);
   // inner faces of the finger boxes on y_G = +-opening / 2, fingertips at z_G = pad_height / 2
   CHECK(left.X_GS.translation().y() - 0.5 * left.size.y() == Approx(0.5 * opening).margin(kTol));
-  CHECK(right.X_GS.translation().y() + 0.5 * right.size.y() ==
-        Approx(-0.5 * opening).margin(kTol));
+  CHECK(right.X_GS.translation().y() + 0.5 * right.size.y() == Approx(-0.5 * opening).margin(kTol));
   CHECK(left.size.y() == Approx(jaw.finger_thickness).margin(kTol));
   CHECK(left.X_GS.translation().z() + 0.5 * left.size.z() ==
         Approx(0.5 * jaw.pad_height).margin(kTol));

@@ -4,9 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "planner/grasp_collision.h"
 #include "planner/plan.h"
 #include "planner/random.h"
-#include "planner/grasp_collision.h"
 #include "planner_fixtures.h"
 #include "test_common.h"
 

@@ -20,7 +20,7 @@ struct Keys {
   std::vector<std::string> options, outputs, internal, derived;
   template <typename T>
   void Visit(const FieldInfo& info, T*) {
-    (info.use == FieldUse::kOption    ? options
+    (info.use == FieldUse::kOption   ? options
      : info.use == FieldUse::kOutput ? outputs
                                      : internal)
         .push_back(info.key);
@@ -89,8 +89,9 @@ TEST_CASE("plan params: a field out of range is named with its value and range")
         "gravity: must hold finite numbers");
   CHECK(message([](PlanParams& p) { p.hand.max_depth = 0.1; }) ==
         "max_depth 0.1: must be >= min_depth 0.2");
-  CHECK(message([](PlanParams& p) { p.collision.table = Plane{Eigen::Vector3d(0, 0, 2), 0}; })
-            .find("table: the normal must be a finite unit vector") == 0);
+  CHECK(message([](PlanParams& p) {
+          p.collision.table = Plane{Eigen::Vector3d(0, 0, 2), 0};
+        }).find("table: the normal must be a finite unit vector") == 0);
   CHECK(message([](PlanParams& p) { p.antipodal.opening_margin = INFINITY; }) == "(accepted)");
 }
 

@@ -44,7 +44,9 @@ TEST_CASE("planner_model: Inside is false for an open mesh") {
   for (int f = 0; f < open.num_triangles(); ++f) {
     const Eigen::Vector3d centroid =
         (open.vertices.row(open.triangles(f, 0)) + open.vertices.row(open.triangles(f, 1)) +
-         open.vertices.row(open.triangles(f, 2))).transpose() / 3.0;
+         open.vertices.row(open.triangles(f, 2)))
+            .transpose() /
+        3.0;
     if (centroid.dot(up) > 0.049) continue;
     kept.row(n++) = open.triangles.row(f);
   }

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "io/io_test_common.h"
 #include "evaluator/evaluate.h"
-#include "io/gripper_yaml.h"
-#include "io/plan_config.h"
-#include "io/plan_document.h"
 #include "evaluator/object_model.h"
 #include "geometry/mesh_io.h"
+#include "io/gripper_yaml.h"
+#include "io/io_test_common.h"
+#include "io/plan_config.h"
+#include "io/plan_document.h"
 
 namespace grasp::report {
 namespace {
