@@ -1,5 +1,6 @@
 #include "geometry/mesh_io.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -176,11 +177,12 @@ std::string CheckScene(const aiScene& scene) {
 
 /// Reads `path` with assimp into a RawMesh (node transforms applied) and fills the input
 /// counts of `report`. Returns false with `error` set when assimp fails.
-bool ImportWithAssimp(const std::string& path, RawMesh* raw, MeshLoadReport* report,
-                      std::string* error) {
+bool ImportWithAssimp(const std::string& path, bool apply_collada_up_axis, RawMesh* raw,
+                      MeshLoadReport* report, std::string* error) {
   Assimp::Importer importer;
   // keep lines and points: they are counted, then dropped
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !apply_collada_up_axis);
   const aiScene* scene = importer.ReadFile(path.c_str(), 0);
   if (scene == nullptr) {
     *error = OneLine(importer.GetErrorString());
@@ -324,7 +326,7 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   std::string error;
   bool imported = false;
   try {
-    imported = ImportWithAssimp(path, &raw, &report, &error);
+    imported = ImportWithAssimp(path, params.apply_collada_up_axis, &raw, &report, &error);
   } catch (const std::bad_alloc&) {
     error = "out of memory";
   } catch (const std::exception& e) {

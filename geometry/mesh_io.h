@@ -20,6 +20,12 @@ struct MeshLoadParams {
   /// Vertices closer than this (in file units, relative to the bounding-box diagonal times
   /// 1e-9 when <= 0) are merged; textured OBJ files repeat positions at UV seams.
   double merge_distance = 0.0;
+  /// COLLADA only: rotate a file whose <up_axis> is Z_UP or X_UP so that its up axis becomes
+  /// +y (assimp's default, true), or keep the file's coordinates (false). The <unit meter>
+  /// scale is applied either way (assimp 5.2 always applies it). URDF meshes are read with
+  /// false: ROS tools ignore up_axis, and the Robotiq 2F-85's and Franka hand's Z_UP visual
+  /// meshes only line up with their collision meshes that way (planner/KINEMATICS.md).
+  bool apply_collada_up_axis = true;
 };
 
 /// What the loader found and what it dropped.

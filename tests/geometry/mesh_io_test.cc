@@ -335,6 +335,66 @@ TEST_CASE("sub-meshes are combined with their node transforms", "[mesh_io]") {
   CHECK(positions == expected);
 }
 
+TEST_CASE("COLLADA: the unit always applies, the up axis only when asked", "[mesh_io]") {
+  // one triangle in centimetres; Z_UP, X_UP and Y_UP (assimp's own convention)
+  auto collada = [](const std::string& up_axis) {
+    return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="centimeter" meter="0.01"/><up_axis>)" +
+           up_axis + R"(</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri">
+      <mesh>
+        <source id="pos">
+          <float_array id="pos-array" count="9">1 2 3 4 5 6 7 8 10</float_array>
+          <technique_common>
+            <accessor source="#pos-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/>
+              <param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="vtx"><input semantic="POSITION" source="#pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#vtx" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene"><node id="n"><instance_geometry url="#tri"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+  };
+  // assimp stores floats
+  constexpr double kFloatTol = 1e-6;
+  const std::vector<Eigen::Vector3d> raw = {{1, 2, 3}, {4, 5, 6}, {7, 8, 10}};
+  TempDir dir;
+  MeshLoadParams keep;
+  keep.apply_collada_up_axis = false;
+  for (const std::string up : {"Z_UP", "X_UP", "Y_UP"}) {
+    INFO(up);
+    const std::string path = dir.Write(up + ".dae", collada(up));
+    const Attempt kept = LoadQuietly(path, keep);
+    const Attempt rotated = LoadQuietly(path);
+    REQUIRE(kept.loaded);
+    REQUIRE(rotated.loaded);
+    REQUIRE(kept.loaded->mesh.num_vertices() == 3);
+    REQUIRE(rotated.loaded->mesh.num_vertices() == 3);
+    for (int v = 0; v < 3; ++v) {
+      const Eigen::Vector3d p = 0.01 * raw[v];
+      // the file's coordinates in meters
+      CHECK_ALL_CLOSE(kept.loaded->mesh.vertices.row(v).transpose(), p, kFloatTol);
+      // assimp's default turns the up axis onto +y: Z_UP (x, y, z) -> (x, z, -y),
+      // X_UP (x, y, z) -> (-y, x, z)
+      const Eigen::Vector3d expected = up == "Z_UP"   ? Eigen::Vector3d(p.x(), p.z(), -p.y())
+                                       : up == "X_UP" ? Eigen::Vector3d(-p.y(), p.x(), p.z())
+                                                      : p;
+      CHECK_ALL_CLOSE(rotated.loaded->mesh.vertices.row(v).transpose(), expected, kFloatTol);
+    }
+  }
+}
+
 TEST_CASE("the textured YCB mug is merged across its UV seams", "[mesh_io][shared]") {
   GRASP_REQUIRE_SHARED(path, "meshes/ycb/025_mug/textured.obj");
   // count independently: distinct positions referenced by faces, faces with 3 distinct ones
