@@ -213,6 +213,16 @@ CollisionShape CapsuleShape(double radius, const Eigen::Vector3d& p_GA, const Ei
   return shape;
 }
 
+CollisionShape CylinderShape(double radius, double length, const Eigen::Isometry3d& X_GS,
+                             int label) {
+  CollisionShape shape;
+  shape.kind = ShapeKind::kCylinder;
+  shape.size = Eigen::Vector3d(radius, length, 0.0);
+  shape.X_GS = X_GS;
+  shape.label = label;
+  return shape;
+}
+
 ObjectCollider::ObjectCollider(const geometry::TriangleMesh& mesh_O) : mesh_(mesh_O) {}
 
 ObjectCollider::~ObjectCollider() = default;
@@ -252,6 +262,11 @@ int ObjectCollider::FirstCollision(const std::vector<CollisionShape>& shapes,
           const fcl::Sphered sphere(shape.size.x());
           fcl::collide(&object, X_OO, &sphere, X_OS, request, result);
         }
+        break;
+      }
+      case ShapeKind::kCylinder: {
+        const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+        fcl::collide(&object, X_OO, &cylinder, X_OS, request, result);
         break;
       }
       case ShapeKind::kMesh:
@@ -303,6 +318,14 @@ int FirstBelowPlane(const std::vector<CollisionShape>& shapes, const Eigen::Isom
         const double reach =
             0.5 * shape.size.y() * std::abs(table.normal.dot(X_OS.linear().col(2)));
         lowest = table.normal.dot(X_OS.translation()) - reach - shape.size.x();
+        break;
+      }
+      case ShapeKind::kCylinder: {
+        // the rim point farthest down: half the length along the axis, the radius across it
+        const double along = std::abs(table.normal.dot(X_OS.linear().col(2)));
+        const double across = std::sqrt(std::max(0.0, 1.0 - along * along));
+        lowest = table.normal.dot(X_OS.translation()) - 0.5 * shape.size.y() * along -
+                 shape.size.x() * across;
         break;
       }
       case ShapeKind::kMesh: {

@@ -34,13 +34,14 @@ class CollisionMesh {
 };
 
 /// The kinds of collision shape.
-enum class ShapeKind { kBox, kSphere, kCapsule, kMesh };
+enum class ShapeKind { kBox, kSphere, kCapsule, kCylinder, kMesh };
 
 /// One piece of gripper geometry, posed in G.
 struct CollisionShape {
   ShapeKind kind = ShapeKind::kBox;
   /// kBox: full extents along the shape's x, y, z; kSphere: radius in x; kCapsule: radius in x
-  /// and the length of its axis segment (along the shape's z, centred) in y. Meters.
+  /// and the length of its axis segment (along the shape's z, centred) in y; kCylinder: radius
+  /// in x and length (along the shape's z, centred) in y. Meters.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d X_GS = Eigen::Isometry3d::Identity();  ///< shape frame in G
   const CollisionMesh* mesh = nullptr;                     ///< kMesh only; not owned
@@ -54,6 +55,10 @@ CollisionShape SphereShape(double radius, const Eigen::Vector3d& p_GC, int label
 /// A capsule of `radius` around the segment from `p_GA` to `p_GB` (a sphere if they coincide).
 CollisionShape CapsuleShape(double radius, const Eigen::Vector3d& p_GA, const Eigen::Vector3d& p_GB,
                             int label = 0);
+
+/// A cylinder of `radius` and `length` whose axis is the z axis of `X_GS`, centred on its origin.
+CollisionShape CylinderShape(double radius, double length, const Eigen::Isometry3d& X_GS,
+                             int label = 0);
 
 /// A support plane {p : normal . p = offset} in O; the half-space normal . p < offset (below
 /// the table) is solid.
@@ -98,8 +103,8 @@ class ObjectCollider {
 };
 
 /// Index of the first shape of `shapes`, posed by X_OG, with a point strictly below `table`
-/// (farther than `tolerance` m), or -1. Exact for boxes, spheres and capsules; mesh shapes are
-/// tested by their vertices.
+/// (farther than `tolerance` m), or -1. Exact for boxes, spheres, capsules and cylinders; mesh
+/// shapes are tested by their vertices.
 /// @throws std::invalid_argument for a kMesh shape without a mesh.
 int FirstBelowPlane(const std::vector<CollisionShape>& shapes, const Eigen::Isometry3d& X_OG,
                     const Plane& table, double tolerance = 0.0);

@@ -224,6 +224,84 @@ TEST_CASE("capsules collide with a box object by their segment's distance", "[co
   }
 }
 
+TEST_CASE("cylinders collide by their caps, rims and sides and agree with a tessellation",
+          "[collision]") {
+  const ObjectCollider object(ObjectBox());
+  const double r = 0.02, length = 0.08;
+  // a fine tessellation (inscribed: at most r (1 - cos(pi / n)) = 1.5e-6 m inside, < kGap)
+  const CollisionMesh tessellation(geometry::MakeCylinder(r, length, 256));
+  for (double gap : {kGap, -kGap}) {
+    INFO("gap " << gap);
+    std::vector<Eigen::Isometry3d> poses;
+    // standing on the +z face: the bottom cap
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(0.01, 0.0, kHalf.z() + 0.5 * length + gap);
+    poses.push_back(X);
+    // lying on the +z face along x: the side
+    X.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(0.0, 0.01, kHalf.z() + r + gap);
+    poses.push_back(X);
+    // tipped by 30 degrees about y over the +x face: the lowest rim point
+    const double tilt = M_PI / 6;
+    X.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const double reach = 0.5 * length * std::sin(tilt) + r * std::cos(tilt);
+    X.translation() = Eigen::Vector3d(kHalf.x() + reach + gap, 0.0, 0.0);
+    poses.push_back(X);
+    for (const Eigen::Isometry3d& X_GS : poses) {
+      const CollisionShape cylinder = CylinderShape(r, length, X_GS, 3);
+      CollisionShape mesh_shape;
+      mesh_shape.kind = ShapeKind::kMesh;
+      mesh_shape.mesh = &tessellation;
+      mesh_shape.X_GS = X_GS;
+      CHECK(Collides(object, cylinder) == (gap < 0.0));
+      CHECK(Collides(object, mesh_shape) == (gap < 0.0));
+    }
+  }
+  const CollisionShape cylinder = CylinderShape(r, length, Eigen::Isometry3d::Identity(), 3);
+  CHECK(cylinder.kind == ShapeKind::kCylinder);
+  CHECK(cylinder.label == 3);
+  CHECK_ALL_CLOSE(cylinder.size, Eigen::Vector3d(r, length, 0.0), kTol);
+}
+
+TEST_CASE("FirstBelowPlane: a cylinder's lowest rim point, against its tessellation",
+          "[collision]") {
+  const Plane table;  // z = 0, +z up
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  constexpr double kEps = 1e-9;
+  const double r = 0.02, length = 0.1;
+  // upright on its cap, lying on its side
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation().z() = 0.5 * length + kEps;
+  CHECK(FirstBelowPlane({CylinderShape(r, length, X)}, I, table) == -1);
+  X.translation().z() = 0.5 * length - kEps;
+  CHECK(FirstBelowPlane({CylinderShape(r, length, X)}, I, table) == 0);
+  X.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.translation().z() = r + kEps;
+  CHECK(FirstBelowPlane({CylinderShape(r, length, X)}, I, table) == -1);
+  X.translation().z() = r - kEps;
+  CHECK(FirstBelowPlane({CylinderShape(r, length, X)}, I, table) == 0);
+
+  // random tilts: the lowest point agrees with the tessellation's lowest vertex
+  const geometry::TriangleMesh mesh = geometry::MakeCylinder(r, length, 4096);
+  const CollisionMesh tessellation(mesh);
+  std::mt19937_64 rng(23);
+  // the tessellation is inscribed: at most r (1 - cos(pi / n)) above the true rim
+  const double kInscribed = r * (1.0 - std::cos(M_PI / 4096)) + 1e-12;
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Isometry3d X_GS = RandomPose(rng);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      lowest = std::min(lowest, (X_GS * Eigen::Vector3d(mesh.vertices.row(v).transpose())).z());
+    }
+    INFO("trial " << trial);
+    // just above the true lowest point (below the tessellation's by at most kInscribed)
+    X_GS.translation().z() += -lowest + kInscribed + kEps;
+    CHECK(FirstBelowPlane({CylinderShape(r, length, X_GS)}, I, table) == -1);
+    X_GS.translation().z() -= kInscribed + 2.0 * kEps;
+    CHECK(FirstBelowPlane({CylinderShape(r, length, X_GS)}, I, table) == 0);
+  }
+}
+
 TEST_CASE("shape helpers pose the shape frame", "[collision]") {
   const CollisionShape box = BoxShape(Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d(4, 5, 6), 9);
   CHECK(box.kind == ShapeKind::kBox);
