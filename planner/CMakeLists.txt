@@ -2,8 +2,10 @@ add_library(grasp_planner
   antipodal_sampler.cc
   collision.cc
   contact_set_sampler.cc
+  forward_kinematics.cc
   gripper.cc
   gripper_geometry.cc
+  kinematic_tree.cc
   multi_finger_sampler.cc
   plan.cc
   planner_model.cc
@@ -11,6 +13,7 @@ add_library(grasp_planner
   random.cc
   ray_caster.cc
   surface_sampler.cc
+  tree_collision.cc
 )
 add_library(grasp::planner ALIAS grasp_planner)
 target_include_directories(grasp_planner PUBLIC ${PROJECT_SOURCE_DIR})

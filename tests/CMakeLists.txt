@@ -46,11 +46,14 @@ grasp_add_suite(planner_tests
     planner/antipodal_sampler_test.cc
     planner/collision_test.cc
     planner/contact_set_sampler_test.cc
+    planner/forward_kinematics_test.cc
     planner/gripper_test.cc
+    planner/kinematic_tree_test.cc
     planner/multi_finger_sampler_test.cc
     planner/plan_test.cc
     planner/pose_distance_test.cc
     planner/ray_caster_test.cc
+    planner/tree_collision_test.cc
   LIBS grasp::planner)
 
 grasp_add_suite(database_tests
