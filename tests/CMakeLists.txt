@@ -56,6 +56,11 @@ grasp_add_suite(planner_tests
     planner/tree_collision_test.cc
   LIBS grasp::planner)
 
+grasp_add_suite(io_tests
+  SOURCES
+    io/urdf_test.cc
+  LIBS grasp::io)
+
 grasp_add_suite(database_tests
   SOURCES
     database/grasp_database_test.cc

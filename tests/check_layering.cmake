@@ -1,7 +1,7 @@
 # Fails when a module includes a header of a module above it (geometry <- evaluator <- planner
-# <- database <- apps), or when a library module's public header includes a third-party library other than
+# <- io <- database <- apps), or when a library module's public header includes a third-party library other than
 # Eigen (the apps may use CLI11 and the JSON library in their own headers).
-set(levels geometry evaluator planner database apps)
+set(levels geometry evaluator planner io database apps)
 set(failures "")
 list(LENGTH levels n)
 math(EXPR last "${n} - 1")
@@ -22,7 +22,7 @@ foreach(i RANGE ${last})
         endforeach()
       endif()
       # third-party headers stay out of public headers
-      if(NOT module STREQUAL "apps" AND file MATCHES "\\.h$" AND line MATCHES "[<\"](fcl|libqhull|libqhull_r|qhull|assimp|ccd|nlohmann|CLI|embree|sqlite|yaml)")
+      if(NOT module STREQUAL "apps" AND file MATCHES "\\.h$" AND line MATCHES "[<\"](fcl|libqhull|libqhull_r|qhull|assimp|ccd|nlohmann|CLI|embree|sqlite|yaml|urdf|console_bridge|tinyxml)")
         list(APPEND failures "${file}: public header includes '${line}'")
       endif()
     endforeach()
