@@ -22,7 +22,8 @@ namespace grasp::io {
 
 /// What to read besides the kinematics and the collision geometry.
 struct UrdfReadParams {
-  /// Read the visual meshes (for reports); false keeps their entries with a null mesh.
+  /// Read the visual meshes (for reports); false keeps their entries with their resolved
+  /// path and a null mesh (the files must still exist).
   bool visual_meshes = true;
 };
 
