@@ -5,6 +5,8 @@
 #include <numeric>
 #include <utility>
 
+#include "common/assert.h"
+
 namespace grasp::bench {
 namespace {
 
@@ -53,6 +55,7 @@ std::pair<std::optional<double>, std::optional<double>> BestAndMean(const std::v
 }  // namespace
 
 std::optional<double> KendallTauB(const std::vector<double>& a, const std::vector<double>& b) {
+  GRASP_ASSERT(a.size() == b.size());
   const long n = static_cast<long>(a.size());
   if (n < 2 || b.size() != a.size()) return std::nullopt;
   for (long i = 0; i < n; ++i) {

@@ -6,4 +6,4 @@ add_library(grasp_database
 )
 add_library(grasp::database ALIAS grasp_database)
 target_include_directories(grasp_database PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(grasp_database PUBLIC Eigen3::Eigen PRIVATE PkgConfig::SQLITE3)
+target_link_libraries(grasp_database PUBLIC grasp::common PRIVATE PkgConfig::SQLITE3)

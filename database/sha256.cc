@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/assert.h"
+
 namespace grasp::database {
 namespace {
 
@@ -127,6 +129,7 @@ std::string Sha256FileHex(const std::string& path) {
 }
 
 std::uint64_t HexPrefix64(const std::string& hex) {
+  GRASP_ASSERT(hex.size() >= 16);
   std::uint64_t value = 0;
   for (int i = 0; i < 16; ++i) {
     const char c = hex.at(i);

@@ -1,11 +1,14 @@
 #include "evaluator/contact.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <Eigen/Geometry>
+
+#include "common/assert.h"
 
 namespace grasp::evaluator {
 namespace {
@@ -39,6 +42,9 @@ void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen
 
 Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
                                   const FrictionParams& friction, const Eigen::Vector3d& p_OR) {
+  GRASP_ASSERT(std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) {
+    return c.p_OC.allFinite() && c.n_C.allFinite() && c.n_C.norm() > kMinNormalLength;
+  }));
   const int m = friction.edges;
   Wrenches wrenches(static_cast<Eigen::Index>(contacts.size()) * m, 6);
   // edge directions in the tangent plane, shared by every contact

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/assert.h"
 #include "geometry/convex_hull.h"
 
 namespace grasp::evaluator {
@@ -46,6 +47,7 @@ std::vector<int> ConvexHull2d(const std::vector<Eigen::Vector2d>& xy) {
 }  // namespace
 
 ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const DisturbanceSet& set) {
+  GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
   const int num_planes = planes.size();
   ExactMinRadius result;
   double best = 0.0;  // largest max_u u . g found so far
@@ -183,6 +185,8 @@ HullEdges CollectHullEdges(const DisturbanceSet& set) {
 }
 
 double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set) {
+  GRASP_ASSERT(set.unrestricted);
+  GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
   // G = {g_k(p)}: p -> c_k + p x t_k flattens space along t_k, so per hyperplane only the
   // points on the hull's silhouette seen along t_k can be extreme (with no hull: the
   // extreme points of the projection, by a 2-D hull)
@@ -255,6 +259,8 @@ double ComputeExactVolume(const Hyperplanes& planes, const DisturbanceSet& set) 
 
 double ComputeQuadratureVolume(const Surface& surface,
                                const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  GRASP_ASSERT(surface.radius.size() == weights.size());
+  GRASP_ASSERT(surface.radius.allFinite());
   double volume = 0.0;
   for (Eigen::Index d = 0; d < surface.radius.size(); ++d) {
     volume += std::pow(surface.radius(d), 3) * weights(d);

@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 
+#include "common/assert.h"
+
 namespace grasp::evaluator {
 namespace {
 
@@ -418,6 +420,8 @@ double ComputeLambda(const Hyperplanes& planes, const Eigen::Vector3d& u,
 Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
                        const Eigen::Ref<const Points3>& directions, const SurfaceParams& params,
                        SurfaceWorkspace& workspace) {
+  GRASP_ASSERT(set.size() > 0);
+  GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
   Surface surface;
   surface.radius.setConstant(directions.rows(), kInf);
   surface.worst_point.assign(directions.rows(), -1);

@@ -20,9 +20,10 @@ add_library(grasp_io
   scores.cc
   staged_outputs.cc
   text_values.cc
+  urdf.cc
   yaml.cc
 )
 add_library(grasp::io ALIAS grasp_io)
 target_include_directories(grasp_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(grasp_io PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp)
+                      PRIVATE yaml-cpp urdfdom::urdfdom_model)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/assert.h"
 #include "io/input_error.h"
 
 namespace grasp::io {
@@ -86,6 +87,7 @@ std::size_t DocumentNode::Size(const std::string& what) const {
 }
 
 DocumentNode DocumentNode::At(std::size_t index) const {
+  GRASP_ASSERT(value_->is_array() && index < value_->size());
   return DocumentNode(&(*value_)[index], path_ + "[" + std::to_string(index) + "]", *this);
 }
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "common/assert.h"
+
 namespace grasp::io {
 namespace {
 
@@ -66,6 +68,7 @@ void AppendArrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& tip,
 
 SurfacePlyStats WriteSurfacePly(std::ostream& out, const geometry::DirectionSet& directions,
                                 const Eigen::VectorXd& radius) {
+  GRASP_ASSERT(radius.size() == directions.size());
   const int n = directions.size();
   // reindex the directions with a finite radius
   std::vector<int> index(n, -1);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/assert.h"
 #include "evaluator/contact.h"
 #include "planner/plan.h"
 #include "planner/random.h"
@@ -157,6 +158,8 @@ std::vector<GraspCandidate> SampleAntipodal(const PlannerModel& model,
                                             const AntipodalParams& params, double mu,
                                             std::mt19937_64& rng, int draw,
                                             RejectionCounts* rejections) {
+  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kParallelJaw);
+  GRASP_ASSERT(mu >= 0.0);
   std::vector<GraspCandidate> candidates;
   const ParallelJawParams& jaw = model.gripper().gripper.jaw;
   const double cone = std::atan(mu);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "common/assert.h"
+
 namespace grasp::planner {
 
 GripperModel BuildGripperModel(Gripper gripper) {
@@ -71,6 +73,7 @@ std::vector<CollisionShape> JawShapes(const GripperModel& model, double opening,
 
 std::vector<CollisionShape> HandShapes(const MultiFingerParams& hand,
                                        const std::vector<Eigen::Vector3d>& p_GTips) {
+  GRASP_ASSERT(p_GTips.size() == hand.fingers.size());
   std::vector<CollisionShape> shapes;
   shapes.push_back(
       BoxShape(hand.palm_size, Eigen::Vector3d(0.0, 0.0, -hand.palm_offset), kLabelPalm));

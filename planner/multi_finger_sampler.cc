@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/assert.h"
 #include "planner/plan.h"
 #include "planner/random.h"
 
@@ -92,6 +93,7 @@ FingerClosing CloseFingers(const PlannerModel& model, const HandSamplerParams& p
 std::optional<GraspCandidate> SampleHand(const PlannerModel& model, const HandSamplerParams& params,
                                          double clearance, std::mt19937_64& rng, int draw,
                                          RejectionCounts* rejections) {
+  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kMultiFinger);
   auto reject = [&](Rejection r) { ++(*rejections)[static_cast<int>(r)]; };
 
   // approach near the inward normal of a surface point, roll about it

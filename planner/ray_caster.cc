@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/assert.h"
+
 namespace grasp::planner {
 namespace {
 
@@ -166,6 +168,8 @@ RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 std::optional<RayHit> RayCaster::Cast(const Eigen::Vector3d& origin,
                                       const Eigen::Vector3d& direction, double t_max,
                                       double t_min) const {
+  GRASP_ASSERT(std::abs(direction.norm() - 1.0) < 1e-9);
+  GRASP_ASSERT(t_min >= 0.0);
   // nothing to find on an empty or invalid interval, or along a non-finite ray
   t_min = std::max(t_min, 0.0);
   if (!(t_min < t_max) || !origin.allFinite() || !direction.allFinite()) return std::nullopt;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "common/assert.h"
 #include "evaluator/evaluate.h"
 #include "io/document_reader.h"
 #include "io/eval_json.h"
@@ -56,6 +57,7 @@ double NumberOr(const Json& object, const char* key, double fallback) {
 }  // namespace
 
 geometry::DirectionSet CircleDirections(int a, int b, int count) {
+  GRASP_ASSERT(a >= 0 && a <= 2 && b >= 0 && b <= 2 && a != b && count >= 1);
   geometry::DirectionSet set;
   set.directions.setZero(count, 3);
   set.weights = Eigen::VectorXd::Constant(count, 4.0 * M_PI / count);
@@ -141,6 +143,12 @@ Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
         for (const Json& v : Point(X_OS * half)) segment.push_back(v);
         segment.push_back(Rounded(shape.size.x()));
         segments.push_back(segment);
+        break;
+      }
+      case planner::ShapeKind::kCylinder: {
+        // its bounding box: radius in x, length in y, axis along the shape's z
+        const Eigen::Vector3d half(shape.size.x(), shape.size.x(), 0.5 * shape.size.y());
+        add_box(X_OS, -half, half);
         break;
       }
       case planner::ShapeKind::kMesh:

@@ -54,7 +54,9 @@ grasp_add_suite(planner_tests
     planner/contact_set_sampler_test.cc
     planner/grasp_collision_test.cc
     planner/gripper_geometry_test.cc
+    planner/forward_kinematics_test.cc
     planner/gripper_test.cc
+    planner/kinematic_tree_test.cc
     planner/multi_finger_sampler_test.cc
     planner/plan_params_test.cc
     planner/plan_test.cc
@@ -63,6 +65,7 @@ grasp_add_suite(planner_tests
     planner/random_test.cc
     planner/ray_caster_test.cc
     planner/surface_sampler_test.cc
+    planner/tree_collision_test.cc
   LIBS grasp::planner)
 
 grasp_add_suite(database_tests
@@ -87,6 +90,7 @@ grasp_add_suite(io_tests
     io/ply_writer_test.cc
     io/staged_outputs_test.cc
     io/text_values_test.cc
+    io/urdf_test.cc
     io/yaml_test.cc
   LIBS grasp::io yaml-cpp)
 
