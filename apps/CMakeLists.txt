@@ -2,6 +2,7 @@
 # options to library calls. Everything but main.cc is a library so that tests can link it.
 add_library(grasp_apps STATIC
   bench_command.cc
+  cli_errors.cc
   cli_params.cc
   command_runner.cc
   db_build_command.cc

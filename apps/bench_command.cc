@@ -44,8 +44,12 @@ void Run(BenchOptions& o, std::vector<std::string>* warnings) {
   const std::vector<std::string> extensions = io::ParseExtensions(o.ext, "--ext");
   const std::pair<const std::string*, const char*> outputs[] = {
       {&o.json, "--json"}, {&o.csv, "--csv"}, {&o.html, "--html"}};
+  std::vector<std::pair<std::string, std::string>> inputs = {{o.objects, "--objects"}};
+  for (const std::string& config : o.configs) inputs.push_back({config, "--config"});
   for (const auto& [path, option] : outputs) {
-    if (!path->empty()) io::CheckOutputPath(*path, option);
+    if (path->empty()) continue;
+    io::CheckOutputPath(*path, option);
+    io::CheckNotAnInput(*path, option, inputs);
   }
   std::map<std::string, std::string> overrides;
   if (o.threads_option->count() > 0) overrides["threads"] = o.threads;

@@ -107,7 +107,11 @@ database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
     // the object
     io::ObjectLoadParams load;
     load.meters = true;
+    load.units = setup.units;
     io::LoadedObject object = io::LoadObject(job.mesh.path, load);
+    if (settings.params.sampler != planner::SamplerKind::kContactSet) {
+      io::CheckObjectUnits(object, settings.gripper);
+    }
     for (const std::string& warning : object.warnings) warnings->push_back(warning);
     const geometry::TriangleMesh& mesh = object.model.mesh;
     write.object.num_vertices = mesh.num_vertices();

@@ -17,6 +17,7 @@
 #include "database/merge.h"
 #include "io/csv.h"
 #include "io/database_records.h"
+#include "io/file_names.h"
 #include "io/input_error.h"
 #include "io/json.h"
 #include "io/plan_csv.h"
@@ -42,6 +43,9 @@ database::ResultFilter FilterOf(const DbReadOptions& o, database::GraspDatabase&
   if (o.run != 0) filter.run = o.run;
   if (o.top < 0) throw InputError("--top " + std::to_string(o.top) + ": must be at least 0");
   filter.top = o.top;
+  if (o.min_score && !std::isfinite(*o.min_score)) {
+    throw InputError("--min-score " + FormatNumber(*o.min_score) + ": must be a finite number");
+  }
   filter.min_score = o.min_score;
   if (o.run != 0) {
     bool found = false;
@@ -74,7 +78,10 @@ void CheckFormat(const std::string& format, std::initializer_list<const char*> a
 
 void RunQuery(const DbReadOptions& o) {
   CheckFormat(o.format, {"json", "csv"});
-  if (!o.out.empty()) io::CheckOutputPath(o.out, "--out");
+  if (!o.out.empty()) {
+    io::CheckOutputPath(o.out, "--out");
+    io::CheckNotAnInput(o.out, "--out", {{o.db, "--db"}});
+  }
   auto db = OpenForReading(o.db);
   database::ResultFilter filter = FilterOf(o, *db);
   filter.include_failed = false;
@@ -89,23 +96,6 @@ void RunQuery(const DbReadOptions& o) {
     text = io::DumpJson(docs);
   }
   io::WriteTextOutput(o.out, text);
-}
-
-/// A relative file path for an object name: its '/'-separated parts, each made safe.
-fs::path ObjectFile(const std::string& name, const std::string& extension) {
-  fs::path out;
-  std::stringstream parts(name);
-  std::string part;
-  while (std::getline(parts, part, '/')) {
-    for (char& c : part) {
-      const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ||
-                        c == '.' || c == '+';
-      if (!safe) c = '_';
-    }
-    if (part.empty() || part == "." || part == "..") part = "_";
-    out /= part;
-  }
-  return out.string() + extension;
 }
 
 void RunExport(const DbReadOptions& o) {
@@ -126,8 +116,12 @@ void RunExport(const DbReadOptions& o) {
   // every file into a staging directory beside the target, renamed when all are written
   io::StagedDirectory out(o.out);
   const std::string extension = o.format == "csv" ? ".csv" : ".json";
-  for (const database::StoredResult& r : results) {
-    out.Write(ObjectFile(r.object.name, extension).string(),
+  std::vector<std::string> names;
+  for (const database::StoredResult& r : results) names.push_back(r.object.name);
+  const std::vector<std::string> files = io::UniqueFileNames(names, true);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const database::StoredResult& r = results[i];
+    out.Write(files[i] + extension,
               o.format == "csv" ? io::ResultsCsv({r}, false) : io::DumpJson(io::PlanDocumentOf(r)));
   }
   out.Commit();

@@ -129,9 +129,15 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   ValidateFields(params);
   EvalRunParams run;
   o.run.Apply(&run);
-  if (!o.json_out.empty()) io::CheckOutputPath(o.json_out, "--json");
-  if (!o.surface_out.empty()) io::CheckOutputPath(o.surface_out, "--surface-out");
-  if (!o.scene_out.empty()) io::CheckOutputPath(o.scene_out, "--scene-out");
+  const std::vector<std::pair<std::string, std::string>> inputs = {{o.mesh, "--mesh"},
+                                                                   {o.contacts, "--contacts"}};
+  const std::pair<const std::string*, const char*> files[] = {
+      {&o.json_out, "--json"}, {&o.surface_out, "--surface-out"}, {&o.scene_out, "--scene-out"}};
+  for (const auto& [path, option] : files) {
+    if (path->empty()) continue;
+    io::CheckOutputPath(*path, option);
+    io::CheckNotAnInput(*path, option, inputs);
+  }
   {
     std::vector<std::string> outputs;
     for (const std::string* path : {&o.json_out, &o.surface_out, &o.scene_out}) {

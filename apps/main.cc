@@ -7,6 +7,8 @@
 #include <string>
 
 #include "apps/bench_command.h"
+#include "apps/cli_errors.h"
+#include "apps/command_runner.h"
 #include "apps/db_build_command.h"
 #include "apps/db_command.h"
 #include "apps/eval_command.h"
@@ -22,14 +24,18 @@ namespace {
 
 /// One line for a CLI11 parse error, prefixed with the (sub)command being parsed.
 std::string OneLineFailure(const CLI::App* app, const CLI::Error& e) {
-  std::string command = app->get_name();
-  for (const CLI::App* sub : app->get_subcommands()) command += " " + sub->get_name();
-  std::string message = e.what();
-  for (char& c : message) {
-    if (c == '\n' || c == '\r') c = ' ';
+  std::string name = app->get_name();
+  const CLI::App* command = app;
+  for (const CLI::App* sub = app; sub != nullptr;) {
+    const std::vector<CLI::App*> parsed = sub->get_subcommands();
+    sub = parsed.empty() ? nullptr : parsed.front();
+    if (sub != nullptr) {
+      name += " " + sub->get_name();
+      command = sub;
+    }
   }
-  while (!message.empty() && message.back() == ' ') message.pop_back();
-  return command + ": error: " + message + " (see '" + command + " --help')\n";
+  return name + ": error: " + grasp::apps::ParseErrorMessage(*command, e) + " (see '" + name +
+         " --help')\n";
 }
 
 }  // namespace
@@ -69,8 +75,12 @@ int main(int argc, char** argv) {
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->check_name(argv[1]);
   if (!known) {
-    std::cerr << "grasp: error: unknown command '" << argv[1] << "' (see 'grasp --help')"
-              << std::endl;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    const std::string nearest = grasp::apps::Nearest(argv[1], names);
+    std::cerr << "grasp: error: unknown command '" << grasp::apps::OneLine(argv[1]) << "'"
+              << (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)")
+              << " (see 'grasp --help')" << std::endl;
     return 2;
   }
 

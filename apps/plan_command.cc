@@ -61,6 +61,8 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (!o.out.empty()) {
     io::CheckOutputPath(o.out, "--out");
+    io::CheckNotAnInput(o.out, "--out",
+                        {{o.mesh, "--mesh"}, {o.config, "--config"}, {setup.gripper, "--gripper"}});
     if (ext != ".json" && ext != ".csv") {
       throw io::InputError("--out '" + o.out + "': the name must end in .json or .csv");
     }
@@ -69,7 +71,11 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // the object
   io::ObjectLoadParams load;
   load.meters = true;
+  load.units = setup.units;
   io::LoadedObject object = io::LoadObject(o.mesh, load);
+  if (settings.params.sampler != planner::SamplerKind::kContactSet) {
+    io::CheckObjectUnits(object, settings.gripper);
+  }
   for (const std::string& warning : object.warnings) warnings->push_back(warning);
   const io::Json mesh_json = io::MeshToJson(object);
   const planner::PlannerModel model(std::move(object.model), settings.gripper);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -62,6 +63,7 @@ BenchConfig LoadBenchConfig(const std::string& path,
   c.info.name = std::filesystem::path(path).stem().string();
   c.info.file = path;
   c.info.params = io::PlanParamsToJson(setup, c.settings);
+  c.units = setup.units;
   c.info.threads_used =
       c.settings.params.threads > 0 ? c.settings.params.threads : omp_get_max_threads();
   return c;
@@ -94,31 +96,42 @@ BenchReport RunBench(const std::vector<BenchConfig>& configs,
       entries[i][j].object = j;
     }
     if (progress && num_configs > 0) progress(0, j, 0);
-    std::optional<io::LoadedObject> object;
-    std::string failure;
-    try {
-      io::ObjectLoadParams load;
-      load.meters = true;
-      object = io::LoadObject(item.path, load);
-    } catch (const io::InputError& e) {
-      failure = e.what();
-    } catch (const geometry::MeshError& e) {
-      failure = e.what();
-    } catch (const std::invalid_argument& e) {
-      failure = e.what();
+    // the object in each unit a config reads it in; a failure fails every config of that unit
+    std::map<io::LengthUnit, std::optional<io::LoadedObject>> loaded;
+    std::map<io::LengthUnit, std::string> failures;
+    for (const BenchConfig& c : configs) {
+      if (loaded.count(c.units) || failures.count(c.units)) continue;
+      std::string failure;
+      try {
+        io::ObjectLoadParams load;
+        load.meters = true;
+        load.units = c.units;
+        loaded[c.units] = io::LoadObject(item.path, load);
+        for (const std::string& w : loaded[c.units]->warnings) warnings->push_back(w);
+        continue;
+      } catch (const io::InputError& e) {
+        failure = e.what();
+      } catch (const geometry::MeshError& e) {
+        failure = e.what();
+      } catch (const std::invalid_argument& e) {
+        failure = e.what();
+      }
+      failures[c.units] = OneLine(failure);
+      warnings->push_back("object '" + item.name + "' failed: " + failures[c.units]);
     }
-    if (!object) {
-      failure = OneLine(failure);
-      warnings->push_back("object '" + item.name + "' failed: " + failure);
-      for (int i = 0; i < num_configs; ++i) entries[i][j].error = failure;
-      continue;
-    }
-    for (const std::string& w : object->warnings) warnings->push_back(w);
     for (int i = 0; i < num_configs; ++i) {
       BenchEntry& entry = entries[i][j];
       const BenchConfig& c = configs[i];
+      if (failures.count(c.units)) {
+        entry.error = failures[c.units];
+        continue;
+      }
+      const io::LoadedObject& object = *loaded[c.units];
       try {
-        const planner::PlannerModel model(object->model, c.settings.gripper);
+        if (c.settings.params.sampler != planner::SamplerKind::kContactSet) {
+          io::CheckObjectUnits(object, c.settings.gripper);
+        }
+        const planner::PlannerModel model(object.model, c.settings.gripper);
         for (int r = 0; r < repeats; ++r) {
           if (progress) progress(i, j, r);
           planner::PlanRequest request;
@@ -130,6 +143,11 @@ BenchReport RunBench(const std::vector<BenchConfig>& configs,
         }
         entry.ok = true;
       } catch (const std::invalid_argument& e) {
+        entry.runs.clear();
+        entry.error = OneLine(e.what());
+        warnings->push_back("config '" + c.info.name + "' on object '" + item.name +
+                            "' failed: " + entry.error);
+      } catch (const io::InputError& e) {
         entry.runs.clear();
         entry.error = OneLine(e.what());
         warnings->push_back("config '" + c.info.name + "' on object '" + item.name +

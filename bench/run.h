@@ -16,6 +16,7 @@ namespace grasp::bench {
 /// A planning config of a bench, resolved as `grasp plan --config FILE` resolves it.
 struct BenchConfig {
   BenchConfigInfo info;
+  io::LengthUnit units = io::LengthUnit::kAuto;  ///< the meshes' unit, as the config says
   io::PlanSettings settings;
 };
 
@@ -30,7 +31,7 @@ BenchConfig LoadBenchConfig(const std::string& path,
 using BenchProgress = std::function<void(int config, int object, int repeat)>;
 
 /// Runs every config on every object `repeats` times with seeds seed, seed + 1, ..., loading
-/// each object once. An object that does not load, or a config that fails on an object, is
+/// each object once per length unit the configs give. An object that does not load, or a config that fails on an object, is
 /// recorded as a failed entry with its error and a warning; the others go on. Fills the
 /// machine block (CPU model, cores, threads used).
 BenchReport RunBench(const std::vector<BenchConfig>& configs,

@@ -13,9 +13,18 @@
 namespace grasp::evaluator {
 namespace {
 
-/// Normals shorter than this are rejected as zero.
-constexpr double kMinNormalLength = 1e-12;
+/// A given tangent whose part in the tangent plane is shorter than this, relative to the
+/// tangent, is ignored (it is along the normal).
+constexpr double kMinTangentPart = 1e-12;
 constexpr double kPi = 3.14159265358979323846;
+
+/// `v` scaled to unit length without overflow or underflow (by its largest component first);
+/// zero for a zero vector.
+Eigen::Vector3d SafeNormalized(const Eigen::Vector3d& v) {
+  const double scale = v.cwiseAbs().maxCoeff();
+  if (!(scale > 0.0)) return Eigen::Vector3d::Zero();
+  return (v / scale).normalized();
+}
 
 /// Throws std::invalid_argument with `what`.
 [[noreturn]] void Fail(const std::string& what) { throw std::invalid_argument(what); }
@@ -30,7 +39,7 @@ std::string ContactMessage(size_t i, const std::string& what) {
 }  // namespace
 
 void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen::Vector3d* t2) {
-  const Eigen::Vector3d unit_n = n.normalized();
+  const Eigen::Vector3d unit_n = SafeNormalized(n);
   // the axis least aligned with n, ties to the lowest index
   int axis = 0;
   for (int k = 1; k < 3; ++k) {
@@ -43,7 +52,7 @@ void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen
 Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
                                   const FrictionParams& friction, const Eigen::Vector3d& p_OR) {
   GRASP_ASSERT(std::all_of(contacts.begin(), contacts.end(), [](const Contact& c) {
-    return c.p_OC.allFinite() && c.n_C.allFinite() && c.n_C.norm() > kMinNormalLength;
+    return c.p_OC.allFinite() && c.n_C.allFinite() && c.n_C.cwiseAbs().maxCoeff() > 0.0;
   }));
   const int m = friction.edges;
   Wrenches wrenches(static_cast<Eigen::Index>(contacts.size()) * m, 6);
@@ -55,10 +64,11 @@ Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
     sin_th(j) = std::sin(th);
   }
   for (size_t i = 0; i < contacts.size(); ++i) {
-    const Eigen::Vector3d n = contacts[i].n_C.normalized();
+    const Eigen::Vector3d n = SafeNormalized(contacts[i].n_C);
     Eigen::Vector3d t1, t2;
-    const Eigen::Vector3d t_given = contacts[i].t_C - contacts[i].t_C.dot(n) * n;
-    if (t_given.norm() > kMinNormalLength) {
+    const Eigen::Vector3d t_unit = SafeNormalized(contacts[i].t_C);
+    const Eigen::Vector3d t_given = t_unit - t_unit.dot(n) * n;
+    if (t_given.norm() > kMinTangentPart) {
       t1 = t_given.normalized();
       t2 = n.cross(t1);
     } else {
@@ -80,10 +90,16 @@ void ValidateFriction(const FrictionParams& friction) { ValidateFields(friction)
 void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams& friction) {
   ValidateFriction(friction);
   if (contacts.empty()) Fail("no contacts");
+  if (static_cast<long>(contacts.size()) * friction.edges > kMaxContactEdges) {
+    Fail(std::to_string(contacts.size()) + " contacts of " + std::to_string(friction.edges) +
+         " edges: at most " + std::to_string(kMaxContactEdges) +
+         " friction-cone edges in all (the 6-D hull's cost grows steeply with them; 128 "
+         "contacts of 8 edges take seconds)");
+  }
   for (size_t i = 0; i < contacts.size(); ++i) {
     if (!contacts[i].p_OC.allFinite()) Fail(ContactMessage(i, "point is not finite"));
     if (!contacts[i].n_C.allFinite()) Fail(ContactMessage(i, "normal is not finite"));
-    if (!(contacts[i].n_C.norm() > kMinNormalLength)) {
+    if (!(contacts[i].n_C.cwiseAbs().maxCoeff() > 0.0)) {
       Fail(ContactMessage(i, "normal has zero length"));
     }
     if (!contacts[i].t_C.allFinite()) Fail(ContactMessage(i, "tangent is not finite"));

@@ -25,6 +25,10 @@ struct Contact {
 /// the paper's box grasp, 16: about 5,000, 64: about 220,000 and seconds per grasp).
 constexpr int kMaxEdges = 64;
 
+/// Most friction-cone edges of one grasp, contacts times edges (128 contacts of 8 edges take
+/// about 8 s on one core; the hull grows steeply with the edges).
+constexpr int kMaxContactEdges = 1024;
+
 /// Linearised Coulomb friction.
 struct FrictionParams {
   double mu = 0.3;  ///< friction coefficient (>= 0)
@@ -33,7 +37,7 @@ struct FrictionParams {
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit(FieldInfo("mu", "Coulomb friction coefficient of the contacts")
-                 .In(Range::AtLeast(0.0))
+                 .In(Range::Between(0.0, 1000.0))
                  .Placeholder("X"),
              &mu);
     a->Visit(FieldInfo("edges", "Edges of each contact's linearised friction cone (pyramid)")
@@ -56,13 +60,15 @@ void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen
 /// Primitive wrenches w_ij = [f_ij ; (p_OC_i - p_OR) x f_ij] with
 /// f_ij = n_i + mu (cos th_j t1_i + sin th_j t2_i), th_j = 2 pi j / edges (t1_i from t_C when
 /// given, t2_i = n_i x t1_i): rows
-/// i * edges + j. Torques are about the point `p_OR` (in O). Normals are normalised here.
+/// i * edges + j. Torques are about the point `p_OR` (in O). Normals and tangents are
+/// normalised here (any non-zero finite vector, however short or long).
 /// @pre contacts validated by ValidateContacts.
 Wrenches ComputePrimitiveWrenches(const std::vector<Contact>& contacts,
                                   const FrictionParams& friction, const Eigen::Vector3d& p_OR);
 
 /// @throws std::invalid_argument naming the contact and field if a point or normal is not
-///         finite, a normal is (near) zero, or the list is empty; or as ValidateFriction.
+///         finite, a normal is zero, the list is empty or holds more than kMaxContactEdges
+///         edges in all; or as ValidateFriction.
 void ValidateContacts(const std::vector<Contact>& contacts, const FrictionParams& friction);
 
 }  // namespace grasp::evaluator

@@ -3,6 +3,7 @@ add_library(grasp_geometry
   mass_properties.cc
   mesh_check.cc
   mesh_io.cc
+  mesh_orientation.cc
   shapes.cc
   sphere_directions.cc
   vertex_cones.cc

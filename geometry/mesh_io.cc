@@ -22,6 +22,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "geometry/mesh_orientation.h"
+
 namespace grasp::geometry {
 namespace {
 
@@ -177,8 +179,9 @@ std::string CheckScene(const aiScene& scene) {
 
 /// Reads `path` with assimp into a RawMesh (node transforms applied) and fills the input
 /// counts of `report`. Returns false with `error` set when assimp fails.
-bool ImportWithAssimp(const std::string& path, bool apply_collada_up_axis, RawMesh* raw,
+bool ImportWithAssimp(const std::string& path, const MeshLoadParams& params, RawMesh* raw,
                       MeshLoadReport* report, std::string* error) {
+  const bool apply_collada_up_axis = params.apply_collada_up_axis;
   Assimp::Importer importer;
   // keep lines and points: they are counted, then dropped
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);
@@ -204,6 +207,11 @@ bool ImportWithAssimp(const std::string& path, bool apply_collada_up_axis, RawMe
     if (mesh.mNumFaces == 0) points += static_cast<int>(mesh.mNumVertices);
     for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
       const unsigned int n = mesh.mFaces[f].mNumIndices;
+      if (n > static_cast<unsigned int>(params.max_polygon_vertices)) {
+        *error = "face " + std::to_string(f) + " has " + std::to_string(n) + " corners (at most " +
+                 std::to_string(params.max_polygon_vertices) + " are read)";
+        return false;
+      }
       (n == 1 ? points : n == 2 ? lines : polygons) += 1;
     }
   }
@@ -312,6 +320,8 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) throw MeshError(path + ": file not found");
   if (fs::is_directory(status)) throw MeshError(path + ": is a directory, not a mesh file");
+  // a FIFO or a device would block or never end
+  if (!fs::is_regular_file(status)) throw MeshError(path + ": not a regular file");
   if (!std::ifstream(path, std::ios::binary).is_open()) {
     throw MeshError(path + ": cannot read: permission denied or not a regular file");
   }
@@ -326,7 +336,7 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   std::string error;
   bool imported = false;
   try {
-    imported = ImportWithAssimp(path, params.apply_collada_up_axis, &raw, &report, &error);
+    imported = ImportWithAssimp(path, params, &raw, &report, &error);
   } catch (const std::bad_alloc&) {
     error = "out of memory";
   } catch (const std::exception& e) {
@@ -421,6 +431,14 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   mesh.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
   for (std::size_t f = 0; f < kept.size(); ++f) {
     for (int k = 0; k < 3; ++k) mesh.triangles(f, k) = new_index[kept[f][k]];
+  }
+
+  // consistent, outward windings
+  if (params.orient_outward) {
+    const OrientationReport orientation = OrientOutward(&mesh);
+    report.flipped_triangles = orientation.flipped_triangles;
+    report.inverted_components = orientation.inverted_components;
+    report.conflicting_triangles = orientation.conflicting_triangles;
   }
   return result;
 }

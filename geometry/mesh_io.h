@@ -20,6 +20,12 @@ struct MeshLoadParams {
   /// Vertices closer than this (in file units, relative to the bounding-box diagonal times
   /// 1e-9 when <= 0) are merged; textured OBJ files repeat positions at UV seams.
   double merge_distance = 0.0;
+  /// Orient the triangles consistently and outward (OrientOutward): scans are often wound
+  /// inward, which would put every normal and the centroid on the wrong side.
+  bool orient_outward = true;
+  /// Polygons with more corners are refused (assimp's triangulation of a huge polygon takes
+  /// time quadratic in its corners).
+  int max_polygon_vertices = 1000;
   /// COLLADA only: rotate a file whose <up_axis> is Z_UP or X_UP so that its up axis becomes
   /// +y (assimp's default, true), or keep the file's coordinates (false). The <unit meter>
   /// scale is applied either way (assimp 5.2 always applies it). URDF meshes are read with
@@ -34,11 +40,14 @@ struct MeshLoadReport {
   /// one per face corner). input_vertices - merged_vertices - unused_vertices is the number of
   /// vertices of the loaded mesh.
   int input_vertices = 0;
-  int input_faces = 0;           ///< faces of any kind in the file
-  int merged_vertices = 0;       ///< vertices removed by merging duplicates by position
-  int dropped_degenerate = 0;    ///< zero-area triangles (after merging) removed
-  int dropped_lines_points = 0;  ///< line and point primitives removed
-  int unused_vertices = 0;       ///< vertices referenced by no kept triangle, removed
+  int input_faces = 0;            ///< faces of any kind in the file
+  int merged_vertices = 0;        ///< vertices removed by merging duplicates by position
+  int dropped_degenerate = 0;     ///< zero-area triangles (after merging) removed
+  int dropped_lines_points = 0;   ///< line and point primitives removed
+  int unused_vertices = 0;        ///< vertices referenced by no kept triangle, removed
+  int flipped_triangles = 0;      ///< windings reversed to orient the mesh (OrientOutward)
+  int inverted_components = 0;    ///< closed pieces wound inward, turned inside out
+  int conflicting_triangles = 0;  ///< triangles no consistent orientation reaches (non-orientable)
 };
 
 /// A loaded mesh and its report.
@@ -48,11 +57,12 @@ struct LoadedMesh {
 };
 
 /// Loads OBJ, STL (ascii and binary), PLY, OFF and the other formats assimp reads, triangulates
-/// polygons, merges duplicate vertices by position, drops zero-area faces, lines and points, and
-/// removes unused vertices. Nothing is printed.
-/// @throws MeshError if the file is missing or unreadable, assimp fails, an OFF or PLY header
-///         declares more elements than the file can hold, no triangle is left, or a coordinate
-///         of a triangle is not finite. Does not check closedness or volume: see mesh_check.h.
+/// polygons, merges duplicate vertices by position, drops zero-area faces, lines and points,
+/// removes unused vertices and orients the triangles outward. Nothing is printed.
+/// @throws MeshError if the file is missing, not a regular file or unreadable, assimp fails, an
+///         OFF or PLY header declares more elements than the file can hold, a polygon has more
+///         than max_polygon_vertices corners, no triangle is left, or a coordinate of a triangle
+///         is not finite. Does not check closedness or volume: see mesh_check.h.
 LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params = {});
 
 }  // namespace grasp::geometry

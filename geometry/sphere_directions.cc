@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -49,10 +50,13 @@ void Icosahedron(std::vector<Eigen::Vector3d>* vertices, std::vector<std::array<
 
 DirectionSet SphericalGrid(double step_deg) {
   const double rings_real = 180.0 / step_deg;
-  if (!(step_deg > 0.0 && step_deg <= 90.0) ||
-      !(std::abs(rings_real - std::round(rings_real)) <= kIntegerTolerance)) {
-    throw std::invalid_argument("SphericalGrid: step_deg must be in (0, 90] and divide 180, got " +
-                                std::to_string(step_deg));
+  if (!(step_deg > 0.0 && step_deg <= 90.0) || !(rings_real <= 1e7) ||
+      !(std::abs(rings_real - std::round(rings_real)) <= kIntegerTolerance) ||
+      DirectionCount({DirectionSpec::Kind::kGrid, step_deg, 0}) > kMaxDirections) {
+    throw std::invalid_argument(
+        "SphericalGrid: step_deg must be in (0, 90], divide 180 and give "
+        "at most kMaxDirections directions, got " +
+        std::to_string(step_deg));
   }
   // n polar steps give n - 1 rings of 2 n azimuths between the poles
   const int n = static_cast<int>(std::round(rings_real));
@@ -160,6 +164,18 @@ DirectionSet GeodesicDome(int level) {
   return set;
 }
 
+long long DirectionCount(const DirectionSpec& spec) {
+  if (spec.kind == DirectionSpec::Kind::kGeodesic) {
+    return spec.level >= 0 && spec.level <= 8 ? 10LL * (1LL << (2 * spec.level)) + 2 : 0;
+  }
+  if (!(spec.step_deg > 0.0 && spec.step_deg <= 90.0)) return 0;
+  // n polar steps: n - 1 rings of 2 n directions and the poles (n bounded before rounding)
+  const double n = std::round(180.0 / spec.step_deg);
+  if (!(n <= 1e7)) return std::numeric_limits<long long>::max();
+  const long long steps = static_cast<long long>(n);
+  return (steps - 1) * 2 * steps + 2;
+}
+
 void ValidateDirectionSpec(const DirectionSpec& spec) {
   if (spec.kind == DirectionSpec::Kind::kGeodesic) {
     if (spec.level < 0 || spec.level > 8) {
@@ -169,9 +185,14 @@ void ValidateDirectionSpec(const DirectionSpec& spec) {
     return;
   }
   const double rings = 180.0 / spec.step_deg;
-  if (!(spec.step_deg > 0.0 && spec.step_deg <= 90.0) ||
+  if (!(spec.step_deg > 0.0 && spec.step_deg <= 90.0) || !(rings <= 1e7) ||
       !(std::abs(rings - std::round(rings)) <= kIntegerTolerance)) {
     throw std::invalid_argument("grid step must be a number of degrees in (0, 90] dividing 180");
+  }
+  if (DirectionCount(spec) > kMaxDirections) {
+    throw std::invalid_argument("the grid would have " + std::to_string(DirectionCount(spec)) +
+                                " directions, more than " + std::to_string(kMaxDirections) +
+                                " (use a coarser step)");
   }
 }
 

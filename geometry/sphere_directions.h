@@ -40,8 +40,15 @@ struct DirectionSpec {
   int level = 0;           ///< kGeodesic: subdivisions of the icosahedron
 };
 
+/// Most directions of a set (geodesic:8 has 655,362; each direction costs a few hundred bytes in
+/// an evaluation and its output).
+constexpr int kMaxDirections = 700000;
+
+/// The number of directions the spec gives (without building them); 0 for an invalid spec.
+long long DirectionCount(const DirectionSpec& spec);
+
 /// @throws std::invalid_argument unless the grid step lies in (0, 90] and divides 180 (within
-///         1e-9), or the geodesic level in [0, 8].
+///         1e-9), or the geodesic level in [0, 8], and the set has at most kMaxDirections.
 void ValidateDirectionSpec(const DirectionSpec& spec);
 
 /// SphericalGrid(spec.step_deg) or GeodesicDome(spec.level).

@@ -16,10 +16,18 @@ void CheckInputFile(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, error)) {
     throw InputError(what + " '" + path + "' is a directory");
   }
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(what + " '" + path + "' is not a regular file");
+  }
 }
 
 std::string ReadInputFile(const std::string& path, const std::string& what) {
   CheckInputFile(path, what);
+  std::error_code error;
+  if (std::filesystem::file_size(path, error) > kMaxDocumentBytes) {
+    throw InputError(what + " '" + path + "' is larger than " +
+                     std::to_string(kMaxDocumentBytes >> 20) + " MiB");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what + " '" + path + "' cannot be opened");
   std::stringstream text;

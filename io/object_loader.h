@@ -6,25 +6,50 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
 #include "evaluator/object_model.h"
 #include "geometry/mesh_io.h"
 #include "io/json.h"
+#include "planner/gripper.h"
 
 namespace grasp::io {
+
+/// The length unit of a mesh file.
+enum class LengthUnit {
+  kAuto,  ///< meters, checked against the gripper (CheckObjectUnits)
+  kMeters,
+  kCentimeters,
+  kMillimeters,
+};
+/// "auto", "m", "cm", "mm".
+const char* ToString(LengthUnit unit);
+/// Every unit, in the order names are listed in messages.
+constexpr std::array<LengthUnit, 4> AllValues(LengthUnit) {
+  return {LengthUnit::kAuto, LengthUnit::kMeters, LengthUnit::kCentimeters,
+          LengthUnit::kMillimeters};
+}
+/// File units per meter: 1, 100 or 1000 (1 for kAuto).
+double UnitsPerMeter(LengthUnit unit);
 
 /// How an object is loaded.
 struct ObjectLoadParams {
   /// Lengths are meters (planning with a gripper): warn when the mesh reaches farther than
   /// 2 m from its centroid (millimetres?).
   bool meters = false;
+  /// The file's unit: coordinates are divided by UnitsPerMeter (exact for values a unit
+  /// multiple of a representable meter value), so the object is in meters.
+  LengthUnit units = LengthUnit::kAuto;
 };
 
 /// An object ready to evaluate or plan.
 struct LoadedObject {
-  std::string path;                 ///< the mesh file as given
-  evaluator::ObjectModel model;     ///< in O, the mesh file's frame
-  geometry::MeshLoadReport report;  ///< what the loader merged and dropped
-  /// One line each: an open or non-manifold mesh; a mesh too large for meters.
+  std::string path;                      ///< the mesh file as given
+  LengthUnit units = LengthUnit::kAuto;  ///< the unit the file was read in
+  evaluator::ObjectModel model;          ///< in O, the mesh file's frame
+  geometry::MeshLoadReport report;       ///< what the loader merged and dropped
+  /// One line each: triangles reoriented, an open or non-manifold mesh, a mesh too large for
+  /// meters.
   std::vector<std::string> warnings;
 };
 
@@ -33,7 +58,15 @@ struct LoadedObject {
 ///         mesh cannot be read or evaluated (both name the file).
 LoadedObject LoadObject(const std::string& path, const ObjectLoadParams& params = {});
 
-/// The `mesh` block: file, sizes, topology, what the loader merged and dropped, mass properties.
+/// The `mesh` block: file, units, sizes, topology, what the loader merged, dropped and
+/// reoriented, mass properties.
 Json MeshToJson(const LoadedObject& object);
+
+/// With kAuto units, checks that the object (in meters) is not so large that the gripper can
+/// hold it nowhere: its narrowest width across its convex hull's faces over 10 times the
+/// gripper's span (planner::MaxSpan) suggests millimetres or centimetres.
+/// @throws InputError "mesh 'P' is W units across at its narrowest, but gripper 'G' spans S m:
+///         is it in millimetres? Give --units mm (or --units m to plan it as it is)".
+void CheckObjectUnits(const LoadedObject& object, const planner::Gripper& gripper);
 
 }  // namespace grasp::io

@@ -9,6 +9,7 @@
 #include "common/param_field.h"
 #include "geometry/sphere_directions.h"
 #include "io/json.h"
+#include "io/object_loader.h"
 #include "planner/gripper.h"
 #include "planner/plan_params.h"
 
@@ -16,7 +17,8 @@ namespace grasp::io {
 
 /// The planning parameters as given: the gripper by name or file, and the planner's params.
 struct PlanSetup {
-  std::string gripper = "panda";  ///< built-in name or gripper YAML file
+  std::string gripper = "panda";         ///< built-in name or gripper YAML file
+  LengthUnit units = LengthUnit::kAuto;  ///< the mesh files' length unit
   planner::PlanParams params;
   std::string config;  ///< the planning config file read ("" = none); not a config key
 
@@ -29,6 +31,11 @@ struct PlanSetup {
                        "\"Grippers\")")
                  .Placeholder("NAME|FILE.yaml"),
              &gripper);
+    a->Visit(FieldInfo("units",
+                       "Length unit of the mesh files: m, cm or mm (coordinates are divided by "
+                       "1, 100 or 1000, and every output is in meters); auto takes meters and "
+                       "refuses a mesh far too large for the gripper, naming the likely unit"),
+             &units);
     params.Serialize(a);
   }
 };

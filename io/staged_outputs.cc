@@ -98,6 +98,20 @@ void WriteTextOutput(const std::string& path, const std::string& text) {
   outputs.Commit();
 }
 
+void CheckNotAnInput(const std::string& path, const std::string& option,
+                     const std::vector<std::pair<std::string, std::string>>& inputs) {
+  std::error_code error;
+  const fs::path output = fs::weakly_canonical(path, error);
+  for (const auto& [input, what] : inputs) {
+    if (input.empty()) continue;
+    std::error_code ec;
+    const bool same = fs::exists(path, ec) && fs::exists(input, ec)
+                          ? fs::equivalent(path, input, ec)
+                          : fs::weakly_canonical(input, ec) == output;
+    if (same) throw InputError(option + " '" + path + "' is also an input (" + what + ")");
+  }
+}
+
 StagedDirectory::StagedDirectory(const std::string& target, const StagedDirectoryParams& params)
     : params_(params) {
   const std::string& option = params.option;
@@ -115,8 +129,7 @@ StagedDirectory::StagedDirectory(const std::string& target, const StagedDirector
     if (!fs::is_directory(path, error)) {
       throw InputError(option + " '" + target + "' exists and is not a directory");
     }
-    const bool replaceable = !params.replaceable_if_holds.empty() &&
-                             fs::exists(path / params.replaceable_if_holds, error);
+    const bool replaceable = params.replaceable && params.replaceable(path.string());
     if (!fs::is_empty(path, error) && !replaceable) {
       throw InputError(
           option + " '" + target + "' is a directory that holds " +

@@ -3,7 +3,9 @@
 /// Outputs that appear whole or not at all: files renamed into place together, directories
 /// built beside their target and renamed onto it.
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace grasp::io {
@@ -51,13 +53,20 @@ void WriteTextOutput(const std::string& path, const std::string& text);
 /// @throws InputError naming `option` and the path.
 void CheckOutputPath(const std::string& path, const std::string& option);
 
+/// Checks that the output `path` is none of the `inputs` (also under another spelling or
+/// through a link), so that a run never overwrites what it reads.
+/// @throws InputError "OPTION 'PATH' is also an input (WHAT)"; `inputs` pairs each path with
+///         what names it ("--mesh").
+void CheckNotAnInput(const std::string& path, const std::string& option,
+                     const std::vector<std::pair<std::string, std::string>>& inputs);
+
 /// Which existing directories a StagedDirectory may replace.
 struct StagedDirectoryParams {
   std::string option = "--out";  ///< names the target in messages
-  /// A non-empty existing directory is replaced only when it holds this file (e.g.
-  /// "index.html": an earlier report); "" accepts only a new or an empty directory.
-  std::string replaceable_if_holds;
-  std::string holds_what;  ///< what that file means, for messages ("a report")
+  /// A non-empty existing directory is replaced only when this says it may be (e.g. it is an
+  /// earlier report); empty: only a new or an empty directory is accepted.
+  std::function<bool(const std::string& directory)> replaceable;
+  std::string holds_what;  ///< what a replaceable directory holds, for messages ("report")
 };
 
 /// A directory written in a hidden staging directory beside its target and renamed onto it by

@@ -29,19 +29,22 @@ void CheckSize(const std::string& gripper, const std::string& field, double valu
   if (!(std::isfinite(value) && value > 0.0)) {
     Fail(gripper, field + " must be a positive finite number (got " + Num(value) + ")");
   }
+  if (value > kMaxGripperSize) {
+    Fail(gripper,
+         field + " must be at most " + Num(kMaxGripperSize) + " m (got " + Num(value) + ")");
+  }
 }
 
 void CheckSize(const std::string& gripper, const std::string& field, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) {
-    if (!(std::isfinite(v(i)) && v(i) > 0.0)) {
-      Fail(gripper, field + "[" + std::to_string(i) + "] must be a positive finite number (got " +
-                        Num(v(i)) + ")");
-    }
-  }
+  for (int i = 0; i < 3; ++i) CheckSize(gripper, field + "[" + std::to_string(i) + "]", v(i));
 }
 
 void CheckPoint(const std::string& gripper, const std::string& field, const Eigen::Vector3d& v) {
   if (!v.allFinite()) Fail(gripper, field + " must be finite (got " + Num(v) + ")");
+  if (v.cwiseAbs().maxCoeff() > kMaxGripperSize) {
+    Fail(gripper,
+         field + " must lie within " + Num(kMaxGripperSize) + " m of G (got " + Num(v) + ")");
+  }
 }
 
 void CheckMesh(const std::string& gripper, int index, const GripperMesh& part) {
@@ -52,6 +55,10 @@ void CheckMesh(const std::string& gripper, int index, const GripperMesh& part) {
     Fail(gripper, field + " has no triangles");
   }
   if (!mesh.vertices.allFinite()) Fail(gripper, field + " has a vertex that is not finite");
+  if (mesh.vertices.cwiseAbs().maxCoeff() > kMaxGripperSize) {
+    Fail(gripper, field + " reaches farther than " + Num(kMaxGripperSize) +
+                      " m from its frame (is it in millimetres? give its scale)");
+  }
   if (mesh.triangles.minCoeff() < 0 || mesh.triangles.maxCoeff() >= mesh.num_vertices()) {
     Fail(gripper,
          field + " has a triangle index outside [0, " + std::to_string(mesh.num_vertices()) + ")");

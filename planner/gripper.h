@@ -18,6 +18,10 @@
 
 namespace grasp::planner {
 
+/// Largest gripper size accepted, m: every length, fingertip position and mesh coordinate
+/// (ray casting and collision checks lose precision, or fail, with absurd sizes).
+constexpr double kMaxGripperSize = 10.0;
+
 /// Which part of a parallel-jaw gripper a collision mesh belongs to.
 enum class JawPart {
   kPalm,         ///< fixed in G
@@ -128,7 +132,8 @@ std::vector<std::string> BuiltinGripperNames();
 /// @throws std::invalid_argument if `name` is not a built-in gripper (the message lists them).
 Gripper MakeBuiltinGripper(const std::string& name);
 
-/// Checks a gripper: a non-empty name, positive finite sizes (and palm_offset), a finger at
+/// Checks a gripper: a non-empty name, positive finite sizes up to kMaxGripperSize (and
+/// palm_offset), fingertips and mesh vertices within kMaxGripperSize of G, a finger at
 /// least as long as its pad (finger_length >= pad_height), 3 to 5 fingers, finite fingertip
 /// and root positions, fingertips that move (|open - closed| > 1e-9 m), non-empty collision
 /// meshes with finite vertices, valid triangle indices, a finite pose and scale, and a finite

@@ -38,6 +38,16 @@ void ValidatePlanParams(const PlanParams& params) {
     throw std::invalid_argument("max_depth " + FormatNumber(params.hand.max_depth) +
                                 ": must be >= min_depth " + FormatNumber(params.hand.min_depth));
   }
+  const long long per_draw =
+      params.sampler == SamplerKind::kAntipodal || params.sampler == SamplerKind::kAuto
+          ? params.antipodal.approach_angles
+          : 1;
+  if (params.samples * per_draw > kMaxCandidates) {
+    throw std::invalid_argument("samples " + std::to_string(params.samples) + ": with " +
+                                std::to_string(per_draw) + " approach angles that is more than " +
+                                std::to_string(kMaxCandidates) +
+                                " candidates (about 1 GB); plan fewer samples");
+  }
   if (params.collision.table) {
     const Plane& table = *params.collision.table;
     if (!table.normal.allFinite() || std::abs(table.normal.norm() - 1.0) > 1e-9) {

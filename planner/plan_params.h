@@ -135,7 +135,7 @@ struct PlanParams {
                  .Placeholder("S"),
              &seed);
     a->Visit(FieldInfo("threads", "OpenMP threads; 0 uses every core")
-                 .In(Range::AtLeast(0))
+                 .In(Range::Between(0, 1024))
                  .Placeholder("N"),
              &threads);
     eval.Serialize(a);
@@ -237,9 +237,14 @@ struct PlanParams {
   }
 };
 
+/// Most candidates one run may propose (samples times the approach angles of the antipodal
+/// sampler): the scored ones are kept until the end, about 500 bytes each.
+constexpr long long kMaxCandidates = 2000000;
+
 /// Checks every field against its range (ValidateFields), the fields that depend on each other
-/// (max_depth >= min_depth), the table (a unit, finite normal and a finite offset) and the
-/// friction (evaluator::ValidateFriction).
+/// (max_depth >= min_depth; samples x approach_angles <= kMaxCandidates for the antipodal
+/// sampler), the table (a unit, finite normal and a finite offset) and the friction
+/// (evaluator::ValidateFriction).
 /// @throws std::invalid_argument naming the field, e.g. "samples 0: must be between 1 and
 ///         100000000".
 void ValidatePlanParams(const PlanParams& params);

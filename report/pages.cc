@@ -1,8 +1,10 @@
 #include "report/pages.h"
 
 #include <cctype>
+#include <filesystem>
 #include <set>
 
+#include "io/file_names.h"
 #include "io/html.h"
 #include "io/input_error.h"
 #include "io/staged_outputs.h"
@@ -13,6 +15,9 @@ namespace {
 
 using io::HtmlEscape;
 using io::InputError;
+
+/// The file that marks a directory as a report `grasp report` may replace.
+constexpr const char* kReportMarker = ".grasp-report";
 
 /// JSON text safe inside a <script> element ('<' written as \u003c).
 std::string ScriptJson(const Json& data) {
@@ -29,34 +34,24 @@ std::string ScriptJson(const Json& data) {
   return out;
 }
 
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
+/// A directory `grasp report` wrote: its marker file and nothing but HTML pages besides.
+bool IsReportDirectory(const std::string& directory) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::exists(fs::path(directory) / kReportMarker, error)) return false;
+  for (const auto& entry : fs::directory_iterator(directory, error)) {
+    const fs::path name = entry.path().filename();
+    if (name != kReportMarker && !(entry.is_regular_file() && name.extension() == ".html")) {
+      return false;
+    }
+  }
+  return !error;
 }
 
 }  // namespace
 
 std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_names) {
-  constexpr std::size_t kMaxLength = 100;
-  std::vector<std::string> names;
-  std::set<std::string> used = {"index"};
-  for (const std::string& object : object_names) {
-    // safe characters only
-    std::string base;
-    for (char c : object) {
-      const bool safe =
-          std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-      base += safe ? c : '_';
-    }
-    if (base.size() > kMaxLength) base.resize(kMaxLength);
-    if (base.empty() || base[0] == '.') base = "object" + base;
-    // unique, ignoring case
-    std::string name = base;
-    for (int n = 2; used.count(Lower(name)); ++n) name = base + "_" + std::to_string(n);
-    used.insert(Lower(name));
-    names.push_back(name);
-  }
-  return names;
+  return io::UniqueFileNames(object_names, false, {"index"});
 }
 
 std::string ObjectPageHtml(const Json& data) {
@@ -115,7 +110,7 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
   }
   const std::vector<std::string> files = ReportFileNames(object_names);
   io::StagedDirectoryParams staging;
-  staging.replaceable_if_holds = "index.html";
+  staging.replaceable = IsReportDirectory;
   staging.holds_what = "report";
   io::StagedDirectory out(out_dir, staging);
 
@@ -132,6 +127,7 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
     pages.push_back(summary);
   }
   out.Write("index.html", IndexPageHtml(pages));
+  out.Write(kReportMarker, "written by grasp report; the directory is replaced by the next one\n");
   out.Commit();
 }
 

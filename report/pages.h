@@ -16,16 +16,14 @@ namespace grasp::report {
 /// document (README.md lists its fields); object meshes are read from `object.mesh.path`.
 /// The pages are written into a hidden directory beside `out_dir` and renamed into place at
 /// the end, so a failure leaves nothing behind; an existing `out_dir` is replaced only when it
-/// is empty or holds a report (an index.html).
+/// is empty or an earlier report (its `.grasp-report` marker and HTML pages, nothing else).
 /// @throws io::InputError, one line naming the object and field, as ObjectPageData, or for an
 ///         output directory that cannot be written.
 void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
                  const ReportParams& params);
 
-/// Page file names (without ".html") for object names: characters other than letters,
-/// digits, '-', '_' and '.' become '_' ("011_banana/textured" -> "011_banana_textured"), a
-/// leading '.' or an empty name gets "object" in front, "index" is reserved, and names that
-/// clash (ignoring case) get "_2", "_3", ... . Same order as the input.
+/// Page file names (without ".html") for object names, io::UniqueFileNames without directories
+/// ("011_banana/textured" -> "011_banana_textured") and with "index" reserved.
 std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_names);
 
 /// The object page for ObjectPageData's data.

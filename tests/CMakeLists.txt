@@ -29,6 +29,7 @@ grasp_add_suite(geometry_tests
     geometry/mass_properties_test.cc
     geometry/mesh_check_test.cc
     geometry/mesh_io_test.cc
+    geometry/mesh_orientation_test.cc
     geometry/shapes_test.cc
     geometry/sphere_directions_test.cc
     geometry/vertex_cones_test.cc

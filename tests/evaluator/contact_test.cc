@@ -160,7 +160,7 @@ TEST_CASE("ValidateContacts names the contact and field", "[contact]") {
   }
   SECTION("negative mu") {
     CHECK_THROWS_WITH(ValidateContacts(contacts, FrictionParams{-1.0, 8}),
-                      "mu -1: must be a finite number >= 0");
+                      "mu -1: must be a finite number between 0 and 1000");
   }
   SECTION("mu not finite") {
     CHECK_THROWS_AS(ValidateContacts(contacts, FrictionParams{nan, 8}), std::invalid_argument);
@@ -170,6 +170,32 @@ TEST_CASE("ValidateContacts names the contact and field", "[contact]") {
                       "edges 2: must be between 3 and 64");
   }
   SECTION("no contacts") { CHECK_THROWS_WITH(ValidateContacts({}, friction), "no contacts"); }
+  SECTION("too many friction edges in all") {
+    std::vector<Contact> many(129, contacts[0]);
+    CHECK_THROWS_WITH(ValidateContacts(many, friction),
+                      Catch::Contains("at most 1024 friction-cone edges"));
+    many.resize(128);
+    CHECK_NOTHROW(ValidateContacts(many, friction));
+  }
+}
+
+TEST_CASE("normals and tangents of any length give the same wrenches") {
+  const FrictionParams friction{0.3, 8};
+  const std::vector<Contact> unit = {{Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                                      Eigen::Vector3d(0, 1, 1)},
+                                     {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)}};
+  const Wrenches expected = ComputePrimitiveWrenches(unit, friction, Eigen::Vector3d::Zero());
+  for (double scale : {1e-200, 1e-20, 1e20, 1e300}) {
+    INFO("scale " << scale);
+    std::vector<Contact> scaled = unit;
+    for (Contact& c : scaled) {
+      c.n_C *= scale;
+      c.t_C *= scale;
+    }
+    CHECK_NOTHROW(ValidateContacts(scaled, friction));
+    const Wrenches w = ComputePrimitiveWrenches(scaled, friction, Eigen::Vector3d::Zero());
+    CHECK((w - expected).cwiseAbs().maxCoeff() < 1e-12);
+  }
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "geometry/shapes.h"
 #include "io/io_test_common.h"
+#include "planner/gripper.h"
 #include "test_common.h"
 
 namespace grasp::io {
@@ -30,12 +32,30 @@ TEST_CASE("MeshToJson describes the box", "[apps][json]") {
   object.report.input_faces = 12;
   object.report.merged_vertices = 28;
   const Json json = MeshToJson(object);
-  CHECK(Keys(json) ==
-        std::vector<std::string>{"path", "vertices", "triangles", "closed", "boundary_edges",
-                                 "non_manifold_edges", "inconsistent_edges", "input_vertices",
-                                 "input_faces", "merged_vertices", "dropped_degenerate",
-                                 "dropped_lines_points", "unused_vertices", "area", "volume",
-                                 "centroid", "centroid_kind", "r_max", "hull_vertices"});
+  CHECK(Keys(json) == std::vector<std::string>{"path",
+                                               "units",
+                                               "vertices",
+                                               "triangles",
+                                               "closed",
+                                               "boundary_edges",
+                                               "non_manifold_edges",
+                                               "inconsistent_edges",
+                                               "input_vertices",
+                                               "input_faces",
+                                               "merged_vertices",
+                                               "dropped_degenerate",
+                                               "dropped_lines_points",
+                                               "unused_vertices",
+                                               "flipped_triangles",
+                                               "inverted_components",
+                                               "conflicting_triangles",
+                                               "area",
+                                               "volume",
+                                               "centroid",
+                                               "centroid_kind",
+                                               "r_max",
+                                               "hull_vertices"});
+  CHECK(json["units"] == "auto");
   CHECK(json["path"] == "box.obj");
   CHECK(json["vertices"] == 8);
   CHECK(json["triangles"] == 12);
@@ -50,6 +70,83 @@ TEST_CASE("MeshToJson describes the box", "[apps][json]") {
   CHECK(json["centroid_kind"] == "volume");
   CHECK(json["r_max"].get<double>() == Approx(std::sqrt(1.0 + 1.0 + 6.25)).epsilon(kTol));
   CHECK(json["hull_vertices"] == 8);
+}
+
+/// A mesh file of a box with edges `size` (in the file's unit), in a scratch directory.
+std::string WriteBox(const testing::ScratchDir& dir, const std::string& name,
+                     const Eigen::Vector3d& size) {
+  const geometry::TriangleMesh box = geometry::MakeBox(size);
+  std::ostringstream obj;
+  obj.precision(17);
+  for (int v = 0; v < box.num_vertices(); ++v) {
+    obj << "v " << box.vertices(v, 0) << " " << box.vertices(v, 1) << " " << box.vertices(v, 2)
+        << "\n";
+  }
+  for (int f = 0; f < box.num_triangles(); ++f) {
+    obj << "f " << box.triangles(f, 0) + 1 << " " << box.triangles(f, 1) + 1 << " "
+        << box.triangles(f, 2) + 1 << "\n";
+  }
+  return dir.Write(name, obj.str());
+}
+
+TEST_CASE("LoadObject converts mm and cm to meters exactly") {
+  testing::ScratchDir dir;
+  // dyadic sizes: the millimetre values divide back to the meter values exactly
+  const Eigen::Vector3d meters(0.0625, 0.046875, 0.09375);
+  const std::string m = WriteBox(dir, "m.obj", meters);
+  const std::string mm = WriteBox(dir, "mm.obj", 1000.0 * meters);
+  const std::string cm = WriteBox(dir, "cm.obj", 100.0 * meters);
+  const LoadedObject in_m = LoadObject(m, {true, LengthUnit::kMeters});
+  ObjectLoadParams params;
+  params.units = LengthUnit::kMillimeters;
+  const LoadedObject in_mm = LoadObject(mm, params);
+  params.units = LengthUnit::kCentimeters;
+  const LoadedObject in_cm = LoadObject(cm, params);
+  CHECK(in_mm.model.mesh.vertices == in_m.model.mesh.vertices);
+  CHECK(in_cm.model.mesh.vertices == in_m.model.mesh.vertices);
+  CHECK(MeshToJson(in_mm)["units"] == "mm");
+  CHECK(MeshToJson(in_mm)["volume"] == MeshToJson(in_m)["volume"]);
+}
+
+TEST_CASE("CheckObjectUnits names the likely unit of a mesh too large for the gripper") {
+  testing::ScratchDir dir;
+  const planner::Gripper panda = planner::MakePandaHand();
+  // a 50 x 60 x 100 mm box written in millimetres, read as meters
+  const std::string mm = WriteBox(dir, "box_mm.obj", Eigen::Vector3d(50, 60, 100));
+  const LoadedObject as_meters = LoadObject(mm);
+  testing::CheckMessage(testing::InputErrorOf([&] { CheckObjectUnits(as_meters, panda); }),
+                        {"box_mm.obj", "50 units across", "panda", "millimetres", "--units mm"});
+  // in centimetres
+  const std::string cm = WriteBox(dir, "box_cm.obj", Eigen::Vector3d(5, 6, 10));
+  testing::CheckMessage(testing::InputErrorOf([&] { CheckObjectUnits(LoadObject(cm), panda); }),
+                        {"centimetres", "--units cm"});
+  // the units given: no check; a box in meters: fine
+  ObjectLoadParams given;
+  given.units = LengthUnit::kMeters;
+  CHECK_NOTHROW(CheckObjectUnits(LoadObject(mm, given), panda));
+  const std::string m = WriteBox(dir, "box_m.obj", Eigen::Vector3d(0.05, 0.06, 0.1));
+  CHECK_NOTHROW(CheckObjectUnits(LoadObject(m), panda));
+}
+
+TEST_CASE("LoadObject warns about reoriented triangles") {
+  testing::ScratchDir dir;
+  // an inside-out box: every triangle reversed
+  geometry::TriangleMesh box = geometry::MakeBox(Eigen::Vector3d(0.05, 0.05, 0.05));
+  std::ostringstream obj;
+  for (int v = 0; v < box.num_vertices(); ++v) {
+    obj << "v " << box.vertices(v, 0) << " " << box.vertices(v, 1) << " " << box.vertices(v, 2)
+        << "\n";
+  }
+  for (int f = 0; f < box.num_triangles(); ++f) {
+    obj << "f " << box.triangles(f, 0) + 1 << " " << box.triangles(f, 2) + 1 << " "
+        << box.triangles(f, 1) + 1 << "\n";
+  }
+  const LoadedObject object = LoadObject(dir.Write("inside_out.obj", obj.str()));
+  CHECK(object.report.inverted_components == 1);
+  CHECK(object.report.flipped_triangles == 12);
+  CHECK(object.model.mass.volume > 0.0);
+  REQUIRE_FALSE(object.warnings.empty());
+  CHECK_THAT(object.warnings[0], Catch::Contains("inward-facing triangles flipped"));
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ TEST_CASE("plan config: the params block lists every documented key in order") {
   const Json params = ParamsOf(PlanSetup{});
   for (const auto& item : params.items()) keys.push_back(item.key());
   CHECK(keys == std::vector<std::string>{"gripper",
+                                         "units",
                                          "sampler",
                                          "samples",
                                          "top",
@@ -197,7 +198,7 @@ TEST_CASE("plan config: bad configs name the file, key and line") {
     });
   };
   CheckMessage(error("samples: 10\nsampels: 20\n"),
-               {"config '", "sampels (line 2)", "unknown key", "allowed: gripper, sampler"});
+               {"config '", "sampels (line 2)", "unknown key", "allowed: gripper, units, sampler"});
   CheckMessage(error("samples: 10\nsamples: 20\n"), {"samples (line 2)", "key repeated"});
   CheckMessage(error("samples: 0\n"), {"samples (line 1)", "must be between 1 and 100000000"});
   CheckMessage(error("seed: -1\n"), {"seed (line 1)", "an integer >= 0"});

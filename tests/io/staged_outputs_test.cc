@@ -251,7 +251,9 @@ TEST_CASE("StagedDirectory replaces only what it may", "[io][staged]") {
   CheckMessage(InputErrorOf([&] { StagedDirectory out(target); }),
                {"--out '", "holds files", "choose an empty or new one"});
   StagedDirectoryParams report;
-  report.replaceable_if_holds = "index.html";
+  report.replaceable = [](const std::string& directory) {
+    return fs::exists(fs::path(directory) / "index.html");
+  };
   report.holds_what = "report";
   CheckMessage(InputErrorOf([&] { StagedDirectory out(target, report); }), {"holds no report"});
   CHECK(ReadFile(target + "/mine.txt") == "keep");
@@ -267,6 +269,25 @@ TEST_CASE("StagedDirectory replaces only what it may", "[io][staged]") {
   CheckMessage(InputErrorOf([&] { StagedDirectory out(dir.path("file")); }),
                {"exists and is not a directory"});
   CheckMessage(InputErrorOf([&] { StagedDirectory out(dir.path("no/such")); }), {"does not exist"});
+}
+
+}  // namespace
+}  // namespace grasp::io
+
+namespace grasp::io {
+namespace {
+
+TEST_CASE("CheckNotAnInput refuses an output that is an input", "[io][staged]") {
+  ScratchDir dir;
+  const std::string mesh = dir.Write("mesh.obj", "v 0 0 0\n");
+  testing::CheckMessage(InputErrorOf([&] {
+                          CheckNotAnInput(mesh, "--json", {{"", "--contacts"}, {mesh, "--mesh"}});
+                        }),
+                        {"--json '", "mesh.obj' is also an input (--mesh)"});
+  // another spelling of the same file
+  const std::string other = dir.root() + "/./mesh.obj";
+  CHECK_THROWS_AS(CheckNotAnInput(other, "--json", {{mesh, "--mesh"}}), InputError);
+  CHECK_NOTHROW(CheckNotAnInput(dir.path("out.json"), "--json", {{mesh, "--mesh"}}));
 }
 
 }  // namespace
