@@ -17,6 +17,7 @@
 #include "database/grasp_database.h"
 #include "database/sha256.h"
 #include "database/shard.h"
+#include "geometry/mesh_check.h"
 #include "io/database_records.h"
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
@@ -43,10 +44,14 @@ using io::InputError;
 using io::Json;
 
 // the first SIGINT or SIGTERM; the handler then resets itself, so a second one kills the process
-// (the database keeps every committed object)
+// (the database keeps every committed object). The planner stops at g_cancel.
 std::atomic<int> g_signal{0};
+std::atomic<bool> g_cancel{false};
 
-extern "C" void OnSignal(int signal) { g_signal.store(signal); }
+extern "C" void OnSignal(int signal) {
+  g_signal.store(signal);
+  g_cancel.store(true);
+}
 
 /// Installs OnSignal for SIGINT and SIGTERM while alive.
 class SignalGuard {
@@ -59,6 +64,7 @@ class SignalGuard {
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
     g_signal.store(0);
+    g_cancel.store(false);
   }
   ~SignalGuard() {
     sigaction(SIGINT, &old_int_, nullptr);
@@ -91,10 +97,12 @@ std::string Seconds(double seconds) {
   return out.str();
 }
 
-/// Plans one object; every failure becomes a failed result.
+/// Plans one object; every failure becomes a failed result. Sets *cancelled (and returns a
+/// write that must not be stored) when an interrupt stopped the planner.
 database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
                                  const io::PlanSettings& settings, const Json& params, int threads,
-                                 std::vector<std::string>* warnings) {
+                                 bool require_closed, std::vector<std::string>* warnings,
+                                 bool* cancelled) {
   database::ObjectWrite write;
   write.object.name = job.mesh.name;
   write.object.path = job.mesh.path;
@@ -112,6 +120,10 @@ database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
     if (settings.params.sampler != planner::SamplerKind::kContactSet) {
       io::CheckObjectUnits(object, settings.gripper);
     }
+    if (require_closed && !object.model.closed()) {
+      throw InputError("not a closed mesh (--require-closed): " +
+                       geometry::TopologyWarning(object.model.topology));
+    }
     for (const std::string& warning : object.warnings) warnings->push_back(warning);
     const geometry::TriangleMesh& mesh = object.model.mesh;
     write.object.num_vertices = mesh.num_vertices();
@@ -127,7 +139,12 @@ database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
     request.params = settings.params;
     request.params.threads = threads;
     request.directions = &settings.directions;
+    request.cancel = &g_cancel;
     const planner::PlanResult plan = planner::Plan(model, request);
+    if (plan.cancelled) {
+      *cancelled = true;
+      return write;
+    }
 
     // the document without its grasps, and the grasps as records
     io::PlanDocumentInput input;
@@ -191,7 +208,7 @@ void Run(DbBuildOptions& o, int* exit_code) {
   }
 
   // the run
-  const Json config = io::RunConfigJson(setup, settings);
+  const Json config = io::RunConfigJson(setup, settings, GRASP_VERSION);
   database::RunRecord run;
   run.config_json = config.dump();
   run.config_hash = database::Sha256Hex(run.config_json);
@@ -236,7 +253,7 @@ void Run(DbBuildOptions& o, int* exit_code) {
   SignalGuard signals;
   std::mutex mutex;  // guards the database and the counters below
   std::atomic<std::size_t> next{0};
-  int done = 0, failed = 0;
+  int done = 0, failed = 0, claimed_elsewhere = 0;
   long grasps_written = 0;
   std::string fatal;
   const auto start = Clock::now();
@@ -250,10 +267,33 @@ void Run(DbBuildOptions& o, int* exit_code) {
       const std::size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
       const Job& job = *todo[i];
+      // another build on this database may have it, or have done it meanwhile
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        try {
+          if (!db->Claim(run_id, job.mesh.name, job.content_hash, o.retry_failed || !o.resume)) {
+            ++claimed_elsewhere;
+            continue;
+          }
+        } catch (const std::exception& e) {
+          fatal = e.what();
+          return;
+        }
+      }
       std::vector<std::string> warnings;
+      bool cancelled = false;
       const database::ObjectWrite write =
-          PlanObject(job, setup, settings, params, threads_per_object, &warnings);
+          PlanObject(job, setup, settings, params, threads_per_object, o.require_closed, &warnings,
+                     &cancelled);
       std::lock_guard<std::mutex> lock(mutex);
+      if (cancelled) {
+        // dropped: the next run plans it again
+        try {
+          db->Release(run_id, job.mesh.name, job.content_hash);
+        } catch (const std::exception&) {
+        }
+        return;
+      }
       if (!fatal.empty()) return;
       try {
         db->WriteObject(run_id, write);
@@ -292,16 +332,20 @@ void Run(DbBuildOptions& o, int* exit_code) {
   // the summary
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const int signal = g_signal.load();
-  const int not_planned = static_cast<int>(todo.size()) - done - failed;
+  const int not_planned = static_cast<int>(todo.size()) - done - failed - claimed_elsewhere;
   if (!o.quiet) {
     std::cout << o.db << ": " << done << " objects done, " << failed << " failed, " << skipped
               << " already complete";
+    if (claimed_elsewhere > 0) {
+      std::cout << ", " << claimed_elsewhere << " planned by another build";
+    }
     if (not_planned > 0) std::cout << ", " << not_planned << " not planned";
     std::cout << "; " << grasps_written << " grasps written in " << Seconds(seconds) << std::endl;
   }
   if (signal != 0) {
     std::cerr << kCommand << ": interrupted by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": every finished object is saved; run the same command again to resume"
+              << ": every finished object is saved, the ones in flight are dropped; run the same "
+                 "command again to resume"
               << std::endl;
     *exit_code = 128 + signal;
   }
@@ -341,6 +385,9 @@ CLI::App* AddDbBuildCommand(CLI::App* db, DbBuildOptions* o) {
       "Plan every object again, replacing its stored result.");
   build->add_flag("--retry-failed", o->retry_failed,
                   "With --resume, plan the objects that failed before again.");
+  build->add_flag("--require-closed", o->require_closed,
+                  "Record an open or non-manifold mesh as failed instead of planning it (S of an "
+                  "open surface counts pushes at the surface as it is, holes and all).");
   build->add_option("--jobs", o->jobs, "Objects planned at once; --threads are shared among them.")
       ->type_name("N")
       ->capture_default_str();
@@ -353,9 +400,10 @@ CLI::App* AddDbBuildCommand(CLI::App* db, DbBuildOptions* o) {
   build->add_flag("--quiet", o->quiet, "No progress, warnings or summary.");
   build->footer(
       "Every object is planned with the same --seed, so its grasps equal those of 'grasp plan' "
-      "with the same options. Ctrl-C or SIGTERM: the objects in flight are finished and saved, "
-      "then the command exits with 128 + the signal number; a second Ctrl-C (or kill -9) drops "
-      "them, never a saved one. Run the same command again to resume.\n"
+      "with the same options. Ctrl-C or SIGTERM: the objects in flight are dropped within a "
+      "second (never a saved one) and the command exits with 128 + the signal number; run the "
+      "same command again to resume. Builds started on one database at once share the work: "
+      "each object is claimed by one of them.\n"
       "Exit codes: 0 every object complete (failed objects are recorded with their reason), 2 "
       "bad input, 1 internal error, 130/143 interrupted.\n"
       "Example: grasp db build --meshes ../shared/meshes/ycb --ext obj --gripper panda --db "

@@ -18,6 +18,7 @@ struct DbBuildOptions {
   std::string shard;                    ///< "I/N" or "" (everything)
   bool resume = true;                   ///< skip objects already complete for this config
   bool retry_failed = false;            ///< with resume: plan failed objects again
+  bool require_closed = false;          ///< open meshes fail instead of being planned
   int jobs = 1;                         ///< objects planned at once
   bool quiet = false;
   std::string config;  ///< planning config YAML ("" = none)

@@ -82,16 +82,30 @@ void RunQuery(const DbReadOptions& o) {
     io::CheckOutputPath(o.out, "--out");
     io::CheckNotAnInput(o.out, "--out", {{o.db, "--db"}});
   }
+  // which objects: done ones by default, every one when asked for one by name
+  const std::string status = !o.status.empty() ? o.status : o.object.empty() ? "done" : "all";
+  if (status != "done" && status != "failed" && status != "all") {
+    throw InputError("--status '" + o.status + "': expected done, failed or all");
+  }
   auto db = OpenForReading(o.db);
   database::ResultFilter filter = FilterOf(o, *db);
-  filter.include_failed = false;
+  filter.include_failed = status != "done";
+  std::vector<database::StoredResult> results = db->ReadResults(filter);
+  if (status == "failed") {
+    results.erase(std::remove_if(results.begin(), results.end(),
+                                 [](const database::StoredResult& r) {
+                                   return r.result.status == database::ResultStatus::kDone;
+                                 }),
+                  results.end());
+  }
   std::string text;
   if (o.format == "csv") {
-    text = io::ResultsCsv(db->ReadResults(filter), true);
+    text = io::ResultsCsv(results, true, status != "done");
   } else {
     Json docs = Json::array();
-    for (const database::StoredResult& r : db->ReadResults(filter)) {
-      docs.push_back(io::PlanDocumentOf(r));
+    for (const database::StoredResult& r : results) {
+      docs.push_back(r.result.status == database::ResultStatus::kDone ? io::PlanDocumentOf(r)
+                                                                      : io::FailureOf(r));
     }
     text = io::DumpJson(docs);
   }
@@ -270,6 +284,11 @@ void AddDbCommands(CLI::App* db, DbOptions* o) {
   o->query_command = db->add_subcommand(
       "query", "Ranked grasps per object: a JSON array of 'grasp plan' documents, or CSV rows.");
   AddFilterOptions(o->query_command, &o->query, true);
+  o->query_command
+      ->add_option("--status", o->query.status,
+                   "Which objects: done (their ranked grasps), failed (their status and reason) "
+                   "or all. Default done, all with --object.")
+      ->type_name("done|failed|all");
   o->query_command->add_option("--format", o->query.format, "json or csv.")->capture_default_str();
   o->query_command->add_option("--out", o->query.out, "Write to FILE instead of standard output.")
       ->type_name("FILE");

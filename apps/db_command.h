@@ -18,6 +18,7 @@ struct DbReadOptions {
   std::int64_t run = 0;  ///< 0 = every run
   int top = 0;           ///< 0 = every grasp
   std::optional<double> min_score;
+  std::string status;  ///< query: done, failed or all ("" = done, all with an object)
   std::string format = "json";
   std::string out;  ///< query: FILE ("" = stdout); export: DIR
 };

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -23,6 +24,8 @@
 #include "io/params_io.h"
 #include "io/ply_writer.h"
 #include "io/staged_outputs.h"
+#include "planner/collision.h"
+#include "planner/contact_placement.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -40,17 +43,52 @@ using io::Json;
 /// The options of the run itself (not evaluator parameters).
 struct EvalRunParams {
   int threads = 0;
+  double contact_tolerance = 0.01;
 
   template <typename Archive>
   void Serialize(Archive* a) {
     a->Visit(FieldInfo("threads",
                        "Grasps of a grasps file evaluated in parallel (OpenMP, one workspace per "
                        "thread); 0 uses every core. The output does not depend on it")
-                 .In(Range::AtLeast(0))
+                 .In(Range::Between(0, 1024))
                  .Placeholder("N"),
              &threads);
+    a->Visit(FieldInfo("contact_tolerance",
+                       "A contact farther than this from the mesh surface, as a fraction of the "
+                       "mesh's bounding-box diagonal, is warned about (an error with --strict), "
+                       "as is a normal pointing out of the object")
+                 .In(Range::Above(0.0))
+                 .Placeholder("F"),
+             &contact_tolerance);
   }
 };
+
+/// Most radii a run writes (grasps times directions; each costs about 60 bytes of JSON).
+constexpr long long kMaxOutputRadii = 5000000;
+
+/// The placement problems of a grasp's contacts: off the surface or with an outward normal.
+std::vector<std::string> PlacementProblems(const planner::ObjectCollider& object,
+                                           const std::vector<evaluator::Contact>& contacts,
+                                           double tolerance, double size) {
+  std::vector<std::string> problems;
+  const std::vector<planner::ContactPlacement> placements =
+      planner::MeasureContactPlacement(object, contacts);
+  for (std::size_t i = 0; i < placements.size(); ++i) {
+    std::ostringstream problem;
+    problem.precision(3);
+    if (placements[i].distance > tolerance * size) {
+      problem << "contact " << i << " is " << placements[i].distance
+              << " from the mesh surface (mesh units; the mesh is " << size
+              << " across): are the contacts in the mesh's units?";
+    } else if (placements[i].normal_cosine < 0.0) {
+      problem << "contact " << i << "'s normal points out of the object ("
+              << std::acos(std::clamp(placements[i].normal_cosine, -1.0, 1.0)) * 180.0 / M_PI
+              << " degrees from the surface's inward normal); normals point into the object";
+    }
+    if (!problem.str().empty()) problems.push_back(problem.str());
+  }
+  return problems;
+}
 
 /// `path` for grasp `index` of `count`: unchanged for one grasp, else "stem_INDEX.ext".
 std::string IndexedPath(const std::string& path, std::size_t index, std::size_t count) {
@@ -70,6 +108,7 @@ Json ParamsToJson(const EvalOptions& o, const evaluator::EvalParams& params, int
   for (const auto& [key, value] : fields.items()) block[key] = value;
   block["num_directions"] = num_directions;
   block["threads"] = threads;
+  block["strict"] = o.strict;
   block["json"] = o.json_out.empty() ? Json(nullptr) : Json(o.json_out);
   block["surface_out"] = o.surface_out.empty() ? Json(nullptr) : Json(o.surface_out);
   block["scene_out"] = o.scene_out.empty() ? Json(nullptr) : Json(o.scene_out);
@@ -156,9 +195,41 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
 
   // inputs
   const io::ContactsFile contacts = io::ReadContactsFile(o.contacts);
+  const long long radii = static_cast<long long>(contacts.grasps.size()) * directions.size();
+  if (radii > kMaxOutputRadii) {
+    throw InputError(
+        "contacts file '" + o.contacts + "': " + std::to_string(contacts.grasps.size()) +
+        " grasps of " + std::to_string(directions.size()) + " directions would write " +
+        std::to_string(radii) + " radii, more than " + std::to_string(kMaxOutputRadii) +
+        " (split the file, or use coarser --directions)");
+  }
   const io::LoadedObject object = io::LoadObject(o.mesh);
   const evaluator::ObjectModel& model = object.model;
   for (const std::string& warning : object.warnings) warnings->push_back(warning);
+
+  // contacts off the surface, or with outward normals, are most likely a mistake
+  {
+    const planner::ObjectCollider collider(model.mesh);
+    const double size =
+        (model.mesh.vertices.colwise().maxCoeff() - model.mesh.vertices.colwise().minCoeff())
+            .norm();
+    for (std::size_t g = 0; g < contacts.grasps.size(); ++g) {
+      try {
+        evaluator::ValidateContacts(contacts.grasps[g].contacts, params.friction);
+      } catch (const std::invalid_argument&) {
+        continue;  // reported with its field when evaluated
+      }
+      const std::string label = contacts.many ? "grasp " + std::to_string(g) + ": " : "";
+      for (const std::string& problem :
+           PlacementProblems(collider, contacts.grasps[g].contacts, run.contact_tolerance, size)) {
+        if (o.strict) {
+          throw InputError("contacts file '" + o.contacts + "': " + label + problem +
+                           " (--strict)");
+        }
+        warnings->push_back(label + problem);
+      }
+    }
+  }
 
   // the disturbance set once, then every grasp
   evaluator::DisturbanceSet set;
@@ -290,6 +361,9 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "normal, tip at the contact) as an ascii PLY in O. With several grasps: "
                    "FILE_0.ply, FILE_1.ply, ...")
       ->type_name("FILE.ply");
+  eval->add_flag("--strict", o->strict,
+                 "Refuse contacts off the mesh surface or with normals pointing out of the object "
+                 "(see --contact-tolerance) instead of warning about them.");
   eval->add_flag("--quiet", o->quiet,
                  "Print no warnings (open or non-manifold mesh, open S) and, with --json FILE, no "
                  "summary on standard output.");

@@ -19,6 +19,7 @@ struct EvalOptions {
   std::string surface_out;  ///< "" = no surface PLY
   std::string scene_out;    ///< "" = no scene PLY
   bool quiet = false;       ///< no warnings on stderr
+  bool strict = false;      ///< contacts off the surface are an error, not a warning
 };
 
 /// Adds the `eval` subcommand with every option to `app`, storing values in `options`.

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "apps/command_runner.h"
+#include "database/grasp_database.h"
 #include "io/database_records.h"
 #include "io/input_error.h"
 #include "io/plan_document.h"
@@ -28,6 +29,7 @@ void Run(ReportCommandOptions& o) {
     throw InputError("--run and --object select from a --db");
   }
   std::vector<Json> plans;
+  std::vector<report::FailedObject> failures;
   if (!o.plan.empty()) {
     Json plan = io::ReadPlanDocument(o.plan);
     // a relative mesh path that is not found from here may be relative to the plan's directory
@@ -43,28 +45,40 @@ void Run(ReportCommandOptions& o) {
     }
     plans.push_back(plan);
   } else {
-    // the completed objects of one run
+    // the objects of one run: a page per completed one, the failed ones in the index
     database::ResultFilter filter;
     if (o.run != 0) filter.run = o.run;
     if (!o.object.empty()) filter.object = o.object;
-    const std::vector<database::StoredResult> results = io::ReadCompletedResults(o.db, filter);
+    if (o.db.empty()) throw InputError("--db: no database file given");
+    const std::vector<database::StoredResult> results =
+        database::GraspDatabase(o.db, database::OpenMode::kReadOnly).ReadResults(filter);
     std::set<std::int64_t> runs;
     for (const database::StoredResult& r : results) runs.insert(r.run_id);
     if (runs.size() > 1) {
       throw InputError("'" + o.db + "' holds " + std::to_string(runs.size()) +
                        " runs: pick one with --run ID (see 'grasp db stats')");
     }
-    for (const database::StoredResult& r : results) plans.push_back(io::PlanDocumentOf(r));
-    if (plans.empty()) {
+    for (const database::StoredResult& r : results) {
+      if (r.result.status == database::ResultStatus::kDone) {
+        plans.push_back(io::PlanDocumentOf(r));
+      } else {
+        failures.push_back({r.object.name, r.result.reason});
+      }
+    }
+    if (plans.empty() && failures.empty()) {
       throw InputError("'" + o.db + "': no completed object" +
                        (o.object.empty() ? std::string() : " named '" + o.object + "'") +
                        (o.run ? " in run " + std::to_string(o.run) : std::string()));
     }
   }
-  report::WriteReport(plans, o.out, o.report);
+  report::WriteReport(plans, o.out, o.report, failures);
   if (!o.quiet) {
     std::cout << "wrote " << o.out << "/index.html and " << plans.size() << " object page"
-              << (plans.size() == 1 ? "" : "s") << std::endl;
+              << (plans.size() == 1 ? "" : "s")
+              << (failures.empty() ? ""
+                                   : " (" + std::to_string(failures.size()) +
+                                         " failed objects listed in the index)")
+              << std::endl;
   }
 }
 

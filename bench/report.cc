@@ -129,13 +129,25 @@ std::vector<Summary> SummarizeEntry(const BenchEntry& entry) {
   return out;
 }
 
+bool Evaluated(const BenchEntry& entry) {
+  return std::any_of(entry.runs.begin(), entry.runs.end(),
+                     [](const RunStats& r) { return r.collision_free > 0; });
+}
+
+bool IsSpeed(const std::string& name) { return name.find("per_second") != std::string::npos; }
+
 std::vector<Summary> AggregateConfig(const BenchReport& report, int config) {
-  const std::size_t count = BenchStatistics().size();
+  const std::vector<BenchStatistic>& all = BenchStatistics();
+  const std::size_t count = all.size();
   std::vector<std::vector<std::optional<double>>> means(count);
   for (const BenchEntry& entry : report.entries) {
     if (entry.config != config || !entry.ok) continue;
     const std::vector<Summary> s = SummarizeEntry(entry);
-    for (std::size_t i = 0; i < count; ++i) means[i].push_back(s[i].mean);
+    // a speed where nothing reached the evaluator measures the sampler's misses only
+    for (std::size_t i = 0; i < count; ++i) {
+      if (IsSpeed(all[i].name) && !Evaluated(entry)) continue;
+      means[i].push_back(s[i].mean);
+    }
   }
   std::vector<Summary> out;
   for (const auto& values : means) out.push_back(Summarize(values));
@@ -198,6 +210,17 @@ std::string BenchTable(const BenchReport& report) {
     out << "\n";
   }
   for (const std::string& f : failures) out << "failed: " << f << "\n";
+  for (std::size_t c = 0; c < report.configs.size(); ++c) {
+    int unevaluated = 0;
+    for (const BenchEntry& e : report.entries) {
+      unevaluated += e.config == static_cast<int>(c) && e.ok && !Evaluated(e);
+    }
+    if (unevaluated > 0) {
+      out << "note: " << report.configs[c].name << ": the (all objects) speeds leave out "
+          << unevaluated << " object" << (unevaluated == 1 ? "" : "s")
+          << " where no candidate reached the evaluator\n";
+    }
+  }
   return out.str();
 }
 

@@ -45,8 +45,12 @@ struct BenchReport {
 /// Per statistic of BenchStatistics(): the summary over an entry's runs.
 std::vector<Summary> SummarizeEntry(const BenchEntry& entry);
 
+/// True when some run of the entry evaluated a candidate (one got past the collision checks).
+bool Evaluated(const BenchEntry& entry);
+
 /// Per statistic: the summary over the objects (of the per-object means) of one config's
-/// successful entries.
+/// successful entries; the speeds (candidates and evaluations per second) leave out the
+/// entries that evaluated nothing (they measure only how fast the sampler misses).
 std::vector<Summary> AggregateConfig(const BenchReport& report, int config);
 
 /// The table for stdout: one row per config and object, then an "(all objects)" row per

@@ -31,9 +31,9 @@ BenchConfig LoadBenchConfig(const std::string& path,
 using BenchProgress = std::function<void(int config, int object, int repeat)>;
 
 /// Runs every config on every object `repeats` times with seeds seed, seed + 1, ..., loading
-/// each object once per length unit the configs give. An object that does not load, or a config that fails on an object, is
-/// recorded as a failed entry with its error and a warning; the others go on. Fills the
-/// machine block (CPU model, cores, threads used).
+/// each object once per length unit the configs give. An object that does not load, or a config
+/// that fails on an object, is recorded as a failed entry with its error and a warning; the others
+/// go on. Fills the machine block (CPU model, cores, threads used).
 BenchReport RunBench(const std::vector<BenchConfig>& configs,
                      const std::vector<io::MeshEntry>& objects, int repeats,
                      const BenchProgress& progress, std::vector<std::string>* warnings);

@@ -1,5 +1,10 @@
 #include "database/grasp_database.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+
 #include <sqlite3.h>
 
 #include <cmath>
@@ -83,6 +88,14 @@ CREATE TABLE grasps(
   grasp_json TEXT NOT NULL,
   UNIQUE(run_id, object_id, rank),
   FOREIGN KEY(run_id, object_id) REFERENCES results(run_id, object_id) ON DELETE CASCADE);
+CREATE TABLE IF NOT EXISTS claims(
+  run_id INTEGER NOT NULL,
+  name TEXT NOT NULL,
+  content_hash TEXT NOT NULL,
+  host TEXT NOT NULL,
+  pid INTEGER NOT NULL,
+  claimed TEXT NOT NULL,
+  PRIMARY KEY(run_id, name, content_hash));
 CREATE INDEX objects_by_hash ON objects(content_hash);
 CREATE INDEX results_by_object ON results(object_id, status);
 CREATE INDEX grasps_by_score ON grasps(object_id, run_id, score DESC);
@@ -179,6 +192,35 @@ void Exec(sqlite3* db, const char* sql) {
   }
 }
 
+/// A file path for an SQLite URI: '%', '?' and '#' percent-encoded.
+std::string UriPath(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == '%') {
+      out += "%25";
+    } else if (c == '?') {
+      out += "%3f";
+    } else if (c == '#') {
+      out += "%23";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+/// This machine's name ("" when unknown).
+std::string HostName() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof(name) - 1) != 0) return "";
+  return name;
+}
+
+/// True when the process `pid` is running on this machine.
+bool Alive(std::int64_t pid) {
+  return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
 std::optional<Eigen::Vector3d> ReadVector(const Statement& s, int first) {
   if (s.IsNull(first)) return std::nullopt;
   return Eigen::Vector3d(s.Double(first), s.Double(first + 1), s.Double(first + 2));
@@ -200,9 +242,16 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
   if (exists && std::filesystem::is_directory(path, ec)) {
     throw DatabaseError(where + "is a directory");
   }
-  const int flags = mode == OpenMode::kReadOnly ? SQLITE_OPEN_READONLY
-                                                : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  if (sqlite3_open_v2(path.c_str(), &connection_->db, flags | SQLITE_OPEN_NOMUTEX, nullptr) !=
+  // a database in a directory this process cannot write is opened immutable: WAL readers
+  // otherwise need to create its -shm file
+  const std::string directory = std::filesystem::absolute(path, ec).parent_path().string();
+  const bool immutable = mode == OpenMode::kReadOnly && ::access(directory.c_str(), W_OK) != 0;
+  const int flags = (mode == OpenMode::kReadOnly ? SQLITE_OPEN_READONLY
+                                                 : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                    SQLITE_OPEN_URI;
+  const std::string uri = "file:" + UriPath(std::filesystem::absolute(path, ec).string()) +
+                          (immutable ? "?immutable=1" : "");
+  if (sqlite3_open_v2(uri.c_str(), &connection_->db, flags | SQLITE_OPEN_NOMUTEX, nullptr) !=
       SQLITE_OK) {
     throw DatabaseError(where + "cannot open (" + sqlite3_errmsg(connection_->db) + ")");
   }
@@ -236,13 +285,35 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
     }
     Exec(db, "PRAGMA foreign_keys = ON");
     if (empty) {
+      // another process may create the schema first: look again under the write lock
       Exec(db, "BEGIN IMMEDIATE");
-      Exec(db, kSchema);
-      Statement meta(db,
-                     "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
-                     "('schema_version', ?1)");
-      meta.Bind(1, std::to_string(kSchemaVersion)).Run();
+      bool still_empty = false;
+      {
+        Statement tables(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+        tables.Step();
+        still_empty = tables.Int(0) == 0;
+      }
+      if (still_empty) {
+        Exec(db, kSchema);
+        Statement meta(db,
+                       "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
+                       "('schema_version', ?1)");
+        meta.Bind(1, std::to_string(kSchemaVersion)).Run();
+      }
       Exec(db, "COMMIT");
+      if (!still_empty) {
+        Statement version(db, "SELECT value FROM meta WHERE key = 'schema_version'");
+        if (!version.Step() || version.Text(0) != std::to_string(kSchemaVersion)) {
+          throw DatabaseError("is not a grasp database of schema version " +
+                              std::to_string(kSchemaVersion));
+        }
+      }
+    } else if (mode != OpenMode::kReadOnly) {
+      // claims came with this program: add them to files made before
+      Exec(db,
+           "CREATE TABLE IF NOT EXISTS claims(run_id INTEGER NOT NULL, name TEXT NOT NULL, "
+           "content_hash TEXT NOT NULL, host TEXT NOT NULL, pid INTEGER NOT NULL, claimed TEXT "
+           "NOT NULL, PRIMARY KEY(run_id, name, content_hash))");
     }
   } catch (const DatabaseError& e) {
     const std::string message = e.what();
@@ -379,11 +450,60 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
       g.scores.ForEach([&](const char*, const auto& value) { grasp.Bind(column++, value); });
       grasp.Run();
     }
+    // the object's claim, if any, ends with its result
+    Statement release(db, "DELETE FROM claims WHERE run_id = ?1 AND name = ?2");
+    release.Bind(1, run_id).Bind(2, o.name).Run();
     Exec(db, "COMMIT");
   } catch (const DatabaseError& e) {
     sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
     throw DatabaseError("database '" + path_ + "': writing '" + o.name + "': " + e.what());
   }
+}
+
+bool GraspDatabase::Claim(std::int64_t run_id, const std::string& name,
+                          const std::string& content_hash, bool retry_failed) {
+  sqlite3* db = connection_->db;
+  const std::string host = HostName();
+  Exec(db, "BEGIN IMMEDIATE");
+  try {
+    // done meanwhile (or failed, unless failures are planned again)?
+    const std::optional<ResultStatus> status = FindResult(run_id, name, content_hash);
+    bool free = !(status && (*status == ResultStatus::kDone || !retry_failed));
+    // claimed by a live process (on another machine: within a day)
+    Statement existing(db,
+                       "SELECT host, pid, julianday('now') - julianday(claimed) FROM claims "
+                       "WHERE run_id = ?1 AND name = ?2 AND content_hash = ?3");
+    existing.Bind(1, run_id).Bind(2, name).Bind(3, content_hash);
+    if (free && existing.Step()) {
+      const bool mine = existing.Text(0) == host && existing.Int(1) == ::getpid();
+      const bool live =
+          existing.Text(0) == host ? Alive(existing.Int(1)) : existing.Double(2) < 1.0;
+      free = mine || !live;
+    }
+    existing.Reset();
+    if (free) {
+      Statement claim(db,
+                      "INSERT OR REPLACE INTO claims(run_id, name, content_hash, host, pid, "
+                      "claimed) VALUES (?1, ?2, ?3, ?4, ?5, strftime('%Y-%m-%dT%H:%M:%SZ', "
+                      "'now'))");
+      claim.Bind(1, run_id).Bind(2, name).Bind(3, content_hash).Bind(4, host);
+      claim.Bind(5, static_cast<std::int64_t>(::getpid())).Run();
+    }
+    Exec(db, "COMMIT");
+    return free;
+  } catch (const DatabaseError& e) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw DatabaseError("database '" + path_ + "': claiming '" + name + "': " + e.what());
+  }
+}
+
+void GraspDatabase::Release(std::int64_t run_id, const std::string& name,
+                            const std::string& content_hash) {
+  Statement release(connection_->db,
+                    "DELETE FROM claims WHERE run_id = ?1 AND name = ?2 AND content_hash = ?3 "
+                    "AND pid = ?4");
+  release.Bind(1, run_id).Bind(2, name).Bind(3, content_hash);
+  release.Bind(4, static_cast<std::int64_t>(::getpid())).Run();
 }
 
 std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter) {

@@ -156,6 +156,17 @@ class GraspDatabase {
   /// @throws DatabaseError if a statement fails (the transaction is rolled back).
   void WriteObject(std::int64_t run_id, const ObjectWrite& write);
 
+  /// Claims an object of a run for this process, so that builds sharing the database split the
+  /// work: false when its result is stored meanwhile (done, or failed unless `retry_failed`),
+  /// or another live process holds a claim on it (a process on this machine that still runs;
+  /// on another machine, a claim under a day old). WriteObject ends the claim.
+  /// @throws DatabaseError if a statement fails.
+  bool Claim(std::int64_t run_id, const std::string& name, const std::string& content_hash,
+             bool retry_failed);
+
+  /// Ends this process's claim on an object without a result (e.g. planning was interrupted).
+  void Release(std::int64_t run_id, const std::string& name, const std::string& content_hash);
+
   /// The stored results, ordered by object name and run id, grasps by rank.
   std::vector<StoredResult> ReadResults(const ResultFilter& filter);
 

@@ -162,6 +162,11 @@ std::string TopologyWarning(const MeshTopology& topology) {
   }
   out << (topology.watertight() ? "; the volume centroid is still used"
                                 : "; centroid is the area centroid");
+  if (topology.boundary_edges > 0) {
+    out << "; S then counts pushes at the vertices of the surface as it is, so a missing part "
+           "(a cut-off cap, a hole) can neither be pushed nor hold the object: close the mesh, "
+           "or use --require-closed with grasp db build";
+  }
   return out.str();
 }
 

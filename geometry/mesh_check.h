@@ -34,7 +34,8 @@ MeshTopology AnalyzeTopology(const TriangleMesh& mesh);
 void ValidateMesh(const TriangleMesh& mesh, const std::string& name);
 
 /// One human-readable line warning about an open or non-manifold mesh, or "" for a closed one,
-/// e.g. "open mesh: 12 boundary edges, 0 non-manifold edges; centroid is the area centroid".
+/// e.g. "open mesh: 12 boundary edges, 0 non-manifold edges; centroid is the area centroid; S
+/// then counts pushes at the vertices of the surface as it is ...".
 std::string TopologyWarning(const MeshTopology& topology);
 
 }  // namespace grasp::geometry

@@ -39,6 +39,18 @@ Json PlanDocumentOf(const database::StoredResult& stored) {
   }
 }
 
+Json FailureOf(const database::StoredResult& stored) {
+  Json out;
+  out["object"]["name"] = stored.object.name;
+  out["object"]["path"] = stored.object.path;
+  out["object"]["content_hash"] = stored.object.content_hash;
+  out["run"] = stored.run_id;
+  out["status"] = database::ToString(stored.result.status);
+  out["reason"] = stored.result.reason;
+  out["seconds"] = Number(stored.result.seconds);
+  return out;
+}
+
 std::vector<database::StoredResult> ReadCompletedResults(const std::string& path,
                                                          database::ResultFilter filter) {
   if (path.empty()) throw InputError("--db: no database file given");

@@ -19,6 +19,10 @@ database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp);
 /// @throws InputError if the stored JSON is malformed.
 Json PlanDocumentOf(const database::StoredResult& stored);
 
+/// A failed object's entry in `grasp db query`: {"object": {"name", "path", "content_hash"},
+/// "run", "status": "failed", "reason", "seconds"}.
+Json FailureOf(const database::StoredResult& stored);
+
 /// Opens an existing database and reads its completed results that pass `filter`.
 /// @throws database::DatabaseError naming the file if it is not a readable grasp database.
 std::vector<database::StoredResult> ReadCompletedResults(const std::string& path,

@@ -55,7 +55,8 @@ PlanSetup PlanSetupFromJson(const Json& params, const std::string& where) {
   return setup;
 }
 
-Json RunConfigJson(const PlanSetup& setup, const PlanSettings& settings) {
+Json RunConfigJson(const PlanSetup& setup, const PlanSettings& settings,
+                   const std::string& version) {
   Json params = PlanParamsToJson(setup, settings);
   // the grasps do not depend on these
   params.erase("threads");
@@ -63,6 +64,7 @@ Json RunConfigJson(const PlanSetup& setup, const PlanSettings& settings) {
   Json config;
   config["params"] = params;
   config["gripper"] = GripperToYaml(settings.gripper);
+  config["version"] = version;
   return config;
 }
 

@@ -70,7 +70,9 @@ Json PlanParamsToJson(const PlanSetup& setup, const PlanSettings& settings);
 PlanSetup PlanSetupFromJson(const Json& params, const std::string& where);
 
 /// The run's config for the database: every parameter that changes the grasps (the params
-/// block without threads and config) and the gripper as YAML.
-Json RunConfigJson(const PlanSetup& setup, const PlanSettings& settings);
+/// block without threads and config), the gripper as YAML, and the program `version` (grasps
+/// of two versions never share a run).
+Json RunConfigJson(const PlanSetup& setup, const PlanSettings& settings,
+                   const std::string& version);
 
 }  // namespace grasp::io

@@ -1,5 +1,6 @@
 #include "io/plan_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
@@ -62,13 +63,23 @@ std::string PlanToCsv(const planner::PlanResult& plan) {
   return out;
 }
 
-std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object) {
-  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader() + "\n";
+std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object,
+                       bool with_outcome) {
+  const std::string header = PlanCsvHeader();
+  std::string out =
+      (with_object ? "object,run," : "") + header + (with_outcome ? ",outcome,reason" : "") + "\n";
   for (const database::StoredResult& r : results) {
-    if (r.result.status != database::ResultStatus::kDone) continue;
+    const std::string prefix =
+        with_object ? CsvField(r.object.name) + "," + std::to_string(r.run_id) + "," : "";
+    if (r.result.status != database::ResultStatus::kDone) {
+      if (!with_outcome) continue;
+      // the grasp columns empty
+      const std::string empty(std::count(header.begin(), header.end(), ','), ',');
+      out += prefix + empty + ",failed," + CsvField(r.result.reason) + "\n";
+      continue;
+    }
     for (const database::GraspRecord& g : r.result.grasps) {
-      if (with_object) out += CsvField(r.object.name) + "," + std::to_string(r.run_id) + ",";
-      out += GraspCsvRow(g) + "\n";
+      out += prefix + GraspCsvRow(g) + (with_outcome ? ",done," : "") + "\n";
     }
   }
   return out;

@@ -1,6 +1,7 @@
 add_library(grasp_planner
   antipodal_sampler.cc
   collision.cc
+  contact_placement.cc
   contact_set_sampler.cc
   forward_kinematics.cc
   grasp_candidate.cc

@@ -5,13 +5,63 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <streambuf>
 #include <string>
 #include <utility>
 
 namespace grasp::planner {
 namespace {
+
+/// Drops the line FCL prints on std::cerr when its Jacobi eigen solver gives up on a
+/// degenerate bounding-volume fit (the fit is still made; nothing to act on), passing
+/// everything else through unchanged. Thread-safe.
+class FclNoiseFilter : public std::streambuf {
+ public:
+  explicit FclNoiseFilter(std::streambuf* target) : target_(target) {}
+
+ protected:
+  int overflow(int c) override {
+    if (c == traits_type::eof()) return traits_type::not_eof(c);
+    const char ch = static_cast<char>(c);
+    xsputn(&ch, 1);
+    return c;
+  }
+  std::streamsize xsputn(const char* text, std::streamsize n) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::streamsize i = 0; i < n; ++i) {
+      line_ += text[i];
+      if (text[i] == '\n') Forward();
+    }
+    return n;
+  }
+  int sync() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // a partial line that may still become the noise waits for its end
+    if (!line_.empty() && std::string(kNoise).compare(0, line_.size(), line_) != 0) Forward();
+    return target_->pubsync();
+  }
+
+ private:
+  static constexpr const char* kNoise = "eigen: too many iterations in Jacobi transform.";
+  void Forward() {
+    if (line_.rfind(kNoise, 0) != 0)
+      target_->sputn(line_.data(), static_cast<std::streamsize>(line_.size()));
+    line_.clear();
+  }
+  std::streambuf* target_;
+  std::string line_;
+  std::mutex mutex_;
+};
+
+/// Installs FclNoiseFilter on std::cerr, once per process (it stays for the process's life).
+void SilenceFclNoise() {
+  static std::once_flag once;
+  std::call_once(once, [] { std::cerr.rdbuf(new FclNoiseFilter(std::cerr.rdbuf())); });
+}
 
 /// GJK for box and capsule against triangle: libccd's measured 10-15% faster than FCL's own on
 /// a scanned object (spheres use FCL's exact sphere-triangle test either way).
@@ -157,6 +207,7 @@ struct CollisionMesh::Impl {
 };
 
 CollisionMesh::CollisionMesh(const geometry::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+  SilenceFclNoise();
   ValidateMesh(mesh, "CollisionMesh");
   impl_->mesh = mesh;
   impl_->touch_distance =

@@ -12,7 +12,9 @@
 
 namespace grasp::planner {
 
-/// A triangle mesh prepared once for collision queries (its BVH); shared by shapes.
+/// A triangle mesh prepared once for collision queries (its BVH); shared by shapes. FCL prints
+/// a line on std::cerr when its eigen solver gives up on a degenerate bounding volume: the
+/// first CollisionMesh puts a filter on std::cerr that drops that line (and passes the rest).
 class CollisionMesh {
  public:
   /// Builds the BVH of `mesh` (copied), in its own frame.

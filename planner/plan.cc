@@ -143,7 +143,8 @@ std::vector<PlannedGrasp> EvaluateKept(const evaluator::ObjectModel& object,
                                        const evaluator::DisturbanceSet& set,
                                        const std::vector<const Scored*>& kept,
                                        const PlanParams& params,
-                                       const geometry::DirectionSet* directions, int threads) {
+                                       const geometry::DirectionSet* directions, int threads,
+                                       const std::atomic<bool>* cancel) {
   std::vector<PlannedGrasp> grasps(kept.size());
   evaluator::EvalParams full = params.eval;
   full.compute_surface = full.compute_exact = full.compute_volume = full.compute_gws_volume = true;
@@ -152,6 +153,7 @@ std::vector<PlannedGrasp> EvaluateKept(const evaluator::ObjectModel& object,
     evaluator::EvalWorkspace workspace;
 #pragma omp for schedule(dynamic)
     for (int i = 0; i < static_cast<int>(kept.size()); ++i) {
+      if (cancel != nullptr && cancel->load()) continue;
       PlannedGrasp& grasp = grasps[i];
       grasp.rank = i;
       grasp.score = kept[i]->score;
@@ -217,11 +219,14 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
     ThreadStats local;
 #pragma omp for schedule(dynamic, 4) nowait
     for (int draw = 0; draw < params.samples; ++draw) {
+      // a cancelled run skips the remaining draws
+      if (request.cancel != nullptr && request.cancel->load()) continue;
       auto t0 = Clock::now();
       std::vector<GraspCandidate> candidates = Propose(model, params, draw, &local.rejections);
       local.sampling += SecondsSince(t0);
 
       for (GraspCandidate& candidate : candidates) {
+        if (request.cancel != nullptr && request.cancel->load()) break;
         ++local.candidates;
         auto reject = [&](Rejection r) { ++local.rejections[static_cast<int>(r)]; };
 
@@ -282,11 +287,16 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   if (request.progress) request.progress(params.samples, params.samples);
 
   // the best distinct candidates, evaluated in full
+  auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
   const std::vector<const Scored*> kept = SelectDistinct(&all, params, &stats.duplicates);
   const auto final_start = Clock::now();
-  result.grasps = EvaluateKept(object, set, kept, params, directions, threads);
+  if (!cancelled()) {
+    result.grasps = EvaluateKept(object, set, kept, params, directions, threads, request.cancel);
+  }
   stats.final_seconds = SecondsSince(final_start);
   stats.seconds = SecondsSince(start);
+  result.cancelled = cancelled();
+  if (result.cancelled) result.grasps.clear();
   return result;
 }
 

@@ -3,6 +3,7 @@
 /// Grasp planning: sample candidates, reject colliding ones, score the rest with the
 /// disturbance-force evaluator, merge near-duplicates and keep the best.
 
+#include <atomic>
 #include <functional>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct PlanRequest {
   /// Called now and then from one thread with (draws done, draws in all), and once at the end
   /// with (all, all); may be empty.
   std::function<void(long, long)> progress;
+  /// When set and it becomes true, the run stops within a candidate (or one final evaluation)
+  /// and returns a result marked cancelled. May be set from a signal handler.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// A kept grasp.
@@ -60,6 +64,7 @@ struct PlanStats {
 struct PlanResult {
   std::vector<PlannedGrasp> grasps;  ///< by rank
   PlanStats stats;
+  bool cancelled = false;  ///< the request's cancel flag stopped it: grasps are incomplete
 };
 
 /// Plans grasps: proposes candidates with the sampler, rejects those that collide

@@ -68,7 +68,8 @@ std::string ObjectPageHtml(const Json& data) {
   return html;
 }
 
-std::string IndexPageHtml(const std::vector<Json>& pages) {
+std::string IndexPageHtml(const std::vector<Json>& pages,
+                          const std::vector<FailedObject>& failures) {
   std::string rows;
   for (const Json& page : pages) {
     const std::string file = page.value("file", std::string()) + ".html";
@@ -77,6 +78,10 @@ std::string IndexPageHtml(const std::vector<Json>& pages) {
             HtmlEscape(page.value("score", std::string())) + " " +
             HtmlEscape(page.value("best_score_text", std::string())) + "</td><td><a href=\"" +
             HtmlEscape(file) + "\">" + HtmlEscape(file) + "</a></td></tr>\n";
+  }
+  for (const FailedObject& failure : failures) {
+    rows += "<tr class=\"failed\"><td>" + HtmlEscape(failure.name) +
+            "</td><td>0</td><td>failed: " + HtmlEscape(failure.reason) + "</td><td></td></tr>\n";
   }
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -92,14 +97,14 @@ std::string IndexPageHtml(const std::vector<Json>& pages) {
 }
 
 void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
-                 const ReportParams& params) {
+                 const ReportParams& params, const std::vector<FailedObject>& failures) {
   if (params.top < 1) throw InputError("--top " + std::to_string(params.top) + ": must be >= 1");
   if (params.section_directions < 8) {
     throw InputError("section directions " + std::to_string(params.section_directions) +
                      ": must be >= 8");
   }
   if (params.histogram_bins < 1) throw InputError("histogram bins must be >= 1");
-  if (plans.empty()) throw InputError("no plan to report");
+  if (plans.empty() && failures.empty()) throw InputError("no plan to report");
 
   // the page names, then the output directory before any expensive work
   std::vector<std::string> object_names;
@@ -126,7 +131,7 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
     }
     pages.push_back(summary);
   }
-  out.Write("index.html", IndexPageHtml(pages));
+  out.Write("index.html", IndexPageHtml(pages, failures));
   out.Write(kReportMarker, "written by grasp report; the directory is replaced by the next one\n");
   out.Commit();
 }

@@ -11,7 +11,14 @@
 
 namespace grasp::report {
 
-/// Writes `out_dir`/index.html (a table of the objects: name, grasps, best score, link) and
+/// An object whose planning failed: listed in the index with its reason, without a page.
+struct FailedObject {
+  std::string name;
+  std::string reason;
+};
+
+/// Writes `out_dir`/index.html (a table of the objects: name, grasps, best score, link; then
+/// the `failures` with their reasons) and
 /// one page per plan, `out_dir`/<ReportFileNames>.html. Each `plans` entry is one `grasp plan`
 /// document (README.md lists its fields); object meshes are read from `object.mesh.path`.
 /// The pages are written into a hidden directory beside `out_dir` and renamed into place at
@@ -20,7 +27,7 @@ namespace grasp::report {
 /// @throws io::InputError, one line naming the object and field, as ObjectPageData, or for an
 ///         output directory that cannot be written.
 void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
-                 const ReportParams& params);
+                 const ReportParams& params, const std::vector<FailedObject>& failures = {});
 
 /// Page file names (without ".html") for object names, io::UniqueFileNames without directories
 /// ("011_banana/textured" -> "011_banana_textured") and with "index" reserved.
@@ -29,7 +36,9 @@ std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_
 /// The object page for ObjectPageData's data.
 std::string ObjectPageHtml(const Json& data);
 
-/// The index page: one row per object page (the data of ObjectPageData).
-std::string IndexPageHtml(const std::vector<Json>& pages);
+/// The index page: one row per object page (the data of ObjectPageData), then one per failed
+/// object (class "failed", its reason in place of the score).
+std::string IndexPageHtml(const std::vector<Json>& pages,
+                          const std::vector<FailedObject>& failures = {});
 
 }  // namespace grasp::report

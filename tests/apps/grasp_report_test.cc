@@ -309,7 +309,9 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
   GRASP_REQUIRE_BROWSER();
   std::vector<std::string> pages = {scratch.out("report/index.html")};
   for (const auto& entry : fs::directory_iterator(scratch.out("report"))) {
-    if (entry.path().filename() != "index.html") pages.push_back(entry.path().string());
+    if (entry.path().filename() != "index.html" && entry.path().extension() == ".html") {
+      pages.push_back(entry.path().string());
+    }
   }
   REQUIRE(pages.size() == 3);
   const BrowserRun browser = CheckInBrowser(scratch, pages);
@@ -384,7 +386,7 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
   GRASP_REQUIRE_BROWSER();
   std::vector<std::string> pages;
   for (const auto& entry : fs::directory_iterator(scratch.out("report"))) {
-    pages.push_back(entry.path().string());
+    if (entry.path().extension() == ".html") pages.push_back(entry.path().string());
   }
   REQUIRE(pages.size() == docs.size() + 1);
   const BrowserRun browser = CheckInBrowser(scratch, pages, "--timeout 60");

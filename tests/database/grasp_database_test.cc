@@ -296,7 +296,7 @@ TEST_CASE("a new database is in WAL mode with the documented tables") {
   sqlite3_finalize(stmt);
   sqlite3_close(raw);
   CHECK(tables ==
-        std::vector<std::string>{"grasps", "grippers", "meta", "objects", "results", "runs"});
+        std::vector<std::string>{"claims", "grasps", "grippers", "meta", "objects", "results", "runs"});
 }
 
 }  // namespace

@@ -80,8 +80,10 @@ TEST_CASE("open, non-manifold and inconsistent edges are counted", "[mesh_check]
 TEST_CASE("TopologyWarning names the problem in one line", "[mesh_check]") {
   MeshTopology open;
   open.boundary_edges = 12;
-  CHECK(TopologyWarning(open) ==
-        "open mesh: 12 boundary edges, 0 non-manifold edges; centroid is the area centroid");
+  CHECK(TopologyWarning(open).rfind(
+            "open mesh: 12 boundary edges, 0 non-manifold edges; centroid is the area centroid; "
+            "S then counts pushes at the vertices of the surface as it is",
+            0) == 0);
   MeshTopology pinched;
   pinched.non_manifold_edges = 3;
   CHECK_THAT(TopologyWarning(pinched), StartsWith("non-manifold mesh: 0 boundary edges, 3 "));

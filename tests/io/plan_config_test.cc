@@ -217,7 +217,8 @@ TEST_CASE("plan config: bad configs name the file, key and line") {
 
 TEST_CASE("plan config: RunConfigJson leaves out what does not change the grasps") {
   const PlanSetup setup = SetupOf({{"threads", "2"}});
-  const Json config = RunConfigJson(setup, ResolvePlanSetup(setup));
+  const Json config = RunConfigJson(setup, ResolvePlanSetup(setup), "1.2.3");
+  CHECK(config["version"] == "1.2.3");
   CHECK_FALSE(config["params"].contains("threads"));
   CHECK_FALSE(config["params"].contains("config"));
   CHECK(config["params"]["samples"] == 500);
