@@ -12,6 +12,8 @@
 
 #include <Eigen/SVD>
 
+#include "evaluator/structured_hull.h"
+
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
@@ -204,19 +206,38 @@ void MergeFacets(const QhullFacets& facets, double tolerance, WrenchHull* hull) 
   hull->neighbors = std::move(neighbors);
 }
 
-/// True when every hyperplane supports the points: none lies outside it and at least six lie on
-/// it (a facet of a 6-D polytope), within kSupportTolerance of the largest coordinate.
+/// True when the points span at least 5 dimensions (affinely), by Gram-Schmidt with a residual
+/// threshold of `tolerance`.
+bool SpansFacet(const Wrenches& points, const std::vector<int>& on, double tolerance) {
+  Vector6d basis[kDim - 1];
+  int rank = 0;
+  for (size_t i = 1; i < on.size() && rank < kDim - 1; ++i) {
+    Vector6d r = (points.row(on[i]) - points.row(on[0])).transpose();
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int k = 0; k < rank; ++k) r -= basis[k].dot(r) * basis[k];
+    }
+    const double length = r.norm();
+    if (length > tolerance) basis[rank++] = r / length;
+  }
+  return rank == kDim - 1;
+}
+
+/// True when every hyperplane supports the points: none lies outside it and those on it span
+/// 5 dimensions (a facet of a 6-D polytope), within kSupportTolerance of the largest
+/// coordinate. (Qhull's unmerged run can report a 4-face as a facet: two contacts with the same
+/// normal on one face of a box.)
 bool SupportsAll(const Wrenches& points, const WrenchHull& hull) {
   const double tolerance = kSupportTolerance * std::max(1.0, points.cwiseAbs().maxCoeff());
+  std::vector<int> on;
   for (int k = 0; k < hull.num_hyperplanes(); ++k) {
     const Eigen::VectorXd slack = points * hull.normals.row(k).transpose();
-    int on_plane = 0;
+    on.clear();
     for (Eigen::Index j = 0; j < slack.size(); ++j) {
       const double excess = slack(j) - hull.offsets(k);
       if (excess > tolerance) return false;
-      on_plane += excess > -tolerance;
+      if (excess > -tolerance) on.push_back(static_cast<int>(j));
     }
-    if (on_plane < kDim) return false;
+    if (static_cast<int>(on.size()) < kDim || !SpansFacet(points, on, tolerance)) return false;
   }
   return true;
 }
@@ -258,6 +279,28 @@ WrenchHull Compute(const Eigen::Ref<const Wrenches>& wrenches, const WrenchHullP
     std::ostringstream out;
     out << "wrenches span " << rank << " of 6 dimensions";
     return fail(WrenchHullStatus::kRankDeficient, out.str());
+  }
+  // the structured walk, kept when it certifies its result
+  if (params.method != WrenchHullMethod::kQhull) {
+    StructuredHullParams walk_params;
+    walk_params.edges_per_contact = params.edges_per_contact;
+    walk_params.allow_unstructured = params.method == WrenchHullMethod::kStructured;
+    walk_params.merge_tolerance = params.merge_tolerance;
+    walk_params.compute_volume = params.compute_volume;
+    StructuredHull walk = ComputeStructuredHull(scaled, walk_params);
+    if (walk.status == StructuredHullStatus::kOk) {
+      hull.normals = std::move(walk.normals);
+      hull.offsets = std::move(walk.offsets);
+      hull.neighbors = std::move(walk.neighbors);
+      hull.volume = walk.volume;
+      hull.num_qhull_facets = hull.num_hyperplanes();
+      hull.method = WrenchHullMethod::kStructured;
+      hull.status = WrenchHullStatus::kOk;
+      return hull;
+    }
+    if (params.method == WrenchHullMethod::kStructured) {
+      return fail(WrenchHullStatus::kFailed, "structured hull: " + walk.message);
+    }
   }
   // unmerged Qhull first, kept when every merged hyperplane supports the wrenches
   if (params.try_unmerged) {

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The unit grasp wrench space P = conv{w_ij} as merged 6-D hyperplanes (Qhull, qhull_r).
+/// The unit grasp wrench space P = conv{w_ij} as merged 6-D hyperplanes: a facet walk over the
+/// contacts' friction polygons (structured_hull.h), or Qhull (qhull_r) as fallback and reference.
 
 #include <string>
 #include <vector>
@@ -18,8 +19,25 @@ enum class WrenchHullStatus {
   kFailed,         ///< Qhull failed otherwise (message says why)
 };
 
+/// How ComputeWrenchHull builds the hull.
+enum class WrenchHullMethod {
+  /// The structured walk when the rows are blocks of contact polygons (given by
+  /// edges_per_contact or detected) and the walk certifies its result; otherwise Qhull.
+  kAuto,
+  /// The structured walk only, every wrench on its own when no polygons are found; kFailed when
+  /// it cannot certify its result or there are more than 128 wrenches.
+  kStructured,
+  kQhull,  ///< Qhull only (the reference)
+};
+
 /// Parameters of ComputeWrenchHull.
 struct WrenchHullParams {
+  WrenchHullMethod method = WrenchHullMethod::kAuto;
+  /// Rows i * m .. i * m + m - 1 are contact i's m pyramid edges in order about its normal
+  /// (ComputePrimitiveWrenches' layout, m = FrictionParams::edges); 0: detected as the largest
+  /// m whose blocks are all strictly convex planar polygons. Checked either way; used by the
+  /// structured walk only.
+  int edges_per_contact = 0;
   /// Torque coordinates are multiplied by this before hulling (conditioning; epsilon uses
   /// 1 / r_max). Hyperplanes are reported in these scaled coordinates.
   double torque_scale = 1.0;
@@ -29,7 +47,7 @@ struct WrenchHullParams {
   /// nearly coplanar facets merged.
   double merge_tolerance = 1e-7;
   bool compute_volume = true;  ///< also compute the 6-D volume
-  /// Run Qhull without merging first ('Q0', about three times faster) and keep its facets,
+  /// Qhull path: run Qhull without merging first ('Q0', about three times faster) and keep its facets,
   /// merged by us, when every hyperplane supports the wrenches; otherwise, and when false, run
   /// Qhull with its precision merging ('Qx C-0'). Both give the same hyperplanes.
   bool try_unmerged = true;
@@ -46,13 +64,18 @@ struct WrenchHull {
   Eigen::VectorXd offsets;    ///< H offsets beta_k (> 0 for all k iff force closure)
   /// Dual graph: neighbors[k] lists the hyperplanes sharing a ridge with hyperplane k.
   std::vector<std::vector<int>> neighbors;
-  double volume = 0.0;       ///< 6-D volume of P in scaled coordinates (when computed)
-  int num_qhull_facets = 0;  ///< facets Qhull reported before our merging
+  double volume = 0.0;  ///< 6-D volume of P in scaled coordinates (when computed)
+  /// Facets Qhull reported before our merging; for the structured walk, its facets (merged).
+  int num_qhull_facets = 0;
+  /// The method that produced the hyperplanes: kStructured or kQhull (kAuto never).
+  WrenchHullMethod method = WrenchHullMethod::kQhull;
   int num_hyperplanes() const { return static_cast<int>(offsets.size()); }
 };
 
-/// Computes the merged facet hyperplanes of conv(wrenches) with a fresh Qhull context
-/// (thread-safe): an unmerged run ('Q0') validated as described at `try_unmerged`, else Qhull's
+/// Computes the merged facet hyperplanes of conv(wrenches) (thread-safe). By `method`: the
+/// structured walk (ComputeStructuredHull in scaled coordinates; its own volume), which gives
+/// the same hyperplanes, neighbours and volume as the Qhull path to rounding; or a fresh Qhull
+/// context: an unmerged run ('Q0') validated as described at `try_unmerged`, else Qhull's
 /// own coplanar-facet merging (options 'Qx C-0', its 6-D defaults, no 'Qt'; 'FA' for the
 /// volume); then a final merge of neighbouring facets that share a hyperplane
 /// within `merge_tolerance`. Input whose centred matrix has rank < 6 (relative threshold 1e-10)

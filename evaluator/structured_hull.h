@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// The 6-D hull of friction-pyramid wrenches by a walk over facets (gift wrapping across
+/// ridges) that uses the contacts' polygons: the m edge wrenches of a contact are the vertices
+/// of a convex m-gon in a 2-D plane of wrench space, so a facet meets each contact in nothing, a
+/// vertex, an edge or the whole polygon. Used by ComputeWrenchHull (method kStructured or
+/// kAuto); call that instead.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/types.h"
+
+namespace grasp::evaluator {
+
+/// Outcome of ComputeStructuredHull.
+enum class StructuredHullStatus {
+  kOk,             ///< every facet found and certified
+  kNotApplicable,  ///< outside the walk's domain: no contact polygons, more than 128 wrenches,
+                   ///< fewer than 7, not finite
+  kUncertified,    ///< the walk could not certify its result (nearly degenerate input)
+};
+
+/// Parameters of ComputeStructuredHull.
+struct StructuredHullParams {
+  /// Rows i * m .. i * m + m - 1 are contact i's pyramid edges in order about its normal (every
+  /// block is checked to be a strictly convex planar polygon, or m equal rows for mu = 0).
+  /// 0: detected, the largest m >= 3 dividing the row count whose blocks all pass that check.
+  int edges_per_contact = 0;
+  /// When no m passes the check: walk with every wrench on its own (plain gift wrapping)
+  /// instead of returning kNotApplicable.
+  bool allow_unstructured = false;
+  /// Adjacent facets whose unit normals differ by less than 2 times this are not certified:
+  /// Qhull's path (ComputeWrenchHull, WrenchHullParams::merge_tolerance) might merge them.
+  double merge_tolerance = 1e-7;
+  bool compute_volume = false;  ///< also compute the 6-D volume
+};
+
+/// Facet hyperplanes of conv(rows): a . w <= offset, unit outward normals, the dual graph and
+/// counters of the walk.
+struct StructuredHull {
+  StructuredHullStatus status = StructuredHullStatus::kNotApplicable;
+  std::string message;      ///< why, when status != kOk
+  Wrenches normals;         ///< H x 6 unit outward normals
+  Eigen::VectorXd offsets;  ///< H offsets
+  /// neighbors[k]: the facets sharing a ridge (a 4-face) with facet k, ascending.
+  std::vector<std::vector<int>> neighbors;
+  double volume = 0.0;        ///< 6-D volume (when computed)
+  int edges_per_contact = 0;  ///< the polygon size used; 0: every wrench on its own
+  int num_ridges = 0;         ///< ridges crossed (edges of the dual graph)
+  int num_pivots = 0;         ///< ratio tests across ridges
+  /// Facets whose contact features are not affinely independent (their ridges came from a
+  /// walk inside the facet instead of from the features).
+  int num_dependent_facets = 0;
+};
+
+/// Computes the facets of conv(rows of `points`) (6 columns, at most 128 rows, affine rank 6:
+/// the caller checks the rank). A point lies on a hyperplane within 1e-10 times the largest
+/// |coordinate| (at least 1). Every facet is certified: all points on or below it, its points
+/// on it equal to the features found by the walk, every ridge crossed from both sides, and
+/// adjacent normals apart by at least 2 * merge_tolerance; otherwise kUncertified. Never
+/// prints; never throws.
+StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
+                                     const StructuredHullParams& params = {});
+
+}  // namespace grasp::evaluator
