@@ -93,8 +93,8 @@ void BM_HullQhull(benchmark::State& state) {
   state.counters["facets_per_hull"] = facets / sets.size();
   state.counters["failures"] = failures;
   state.counters["us_per_hull"] = benchmark::Counter(
-      static_cast<double>(sets.size()), benchmark::Counter::kIsIterationInvariantRate |
-                                            benchmark::Counter::kInvert);
+      static_cast<double>(sets.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 /// ComputeWrenchHull by method (0 Qhull, 1 structured, 2 auto), V = 1 with the 6-D volume.
@@ -105,8 +105,9 @@ void BM_HullWrapper(benchmark::State& state) {
     return;
   }
   evaluator::WrenchHullParams params;
-  params.method = static_cast<evaluator::WrenchHullMethod>(
-      state.range(1) == 0 ? 2 : state.range(1) == 1 ? 1 : 0);
+  params.method = static_cast<evaluator::WrenchHullMethod>(state.range(1) == 0   ? 2
+                                                           : state.range(1) == 1 ? 1
+                                                                                 : 0);
   params.compute_volume = state.range(2) != 0;
   double planes = 0.0;
   int failures = 0, structured = 0;
@@ -169,9 +170,7 @@ void BM_HullWalk(benchmark::State& state) {
   state.counters["pivots_per_hull"] = pivots / count;
   state.counters["dependent_per_hull"] = dependent / count;
 }
-BENCHMARK(BM_HullWalk)
-    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HullWalk)->ArgsProduct({{0, 1, 2, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void QhullArgs(benchmark::internal::Benchmark* b) {
   for (int set = 0; set < kNumSets; ++set) {

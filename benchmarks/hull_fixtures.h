@@ -36,9 +36,8 @@ inline WrenchSet MakeWrenchSet(const evaluator::ObjectModel& model,
   WrenchSet set;
   set.edges = edges;
   set.torque_scale = model.r_max > 0.0 ? 1.0 / model.r_max : 1.0;
-  set.wrenches =
-      evaluator::ComputePrimitiveWrenches(contacts, evaluator::FrictionParams{0.3, edges},
-                                          model.p_OR);
+  set.wrenches = evaluator::ComputePrimitiveWrenches(
+      contacts, evaluator::FrictionParams{0.3, edges}, model.p_OR);
   return set;
 }
 
@@ -83,9 +82,8 @@ inline const std::vector<WrenchSet>& PlannerWrenchSets(int count = 200) {
     std::mt19937_64 rng(0);
     planner::RejectionCounts rejections{};
     for (int draw = 0; draw < 100000 && static_cast<int>(out.size()) < count; ++draw) {
-      for (const planner::GraspCandidate& candidate :
-           planner::SampleAntipodal(model, params.antipodal, params.eval.friction.mu, rng, draw,
-                                    &rejections)) {
+      for (const planner::GraspCandidate& candidate : planner::SampleAntipodal(
+               model, params.antipodal, params.eval.friction.mu, rng, draw, &rejections)) {
         const int k = static_cast<int>(candidate.contacts.size());
         if (k < 4 || k > 6) continue;
         if (planner::CheckCollision(model, candidate, params.collision)) continue;

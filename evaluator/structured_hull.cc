@@ -30,7 +30,7 @@ constexpr double kMinTurn = 1e-6;
 /// Adjacent facets closer than this times merge_tolerance (unit normals) are not certified:
 /// Qhull's path merges its simplices' normals closer than merge_tolerance, and those agree with
 /// the facet's to far better than the margin.
-constexpr double kMergeMargin = 2.0;
+constexpr double kMergeMargin = 1.5;
 /// Most facets of one walk before it gives up (a runaway walk means inconsistent numerics).
 constexpr int kMaxFacets = 1 << 20;
 
@@ -66,7 +66,8 @@ struct Mask {
   bool operator!=(const Mask& o) const { return !(*this == o); }
   bool Contains(const Mask& o) const { return (o.lo & ~lo) == 0 && (o.hi & ~hi) == 0; }
   uint64_t Hash() const {
-    const uint64_t h = lo * 0x9E3779B97F4A7C15ull ^ (hi + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
+    const uint64_t h =
+        lo * 0x9E3779B97F4A7C15ull ^ (hi + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full;
     return h ^ (h >> 31);
   }
 };
@@ -261,12 +262,12 @@ void AddDirections(const Context& ctx, const Mask& m, int o, Vec6* basis, int* c
 /// rows giving each coordinate of a point.
 struct Frame {
   Vec6 normal;
-  Vec6 dual[kDim - 1];  ///< dual[r] . (w - origin) = coordinate r of w
-  double det = 0.0;     ///< volume of the coordinate parallelotope
-  int origin = 0;       ///< the base feature's first point
-  int sigma_row[kDim];  ///< per feature; -1 for the base feature (1 minus the others)
-  int z_row[kDim];      ///< per feature; -1 for a vertex
-  Vec6 base_sigma_grad; ///< gradient of the base feature's weight
+  Vec6 dual[kDim - 1];   ///< dual[r] . (w - origin) = coordinate r of w
+  double det = 0.0;      ///< volume of the coordinate parallelotope
+  int origin = 0;        ///< the base feature's first point
+  int sigma_row[kDim];   ///< per feature; -1 for the base feature (1 minus the others)
+  int z_row[kDim];       ///< per feature; -1 for a vertex
+  Vec6 base_sigma_grad;  ///< gradient of the base feature's weight
 };
 
 /// The frame of a join facet (features affinely independent) of a face at `level` whose
@@ -307,29 +308,31 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
   double r[kDim - 1][kDim - 1];
   for (int j = 0; j < c.count; ++j) cols[count++] = c.v[j];
   for (int j = 0; j < count; ++j) {
+    // classical Gram-Schmidt: the projections are independent (short dependency chains)
     Vec6 v = cols[j];
     const double before = v.squaredNorm();
-    for (int i = 0; i < j; ++i) {
-      r[i][j] = q[i].dot(v);
-      v -= r[i][j] * q[i];
-    }
+    for (int i = 0; i < j; ++i) r[i][j] = q[i].dot(cols[j]);
+    for (int i = 0; i < j; ++i) v -= r[i][j] * q[i];
     double length2 = v.squaredNorm();
     if (length2 < 0.25 * before) {
+      double d[kDim - 1];
+      for (int i = 0; i < j; ++i) d[i] = q[i].dot(v);
       for (int i = 0; i < j; ++i) {
-        const double d = q[i].dot(v);
-        r[i][j] += d;
-        v -= d * q[i];
+        r[i][j] += d[i];
+        v -= d[i] * q[i];
       }
       length2 = v.squaredNorm();
     }
     const double length = std::sqrt(length2);
     if (!(length > ctx.rank_tol)) return false;
     r[j][j] = length;
-    q[j] = v / length;
+    q[j] = v * (1.0 / length);
   }
   // the normal: the guide (the pivot's hyperplane, close) without its components in the span
   Vec6 normal = guide;
-  for (int i = 0; i < count; ++i) normal -= q[i].dot(normal) * q[i];
+  double along[kDim - 1];
+  for (int i = 0; i < count; ++i) along[i] = q[i].dot(guide);
+  for (int i = 0; i < count; ++i) normal -= along[i] * q[i];
   double length = normal.norm();
   if (length < 0.5) {
     normal = Orthogonalize(normal, q, count);
@@ -344,12 +347,12 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
     if (!(length > 0.1)) return false;
     if (normal.dot(guide) < 0.0) normal = -normal;
   }
-  frame->normal = normal / length;
+  frame->normal = normal * (1.0 / length);
   // dual rows: R^-1 Q^T, coordinate rows only
   for (int i = coordinates - 1; i >= 0; --i) {
     Vec6 row = q[i];
     for (int k = i + 1; k < coordinates; ++k) row -= r[i][k] * frame->dual[k];
-    frame->dual[i] = row / r[i][i];
+    frame->dual[i] = row * (1.0 / r[i][i]);
   }
   // the rows of the constraint columns would add nothing: coordinates only use the first rows,
   // but back-substitution above needs r[i][k] only for coordinate columns (k < coordinates)
@@ -363,8 +366,8 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
 
 /// A facet of the face being walked.
 struct WalkFacet {
-  Mask on;           ///< points on its hyperplane
-  Vec6 normal;       ///< unit, outward, orthogonal to the walk's constraints
+  Mask on;      ///< points on its hyperplane
+  Vec6 normal;  ///< unit, outward, orthogonal to the walk's constraints
   double offset = 0.0;
   double volume = 0.0;  ///< (level - 1)-volume when wanted
   int pending = -1;     ///< head of the links into it, not yet matched
@@ -709,6 +712,7 @@ class Walker {
       generic = 1;
     }
     if (dim != level_ - 1) return Fail("the first facet has the wrong dimension");
+    if (on == subset_) return Fail("the points are flat");
     WalkFacet f;
     f.on = on;
     f.normal = a;
@@ -768,30 +772,57 @@ class Walker {
       m.Set(p);
       return m;
     };
+    // the ridges by index (a vertex's, an edge's two, a polygon's edges), those crossed from
+    // their other side already marked
+    int first[kDim];
+    int total = 0;
+    for (int i = 0; i < feats.count; ++i) {
+      first[i] = total;
+      const Kind kind = feats.f[i].kind;
+      total += kind == Kind::kVertex ? 1
+               : kind == Kind::kEdge ? 2
+                                     : ctx_.groups[feats.f[i].group].size;
+    }
+    Mask resolved;
+    for (int l = facets_[id].pending; l >= 0; l = links_[l].next) {
+      const int r = RidgeIndex(feats, first, on, links_[l].ridge);
+      if (r < 0 || resolved.Test(r)) return Fail("a facet was entered across none of its ridges");
+      resolved.Set(r);
+      links_[l].matched = true;
+    }
     for (int i = 0; i < feats.count; ++i) {
       const Feature& f = feats.f[i];
       const Group& group = ctx_.groups[f.group];
       const Mask others = top_ ? base.AndNot(own[i]) : off;
+      const int r = first[i];
       switch (f.kind) {
         case Kind::kVertex: {
+          if (resolved.Test(r)) break;
           const Mask ridge = on.AndNot(single(f.a));
-          const Mask candidates =
-              top_ ? others | Deposit(group.full, group.start).AndNot(on) : off;
+          const Mask candidates = top_ ? others | Deposit(group.full, group.start).AndNot(on) : off;
           if (!CrossJoinRidge(id, ridge, frame, f, i, 0, 0, candidates)) return false;
           break;
         }
         case Kind::kEdge: {
-          const Mask keep_a = on.AndNot(single(f.b)), keep_b = on.AndNot(single(f.a));
-          const int before_a = group.start + group.Prev(f.a - group.start);
-          const int after_b = group.start + group.Next(f.b - group.start);
-          const Mask candidates_a = top_ ? (others | single(before_a)).AndNot(on) : off;
-          const Mask candidates_b = top_ ? (others | single(after_b)).AndNot(on) : off;
-          if (!CrossJoinRidge(id, keep_a, frame, f, i, 1, 0, candidates_a)) return false;
-          if (!CrossJoinRidge(id, keep_b, frame, f, i, 2, 0, candidates_b)) return false;
+          if (!resolved.Test(r)) {
+            const int before_a = group.start + group.Prev(f.a - group.start);
+            const Mask candidates = top_ ? (others | single(before_a)).AndNot(on) : off;
+            if (!CrossJoinRidge(id, on.AndNot(single(f.b)), frame, f, i, 1, 0, candidates)) {
+              return false;
+            }
+          }
+          if (!resolved.Test(r + 1)) {
+            const int after_b = group.start + group.Next(f.b - group.start);
+            const Mask candidates = top_ ? (others | single(after_b)).AndNot(on) : off;
+            if (!CrossJoinRidge(id, on.AndNot(single(f.a)), frame, f, i, 2, 0, candidates)) {
+              return false;
+            }
+          }
           break;
         }
         case Kind::kPolygon: {
           for (int j = 0; j < group.size; ++j) {
+            if (resolved.Test(r + j)) continue;
             const uint64_t keep = (uint64_t{1} << j) | (uint64_t{1} << group.Next(j));
             const Mask ridge = on.AndNot(Deposit(group.full & ~keep, group.start));
             if (!CrossJoinRidge(id, ridge, frame, f, i, 3, j, others)) return false;
@@ -809,6 +840,39 @@ class Walker {
       facets_[id].volume = factor;
     }
     return true;
+  }
+
+  /// The index of `ridge` among the ridges of a join facet (points `on`, features `feats`,
+  /// feature i's first ridge first[i]); -1 when it is none of them.
+  int RidgeIndex(const FaceFeatures& feats, const int* first, const Mask& on,
+                 const Mask& ridge) const {
+    if (!on.Contains(ridge)) return -1;
+    const Mask dropped = on.AndNot(ridge);
+    if (dropped.Empty()) return -1;
+    const int p = dropped.First();
+    const int g = ctx_.group_of[p];
+    int i = 0;
+    while (i < feats.count && feats.f[i].group != g) ++i;
+    if (i == feats.count) return -1;
+    const Feature& f = feats.f[i];
+    const Group& group = ctx_.groups[g];
+    const int count = dropped.Count();
+    switch (f.kind) {
+      case Kind::kVertex:
+        return count == 1 ? first[i] : -1;
+      case Kind::kEdge:
+        if (count != 1) return -1;
+        return p == f.b ? first[i] : first[i] + 1;
+      case Kind::kPolygon: {
+        if (count != group.size - 2) return -1;
+        const uint64_t kept = Extract(ridge, group.start, group.size);
+        for (int j = 0; j < group.size; ++j) {
+          if (kept == ((uint64_t{1} << j) | (uint64_t{1} << group.Next(j)))) return first[i] + j;
+        }
+        return -1;
+      }
+    }
+    return -1;
   }
 
   /// The polygon points next to a face f of its polygon, outside f: a vertex's two
@@ -880,7 +944,7 @@ class Walker {
     for (const WalkFacet& ridge : face->facets) {
       if (MatchPending(id, ridge.on)) continue;
       const Mask candidates = top_ ? RidgeCandidates(on, ridge.on) : off;
-      if (!CrossRidge(id, ridge.on, ridge.normal, ridge.offset, candidates)) return false;
+      if (!CrossRidge(id, ridge.on, ridge.normal, ridge.offset, 1.0, candidates)) return false;
     }
     facets_[id].volume = face->volume;
     return true;
@@ -928,9 +992,8 @@ class Walker {
 
   /// Crosses a ridge of a join facet: its hyperplane from the frame, then the ratio test.
   /// which: 0 drops a vertex, 1 keeps an edge's a, 2 keeps its b, 3 keeps polygon edge j.
-  bool CrossJoinRidge(int id, const Mask& ridge, const Frame& frame, const Feature& f,
-                      int feature, int which, int j, const Mask& candidates) {
-    if (MatchPending(id, ridge)) return true;
+  bool CrossJoinRidge(int id, const Mask& ridge, const Frame& frame, const Feature& f, int feature,
+                      int which, int j, const Mask& candidates) {
     const int sigma_row = frame.sigma_row[feature];
     const Vec6 sigma_grad = sigma_row >= 0 ? frame.dual[sigma_row] : frame.base_sigma_grad;
     const double sigma_c = sigma_row >= 0 ? 0.0 : 1.0;
@@ -959,71 +1022,62 @@ class Walker {
         break;
       }
     }
-    // the ridge hyperplane L = 0 of L(w) = c0 + grad . (w - origin), positive inside
-    const double g = grad.norm();
-    if (!(g > 0.0)) return Fail("a ridge has no normal");
-    const Vec6 b = -grad / g;
-    const double beta_r = b.dot(ctx_.p[frame.origin]) + c0 / g;
-    return CrossRidge(id, ridge, b, beta_r, candidates);
+    // the ridge hyperplane L = 0 of L(w) = c0 + grad . (w - origin), positive inside: the
+    // outward normal -grad, not normalized
+    const double g2 = grad.squaredNorm();
+    if (!(g2 > 0.0)) return Fail("a ridge has no normal");
+    const Vec6 b = -grad;
+    const double beta_r = b.dot(ctx_.p[frame.origin]) + c0;
+    return CrossRidge(id, ridge, b, beta_r, g2, candidates);
   }
 
-  /// Rotates facet `id`'s hyperplane about its ridge (unit normal b within the facet, offset
-  /// beta_r) to the first of the candidate points: the neighbouring facet, found or added, and
-  /// a link to it.
-  bool CrossRidge(int id, const Mask& ridge, const Vec6& b, double beta_r,
+  /// Rotates facet `id`'s hyperplane about its ridge (b . w = beta_r, b the outward normal
+  /// within the facet, b2 = |b|^2) to the first of the candidate points: the neighbouring
+  /// facet, found or added, and a link to it.
+  bool CrossRidge(int id, const Mask& ridge, const Vec6& b, double beta_r, double b2,
                   const Mask& candidates) {
     ++stats_->pivots;
     const Vec6 a = facets_[id].normal;
     const double beta = facets_[id].offset;
-    // the ratio test: largest y / -x, the first point the rotating hyperplane meets; points
-    // within the tolerance of the best so far are kept aside (ties)
-    int near[kMaxPoints];
-    double near_x[kMaxPoints], near_y[kMaxPoints];
-    int num_near = 0;
-    int best = -1;
-    double best_x = 1.0, best_y = -std::numeric_limits<double>::infinity(), limit = 0.0;
-    const double tol = ctx_.tol;
+    // the ratio test: largest y / -x, the first point the rotating hyperplane meets (every
+    // candidate is below the facet: -x > tol)
+    int list[kMaxPoints];
+    double xs[kMaxPoints], ys[kMaxPoints];
+    int count = 0, first = 0;
+    double top = -std::numeric_limits<double>::infinity(), second = top;
+    double shallowest = std::numeric_limits<double>::infinity();
     ForEach(candidates, [&](int p) {
-      const double x = x_[p];
-      const double y = b.dot(ctx_.p[p]) - beta_r;
-      // rho times p's distance above the best's hyperplane
-      const double lead = y * -best_x - best_y * -x;
-      if (lead > limit) {
-        // a new best: keep the near points that are near it too
-        limit = tol * std::sqrt(x * x + y * y);
-        int kept = 0;
-        for (int i = 0; i < num_near; ++i) {
-          if (std::abs(y * near_x[i] - x * near_y[i]) <= limit) {
-            near[kept] = near[i];
-            near_x[kept] = near_x[i];
-            near_y[kept++] = near_y[i];
-          }
-        }
-        num_near = kept;
-        if (best >= 0 && std::abs(y * best_x - x * best_y) <= limit) {
-          near[num_near] = best;
-          near_x[num_near] = best_x;
-          near_y[num_near++] = best_y;
-        }
-        best = p, best_x = x, best_y = y;
-      } else if (lead >= -limit) {
-        near[num_near] = p;
-        near_x[num_near] = x;
-        near_y[num_near++] = y;
-      }
+      const double x = x_[p], y = b.dot(ctx_.p[p]) - beta_r, ratio = y / -x;
+      first = ratio > top ? count : first;
+      second = std::max(second, std::min(top, ratio));
+      top = std::max(top, ratio);
+      shallowest = std::min(shallowest, -x);
+      list[count] = p;
+      xs[count] = x;
+      ys[count++] = y;
     });
-    if (best < 0) return Fail("no point beyond a ridge");
-    const double rho = std::sqrt(best_x * best_x + best_y * best_y);
-    const Vec6 normal = (best_y * a - best_x * b) / rho;
-    const double offset = (best_y * beta - best_x * beta_r) / rho;
+    if (count == 0) return Fail("no point beyond a ridge");
+    const int best = list[first];
+    const double best_x = xs[first], best_y = ys[first];
+    // |best_y a - best_x b| (a and b orthogonal)
+    const double rho = std::sqrt(best_y * best_y + b2 * best_x * best_x);
+    const double inverse = 1.0 / rho;
+    const Vec6 normal = (best_y * inverse) * a - (best_x * inverse) * b;
+    const double offset = (best_y * beta - best_x * beta_r) * inverse;
     Mask next;
     if (top_) {
       // ties, closed over each polygon: a hyperplane through two non-adjacent vertices or
       // three of a polygon contains it
+      // (a candidate's distance from the new hyperplane is
+      // -x (top - ratio) / sqrt(top^2 + b2), so none but the best is within the tolerance when
+      // the runner-up trails by more than tol sqrt(top^2 + b2) / min(-x))
       Mask tied;
       tied.Set(best);
-      for (int i = 0; i < num_near; ++i) {
-        if (std::abs(best_y * near_x[i] - best_x * near_y[i]) <= limit) tied.Set(near[i]);
+      if (top - second <= ctx_.tol * std::sqrt(top * top + b2) / shallowest) {
+        const double limit = ctx_.tol * rho;
+        for (int i = 0; i < count; ++i) {
+          if (std::abs(best_y * xs[i] - best_x * ys[i]) <= limit) tied.Set(list[i]);
+        }
       }
       next = ridge | tied;
       Mask rest = tied;
@@ -1245,7 +1299,7 @@ StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
     // the contact polygons: given or detected block size
     int m = 0;
     if (params.edges_per_contact > 0) {
-      if (params.edges_per_contact <= kMaxPolygon &&
+      if (params.edges_per_contact >= 3 && params.edges_per_contact <= kMaxPolygon &&
           BlocksValid(points, params.edges_per_contact, ctx.tol)) {
         m = params.edges_per_contact;
       }

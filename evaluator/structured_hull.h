@@ -32,7 +32,7 @@ struct StructuredHullParams {
   /// When no m passes the check: walk with every wrench on its own (plain gift wrapping)
   /// instead of returning kNotApplicable.
   bool allow_unstructured = false;
-  /// Adjacent facets whose unit normals differ by less than 2 times this are not certified:
+  /// Adjacent facets whose unit normals differ by less than 1.5 times this are not certified:
   /// Qhull's path (ComputeWrenchHull, WrenchHullParams::merge_tolerance) might merge them.
   double merge_tolerance = 1e-7;
   bool compute_volume = false;  ///< also compute the 6-D volume
@@ -60,7 +60,7 @@ struct StructuredHull {
 /// the caller checks the rank). A point lies on a hyperplane within 1e-10 times the largest
 /// |coordinate| (at least 1). Every facet is certified: all points on or below it, its points
 /// on it equal to the features found by the walk, every ridge crossed from both sides, and
-/// adjacent normals apart by at least 2 * merge_tolerance; otherwise kUncertified. Never
+/// adjacent normals apart by at least 1.5 * merge_tolerance; otherwise kUncertified. Never
 /// prints; never throws.
 StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
                                      const StructuredHullParams& params = {});

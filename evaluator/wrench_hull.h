@@ -47,9 +47,9 @@ struct WrenchHullParams {
   /// nearly coplanar facets merged.
   double merge_tolerance = 1e-7;
   bool compute_volume = true;  ///< also compute the 6-D volume
-  /// Qhull path: run Qhull without merging first ('Q0', about three times faster) and keep its facets,
-  /// merged by us, when every hyperplane supports the wrenches; otherwise, and when false, run
-  /// Qhull with its precision merging ('Qx C-0'). Both give the same hyperplanes.
+  /// Qhull path: run Qhull without merging first ('Q0', about three times faster) and keep its
+  /// facets, merged by us, when every hyperplane supports the wrenches; otherwise, and when false,
+  /// run Qhull with its precision merging ('Qx C-0'). Both give the same hyperplanes.
   bool try_unmerged = true;
 };
 

@@ -49,6 +49,7 @@ grasp_add_suite(planner_tests
     planner/contact_set_sampler_test.cc
     planner/gripper_test.cc
     planner/multi_finger_sampler_test.cc
+    planner/pad_wrench_hull_test.cc
     planner/plan_test.cc
     planner/pose_distance_test.cc
     planner/ray_caster_test.cc
