@@ -49,6 +49,14 @@ inline int PopCount(uint64_t x) {
 struct Mask {
   uint64_t lo = 0;
   uint64_t hi = 0;
+  Mask() = default;
+  Mask(uint64_t l, uint64_t h) : lo(l), hi(h) {}
+  /// The members points[i] for the bits i of `bits`.
+  Mask(uint32_t bits, const int* points, int count) {
+    for (int i = 0; i < count; ++i) {
+      if (bits >> i & 1) Set(points[i]);
+    }
+  }
   void Set(int i) {
     const uint64_t bit = uint64_t{1} << (i & 63), high = uint64_t{0} - (i >> 6);
     lo |= bit & ~high;
@@ -137,9 +145,6 @@ struct Context {
   double normal_gap = 0.0;
   bool volume = false;
 };
-
-/// The facets of a face: a walk's result, kept for the other facets that contain the face.
-struct FaceResult;
 
 /// Counters over all walks of one hull.
 struct Stats {
@@ -428,6 +433,218 @@ class FacetTable {
   int size_ = 0;
 };
 
+/// A face's facets (points, normals within the face, offsets, volumes) and its volume.
+struct FaceResult {
+  std::vector<WalkFacet> facets;
+  double volume = 0.0;
+};
+
+/// Outcome of FewDependencies.
+enum class FewStatus { kDone, kNotHandled, kFailed };
+
+/// The facets of a face whose v points span r = v - 1 - k dimensions with k = 1 or 2 affine
+/// dependencies (a dependent facet of four edges, say), by its Gale diagram instead of a walk:
+/// a subset is a face's complement iff the origin lies in the relative interior of the convex
+/// hull of its Gale vectors, so the facets are the complements of the minimal such subsets (a
+/// zero vector, two opposite vectors, or (k = 2) three around the origin). `c` are the
+/// orthonormal normals of the faces the face lies in (6 - r of them). Fills the facets
+/// (points, outward unit normals within the face, offsets) and, for k = 1, the face's volume
+/// (the simplices dropping one point of positive coefficient triangulate it); kNotHandled for
+/// other k, or k = 2 with the volume wanted.
+FewStatus FewDependencies(const Context& ctx, const Mask& on, const Constraints& c, bool volume,
+                          FaceResult* out) {
+  // at most 8 points: r <= 5 dimensions and k <= 2 dependencies
+  constexpr int kMaxFew = kDim + 2;
+  const int r = kDim - c.count;
+  const int v = on.Count();
+  const int k = v - 1 - r;
+  if (k < 1 || k > 2 || (k == 2 && volume)) return FewStatus::kNotHandled;
+  int points[kMaxFew];
+  int n = 0;
+  ForEach(on, [&](int p) { points[n++] = p; });
+  // an affinely independent basis: the first point, then the largest residual each time;
+  // Gram-Schmidt of the chosen differences gives their dual rows (coordinates in the face)
+  const int o = points[0];
+  int chosen[kDim];
+  bool used[kMaxFew] = {true};
+  Vec6 q[kDim], basis[kDim], dual[kDim];
+  std::copy(c.v, c.v + c.count, q);
+  double rr[kDim][kDim] = {};
+  for (int j = 0; j < r; ++j) {
+    int pick = -1;
+    double best = ctx.rank_tol;
+    for (int i = 1; i < v; ++i) {
+      if (used[i]) continue;
+      const double length = Orthogonalize(ctx.p[points[i]] - ctx.p[o], q, c.count + j).norm();
+      if (length > best) best = length, pick = i;
+    }
+    if (pick < 0) return FewStatus::kFailed;
+    used[pick] = true;
+    chosen[j] = pick;
+    Vec6 w = ctx.p[points[pick]] - ctx.p[o];
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int i = 0; i < j; ++i) {
+        const double d = basis[i].dot(w);
+        rr[i][j] += d;
+        w -= d * basis[i];
+      }
+    }
+    w = Orthogonalize(w, c.v, c.count);
+    rr[j][j] = w.norm();
+    basis[j] = w / rr[j][j];
+    q[c.count + j] = basis[j];
+  }
+  for (int i = r - 1; i >= 0; --i) {
+    Vec6 row = basis[i];
+    for (int j = i + 1; j < r; ++j) row -= rr[i][j] * dual[j];
+    dual[i] = row / rr[i][i];
+  }
+  // coordinates of every point, and the k dependencies (coefficient 1 on a point off the basis)
+  double mu[kMaxFew][kDim];
+  for (int i = 0; i < v; ++i) {
+    const Vec6 d = ctx.p[points[i]] - ctx.p[o];
+    for (int j = 0; j < r; ++j) mu[i][j] = dual[j].dot(d);
+  }
+  double gale[kMaxFew][2] = {};
+  for (int i = 1, t = 0; i < v; ++i) {
+    if (used[i]) continue;
+    double sum = 0.0;
+    for (int j = 0; j < r; ++j) {
+      gale[chosen[j]][t] = -mu[i][j];
+      sum += mu[i][j];
+    }
+    gale[0][t] = sum - 1.0;
+    gale[i][t] = 1.0;
+    ++t;
+  }
+  double norm[kMaxFew], scale = 0.0;
+  for (int i = 0; i < v; ++i) {
+    norm[i] = std::sqrt(gale[i][0] * gale[i][0] + gale[i][1] * gale[i][1]);
+    scale = std::max(scale, norm[i]);
+  }
+  const double zero = kOnTolerance * scale;
+  const auto cross = [&](int i, int j) {
+    return gale[i][0] * gale[j][1] - gale[i][1] * gale[j][0];
+  };
+  const auto opposite = [&](int i, int j) {
+    return std::abs(cross(i, j)) <= kOnTolerance * norm[i] * norm[j] &&
+           gale[i][0] * gale[j][0] + gale[i][1] * gale[j][1] < 0.0;
+  };
+  // the minimal subsets around the origin (by position in points): a zero vector, two
+  // opposite ones, three around the origin
+  uint32_t complements[128];
+  int num = 0;
+  for (int i = 0; i < v; ++i) {
+    if (norm[i] <= zero) complements[num++] = 1u << i;
+  }
+  for (int i = 0; i < v; ++i) {
+    for (int j = i + 1; j < v; ++j) {
+      if (norm[i] > zero && norm[j] > zero && opposite(i, j)) {
+        complements[num++] = (1u << i) | (1u << j);
+      }
+    }
+  }
+  if (k == 2) {
+    const double margin = kOnTolerance * scale * scale;
+    for (int i = 0; i < v; ++i) {
+      for (int j = i + 1; j < v; ++j) {
+        for (int l = j + 1; l < v; ++l) {
+          if (norm[i] <= zero || norm[j] <= zero || norm[l] <= zero || opposite(i, j) ||
+              opposite(i, l) || opposite(j, l)) {
+            continue;
+          }
+          const double a = cross(i, j), b = cross(j, l), e = cross(l, i);
+          if ((a > margin && b > margin && e > margin) ||
+              (a < -margin && b < -margin && e < -margin)) {
+            complements[num++] = (1u << i) | (1u << j) | (1u << l);
+          }
+        }
+      }
+    }
+  }
+  if (num < r + 1) return FewStatus::kFailed;
+  // each facet's hyperplane: an affine functional h . mu vanishing on its points (found in the
+  // face's coordinates), its gradient dual^T h, checked against every point
+  out->facets.clear();
+  for (int f = 0; f < num; ++f) {
+    int members[kMaxFew], m = 0, removed = -1;
+    for (int i = 0; i < v; ++i) {
+      if (complements[f] >> i & 1) {
+        removed = i;
+      } else {
+        members[m++] = i;
+      }
+    }
+    double directions[kDim][kDim];
+    int dims = 0;
+    for (int i = 1; i < m && dims < r - 1; ++i) {
+      double w[kDim];
+      for (int j = 0; j < r; ++j) w[j] = mu[members[i]][j] - mu[members[0]][j];
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int e = 0; e < dims; ++e) {
+          double d = 0.0;
+          for (int j = 0; j < r; ++j) d += directions[e][j] * w[j];
+          for (int j = 0; j < r; ++j) w[j] -= d * directions[e][j];
+        }
+      }
+      double length = 0.0;
+      for (int j = 0; j < r; ++j) length += w[j] * w[j];
+      length = std::sqrt(length);
+      if (length > kRankTolerance) {
+        for (int j = 0; j < r; ++j) directions[dims][j] = w[j] / length;
+        ++dims;
+      }
+    }
+    if (dims != r - 1) return FewStatus::kFailed;
+    // h: the removed point's offset without its components along the facet
+    double h[kDim];
+    for (int j = 0; j < r; ++j) h[j] = mu[members[0]][j] - mu[removed][j];
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int e = 0; e < dims; ++e) {
+        double d = 0.0;
+        for (int j = 0; j < r; ++j) d += directions[e][j] * h[j];
+        for (int j = 0; j < r; ++j) h[j] -= d * directions[e][j];
+      }
+    }
+    Vec6 gradient = Vec6::Zero();
+    for (int j = 0; j < r; ++j) gradient += h[j] * dual[j];
+    const double length = gradient.norm();
+    if (!(length > 0.0)) return FewStatus::kFailed;
+    WalkFacet facet;
+    facet.normal = gradient / length;
+    facet.offset = facet.normal.dot(ctx.p[points[members[0]]]);
+    for (int i = 0; i < v; ++i) {
+      const double d = facet.normal.dot(ctx.p[points[i]]) - facet.offset;
+      if (d > ctx.tol) return FewStatus::kFailed;
+      if (d >= -ctx.tol) facet.on.Set(points[i]);
+    }
+    if (facet.on != on.AndNot(Mask(complements[f], points, v))) return FewStatus::kFailed;
+    facet.processed = true;
+    out->facets.push_back(facet);
+  }
+  // k = 1: the simplices without one point of positive coefficient
+  out->volume = 0.0;
+  if (volume) {
+    for (int drop = 0; drop < v; ++drop) {
+      if (!(gale[drop][0] > zero)) continue;
+      Vec6 simplex[kDim];
+      int dims = 0;
+      const int first = drop == 0 ? 1 : 0;
+      double det = 1.0;
+      for (int i = 0; i < v; ++i) {
+        if (i == drop || i == first) continue;
+        Vec6 w = Orthogonalize(ctx.p[points[i]] - ctx.p[points[first]], simplex, dims);
+        const double length = w.norm();
+        det *= length;
+        if (length > 0.0) simplex[dims++] = w / length;
+      }
+      for (int i = 2; i <= r; ++i) det /= i;
+      out->volume += det;
+    }
+  }
+  return FewStatus::kDone;
+}
+
 /// Scratch of the walk at one level, kept per thread between hulls (no allocation once warm;
 /// one walk per level is active at a time).
 struct WalkBuffers {
@@ -443,12 +660,6 @@ WalkBuffers& BuffersFor(int level) {
   return buffers[level];
 }
 
-/// A face's facets (points, normals within the face, offsets, volumes) and its volume.
-struct FaceResult {
-  std::vector<WalkFacet> facets;
-  double volume = 0.0;
-};
-
 /// Faces walked inside dependent facets, by their points (a ridge or lower face shared by
 /// several dependent facets is walked once). Kept per thread between hulls.
 class FaceCache {
@@ -461,12 +672,15 @@ class FaceCache {
     const int i = index_.Find(m);
     return i < 0 ? nullptr : &results_[i];
   }
-  /// A new entry for m; references to earlier entries stay valid until the next Add.
-  FaceResult& Add(const Mask& m) {
+  /// A new (empty) entry for m: its index for At (references do not survive the next Add).
+  int Add(const Mask& m) {
     if (used_ == static_cast<int>(results_.size())) results_.emplace_back();
+    results_[used_].facets.clear();
+    results_[used_].volume = 0.0;
     index_.Insert(m, used_);
-    return results_[used_++];
+    return used_++;
   }
+  FaceResult& At(int i) { return results_[i]; }
 
  private:
   FacetTable index_;
@@ -933,12 +1147,16 @@ class Walker {
     if (face == nullptr) {
       Constraints inner = c_;
       inner.v[inner.count++] = facets_[id].normal;
-      Walker walker(ctx_, stats_, on, level_ - 1, inner, false);
-      if (!walker.Run()) return Fail(walker.why());
-      FaceResult& added = Cache().Add(on);
-      added.facets = walker.facets();
-      added.volume = walker.volume();
-      face = &added;
+      const int slot = Cache().Add(on);
+      const FewStatus few = FewDependencies(ctx_, on, inner, ctx_.volume, &Cache().At(slot));
+      if (few == FewStatus::kFailed) return Fail("a dependent facet's Gale diagram is ambiguous");
+      if (few == FewStatus::kNotHandled) {
+        Walker walker(ctx_, stats_, on, level_ - 1, inner, false);
+        if (!walker.Run()) return Fail(walker.why());
+        Cache().At(slot).facets = walker.facets();
+        Cache().At(slot).volume = walker.volume();
+      }
+      face = &Cache().At(slot);
     }
     const Mask off = subset_.AndNot(on);
     for (const WalkFacet& ridge : face->facets) {
