@@ -114,6 +114,7 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   const Wrenches wrenches = ComputePrimitiveWrenches(request.contacts, params.friction, model.p_OR);
   WrenchHullParams hull_params;
   hull_params.torque_scale = result.torque_scale;
+  hull_params.edges_per_contact = params.friction.edges;  // ComputePrimitiveWrenches' layout
   hull_params.compute_volume = params.compute_gws_volume;
   const WrenchHull hull = ComputeWrenchHull(wrenches, hull_params);
   if (hull.status != WrenchHullStatus::kOk) {

@@ -439,6 +439,26 @@ struct FaceResult {
   double volume = 0.0;
 };
 
+/// Volume of the simplex spanned by the members of m, in its own dimension (1 for a point).
+double SimplexVolume(const Context& ctx, const Mask& m) {
+  Vec6 directions[kDim];
+  int dims = 0;
+  const int first = m.First();
+  double volume = 1.0;
+  ForEach(m, [&](int p) {
+    if (p == first) return;
+    const Vec6 w = Orthogonalize(ctx.p[p] - ctx.p[first], directions, dims);
+    const double length = w.norm();
+    if (!(length > 0.0)) {
+      volume = 0.0;
+      return;
+    }
+    directions[dims++] = w / length;
+    volume *= length / dims;
+  });
+  return volume;
+}
+
 /// Outcome of FewDependencies.
 enum class FewStatus { kDone, kNotHandled, kFailed };
 
@@ -448,9 +468,9 @@ enum class FewStatus { kDone, kNotHandled, kFailed };
 /// hull of its Gale vectors, so the facets are the complements of the minimal such subsets (a
 /// zero vector, two opposite vectors, or (k = 2) three around the origin). `c` are the
 /// orthonormal normals of the faces the face lies in (6 - r of them). Fills the facets
-/// (points, outward unit normals within the face, offsets) and, for k = 1, the face's volume
-/// (the simplices dropping one point of positive coefficient triangulate it); kNotHandled for
-/// other k, or k = 2 with the volume wanted.
+/// (points, outward unit normals within the face, offsets) and, when wanted, the face's volume
+/// (k = 1: the simplices dropping one point of positive coefficient triangulate it; k = 2:
+/// pyramids over its facets); kNotHandled for other k.
 FewStatus FewDependencies(const Context& ctx, const Mask& on, const Constraints& c, bool volume,
                           FaceResult* out) {
   // at most 8 points: r <= 5 dimensions and k <= 2 dependencies
@@ -458,7 +478,7 @@ FewStatus FewDependencies(const Context& ctx, const Mask& on, const Constraints&
   const int r = kDim - c.count;
   const int v = on.Count();
   const int k = v - 1 - r;
-  if (k < 1 || k > 2 || (k == 2 && volume)) return FewStatus::kNotHandled;
+  if (k < 1 || k > 2) return FewStatus::kNotHandled;
   int points[kMaxFew];
   int n = 0;
   ForEach(on, [&](int p) { points[n++] = p; });
@@ -622,25 +642,34 @@ FewStatus FewDependencies(const Context& ctx, const Mask& on, const Constraints&
     facet.processed = true;
     out->facets.push_back(facet);
   }
-  // k = 1: the simplices without one point of positive coefficient
   out->volume = 0.0;
-  if (volume) {
+  if (!volume) return FewStatus::kDone;
+  if (k == 1) {
+    // the simplices without one point of positive coefficient triangulate the face
     for (int drop = 0; drop < v; ++drop) {
-      if (!(gale[drop][0] > zero)) continue;
-      Vec6 simplex[kDim];
-      int dims = 0;
-      const int first = drop == 0 ? 1 : 0;
-      double det = 1.0;
-      for (int i = 0; i < v; ++i) {
-        if (i == drop || i == first) continue;
-        Vec6 w = Orthogonalize(ctx.p[points[i]] - ctx.p[points[first]], simplex, dims);
-        const double length = w.norm();
-        det *= length;
-        if (length > 0.0) simplex[dims++] = w / length;
-      }
-      for (int i = 2; i <= r; ++i) det /= i;
-      out->volume += det;
+      if (gale[drop][0] > zero)
+        out->volume += SimplexVolume(ctx, on.AndNot(Mask(1u << drop, points, v)));
     }
+    return FewStatus::kDone;
+  }
+  // k = 2: pyramids from the centroid over the facets (faces with at most two dependencies)
+  Vec6 centre = Vec6::Zero();
+  for (int i = 0; i < v; ++i) centre += ctx.p[points[i]];
+  centre /= v;
+  for (const WalkFacet& facet : out->facets) {
+    double base;
+    if (facet.on.Count() == r) {
+      base = SimplexVolume(ctx, facet.on);
+    } else {
+      Constraints inner = c;
+      inner.v[inner.count++] = facet.normal;
+      FaceResult face;
+      if (FewDependencies(ctx, facet.on, inner, true, &face) != FewStatus::kDone) {
+        return FewStatus::kFailed;
+      }
+      base = face.volume;
+    }
+    out->volume += (facet.offset - facet.normal.dot(centre)) * base / r;
   }
   return FewStatus::kDone;
 }

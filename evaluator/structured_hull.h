@@ -3,8 +3,20 @@
 /// The 6-D hull of friction-pyramid wrenches by a walk over facets (gift wrapping across
 /// ridges) that uses the contacts' polygons: the m edge wrenches of a contact are the vertices
 /// of a convex m-gon in a 2-D plane of wrench space, so a facet meets each contact in nothing, a
-/// vertex, an edge or the whole polygon. Used by ComputeWrenchHull (method kStructured or
-/// kAuto); call that instead.
+/// vertex, an edge or the whole polygon (its features). Used by ComputeWrenchHull (method
+/// kStructured or kAuto); call that instead.
+///
+/// The walk starts from a facet found by rotating a supporting hyperplane about its contact
+/// set, and crosses every ridge once with a ratio test (the first wrench a hyperplane rotating
+/// about the ridge meets), testing only the polygon neighbours of the ridge's features and the
+/// polygons the ridge does not touch. Facets are keyed by their wrenches (a 128-bit set).
+/// - Features affinely independent (1 point per vertex, 2 per edge, 3 per polygon, 6 in all;
+///   almost every facet of a grasp in general position): the facet is their join, its ridges
+///   drop one vertex, one end of an edge or all but one edge of a polygon, and one orthonormal
+///   frame of the features gives every ridge's hyperplane and the facet's volume.
+/// - One or two dependencies (contacts sharing a normal: four edges in a hyperplane): ridges
+///   from the facet's Gale diagram. More: a walk inside the facet, cached for the facets that
+///   share the face, down to planar hulls of 2-D faces.
 
 #include <string>
 #include <vector>
@@ -57,10 +69,12 @@ struct StructuredHull {
 };
 
 /// Computes the facets of conv(rows of `points`) (6 columns, at most 128 rows, affine rank 6:
-/// the caller checks the rank). A point lies on a hyperplane within 1e-10 times the largest
-/// |coordinate| (at least 1). Every facet is certified: all points on or below it, its points
-/// on it equal to the features found by the walk, every ridge crossed from both sides, and
-/// adjacent normals apart by at least 1.5 * merge_tolerance; otherwise kUncertified. Never
+/// the caller checks the rank; flat input gives kUncertified). A point lies on a hyperplane
+/// within 1e-10 times the largest |coordinate| (at least 1); rows that close in every
+/// coordinate count once (a frictionless contact's m rows, a contact given twice). Every facet
+/// is certified: all points on or below it, the points on it those the walk derived from the
+/// features, every ridge crossed from both sides, and adjacent normals apart by at least
+/// 1.5 * merge_tolerance; otherwise kUncertified. Thread-safe (scratch kept per thread). Never
 /// prints; never throws.
 StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
                                      const StructuredHullParams& params = {});

@@ -16,18 +16,22 @@ namespace grasp::evaluator {
 enum class WrenchHullStatus {
   kOk,             ///< hyperplanes computed
   kRankDeficient,  ///< the wrenches span fewer than 6 dimensions (e.g. two hard contacts)
-  kFailed,         ///< Qhull failed otherwise (message says why)
+  kFailed,         ///< Qhull failed otherwise, or kStructured could not certify (message says why)
 };
 
-/// How ComputeWrenchHull builds the hull.
+/// How ComputeWrenchHull builds the hull (after the rank check, which both share).
 enum class WrenchHullMethod {
-  /// The structured walk when the rows are blocks of contact polygons (given by
-  /// edges_per_contact or detected) and the walk certifies its result; otherwise Qhull.
+  /// The structured walk when it applies: at most 128 wrenches whose rows are blocks of contact
+  /// polygons (edges_per_contact, or detected when 0; a block of m equal rows, a frictionless
+  /// contact, also counts). Its result is kept when certified (structured_hull.h: every
+  /// hyperplane supports the wrenches, every ridge crossed from both sides, no two adjacent
+  /// facets within 1.5 merge tolerances, which Qhull's path might merge); otherwise, and when it
+  /// does not apply, the Qhull path. The default; the planner and evaluator use it.
   kAuto,
-  /// The structured walk only, every wrench on its own when no polygons are found; kFailed when
-  /// it cannot certify its result or there are more than 128 wrenches.
+  /// The structured walk only (every wrench on its own when no polygons are found: plain gift
+  /// wrapping); kFailed when it cannot certify its result or there are more than 128 wrenches.
   kStructured,
-  kQhull,  ///< Qhull only (the reference)
+  kQhull,  ///< the Qhull path only (the reference)
 };
 
 /// Parameters of ComputeWrenchHull.
@@ -48,8 +52,9 @@ struct WrenchHullParams {
   double merge_tolerance = 1e-7;
   bool compute_volume = true;  ///< also compute the 6-D volume
   /// Qhull path: run Qhull without merging first ('Q0', about three times faster) and keep its
-  /// facets, merged by us, when every hyperplane supports the wrenches; otherwise, and when false,
-  /// run Qhull with its precision merging ('Qx C-0'). Both give the same hyperplanes.
+  /// facets, merged by us, when every hyperplane supports the wrenches and the wrenches on it
+  /// span 5 dimensions; otherwise, and when false, run Qhull with its precision merging
+  /// ('Qx C-0'). Both give the same hyperplanes.
   bool try_unmerged = true;
 };
 
@@ -73,15 +78,15 @@ struct WrenchHull {
 };
 
 /// Computes the merged facet hyperplanes of conv(wrenches) (thread-safe). By `method`: the
-/// structured walk (ComputeStructuredHull in scaled coordinates; its own volume), which gives
-/// the same hyperplanes, neighbours and volume as the Qhull path to rounding; or a fresh Qhull
-/// context: an unmerged run ('Q0') validated as described at `try_unmerged`, else Qhull's
-/// own coplanar-facet merging (options 'Qx C-0', its 6-D defaults, no 'Qt'; 'FA' for the
-/// volume); then a final merge of neighbouring facets that share a hyperplane
-/// within `merge_tolerance`. Input whose centred matrix has rank < 6 (relative threshold 1e-10)
-/// or fewer than 7 rows gives kRankDeficient before Qhull runs; Qhull's own flat-input errors
-/// (QH6154, QH6013, QH6214) also give kRankDeficient; non-finite input or parameters give
-/// kFailed. Never prints; never throws for degenerate input.
+/// structured walk (ComputeStructuredHull in scaled coordinates, with its own volume), which
+/// gives the Qhull path's hyperplanes (normals and offsets to 1e-9), dual graph and volume
+/// (relative 1e-9) when it certifies its result; or a fresh Qhull context: an unmerged run ('Q0')
+/// validated as described at `try_unmerged`, else Qhull's own coplanar-facet merging (options 'Qx
+/// C-0', its 6-D defaults, no 'Qt'; 'FA' for the volume); then a final merge of neighbouring facets
+/// that share a hyperplane within `merge_tolerance`. Input whose centred matrix has rank < 6
+/// (relative threshold 1e-10) or fewer than 7 rows gives kRankDeficient before Qhull runs; Qhull's
+/// own flat-input errors (QH6154, QH6013, QH6214) also give kRankDeficient; non-finite input or
+/// parameters give kFailed. Never prints; never throws for degenerate input.
 WrenchHull ComputeWrenchHull(const Eigen::Ref<const Wrenches>& wrenches,
                              const WrenchHullParams& params = {});
 
