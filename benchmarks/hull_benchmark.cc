@@ -53,7 +53,7 @@ std::vector<double> ScaledCoordinates(const WrenchSet& set) {
   return std::vector<double>(w.data(), w.data() + w.size());
 }
 
-/// Raw qhull_r on every set of one collection; time per hull.
+/// Raw qhull_r (qh_new_qhull, facets not read out) on every set of one collection.
 void BM_HullQhull(benchmark::State& state) {
   const std::vector<WrenchSet>& sets = Sets(static_cast<int>(state.range(0)));
   const char* options = kQhullOptions[state.range(1)];
@@ -92,9 +92,6 @@ void BM_HullQhull(benchmark::State& state) {
   state.counters["hulls"] = static_cast<double>(sets.size());
   state.counters["facets_per_hull"] = facets / sets.size();
   state.counters["failures"] = failures;
-  state.counters["us_per_hull"] = benchmark::Counter(
-      static_cast<double>(sets.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 /// ComputeWrenchHull by method (0 Qhull, 1 structured, 2 auto), V = 1 with the 6-D volume.
