@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <limits>
 #include <new>
-#include <sstream>
 #include <vector>
 
 #include <Eigen/LU>
@@ -275,9 +274,10 @@ struct Frame {
   Vec6 base_sigma_grad;  ///< gradient of the base feature's weight
 };
 
-/// The frame of a join facet (features affinely independent) of a face at `level` whose
-/// normals are orthogonal to `c`; false when the columns are (numerically) dependent.
-bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints& c, int level,
+/// The frame of a join facet (features affinely independent) of a face whose normals are
+/// orthogonal to `c`, its normal the one closest to `guide`; false when the columns are
+/// (numerically) dependent.
+bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints& c,
                 const Vec6& guide, Frame* frame) {
   Vec6 cols[kDim - 1];
   int count = 0;
@@ -306,7 +306,7 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
       frame->z_row[i] = -1;
     }
   }
-  const int coordinates = count;  // level - 1
+  const int coordinates = count;  // the facet's dimension
   // Gram-Schmidt of the coordinate columns, then the constraints: Q R = [cols, c]; a column
   // that loses more than half its length is orthogonalized a second time
   Vec6 q[kDim - 1];
@@ -353,19 +353,17 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
     if (normal.dot(guide) < 0.0) normal = -normal;
   }
   frame->normal = normal * (1.0 / length);
-  // dual rows: R^-1 Q^T, coordinate rows only
+  // dual rows: R^-1 Q^T of the coordinate columns alone (they lie in the face, orthogonal to
+  // the constraints)
   for (int i = coordinates - 1; i >= 0; --i) {
     Vec6 row = q[i];
     for (int k = i + 1; k < coordinates; ++k) row -= r[i][k] * frame->dual[k];
     frame->dual[i] = row * (1.0 / r[i][i]);
   }
-  // the rows of the constraint columns would add nothing: coordinates only use the first rows,
-  // but back-substitution above needs r[i][k] only for coordinate columns (k < coordinates)
   frame->det = 1.0;
   for (int i = 0; i < coordinates; ++i) frame->det *= r[i][i];
   frame->base_sigma_grad = Vec6::Zero();
   for (int i = 1; i < feats.count; ++i) frame->base_sigma_grad -= frame->dual[frame->sigma_row[i]];
-  (void)level;
   return true;
 }
 
@@ -723,9 +721,10 @@ FaceCache& Cache() {
 }
 
 /// Gift wrapping of one face: the facets of conv(points of `subset`), a set spanning `level`
-/// dimensions whose directions are orthogonal to the constraints. The top walk (level 6, the
-/// whole set) prunes its ratio tests with the polygons and derives each new facet's points
-/// from the features; walks inside dependent facets test every point.
+/// (2 to 6) dimensions whose directions are orthogonal to the constraints. The top walk (level
+/// 6, the whole set) prunes its ratio tests with the polygons and derives each new facet's
+/// points from the features; walks inside dependent facets test every point; a 2-D face is a
+/// planar hull.
 class Walker {
  public:
   Walker(const Context& ctx, Stats* stats, const Mask& subset, int level, const Constraints& c,
@@ -751,7 +750,6 @@ class Walker {
 
   /// Walks every facet; false when uncertified (why() says why).
   bool Run() {
-    if (level_ == 1) return Segment();
     if (level_ == 2) return Polygon();
     table_.Reset(top_ ? 1024 : 32);
     if (!InitialFacet()) return false;
@@ -855,43 +853,6 @@ class Walker {
     return true;
   }
 
-  /// A 1-D face: its two end points.
-  bool Segment() {
-    const int o = points_.front();
-    int far = o;
-    double far_distance = 0.0;
-    for (int p : points_) {
-      const double d = (ctx_.p[p] - ctx_.p[o]).squaredNorm();
-      if (d > far_distance) far_distance = d, far = p;
-    }
-    Vec6 u = Orthogonalize(ctx_.p[far] - ctx_.p[o], c_.v, c_.count);
-    const double length = u.norm();
-    if (!(length > ctx_.rank_tol)) return Fail("a segment face has no length");
-    u /= length;
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int p : points_) {
-      const double t = u.dot(ctx_.p[p]);
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
-    }
-    WalkFacet top, bottom;
-    for (int p : points_) {
-      const double t = u.dot(ctx_.p[p]);
-      if (t >= hi - ctx_.tol) top.on.Set(p);
-      if (t <= lo + ctx_.tol) bottom.on.Set(p);
-    }
-    top.normal = u;
-    top.offset = hi;
-    bottom.normal = -u;
-    bottom.offset = -lo;
-    top.volume = bottom.volume = 1.0;
-    top.processed = bottom.processed = true;
-    facets_.push_back(top);
-    facets_.push_back(bottom);
-    volume_ = hi - lo;
-    return true;
-  }
-
   /// Points of the subset within the tolerance of the hyperplane a . w = beta.
   Mask OnSet(const Vec6& a, double beta) const {
     Mask on;
@@ -975,7 +936,7 @@ class Walker {
     Frame frame;
     Vec6 a;
     if (join) {
-      if (!BuildFrame(ctx_, feats, c_, level_, guide, &frame)) {
+      if (!BuildFrame(ctx_, feats, c_, guide, &frame)) {
         return Fail("a facet's features are dependent");
       }
       a = frame.normal;
