@@ -389,10 +389,11 @@ struct Link {
 /// Open-addressing map from point sets to facet ids.
 class FacetTable {
  public:
+  /// Empties the table, keeping room for at least `expected` sets (and what it has grown to).
   void Reset(int expected) {
-    int capacity = 16;
+    int capacity = std::max<int>(16, static_cast<int>(ids_.size()));
     while (capacity < 2 * expected) capacity *= 2;
-    keys_.assign(capacity, Mask());
+    keys_.resize(capacity);
     ids_.assign(capacity, -1);
     size_ = 0;
   }
