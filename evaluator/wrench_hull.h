@@ -72,7 +72,8 @@ struct WrenchHull {
   double volume = 0.0;  ///< 6-D volume of P in scaled coordinates (when computed)
   /// Facets Qhull reported before our merging; for the structured walk, its facets (merged).
   int num_qhull_facets = 0;
-  /// The method that produced the hyperplanes: kStructured or kQhull (kAuto never).
+  /// The method that produced the hyperplanes: kStructured or kQhull (never kAuto; kQhull when
+  /// the rank check or a parameter check stopped before either ran).
   WrenchHullMethod method = WrenchHullMethod::kQhull;
   int num_hyperplanes() const { return static_cast<int>(offsets.size()); }
 };
