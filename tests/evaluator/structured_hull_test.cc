@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -113,13 +111,15 @@ std::vector<Contact> PadContacts(int left, int right, double tilt, std::mt19937_
   return contacts;
 }
 
-/// Walk (kStructured) and Qhull (kQhull) on the same wrenches; returns false when the walk
-/// could not certify its result (then kAuto returned Qhull's), and checks equality otherwise.
+/// What CheckAgainstQhull saw: Qhull's path hulled the set; the walk certified its result.
 struct PairOutcome {
   bool qhull_ok = false;
   bool walked = false;
   std::string message;
 };
+/// Walk (kStructured) and Qhull (kQhull) on the same wrenches: the same hyperplanes, dual graph
+/// and volume when the walk certifies its result, else kAuto returns Qhull's; both report flat
+/// input alike.
 PairOutcome CheckAgainstQhull(const Wrenches& w, double torque_scale, bool volume, int edges) {
   PairOutcome outcome;
   const WrenchHull qhull = Hull(w, WrenchHullMethod::kQhull, torque_scale, volume);
