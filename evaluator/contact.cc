@@ -18,11 +18,13 @@ namespace {
 constexpr double kMinTangentPart = 1e-12;
 constexpr double kPi = 3.14159265358979323846;
 
-/// `v` scaled to unit length without overflow or underflow (by its largest component first);
-/// zero for a zero vector.
+/// `v` scaled to unit length without overflow or underflow: directly when its squared norm
+/// is well inside the doubles (the same bits as Eigen's normalized()), else by its largest
+/// component first; zero for a zero vector.
 Eigen::Vector3d SafeNormalized(const Eigen::Vector3d& v) {
   const double scale = v.cwiseAbs().maxCoeff();
   if (!(scale > 0.0)) return Eigen::Vector3d::Zero();
+  if (scale > 1e-150 && scale < 1e150) return v.normalized();
   return (v / scale).normalized();
 }
 

@@ -119,6 +119,7 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   const Wrenches& wrenches = request.wrenches != nullptr ? *request.wrenches : computed;
   WrenchHullParams hull_params;
   hull_params.torque_scale = result.torque_scale;
+  hull_params.edges_per_contact = params.friction.edges;  // ComputePrimitiveWrenches' layout
   hull_params.compute_volume = params.compute_gws_volume;
   const WrenchHull hull = ComputeWrenchHull(wrenches, hull_params);
   if (hull.status != WrenchHullStatus::kOk) {

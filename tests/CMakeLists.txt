@@ -44,6 +44,7 @@ grasp_add_suite(evaluator_tests
     evaluator/force_closure_test.cc
     evaluator/object_model_test.cc
     evaluator/paper_examples_test.cc
+    evaluator/structured_hull_test.cc
     evaluator/surface_test.cc
     evaluator/wrench_hull_test.cc
   LIBS grasp::evaluator)
@@ -59,6 +60,7 @@ grasp_add_suite(planner_tests
     planner/gripper_test.cc
     planner/kinematic_tree_test.cc
     planner/multi_finger_sampler_test.cc
+    planner/pad_wrench_hull_test.cc
     planner/plan_params_test.cc
     planner/plan_test.cc
     planner/planner_model_test.cc
