@@ -243,21 +243,37 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
     throw DatabaseError(where + "is a directory");
   }
   // a database in a directory this process cannot write is opened immutable: WAL readers
-  // otherwise need to create its -shm file
-  const std::string directory = std::filesystem::absolute(path, ec).parent_path().string();
-  const bool immutable = mode == OpenMode::kReadOnly && ::access(directory.c_str(), W_OK) != 0;
+  // otherwise need to create its -shm file (and so is one whose -shm cannot be opened)
+  const std::string absolute = std::filesystem::absolute(path, ec).string();
+  const std::string directory = std::filesystem::path(absolute).parent_path().string();
+  bool immutable = mode == OpenMode::kReadOnly && ::access(directory.c_str(), W_OK) != 0;
   const int flags = (mode == OpenMode::kReadOnly ? SQLITE_OPEN_READONLY
                                                  : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
-                    SQLITE_OPEN_URI;
-  const std::string uri = "file:" + UriPath(std::filesystem::absolute(path, ec).string()) +
-                          (immutable ? "?immutable=1" : "");
-  if (sqlite3_open_v2(uri.c_str(), &connection_->db, flags | SQLITE_OPEN_NOMUTEX, nullptr) !=
-      SQLITE_OK) {
-    throw DatabaseError(where + "cannot open (" + sqlite3_errmsg(connection_->db) + ")");
+                    SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX;
+  auto open = [&] {
+    sqlite3_close_v2(connection_->db);
+    connection_->db = nullptr;
+    const std::string uri = "file:" + UriPath(absolute) + (immutable ? "?immutable=1" : "");
+    if (sqlite3_open_v2(uri.c_str(), &connection_->db, flags, nullptr) != SQLITE_OK) {
+      throw DatabaseError(where + "cannot open (" + sqlite3_errmsg(connection_->db) + ")");
+    }
+    sqlite3_extended_result_codes(connection_->db, 1);
+    sqlite3_busy_timeout(connection_->db, 10000);
+  };
+  open();
+  if (mode == OpenMode::kReadOnly && !immutable) {
+    // the first read opens the -shm of a WAL database
+    sqlite3_stmt* probe = nullptr;
+    int rc = sqlite3_prepare_v2(connection_->db, "SELECT count(*) FROM sqlite_master", -1, &probe,
+                                nullptr);
+    if (rc == SQLITE_OK) rc = sqlite3_step(probe);
+    sqlite3_finalize(probe);
+    if ((rc & 0xff) == SQLITE_CANTOPEN || (rc & 0xff) == SQLITE_READONLY) {
+      immutable = true;
+      open();
+    }
   }
   sqlite3* db = connection_->db;
-  sqlite3_extended_result_codes(db, 1);
-  sqlite3_busy_timeout(db, 10000);
   try {
     // a file that is not SQLite fails on its first read
     bool empty = false;

@@ -116,6 +116,7 @@ grasp_add_suite(apps_tests
     apps/grasp_plan_test.cc
     apps/grasp_report_test.cc
     apps/help_formatter_test.cc
+    apps/hostile_input_test.cc
   LIBS grasp::apps PkgConfig::SQLITE3)
 add_dependencies(apps_tests grasp)
 

@@ -491,3 +491,194 @@ TEST_CASE("grasp db build: three procedural and two YCB objects") {
 }
 
 }  // namespace
+
+TEST_CASE("grasp db: failed objects are shown when asked for") {
+  Scratch scratch;
+  WriteObjects(scratch, 2);
+  std::ofstream(scratch.in("objects/corrupt.obj")) << "v 0 0 0\nv 1 0\nf 1 2 7\n";
+  REQUIRE(Build(scratch, "g.sqlite").code == 0);
+  const std::string db = " --db " + Quote(scratch.out("g.sqlite"));
+  // by name: the failure, not an empty list
+  const Run named = RunGrasp(scratch, "db query --object corrupt" + db);
+  REQUIRE(named.code == 0);
+  const json failure = json::parse(named.out);
+  REQUIRE(failure.size() == 1);
+  CHECK(failure[0]["status"] == "failed");
+  CHECK(failure[0]["object"]["name"] == "corrupt");
+  CHECK(failure[0]["reason"].get<std::string>().find("corrupt.obj") != std::string::npos);
+  // by status
+  CHECK(json::parse(RunGrasp(scratch, "db query" + db).out).size() == 2);
+  CHECK(json::parse(RunGrasp(scratch, "db query --status failed" + db).out).size() == 1);
+  CHECK(json::parse(RunGrasp(scratch, "db query --status all" + db).out).size() == 3);
+  const Run csv = RunGrasp(scratch, "db query --status all --format csv" + db);
+  CHECK(csv.out.find(",outcome,reason\n") != std::string::npos);
+  CHECK(csv.out.find(",failed,") != std::string::npos);
+  CheckBadInput(RunGrasp(scratch, "db query --status some" + db), "--status 'some'");
+  // the report's index lists it with its reason
+  const Run report = RunGrasp(scratch, "report --quiet --out " + Quote(scratch.out("r")) + db);
+  REQUIRE(report.code == 0);
+  const std::string index = ReadFile(scratch.out("r/index.html"));
+  CHECK(index.find("<tr class=\"failed\"><td>corrupt</td>") != std::string::npos);
+}
+
+TEST_CASE("grasp db export: objects whose names clash as files all get a file") {
+  Scratch scratch;
+  fs::create_directories(scratch.in("objects"));
+  const grasp::geometry::TriangleMesh can = grasp::geometry::MakeCylinder(0.03, 0.1, 24);
+  for (const char* name : {"x y", "x_y", "x?y"}) {
+    std::ofstream obj(scratch.in(std::string("objects/") + name + ".obj"));
+    for (int v = 0; v < can.num_vertices(); ++v) {
+      obj << "v " << can.vertices(v, 0) << " " << can.vertices(v, 1) << " " << can.vertices(v, 2)
+          << "\n";
+    }
+    for (int f = 0; f < can.num_triangles(); ++f) {
+      obj << "f " << can.triangles(f, 0) + 1 << " " << can.triangles(f, 1) + 1 << " "
+          << can.triangles(f, 2) + 1 << "\n";
+    }
+  }
+  REQUIRE(Build(scratch, "g.sqlite").code == 0);
+  const Run out = RunGrasp(scratch, "db export --db " + Quote(scratch.out("g.sqlite")) + " --out " +
+                                        Quote(scratch.out("export")));
+  REQUIRE(out.code == 0);
+  std::set<std::string> files;
+  for (const auto& entry : fs::directory_iterator(scratch.out("export"))) {
+    files.insert(entry.path().filename().string());
+  }
+  CHECK(files == std::set<std::string>{"x_y.json", "x_y_2.json", "x_y_3.json"});
+}
+
+TEST_CASE("grasp db: damaged and foreign databases are bad input (exit code 2)") {
+  Scratch scratch;
+  WriteObjects(scratch, 1);
+  REQUIRE(Build(scratch, "g.sqlite").code == 0);
+  // the grasps table dropped
+  const std::string dropped = scratch.out("dropped.sqlite");
+  fs::copy_file(scratch.out("g.sqlite"), dropped);
+  {
+    sqlite3* db = nullptr;
+    REQUIRE(sqlite3_open(dropped.c_str(), &db) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(db, "DROP TABLE grasps", nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(db);
+  }
+  for (const char* command : {"db query", "db stats", "db export --out x"}) {
+    INFO(command);
+    const Run run = RunGrasp(scratch, std::string(command) + " --db " + Quote(dropped));
+    CheckBadInput(run, "grasps");
+  }
+  // pages overwritten with garbage after the header
+  const std::string damaged = scratch.out("damaged.sqlite");
+  {
+    std::string bytes = ReadFile(scratch.out("g.sqlite"));
+    REQUIRE(bytes.size() > 8192);
+    for (std::size_t i = 4096; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 37);
+    std::ofstream(damaged, std::ios::binary) << bytes;
+  }
+  const Run query = RunGrasp(scratch, "db query --db " + Quote(damaged));
+  CHECK(query.code == 2);
+  CHECK(query.ErrLines().size() == 1);
+}
+
+TEST_CASE("grasp db: a database in a directory this process cannot write is readable") {
+  Scratch scratch;
+  WriteObjects(scratch, 1);
+  REQUIRE(Build(scratch, "g.sqlite").code == 0);
+  const json expected = Stats(scratch, "g.sqlite");
+  fs::create_directories(scratch.root("ro"));
+  fs::copy_file(scratch.out("g.sqlite"), scratch.root("ro/g.sqlite"));
+  fs::permissions(scratch.root("ro"), fs::perms::owner_read | fs::perms::owner_exec |
+                                          fs::perms::group_read | fs::perms::group_exec |
+                                          fs::perms::others_read | fs::perms::others_exec);
+  std::string command = "db stats --format json --db " + Quote(scratch.root("ro/g.sqlite"));
+  if (geteuid() == 0) {
+    // root writes everywhere: read as nobody
+    if (std::system("command -v setpriv > /dev/null") != 0) {
+      WARN("SKIPPED: setpriv is missing");
+      return;
+    }
+    fs::permissions(scratch.root(""), fs::perms::others_exec | fs::perms::others_read,
+                    fs::perm_options::add);
+    const std::string out = scratch.root("ro_stdout.txt"), err = scratch.root("ro_stderr.txt");
+    std::ofstream(out).close();
+    std::ofstream(err).close();
+    const int status =
+        std::system(("setpriv --reuid=65534 --regid=65534 --clear-groups " + Quote(GRASP_BINARY) +
+                     " " + command + " > " + Quote(out) + " 2> " + Quote(err))
+                        .c_str());
+    INFO("stderr: " << ReadFile(err));
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    CHECK(json::parse(ReadFile(out))["objects"] == expected["objects"]);
+  } else {
+    const Run run = RunGrasp(scratch, command);
+    INFO("stderr: " << run.err);
+    REQUIRE(run.code == 0);
+    CHECK(json::parse(run.out)["objects"] == expected["objects"]);
+  }
+  CHECK_FALSE(fs::exists(scratch.root("ro/g.sqlite-shm")));
+}
+
+TEST_CASE("grasp db build: two builds on one new database share the work") {
+  Scratch scratch;
+  WriteObjects(scratch, 6);
+  std::vector<std::string> args = {"db",        "build",
+                                   "--meshes",  scratch.in("objects"),
+                                   "--db",      scratch.out("shared.sqlite"),
+                                   "--jobs",    "1",
+                                   "--gripper", "panda",
+                                   "--samples", "60",
+                                   "--top",     "5",
+                                   "--seed",    "3"};
+  const std::string err_a = scratch.root("a.txt"), err_b = scratch.root("b.txt");
+  const pid_t a = Spawn(args, err_a);
+  const pid_t b = Spawn(args, err_b);
+  int status_a = 0, status_b = 0;
+  waitpid(a, &status_a, 0);
+  waitpid(b, &status_b, 0);
+  INFO("a: " << ReadFile(err_a) << "\nb: " << ReadFile(err_b));
+  REQUIRE(WIFEXITED(status_a));
+  REQUIRE(WIFEXITED(status_b));
+  CHECK(WEXITSTATUS(status_a) == 0);
+  CHECK(WEXITSTATUS(status_b) == 0);
+  // every object once, with the grasps of a single build
+  const json stats = Stats(scratch, "shared.sqlite");
+  CHECK(stats["objects"].size() == 6);
+  REQUIRE(Build(scratch, "alone.sqlite", "--jobs 1").code == 0);
+  CHECK(Query(scratch, "shared.sqlite") == Query(scratch, "alone.sqlite"));
+  // each object planned by exactly one of them: the progress lines name each object once
+  int planned = 0;
+  for (const std::string& err : {ReadFile(err_a), ReadFile(err_b)}) {
+    for (std::size_t at = err.find("grasp db build: ["); at != std::string::npos;
+         at = err.find("grasp db build: [", at + 1)) {
+      ++planned;
+    }
+  }
+  CHECK(planned == 6);
+}
+
+TEST_CASE("grasp db build: an interrupt drops a long object in flight instead of finishing it") {
+  Scratch scratch;
+  WriteObjects(scratch, 1);
+  // a plan that would take minutes
+  const std::vector<std::string> args = {"db",        "build",
+                                         "--meshes",  scratch.in("objects"),
+                                         "--db",      scratch.out("long.sqlite"),
+                                         "--gripper", "panda",
+                                         "--samples", "400000",
+                                         "--threads", "1"};
+  const std::string err = scratch.root("err.txt");
+  const pid_t pid = Spawn(args, err);
+  REQUIRE(WaitFor(err, "to plan"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  INFO("stderr: " << ReadFile(err));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  // nothing saved for it; the claim is gone, so the next build plans it
+  const json stats = Stats(scratch, "long.sqlite");
+  CHECK(stats["objects"].empty());
+  const Run resumed = Build(scratch, "long.sqlite");
+  CHECK(resumed.code == 0);
+  CHECK(Stats(scratch, "long.sqlite")["objects"].size() == 1);
+}

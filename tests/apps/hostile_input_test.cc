@@ -1,0 +1,301 @@
+// Regression cases of hostile and surprising input, end to end: each once crashed, hung, lost
+// data or gave a wrong result with exit code 0 (issue 13). Every one must now be a clear one-line
+// error with exit code 2 and nothing written, or a correct result with a warning.
+
+#include <sys/stat.h>
+#include <sys/types.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/cli_runner.h"
+#include "geometry/shapes.h"
+#include "test_common.h"
+
+namespace fs = std::filesystem;
+using grasp::apps::testing::CheckErrorLine;
+using grasp::apps::testing::Quote;
+using grasp::apps::testing::ReadFile;
+using grasp::apps::testing::Run;
+using grasp::apps::testing::RunGrasp;
+using grasp::apps::testing::Scratch;
+using nlohmann::json;
+
+namespace {
+
+std::string Source(const std::string& path) { return Quote(grasp::testing::SourceFile(path)); }
+
+/// An OBJ file of `mesh`, vertices scaled by `scale`, triangles reversed when `inside_out`.
+std::string Obj(const grasp::geometry::TriangleMesh& mesh, double scale = 1.0,
+                bool inside_out = false) {
+  std::ostringstream obj;
+  obj.precision(17);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    obj << "v " << scale * mesh.vertices(v, 0) << " " << scale * mesh.vertices(v, 1) << " "
+        << scale * mesh.vertices(v, 2) << "\n";
+  }
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const int a = mesh.triangles(f, 0) + 1, b = mesh.triangles(f, 1) + 1,
+              c = mesh.triangles(f, 2) + 1;
+    obj << "f " << a << " " << (inside_out ? c : b) << " " << (inside_out ? b : c) << "\n";
+  }
+  return obj.str();
+}
+
+/// A dyadic box (62.5 x 46.875 x 93.75 mm): millimetre coordinates divide back exactly.
+grasp::geometry::TriangleMesh DyadicBox() {
+  return grasp::geometry::MakeBox(Eigen::Vector3d(0.0625, 0.046875, 0.09375));
+}
+
+/// `grasp ARGS` is refused: one line naming `expected`, exit code 2, nothing in out/.
+void CheckRefused(const Scratch& scratch, const std::string& command, const std::string& args,
+                  const std::string& expected) {
+  const Run run = RunGrasp(scratch, command + " " + args);
+  INFO("args: " << args);
+  CheckErrorLine(run, "grasp " + command.substr(0, command.find(' ')), expected);
+  CHECK(scratch.OutFiles().empty());
+}
+
+}  // namespace
+
+TEST_CASE("hostile: direction sets too fine to build are refused before any work",
+          "[apps][hostile]") {
+  Scratch scratch;
+  const std::string box = "--mesh " + Source("data/box_2x2x5.obj") + " --contacts " +
+                          Source("data/box_4contacts.json") + " --json " +
+                          Quote(scratch.out("r.json"));
+  // grid:0.0001 crashed (SIGSEGV), grid:1e-300 divided by zero (SIGFPE), grid:0.1 took 4.3 GB
+  CheckRefused(scratch, "eval", box + " --directions grid:0.0001", "more than 700000");
+  CheckRefused(scratch, "eval", box + " --directions grid:1e-300", "dividing 180");
+  CheckRefused(scratch, "eval", box + " --directions grid:0.1", "more than 700000");
+  CheckRefused(scratch, "plan", "--mesh " + Source("data/can.obj") + " --directions grid:0.05",
+               "more than 700000");
+  const std::string config = scratch.Write("fine.yaml", "directions: grid:0.0001\n");
+  CheckRefused(scratch, "plan", "--mesh " + Source("data/can.obj") + " --config " + Quote(config),
+               "fine.yaml");
+}
+
+TEST_CASE("hostile: absurd sizes, counts and values are refused", "[apps][hostile]") {
+  Scratch scratch;
+  const std::string can =
+      "--mesh " + Source("data/can.obj") + " --out " + Quote(scratch.out("plan.json"));
+  // a 1e20 span aborted inside Embree
+  const std::string span = scratch.Write("span.yaml",
+                                         "name: huge\ntype: multi_finger\n"
+                                         "fingers: {count: 3, span: 1e20}\n");
+  CheckRefused(scratch, "plan", can + " --gripper " + Quote(span), "at most 10 m");
+  const std::string pad =
+      scratch.Write("pad.yaml", "name: wide\ntype: parallel_jaw\npad_width: 1e20\n");
+  CheckRefused(scratch, "plan", can + " --gripper " + Quote(pad), "pad_width");
+  CheckRefused(scratch, "plan", can + " --threads 10000", "--threads 10000: must be between 0");
+  CheckRefused(scratch, "plan", can + " --mu 1e308", "--mu 1e+308: must be a finite number");
+  CheckRefused(scratch, "plan", can + " --seed -1", "--seed '-1': expected an integer >= 0");
+  CheckRefused(scratch, "plan", can + " --samples 10000000", "candidates");
+  const std::string seed = scratch.Write("seed.yaml", "seed: -1\n");
+  CheckRefused(scratch, "plan", can + " --config " + Quote(seed), "seed");
+  const std::string twice = scratch.Write("twice.yaml", "samples: 10\nsamples: 20\n");
+  CheckRefused(scratch, "plan", can + " --config " + Quote(twice), "key repeated");
+}
+
+TEST_CASE("hostile: command-line mistakes are one line with a suggestion", "[apps][hostile]") {
+  Scratch scratch;
+  const std::string can = "--mesh " + Source("data/can.obj");
+  CheckRefused(scratch, "plan", can + " --threads 2 --threads 2",
+               "--threads is given more than once");
+  CheckRefused(scratch, "plan", can + " --sampels 10", "did you mean '--samples'?");
+  CheckRefused(scratch, "db", "stat --db x", "did you mean 'stats'?");
+  const Run run = RunGrasp(scratch, "'pl\nan'");
+  CheckErrorLine(run, "grasp: error: ", "unknown command 'pl an'");
+}
+
+TEST_CASE("hostile: special files are refused instead of read forever", "[apps][hostile]") {
+  Scratch scratch;
+  const std::string fifo = scratch.in("fifo");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string out = " --json " + Quote(scratch.out("r.json"));
+  CheckRefused(scratch, "eval",
+               "--mesh " + Quote(fifo) + " --contacts " + Source("data/box_4contacts.json") + out,
+               "not a regular file");
+  CheckRefused(scratch, "eval",
+               "--mesh " + Source("data/box_2x2x5.obj") + " --contacts " + Quote(fifo) + out,
+               "not a regular file");
+  CheckRefused(scratch, "eval",
+               "--mesh " + Source("data/box_2x2x5.obj") + " --contacts /dev/zero" + out,
+               "not a regular file");
+  CheckRefused(scratch, "plan",
+               "--mesh " + Source("data/can.obj") + " --gripper " + Quote(fifo) + " --out " +
+                   Quote(scratch.out("p.json")),
+               "not a regular file");
+  CheckRefused(scratch, "plan",
+               "--mesh " + Source("data/can.obj") + " --config /dev/zero --out " +
+                   Quote(scratch.out("p.json")),
+               "not a regular file");
+}
+
+TEST_CASE("hostile: a polygon of 100,000 corners and a grasp of 1,000 contacts are refused",
+          "[apps][hostile]") {
+  Scratch scratch;
+  // one OBJ face of 100,000 corners took over 600 s in assimp's triangulation
+  std::ostringstream obj;
+  constexpr int kCorners = 100000;
+  for (int i = 0; i < kCorners; ++i) {
+    obj << "v " << std::cos(2 * M_PI * i / kCorners) << " " << std::sin(2 * M_PI * i / kCorners)
+        << " 0\n";
+  }
+  obj << "f";
+  for (int i = 1; i <= kCorners; ++i) obj << " " << i;
+  obj << "\n";
+  const std::string polygon = scratch.Write("polygon.obj", obj.str());
+  CheckRefused(scratch, "eval",
+               "--mesh " + Quote(polygon) + " --contacts " + Source("data/box_4contacts.json") +
+                   " --json " + Quote(scratch.out("r.json")),
+               "100000 corners");
+  // 1,000 contacts took over 60 s
+  json contacts;
+  for (int i = 0; i < 1000; ++i) {
+    const double t = 2 * M_PI * i / 1000;
+    contacts["contacts"].push_back({{"position", {std::cos(t), std::sin(t), 0.0}},
+                                    {"normal", {-std::cos(t), -std::sin(t), 0.0}}});
+  }
+  const std::string many = scratch.Write("many.json", contacts.dump());
+  CheckRefused(scratch, "eval",
+               "--mesh " + Source("data/box_2x2x5.obj") + " --contacts " + Quote(many) +
+                   " --json " + Quote(scratch.out("r.json")),
+               "at most 1024 friction-cone edges");
+}
+
+TEST_CASE("hostile: an output that is an input is refused, the input left alone",
+          "[apps][hostile]") {
+  Scratch scratch;
+  const std::string mesh =
+      scratch.Write("box.obj", ReadFile(grasp::testing::SourceFile("data/box_2x2x5.obj")));
+  const std::string before = ReadFile(mesh);
+  const Run eval =
+      RunGrasp(scratch, "eval --mesh " + Quote(mesh) + " --contacts " +
+                            Source("data/box_4contacts.json") + " --json " + Quote(mesh));
+  CheckErrorLine(eval, "grasp eval: error: ", "is also an input (--mesh)");
+  CHECK(ReadFile(mesh) == before);
+  const Run plan =
+      RunGrasp(scratch, "plan --mesh " + Quote(mesh) + " --out " + Quote(scratch.in("./box.obj")));
+  CHECK(plan.code == 2);
+  CHECK(ReadFile(mesh) == before);
+}
+
+TEST_CASE("hostile: contacts far off the surface or facing out are warned about",
+          "[apps][hostile]") {
+  Scratch scratch;
+  // the paper's box contacts, 1000 times too far out
+  json contacts = json::parse(ReadFile(grasp::testing::SourceFile("data/box_4contacts.json")));
+  for (json& c : contacts["contacts"]) {
+    for (json& x : c["position"]) x = 1000.0 * x.get<double>();
+  }
+  const std::string far = scratch.Write("far.json", contacts.dump());
+  const std::string box = "--mesh " + Source("data/box_2x2x5.obj");
+  const Run warned = RunGrasp(scratch, "eval " + box + " --contacts " + Quote(far) + " --json " +
+                                           Quote(scratch.out("r.json")));
+  CHECK(warned.code == 0);
+  CHECK(warned.err.find("grasp eval: warning: contact 0 is") != std::string::npos);
+  CHECK(warned.err.find("are the contacts in the mesh's units?") != std::string::npos);
+  fs::remove(scratch.out("r.json"));
+  CheckRefused(
+      scratch, "eval",
+      box + " --contacts " + Quote(far) + " --strict --json " + Quote(scratch.out("r.json")),
+      "(--strict)");
+  // a normal pointing out of the object
+  json out = json::parse(ReadFile(grasp::testing::SourceFile("data/box_4contacts.json")));
+  for (json& x : out["contacts"][2]["normal"]) x = -x.get<double>();
+  const Run outward = RunGrasp(scratch, "eval " + box + " --contacts " +
+                                            Quote(scratch.Write("out.json", out.dump())) +
+                                            " --json " + Quote(scratch.out("r.json")));
+  CHECK(outward.code == 0);
+  CHECK(outward.err.find("contact 2's normal points out of the object") != std::string::npos);
+}
+
+TEST_CASE("hostile: normals of any finite length, not just unit ones, give the same result",
+          "[apps][hostile]") {
+  Scratch scratch;
+  json contacts = json::parse(ReadFile(grasp::testing::SourceFile("data/box_4contacts.json")));
+  const std::string box = "--mesh " + Source("data/box_2x2x5.obj") + " --quiet";
+  const Run unit = RunGrasp(
+      scratch, "eval " + box + " --contacts " + Quote(scratch.Write("unit.json", contacts.dump())));
+  REQUIRE(unit.code == 0);
+  for (double scale : {1e-200, 1e300}) {
+    json scaled = contacts;
+    for (json& c : scaled["contacts"]) {
+      for (json& x : c["normal"]) x = scale * x.get<double>();
+    }
+    const Run run = RunGrasp(scratch, "eval " + box + " --contacts " +
+                                          Quote(scratch.Write("scaled.json", scaled.dump())));
+    INFO("scale " << scale << ": " << run.err);
+    REQUIRE(run.code == 0);
+    const json a = json::parse(unit.out), b = json::parse(run.out);
+    CHECK(b["status"] == "ok");
+    CHECK(b["min_radius_exact"] == a["min_radius_exact"]);
+    CHECK(b["num_hyperplanes"] == a["num_hyperplanes"]);
+  }
+}
+
+TEST_CASE("hostile: inside-out meshes are turned outward and plan like the originals",
+          "[apps][hostile]") {
+  Scratch scratch;
+  const grasp::geometry::TriangleMesh can = grasp::geometry::MakeCylinder(0.03, 0.1, 32);
+  const std::string normal = scratch.Write("can.obj", Obj(can));
+  const std::string flipped = scratch.Write("can_inside_out.obj", Obj(can, 1.0, true));
+  const std::string args = " --samples 80 --top 5 --seed 1 --threads 1";
+  const Run a = RunGrasp(scratch, "plan --mesh " + Quote(normal) + args);
+  const Run b = RunGrasp(scratch, "plan --mesh " + Quote(flipped) + args);
+  INFO(b.err);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(b.err.find("inward-facing triangles flipped") != std::string::npos);
+  const json pa = json::parse(a.out), pb = json::parse(b.out);
+  REQUIRE(pb["grasps"].size() == pa["grasps"].size());
+  CHECK(!pb["grasps"].empty());
+  CHECK(pb["object"]["mesh"]["inverted_components"] == 1);
+  for (std::size_t i = 0; i < pa["grasps"].size(); ++i) {
+    CHECK(pb["grasps"][i]["pose"] == pa["grasps"][i]["pose"]);
+    CHECK(pb["grasps"][i]["score"] == pa["grasps"][i]["score"]);
+  }
+}
+
+TEST_CASE("hostile: a millimetre mesh is refused without --units, and plans in meters with it",
+          "[apps][hostile]") {
+  Scratch scratch;
+  const std::string m = scratch.Write("box_m.obj", Obj(DyadicBox()));
+  const std::string mm = scratch.Write("box_mm.obj", Obj(DyadicBox(), 1000.0));
+  CheckRefused(scratch, "plan", "--mesh " + Quote(mm) + " --out " + Quote(scratch.out("p.json")),
+               "--units mm");
+  const std::string args = " --samples 80 --top 5 --seed 2 --threads 2";
+  const Run meters = RunGrasp(scratch, "plan --mesh " + Quote(m) + args);
+  const Run millimetres = RunGrasp(scratch, "plan --mesh " + Quote(mm) + " --units mm" + args);
+  INFO(millimetres.err);
+  REQUIRE(meters.code == 0);
+  REQUIRE(millimetres.code == 0);
+  const json a = json::parse(meters.out), b = json::parse(millimetres.out);
+  CHECK(b["object"]["mesh"]["units"] == "mm");
+  CHECK(b["params"]["units"] == "mm");
+  REQUIRE(!a["grasps"].empty());
+  CHECK(b["grasps"] == a["grasps"]);
+}
+
+TEST_CASE("hostile: CSV cells that a spreadsheet would run are kept as text", "[apps][hostile]") {
+  Scratch scratch;
+  fs::create_directories(scratch.in("objects"));
+  std::ofstream(scratch.in("objects/=cmd.obj"))
+      << Obj(grasp::geometry::MakeCylinder(0.03, 0.1, 24));
+  const std::string db = Quote(scratch.out("g.sqlite"));
+  const Run build = RunGrasp(scratch, "db build --quiet --samples 60 --top 3 --meshes " +
+                                          Quote(scratch.in("objects")) + " --db " + db);
+  REQUIRE(build.code == 0);
+  const Run csv = RunGrasp(scratch, "db query --format csv --db " + db);
+  REQUIRE(csv.code == 0);
+  CHECK(csv.out.find("\n'=cmd,") != std::string::npos);
+  CHECK(csv.out.find("\n=cmd,") == std::string::npos);
+  const Run nan = RunGrasp(scratch, "db query --min-score nan --db " + db);
+  CheckErrorLine(nan, "grasp db query: error: ", "--min-score nan: must be a finite number");
+}
