@@ -13,6 +13,9 @@ endif()
 option(GRASP_BUILD_TESTS "Build the Catch2 test suite" ${PROJECT_IS_TOP_LEVEL})
 option(GRASP_BUILD_BENCHMARKS "Build the Google Benchmark suite (opt-in)" OFF)
 option(GRASP_ENABLE_ASSERTS "GRASP_ASSERT checks in every build type (always on in Debug)" OFF)
+set(GRASP_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, as -fsanitize takes them: address,undefined or thread")
+option(GRASP_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 set(GRASP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only shared data (meshes, grippers) used by some tests and benchmarks")
 
@@ -31,6 +34,19 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(GRASP_SANITIZE)
+  # every finding is fatal, with a stack trace
+  add_compile_options(-fsanitize=${GRASP_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GRASP_SANITIZE})
+endif()
+if(GRASP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASP_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # the libraries are instrumented for coverage; the targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # modules, lowest first (README.md, "Layout"; the layering test checks the order)
 add_subdirectory(common)
@@ -48,6 +64,10 @@ if(GRASP_BUILD_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+
+if(GRASP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(GRASP_BUILD_BENCHMARKS)

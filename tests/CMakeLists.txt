@@ -95,6 +95,8 @@ grasp_add_suite(io_tests
     io/text_values_test.cc
     io/urdf_test.cc
     io/yaml_test.cc
+    fuzz/fuzz_regression_test.cc
+    fuzz/fuzz_targets.cc
   LIBS grasp::io yaml-cpp)
 
 grasp_add_suite(report_tests

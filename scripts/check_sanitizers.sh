@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Builds the project with clang under AddressSanitizer and UndefinedBehaviorSanitizer (and
+# GRASP_ASSERT on), runs the unit suites in it, then runs every libFuzzer target for a bounded
+# time on its seed corpus. Part of the README's test command (and so of CI); a finding fails it.
+#
+# Usage: bash scripts/check_sanitizers.sh [BUILD_DIR]     (default build-sanitize)
+#   GRASP_FUZZ_SECONDS=30   seconds per fuzz target (0 skips fuzzing)
+#   GRASP_FUZZ_STATS=FILE   append each target's executions and coverage to FILE
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-sanitize}
+seconds=${GRASP_FUZZ_SECONDS:-30}
+shared=${GRASP_SHARED_DIR:-$PWD/../shared}
+
+# the build: every library, the unit suites and the fuzz targets
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DGRASP_SANITIZE=address,undefined -DGRASP_ENABLE_ASSERTS=ON -DGRASP_BUILD_FUZZERS=ON \
+  -DGRASP_BUILD_TESTS=ON -DGRASP_SHARED_DIR="$shared" > "$build.configure.log" ||
+  { cat "$build.configure.log"; exit 1; }
+suites=(common_tests geometry_tests database_tests evaluator_tests planner_tests io_tests
+        report_tests bench_tests)
+targets=(mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config plan_document)
+fuzzers=()
+for t in "${targets[@]}"; do fuzzers+=("fuzz_$t"); done
+cmake --build "$build" -j2 --target "${suites[@]}" "${fuzzers[@]}"
+
+# the unit suites: any sanitizer report ends the run with its stack trace
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+for suite in "${suites[@]}"; do
+  echo "check_sanitizers: $suite"
+  "$build/tests/$suite" --reporter compact > "$build/$suite.log" 2>&1 ||
+    { tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed"; exit 1; }
+  tail -1 "$build/$suite.log"
+done
+
+# the fuzz targets, each on its seed corpus (copied: libFuzzer adds what it finds)
+[ "$seconds" -gt 0 ] || exit 0
+corpus=$build/corpus
+rm -rf "$corpus"
+seed() {  # seed TARGET FILE...
+  mkdir -p "$corpus/$1"
+  for f in "${@:2}"; do [ -f "$f" ] && cp "$f" "$corpus/$1/" 2>/dev/null || true; done
+}
+seed mesh_obj data/*.obj "$shared"/meshes/formats/*.obj "$shared"/meshes/malformed/invalid/*.obj
+seed mesh_stl "$shared"/meshes/formats/*.stl
+seed mesh_ply "$shared"/meshes/formats/*.ply "$shared"/meshes/malformed/invalid/*.ply
+seed mesh_off "$shared"/meshes/formats/*.off "$shared"/meshes/malformed/invalid/*.off
+seed contacts data/*.json
+seed gripper_yaml configs/grippers/*.yaml
+seed urdf "$shared"/grippers/*/*.urdf
+seed plan_config configs/bench/*.yaml
+seed plan_document tests/fuzz/seeds/plan_document/*.json
+for t in "${targets[@]}"; do
+  seed "$t" tests/fuzz/regressions/"$t"/* 2>/dev/null
+  echo "check_sanitizers: fuzzing $t for $seconds s"
+  log=$build/fuzz_$t.log
+  if ! "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -max_total_time="$seconds" -timeout=20 \
+      -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -close_fd_mask=3 \
+      -artifact_prefix="$build/fuzz_$t-" > "$log" 2>&1; then
+    tail -40 "$log"
+    echo "check_sanitizers: fuzz_$t found a problem; keep the input under tests/fuzz/regressions/$t/"
+    exit 1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  echo "check_sanitizers: fuzz_$t: $runs executions, coverage $cov edges"
+  if [ -n "${GRASP_FUZZ_STATS:-}" ]; then echo "$t $runs $cov" >> "$GRASP_FUZZ_STATS"; fi
+done
+echo "check_sanitizers: ok"

@@ -1,0 +1,3 @@
+name: wide
+type: parallel_jaw
+pad_width: 1e20

@@ -1,0 +1,1 @@
+directions: grid:0.0001

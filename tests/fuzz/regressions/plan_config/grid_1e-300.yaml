@@ -1,0 +1,1 @@
+directions: grid:1e-300
