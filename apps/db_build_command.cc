@@ -139,7 +139,7 @@ database::ObjectWrite PlanObject(const Job& job, const io::PlanSetup& setup,
     doc.erase("grasps");
     result.plan_json = doc.dump();
     for (const planner::PlannedGrasp& g : plan.grasps) {
-      result.grasps.push_back(io::GraspRecordOf(g));
+      result.grasps.push_back(io::GraspRecordOf(g, &settings.gripper));
     }
     if (plan.grasps.empty()) {
       result.reason = "no force-closure, collision-free grasp in " +

@@ -89,7 +89,7 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // the document
   std::string text;
   if (ext == ".csv") {
-    text = io::PlanToCsv(plan);
+    text = io::PlanToCsv(plan, &settings.gripper);
   } else {
     io::PlanDocumentInput input;
     input.version = GRASP_VERSION;

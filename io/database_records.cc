@@ -6,7 +6,8 @@
 
 namespace grasp::io {
 
-database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp) {
+database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp,
+                                    const planner::Gripper* gripper) {
   const planner::GraspCandidate& c = grasp.candidate;
   database::GraspRecord r;
   r.rank = grasp.rank;
@@ -17,7 +18,7 @@ database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp) {
   r.width = c.width;
   r.draw = c.draw;
   r.num_contacts = static_cast<int>(c.contacts.size());
-  const Json json = PlannedGraspToJson(grasp);
+  const Json json = PlannedGraspToJson(grasp, gripper);
   r.contacts_json = json["contacts"].dump();
   r.grasp_json = json.dump();
   r.scores = ScoresOf(grasp.metrics);

@@ -13,7 +13,9 @@ namespace grasp::io {
 
 /// A grasp as the database stores it: its pose, scores (ScoresOf) and its JSON
 /// (PlannedGraspToJson).
-database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp);
+/// With a URDF `gripper`, the JSON holds its joints (PlannedGraspToJson).
+database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp,
+                                    const planner::Gripper* gripper = nullptr);
 
 /// A stored result as a `grasp plan` document (its grasps as selected by the filter).
 /// @throws InputError if the stored JSON is malformed.

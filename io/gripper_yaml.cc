@@ -13,7 +13,10 @@
 #include "geometry/mesh_io.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
+#include "io/urdf.h"
 #include "io/yaml.h"
+#include "planner/forward_kinematics.h"
+#include "planner/kinematic_gripper.h"
 
 namespace grasp::io {
 namespace {
@@ -31,6 +34,12 @@ const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_rad
 const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
 const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
 const std::vector<std::string> kGeneratedKeys = {"count", "span"};
+const std::vector<std::string> kUrdfJawKeys = {"name", "type", "urdf",   "grip_force",
+                                               "root", "tcp",  "joints", "contact_links"};
+const std::vector<std::string> kUrdfHandKeys = {
+    "name", "type", "urdf", "grip_force", "root", "tcp", "joints", "contact_links", "closing"};
+const std::vector<std::string> kTcpKeys = {"link", "xyz", "rpy"};
+const std::vector<std::string> kJointKeys = {"name", "open", "closed"};
 
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string text;
@@ -189,6 +198,137 @@ void ReadHand(const DocumentNode& map, planner::MultiFingerParams* hand) {
   }
 }
 
+/// A file named in a gripper file: relative to the config's directory, absolute, normalised.
+std::string ResolvePath(const std::string& file, const std::string& base_dir) {
+  fs::path path(file);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  std::error_code error;
+  fs::path absolute = fs::absolute(path, error);
+  if (!error) path = absolute;
+  return path.lexically_normal().string();
+}
+
+/// The names of the tree's links (or joints), for messages.
+template <typename Items>
+std::string NamesOf(const Items& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(item.name);
+  return JoinNames(names);
+}
+
+/// The index of the link a node names. @throws InputError naming the node and the URDF.
+int LinkNamed(const DocumentNode& node, const planner::KinematicTree& tree) {
+  const std::string name = node.String();
+  const int link = planner::FindLink(tree, name);
+  if (link < 0) {
+    node.Fail("no link '" + name + "' in '" + tree.source + "' (its links: " + NamesOf(tree.links) +
+              ")");
+  }
+  return link;
+}
+
+/// A URDF gripper: the tree, then the names and values resolved against it with their lines.
+void ReadUrdfGripper(const DocumentNode& top, const std::string& base_dir,
+                     const GripperLoadParams& load, planner::Gripper* gripper) {
+  // the URDF
+  const DocumentNode urdf_node = top.Get("urdf");
+  const std::string file = urdf_node.String();
+  if (file.empty()) urdf_node.Fail("must name a URDF file");
+  planner::KinematicGripperParams params;
+  params.urdf = ResolvePath(file, base_dir);
+  planner::KinematicTree tree;
+  try {
+    UrdfReadParams read;
+    read.visual_meshes = load.visual_meshes;
+    tree = ReadUrdf(params.urdf, read);
+  } catch (const InputError& e) {
+    urdf_node.Fail(e.what());
+  }
+
+  // the palm and G
+  params.root_link = tree.root;
+  if (const auto root = top.Find("root")) params.root_link = LinkNamed(*root, tree);
+  const DocumentNode tcp = Require(top, "tcp", "{link: NAME, xyz: [x, y, z], rpy: [r, p, y]}");
+  CheckMap(tcp, kTcpKeys, "a map {link: NAME, xyz: [x, y, z], rpy: [r, p, y]}");
+  params.tcp_link = params.root_link;
+  if (const auto link = tcp.Find("link")) params.tcp_link = LinkNamed(*link, tree);
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+  ReadOptional(tcp, "xyz", &xyz);
+  ReadOptional(tcp, "rpy", &rpy);
+  params.X_LG.translation() = xyz;
+  params.X_LG.linear() = RotationFromRpy(rpy);
+
+  // the joints that close it, with values inside their limits
+  const DocumentNode joints = Require(top, "joints", "a list of {name, open, closed}");
+  if (joints.Size("a list of {name, open, closed}") == 0) joints.Fail("must list a joint");
+  for (std::size_t i = 0; i < joints.Size(); ++i) {
+    const DocumentNode entry = joints.At(i);
+    CheckMap(entry, kJointKeys, "a map {name: JOINT, open: VALUE, closed: VALUE}");
+    const DocumentNode name_node = Require(entry, "name", "a joint of the URDF");
+    const std::string name = name_node.String();
+    const int j = planner::FindJoint(tree, name);
+    if (j < 0) {
+      name_node.Fail("no joint '" + name + "' in '" + tree.source +
+                     "' (its joints: " + NamesOf(tree.joints) + ")");
+    }
+    const planner::Joint& joint = tree.joints[j];
+    if (joint.mimic) {
+      name_node.Fail("joint '" + name + "' mimics '" + joint.mimic->joint +
+                     "' in the URDF: list '" + joint.mimic->joint + "' instead");
+    }
+    if (joint.type == planner::JointType::kFixed) name_node.Fail("joint '" + name + "' is fixed");
+    planner::JointRange range;
+    range.joint = j;
+    for (const char* key : {"open", "closed"}) {
+      const DocumentNode value_node = Require(entry, key, "the joint value, rad or m");
+      const double value = value_node.Number();
+      if (value < joint.lower - planner::kJointLimitTolerance ||
+          value > joint.upper + planner::kJointLimitTolerance) {
+        value_node.Fail(FormatNumber(value) + " is outside the limits [" +
+                        FormatNumber(joint.lower) + ", " + FormatNumber(joint.upper) +
+                        "] of joint '" + name + "' (" + planner::WhereInSource(tree, joint.line) +
+                        ")");
+      }
+      (std::string(key) == "open" ? range.open : range.closed) = value;
+    }
+    for (const planner::JointRange& other : params.joints) {
+      if (other.joint == j) name_node.Fail("joint '" + name + "' is listed twice");
+    }
+    params.joints.push_back(range);
+  }
+
+  // the links that may touch
+  const DocumentNode contacts = Require(top, "contact_links", "a list of link names");
+  for (std::size_t i = 0; i < contacts.Size("a list of link names"); ++i) {
+    const DocumentNode node = contacts.At(i);
+    const int link = LinkNamed(node, tree);
+    if (tree.links[link].collisions.empty()) {
+      node.Fail("link '" + tree.links[link].name + "' has no collision geometry in '" +
+                tree.source + "' (a contact link needs some)");
+    }
+    params.contact_links.push_back(link);
+  }
+  if (const auto closing = top.Find("closing")) {
+    const std::string text = closing->String();
+    if (text == "synergy") {
+      params.closing = planner::HandClosing::kSynergy;
+    } else if (text != "independent") {
+      closing->Fail("unknown closing '" + text + "' (expected independent or synergy)");
+    }
+  }
+
+  // the model: what depends on the geometry is checked there
+  try {
+    gripper->kinematic = std::make_shared<const planner::KinematicGripper>(
+        planner::BuildKinematicGripper(std::move(tree), std::move(params), gripper->kind));
+  } catch (const std::invalid_argument& e) {
+    top.Fail(e.what());
+  }
+  if (gripper->kind == planner::GripperKind::kParallelJaw) {
+    gripper->jaw.max_opening = gripper->kinematic->max_span;
+  }
+}
+
 /// A string as a YAML scalar (plain when that reads back the same, quoted otherwise).
 std::string YamlString(const std::string& text) {
   YAML::Emitter out;
@@ -203,7 +343,7 @@ std::string YamlVector(const Eigen::Vector3d& v) {
 }  // namespace
 
 planner::Gripper ParseGripperYaml(const std::string& text, const std::string& source_name,
-                                  const std::string& base_dir) {
+                                  const std::string& base_dir, const GripperLoadParams& load) {
   const YamlDocument yaml = ParseYaml(text, source_name);
   const DocumentNode top = yaml.Top(source_name);
   if (top.IsNull()) throw InputError(source_name + ": is empty (expected name and type keys)");
@@ -223,8 +363,22 @@ planner::Gripper ParseGripperYaml(const std::string& text, const std::string& so
     type_node.Fail("unknown type '" + type + "' (expected parallel_jaw or multi_finger)");
   }
   const bool jaw = gripper.kind == planner::GripperKind::kParallelJaw;
-  top.CheckKeys(jaw ? kJawKeys : kHandKeys);
+  const bool urdf = top.Has("urdf");
+  top.CheckKeys(urdf ? (jaw ? kUrdfJawKeys : kUrdfHandKeys) : (jaw ? kJawKeys : kHandKeys));
   const std::string name = Require(top, "name", "").String();
+
+  // a URDF gripper
+  if (urdf) {
+    ReadOptional(top, "grip_force", &gripper.grip_force);
+    (jaw ? gripper.jaw.name : gripper.hand.name) = name;
+    ReadUrdfGripper(top, base_dir, load, &gripper);
+    try {
+      planner::ValidateGripper(gripper);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source_name + ": " + e.what());
+    }
+    return gripper;
+  }
 
   // the parameters of that kind
   ReadOptional(top, "grip_force", &gripper.grip_force);
@@ -243,7 +397,7 @@ planner::Gripper ParseGripperYaml(const std::string& text, const std::string& so
   return gripper;
 }
 
-planner::Gripper LoadGripper(const std::string& name_or_path) {
+planner::Gripper LoadGripper(const std::string& name_or_path, const GripperLoadParams& load) {
   // built-in names first
   const std::vector<std::string> names = planner::BuiltinGripperNames();
   if (std::find(names.begin(), names.end(), name_or_path) != names.end()) {
@@ -258,7 +412,7 @@ planner::Gripper LoadGripper(const std::string& name_or_path) {
                      JoinNames(names) + ")");
   }
   const std::string text = ReadInputFile(file, "gripper file");
-  return ParseGripperYaml(text, file, fs::path(file).parent_path().string());
+  return ParseGripperYaml(text, file, fs::path(file).parent_path().string(), load);
 }
 
 std::string GripperToYaml(const planner::Gripper& gripper) {
@@ -266,6 +420,32 @@ std::string GripperToYaml(const planner::Gripper& gripper) {
   out << "name: " << YamlString(gripper.name()) << "\n";
   out << "type: " << planner::ToString(gripper.kind) << "\n";
   out << "grip_force: " << FormatNumber(gripper.grip_force) << "\n";
+  if (gripper.kinematic) {
+    // a URDF gripper: the file and the names, in the tree's spelling
+    const planner::KinematicGripper& k = *gripper.kinematic;
+    const planner::KinematicTree& tree = k.tree();
+    const planner::KinematicGripperParams& p = k.params;
+    out << "urdf: " << YamlString(p.urdf) << "\n";
+    out << "root: " << YamlString(tree.links[p.root_link].name) << "\n";
+    out << "tcp: {link: " << YamlString(tree.links[p.tcp_link].name)
+        << ", xyz: " << YamlVector(p.X_LG.translation())
+        << ", rpy: " << YamlVector(RpyFromRotation(p.X_LG.linear())) << "}\n";
+    out << "joints:\n";
+    for (const planner::JointRange& range : p.joints) {
+      out << "  - {name: " << YamlString(tree.joints[range.joint].name)
+          << ", open: " << FormatNumber(range.open) << ", closed: " << FormatNumber(range.closed)
+          << "}\n";
+    }
+    out << "contact_links: [";
+    for (std::size_t i = 0; i < p.contact_links.size(); ++i) {
+      out << (i ? ", " : "") << YamlString(tree.links[p.contact_links[i]].name);
+    }
+    out << "]\n";
+    if (gripper.kind == planner::GripperKind::kMultiFinger) {
+      out << "closing: " << planner::ToString(p.closing) << "\n";
+    }
+    return out.str();
+  }
   if (gripper.kind == planner::GripperKind::kParallelJaw) {
     // jaw sizes, then the collision meshes
     const planner::ParallelJawParams& jaw = gripper.jaw;

@@ -32,6 +32,20 @@
 /// # then default to MakeHand's values and the link roots follow the palm's front face:
 /// # fingers: {count: 3, span: 0.2}
 /// @endcode
+/// A URDF gripper (planner/kinematic_gripper.h; configs/README.md) names its URDF and what the
+/// planner needs instead of the sizes:
+/// @code{.yaml}
+/// name: robotiq_2f85
+/// type: parallel_jaw          # parallel_jaw (antipodal) | multi_finger (hand)
+/// urdf: ../../../shared/grippers/robotiq_2f85/robotiq_2f85.urdf   # relative to this file
+/// grip_force: 235
+/// root: robotiq_arg2f_base_link   # optional: the palm link (default: the URDF's root)
+/// tcp: {link: robotiq_arg2f_base_link, xyz: [0, 0, 0.1303], rpy: [0, 0, 3.14159]}  # G
+/// joints:                     # actuated joints closing the gripper, values in their limits
+///   - {name: finger_joint, open: 0.0, closed: 0.8}
+/// contact_links: [left_inner_finger_pad, right_inner_finger_pad]
+/// closing: independent        # multi_finger only: independent (default) | synergy
+/// @endcode
 /// Keys are checked: an unknown or repeated key, a value of the wrong type, a missing required key
 /// or an invalid gripper (planner::ValidateGripper) is an error.
 
@@ -41,13 +55,20 @@
 
 namespace grasp::io {
 
+/// What to load besides what planning needs.
+struct GripperLoadParams {
+  /// URDF grippers: read the visual meshes too (for drawing: grasp report, grasp gripper
+  /// show); false keeps their entries without meshes (the files must still exist).
+  bool visual_meshes = false;
+};
+
 /// A built-in gripper (planner::BuiltinGripperNames) by name, or else the gripper described by
 /// a YAML file at `name_or_path` (a file named like a built-in must be given as "./panda").
 /// @throws InputError (io/input_error.h), one line naming the file, the key and the
 ///         problem: a missing or unreadable file, a YAML syntax error (with its line), an unknown
 ///         key (listing the allowed ones), a wrong type, a missing required key, an invalid
 ///         value, or a mesh file that does not load.
-planner::Gripper LoadGripper(const std::string& name_or_path);
+planner::Gripper LoadGripper(const std::string& name_or_path, const GripperLoadParams& load = {});
 
 /// Parses the YAML text of a gripper config; `source_name` names it in error messages and
 /// relative mesh paths are resolved against `base_dir` ("" for the working directory). Mesh
@@ -55,7 +76,7 @@ planner::Gripper LoadGripper(const std::string& name_or_path);
 /// the absolute, normalised path.
 /// @throws InputError as LoadGripper.
 planner::Gripper ParseGripperYaml(const std::string& text, const std::string& source_name,
-                                  const std::string& base_dir);
+                                  const std::string& base_dir, const GripperLoadParams& load = {});
 
 /// The gripper as YAML in the schema above: every key written out, numbers in their shortest
 /// exact form (ParseGripperYaml reads back the same gripper bit for bit; mesh poses go through

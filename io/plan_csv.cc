@@ -1,11 +1,13 @@
 #include "io/plan_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <type_traits>
 
 #include "io/csv.h"
 #include "io/database_records.h"
+#include "io/json.h"
 
 namespace grasp::io {
 namespace {
@@ -19,7 +21,34 @@ std::string CsvNumber(double value) {
   return out.str();
 }
 
+/// The grasp's joints from its JSON: "name=value;..." ("" without joints).
+std::string JointsField(const database::GraspRecord& g) {
+  if (g.grasp_json.find("\"joints\"") == std::string::npos) return "";
+  const Json json = Json::parse(g.grasp_json, nullptr, false);
+  if (!json.is_object() || !json.contains("joints") || !json["joints"].is_object()) return "";
+  std::string text;
+  for (const auto& [name, value] : json["joints"].items()) {
+    text += (text.empty() ? "" : ";") + name + "=" +
+            CsvNumber(value.is_number() ? value.get<double>() : std::nan(""));
+  }
+  return text;
+}
+
+/// Whether any grasp has joints (a URDF gripper's): the CSV then has a joints column.
+bool AnyJoints(const std::vector<database::GraspRecord>& grasps) {
+  return std::any_of(grasps.begin(), grasps.end(),
+                     [](const database::GraspRecord& g) { return !JointsField(g).empty(); });
+}
+
 }  // namespace
+
+std::string PlanCsvHeader(bool with_joints) {
+  return PlanCsvHeader() + (with_joints ? ",joints" : "");
+}
+
+std::string GraspCsvRow(const database::GraspRecord& grasp, bool with_joints) {
+  return GraspCsvRow(grasp) + (with_joints ? "," + CsvField(JointsField(grasp)) : "");
+}
 
 std::string PlanCsvHeader() {
   std::string header = "rank,score";
@@ -56,19 +85,27 @@ std::string GraspCsvRow(const database::GraspRecord& g) {
   return out.str();
 }
 
-std::string PlanToCsv(const planner::PlanResult& plan) {
-  std::string out = PlanCsvHeader() + "\n";
-  for (const planner::PlannedGrasp& g : plan.grasps) out += GraspCsvRow(GraspRecordOf(g)) + "\n";
+std::string PlanToCsv(const planner::PlanResult& plan, const planner::Gripper* gripper) {
+  std::vector<database::GraspRecord> records;
+  for (const planner::PlannedGrasp& g : plan.grasps) records.push_back(GraspRecordOf(g, gripper));
+  const bool joints = AnyJoints(records);
+  std::string out = PlanCsvHeader(joints) + "\n";
+  for (const database::GraspRecord& r : records) out += GraspCsvRow(r, joints) + "\n";
   return out;
 }
 
 std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object) {
-  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader() + "\n";
+  bool joints = false;
+  for (const database::StoredResult& r : results) {
+    if (r.result.status == database::ResultStatus::kDone)
+      joints = joints || AnyJoints(r.result.grasps);
+  }
+  std::string out = (with_object ? "object,run," : "") + PlanCsvHeader(joints) + "\n";
   for (const database::StoredResult& r : results) {
     if (r.result.status != database::ResultStatus::kDone) continue;
     for (const database::GraspRecord& g : r.result.grasps) {
       if (with_object) out += CsvField(r.object.name) + "," + std::to_string(r.run_id) + ",";
-      out += GraspCsvRow(g) + "\n";
+      out += GraspCsvRow(g, joints) + "\n";
     }
   }
   return out;

@@ -17,11 +17,19 @@ std::string PlanCsvHeader();
 /// One CSV line (no newline) with the columns of PlanCsvHeader.
 std::string GraspCsvRow(const database::GraspRecord& grasp);
 
-/// The header line, then one row per grasp.
-std::string PlanToCsv(const planner::PlanResult& plan);
+/// The header with a last `joints` column when `with_joints` (URDF grippers).
+std::string PlanCsvHeader(bool with_joints);
+
+/// The row with a last `joints` column when `with_joints`: the grasp's joint values at the
+/// grasp as "name=value;name=value" (from its JSON; empty without).
+std::string GraspCsvRow(const database::GraspRecord& grasp, bool with_joints);
+
+/// The header line, then one row per grasp; with a `joints` column when a grasp has joints
+/// (a URDF `gripper`).
+std::string PlanToCsv(const planner::PlanResult& plan, const planner::Gripper* gripper = nullptr);
 
 /// The grasps of the completed results: the header (with "object,run," first when
-/// `with_object`), then a row per grasp.
+/// `with_object`; a `joints` column when a grasp has joints), then a row per grasp.
 std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object);
 
 }  // namespace grasp::io

@@ -6,6 +6,8 @@
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
+#include "planner/forward_kinematics.h"
+#include "planner/kinematic_gripper.h"
 
 namespace grasp::io {
 
@@ -16,8 +18,56 @@ Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X_OG) {
   return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
 }
 
-Json PlannedGraspToJson(const planner::PlannedGrasp& grasp) {
+namespace {
+
+/// A 4 x 4 pose, row by row.
+Json MatrixRows(const Eigen::Isometry3d& X) {
+  Json matrix = Json::array();
+  const Eigen::Matrix4d M = X.matrix();
+  for (int i = 0; i < 4; ++i) matrix.push_back(Vector(M.row(i).transpose()));
+  return matrix;
+}
+
+/// A pose read from 4 rows of 4 numbers.
+Eigen::Isometry3d MatrixFromRows(const DocumentNode& matrix) {
+  if (matrix.Size("4 rows") != 4) matrix.Fail("must be 4 rows");
+  Eigen::Matrix4d X;
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<double> row = matrix.At(i).Numbers(4);
+    for (int j = 0; j < 4; ++j) X(i, j) = row[j];
+  }
+  Eigen::Isometry3d pose;
+  pose.matrix() = X;
+  return pose;
+}
+
+/// The non-fixed joints of q by name.
+Json JointsByName(const planner::KinematicTree& tree, const Eigen::VectorXd& q) {
+  Json joints = Json::object();
+  for (int j : planner::NonFixedJoints(tree)) joints[tree.joints[j].name] = Number(q(j));
+  return joints;
+}
+
+/// The full joint vector from joint values by name (the actuated ones are needed; mimics
+/// follow them).
+Eigen::VectorXd JointsFromNames(const planner::KinematicTree& tree, const DocumentNode& node) {
+  if (!node.IsObject()) node.Fail("must be a map of joint values by name, got " + node.Describe());
+  Eigen::VectorXd q_a(tree.num_actuated());
+  for (int a = 0; a < tree.num_actuated(); ++a) {
+    const std::string& name = tree.joints[tree.actuated[a]].name;
+    if (!node.Has(name)) node.Fail("joint '" + name + "' is missing");
+    q_a(a) = node.Get(name).Number();
+  }
+  return planner::JointValuesFromActuated(tree, q_a);
+}
+
+}  // namespace
+
+Json PlannedGraspToJson(const planner::PlannedGrasp& grasp, const planner::Gripper* gripper) {
   const planner::GraspCandidate& c = grasp.candidate;
+  const planner::KinematicGripper* kinematic =
+      gripper != nullptr && gripper->kinematic && c.q.size() > 0 ? gripper->kinematic.get()
+                                                                 : nullptr;
   Json out;
   out["rank"] = grasp.rank;
   out["score"] = Number(grasp.score);
@@ -38,12 +88,24 @@ Json PlannedGraspToJson(const planner::PlannedGrasp& grasp) {
   Json tips = Json::array();
   for (const Eigen::Vector3d& p_GT : c.p_GTips) tips.push_back(Vector(p_GT));
   out["fingertips"] = tips;
+  // URDF grippers: the joints at the grasp and before closing, the palm and pre-grasp poses
+  if (kinematic) {
+    const planner::KinematicTree& tree = kinematic->tree();
+    out["joints"] = JointsByName(tree, c.q);
+    out["open_joints"] = JointsByName(tree, c.q_open);
+    out["root_pose"] = MatrixRows(c.X_OG * kinematic->X_GRoot);
+    out["pregrasp_pose"] = MatrixRows(c.X_OGPregrasp);
+  }
   Json contacts = Json::array();
-  for (const evaluator::Contact& contact : c.contacts) {
+  for (std::size_t i = 0; i < c.contacts.size(); ++i) {
+    const evaluator::Contact& contact = c.contacts[i];
     Json j;
     j["position"] = Vector(contact.p_OC);
     j["normal"] = Vector(contact.n_C);
     j["tangent"] = Vector(contact.t_C);
+    if (kinematic && i < c.contact_links.size() && c.contact_links[i] >= 0) {
+      j["link"] = kinematic->tree().links[c.contact_links[i]].name;
+    }
     contacts.push_back(j);
   }
   out["contacts"] = contacts;
@@ -96,12 +158,15 @@ Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& pla
   gripper_json["max_span"] = planner::MaxSpan(gripper);
   // N; null when not configured
   gripper_json["grip_force"] = gripper.grip_force > 0.0 ? Json(gripper.grip_force) : Json(nullptr);
+  if (gripper.kinematic) gripper_json["urdf"] = gripper.kinematic->params.urdf;
   gripper_json["yaml"] = GripperToYaml(gripper);
   doc["gripper"] = gripper_json;
   doc["params"] = input.params;
   doc["stats"] = PlanStatsToJson(plan.stats);
   Json grasps = Json::array();
-  for (const planner::PlannedGrasp& g : plan.grasps) grasps.push_back(PlannedGraspToJson(g));
+  for (const planner::PlannedGrasp& g : plan.grasps) {
+    grasps.push_back(PlannedGraspToJson(g, &gripper));
+  }
   doc["grasps"] = grasps;
   return doc;
 }
@@ -115,21 +180,15 @@ Json ReadPlanDocument(const std::string& path) {
   return doc;
 }
 
-planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_rank) {
+planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_rank,
+                                           const planner::Gripper* gripper) {
   planner::PlannedGrasp grasp;
   planner::GraspCandidate& c = grasp.candidate;
   grasp.rank = g.Has("rank") ? g.Get("rank").Int() : fallback_rank;
   if (const auto score = g.Find("score"); score && !score->IsNull()) grasp.score = score->Number();
 
   // the pose
-  const DocumentNode matrix = g.Get("pose").Get("matrix");
-  if (matrix.Size("4 rows") != 4) matrix.Fail("must be 4 rows");
-  Eigen::Matrix4d X;
-  for (int i = 0; i < 4; ++i) {
-    const std::vector<double> row = matrix.At(i).Numbers(4);
-    for (int j = 0; j < 4; ++j) X(i, j) = row[j];
-  }
-  c.X_OG.matrix() = X;
+  c.X_OG = MatrixFromRows(g.Get("pose").Get("matrix"));
 
   // the jaw's opening (or its width in documents without one), the draw and the fingertips
   if (const auto width = g.Find("width"); width && width->json().is_number()) {
@@ -145,6 +204,16 @@ planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_r
     for (std::size_t t = 0; t < tips->Size(); ++t) c.p_GTips.push_back(tips->At(t).Vector3());
   }
 
+  // URDF grippers: the joints and poses
+  const planner::KinematicGripper* kinematic =
+      gripper != nullptr && gripper->kinematic ? gripper->kinematic.get() : nullptr;
+  if (kinematic && g.Has("joints")) {
+    c.q = JointsFromNames(kinematic->tree(), g.Get("joints"));
+    c.q_open =
+        g.Has("open_joints") ? JointsFromNames(kinematic->tree(), g.Get("open_joints")) : c.q;
+    if (const auto pregrasp = g.Find("pregrasp_pose")) c.X_OGPregrasp = MatrixFromRows(*pregrasp);
+  }
+
   // the contacts
   const DocumentNode contacts = g.Get("contacts");
   if (contacts.Size("a non-empty list") == 0) contacts.Fail("must be a non-empty list");
@@ -155,6 +224,14 @@ planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_r
     contact.n_C = node.Get("normal").Vector3();
     if (const auto tangent = node.Find("tangent")) contact.t_C = tangent->Vector3();
     c.contacts.push_back(contact);
+    if (kinematic && c.q.size() > 0) {
+      int link = -1;
+      if (const auto name = node.Find("link")) {
+        link = planner::FindLink(kinematic->tree(), name->String());
+        if (link < 0) name->Fail("no link '" + name->String() + "' in the gripper's URDF");
+      }
+      c.contact_links.push_back(link);
+    }
   }
   if (const auto metrics = g.Find("metrics"); metrics && metrics->IsObject()) {
     grasp.metrics = MetricsFromJson(*metrics);

@@ -22,8 +22,12 @@ Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X_OG);
 /// One kept grasp: rank, score, metrics (the `grasp eval` field names), pose (matrix: X_OG as
 /// 4 rows of 4; position; quaternion_wxyz with w >= 0), width, opening, approach (z_G in O),
 /// draw, fingertips (hands, in G) and contacts (position, inward normal, tangent) in the form
-/// `grasp eval --contacts` reads.
-Json PlannedGraspToJson(const planner::PlannedGrasp& grasp);
+/// `grasp eval --contacts` reads. For a URDF gripper (`gripper` given, with a kinematic model,
+/// and a grasp of it) also joints and open_joints (every non-fixed joint's value by URDF name),
+/// root_pose (X_O of the root link, 4 rows), pregrasp_pose (X_OG at the standoff) and each
+/// contact's link.
+Json PlannedGraspToJson(const planner::PlannedGrasp& grasp,
+                        const planner::Gripper* gripper = nullptr);
 
 /// The `stats` block: counters, rejections by reason, wall and CPU seconds.
 Json PlanStatsToJson(const planner::PlanStats& stats);
@@ -48,9 +52,12 @@ Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& pla
 Json ReadPlanDocument(const std::string& path);
 
 /// A grasp of a document read back: rank, score, pose, width, opening, draw, contacts,
-/// fingertips and metrics (MetricsFromJson; absent metrics stay EvalResult's defaults).
+/// fingertips and metrics (MetricsFromJson; absent metrics stay EvalResult's defaults); with a
+/// URDF `gripper`, its joints (by name), pre-grasp pose and contact links when present.
 /// `fallback_rank` is used when the grasp has no rank.
-/// @throws InputError naming the field for a missing pose or contacts, or a malformed value.
-planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& grasp, int fallback_rank);
+/// @throws InputError naming the field for a missing pose or contacts, a malformed value, or a
+///         joint or link the gripper lacks.
+planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& grasp, int fallback_rank,
+                                           const planner::Gripper* gripper = nullptr);
 
 }  // namespace grasp::io

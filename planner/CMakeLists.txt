@@ -1,12 +1,17 @@
 add_library(grasp_planner
   antipodal_sampler.cc
   collision.cc
+  contact_patch.cc
   contact_set_sampler.cc
   forward_kinematics.cc
   grasp_candidate.cc
   grasp_collision.cc
   gripper.cc
   gripper_geometry.cc
+  kinematic_collision.cc
+  kinematic_gripper.cc
+  kinematic_motion.cc
+  kinematic_sampler.cc
   kinematic_tree.cc
   multi_finger_sampler.cc
   plan.cc

@@ -6,6 +6,7 @@
 
 #include "common/assert.h"
 #include "evaluator/contact.h"
+#include "planner/contact_patch.h"
 #include "planner/plan.h"
 #include "planner/random.h"
 
@@ -18,66 +19,6 @@ constexpr double kRayOffset = 1e-7;
 /// A pad ray meeting the surface at more than 60 degrees from head-on grazes the side of an
 /// edge: the pad touches the edge, not that face, so the hit is not a contact.
 const double kGrazingCos = std::cos(60.0 * M_PI / 180.0);
-
-/// A pad hit: its point in G's pad plane coordinates (x, z) and the contact.
-struct PadHit {
-  Eigen::Vector2d q;
-  evaluator::Contact contact;
-};
-
-double Cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-/// The hits at the corners of the convex hull of the hits' pad-plane points (monotone chain,
-/// collinear points dropped), thinned to at most `max_corners` by repeatedly dropping the
-/// corner whose removal loses the least area; all distinct points when fewer than three.
-std::vector<evaluator::Contact> HullCorners(std::vector<PadHit> hits, double tolerance,
-                                            int max_corners) {
-  std::sort(hits.begin(), hits.end(), [](const PadHit& a, const PadHit& b) {
-    return a.q.x() < b.q.x() || (a.q.x() == b.q.x() && a.q.y() < b.q.y());
-  });
-  // drop coincident points
-  std::vector<PadHit> unique;
-  for (const PadHit& h : hits) {
-    if (unique.empty() || (unique.back().q - h.q).norm() > tolerance) unique.push_back(h);
-  }
-  std::vector<evaluator::Contact> corners;
-  if (unique.size() <= 2) {
-    for (const PadHit& h : unique) corners.push_back(h.contact);
-    return corners;
-  }
-  const double area_tolerance = tolerance * tolerance;
-  std::vector<const PadHit*> chain(2 * unique.size());
-  std::size_t k = 0;
-  for (const PadHit& h : unique) {
-    while (k >= 2 && Cross(chain[k - 2]->q, chain[k - 1]->q, h.q) <= area_tolerance) --k;
-    chain[k++] = &h;
-  }
-  for (std::size_t i = unique.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && Cross(chain[k - 2]->q, chain[k - 1]->q, unique[i].q) <= area_tolerance) {
-      --k;
-    }
-    chain[k++] = &unique[i];
-  }
-  chain.resize(k - 1);  // counter-clockwise, first point not repeated
-  while (static_cast<int>(chain.size()) > std::max(max_corners, 2)) {
-    std::size_t drop = 0;
-    double least = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < chain.size(); ++i) {
-      const PadHit* prev = chain[(i + chain.size() - 1) % chain.size()];
-      const PadHit* next = chain[(i + 1) % chain.size()];
-      const double lost = Cross(prev->q, chain[i]->q, next->q);
-      if (lost < least) {
-        least = lost;
-        drop = i;
-      }
-    }
-    chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(drop));
-  }
-  for (const PadHit* h : chain) corners.push_back(h->contact);
-  return corners;
-}
 
 }  // namespace
 
@@ -93,11 +34,11 @@ PadClosing ClosePads(const PlannerModel& model, const AntipodalParams& params,
 
   // per side (+1 left, -1 right): the first hit of each ray of the pad grid
   double touch[2];
-  std::vector<PadHit> patch[2];
+  std::vector<PatchHit> patch[2];
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
     const Eigen::Vector3d direction = -sign * y_G;
-    std::vector<std::pair<double, PadHit>> hits;
+    std::vector<std::pair<double, PatchHit>> hits;
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) {
         const double x = n == 1 ? 0.0 : jaw.pad_width * (static_cast<double>(i) / (n - 1) - 0.5);
@@ -111,7 +52,7 @@ PadClosing ClosePads(const PlannerModel& model, const AntipodalParams& params,
           return out;
         }
         if (-hit->n_O.dot(direction) < kGrazingCos) continue;
-        PadHit pad;
+        PatchHit pad;
         pad.q = Eigen::Vector2d(x, z);
         pad.contact.p_OC = hit->p_OH;
         pad.contact.n_C = -hit->n_O;
@@ -146,7 +87,7 @@ PadClosing ClosePads(const PlannerModel& model, const AntipodalParams& params,
   const double tolerance = 1e-9 * std::max(jaw.pad_width, jaw.pad_height);
   for (int side = 0; side < 2; ++side) {
     for (const evaluator::Contact& c :
-         HullCorners(patch[side], tolerance, params.max_pad_contacts)) {
+         PatchCorners(patch[side], tolerance, params.max_pad_contacts)) {
       candidate.contacts.push_back(c);
     }
   }
@@ -154,14 +95,10 @@ PadClosing ClosePads(const PlannerModel& model, const AntipodalParams& params,
   return out;
 }
 
-std::vector<GraspCandidate> SampleAntipodal(const PlannerModel& model,
-                                            const AntipodalParams& params, double mu,
-                                            std::mt19937_64& rng, int draw,
-                                            RejectionCounts* rejections) {
-  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kParallelJaw);
+std::optional<AntipodalPair> SampleAntipodalPair(const PlannerModel& model, double max_width,
+                                                 double mu, std::mt19937_64& rng,
+                                                 RejectionCounts* rejections) {
   GRASP_ASSERT(mu >= 0.0);
-  std::vector<GraspCandidate> candidates;
-  const ParallelJawParams& jaw = model.gripper().gripper.jaw;
   const double cone = std::atan(mu);
   const double cos_cone = std::cos(cone);
   auto reject = [&](Rejection r) { ++(*rejections)[static_cast<int>(r)]; };
@@ -169,40 +106,62 @@ std::vector<GraspCandidate> SampleAntipodal(const PlannerModel& model,
   // a surface point and a closing direction into the object, inside its friction cone
   const SurfacePoint first = model.surface().Draw(rng);
   const Eigen::Vector3d d = SampleCap(rng, -first.n_O, cone);
-  const double theta0 = 2.0 * M_PI * Uniform01(rng);
+  AntipodalPair pair;
+  pair.theta0 = 2.0 * M_PI * Uniform01(rng);
   const double scale = std::max(model.object().r_max, 1e-12);
   const std::optional<RayHit> exit =
-      model.rays().Cast(first.p_OS, d, 2.0 * jaw.max_opening + 4.0 * scale, kRayOffset * scale);
+      model.rays().Cast(first.p_OS, d, 2.0 * max_width + 4.0 * scale, kRayOffset * scale);
   if (!exit || exit->n_O.dot(d) <= 0.0) {
     reject(Rejection::kNoOppositeSurface);
-    return candidates;
+    return std::nullopt;
   }
-  if (exit->t > jaw.max_opening) {
+  if (exit->t > max_width) {
     reject(Rejection::kTooWide);
-    return candidates;
+    return std::nullopt;
   }
   // antipodal: the closing line lies in both friction cones
   if (exit->n_O.dot(d) < cos_cone) {
     reject(Rejection::kNotAntipodal);
-    return candidates;
+    return std::nullopt;
   }
+  pair.p_OFirst = first.p_OS;
+  pair.p_OExit = exit->p_OH;
+  pair.width = exit->t;
+  pair.y_G = -d;
+  return pair;
+}
 
-  // opened just wide enough, then the grasp axis y_G from the exit point to the first point
-  const double opening = std::min(jaw.max_opening, exit->t + 2.0 * params.opening_margin);
-  const Eigen::Vector3d y_G = -d;
-  const Eigen::Vector3d center = 0.5 * (first.p_OS + exit->p_OH);
+Eigen::Isometry3d AntipodalPose(const AntipodalPair& pair, int k, int angles) {
+  // the grasp axis y_G from the exit point to the first point, z_G turned about it
   Eigen::Vector3d a, b;
-  evaluator::ComputeContactTangents(y_G, &a, &b);
+  evaluator::ComputeContactTangents(pair.y_G, &a, &b);
+  const double theta = pair.theta0 + 2.0 * M_PI * k / angles;
+  const Eigen::Vector3d z_G = std::cos(theta) * a + std::sin(theta) * b;
+  Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
+  X_OG.linear().col(0) = pair.y_G.cross(z_G);
+  X_OG.linear().col(1) = pair.y_G;
+  X_OG.linear().col(2) = z_G;
+  X_OG.translation() = 0.5 * (pair.p_OFirst + pair.p_OExit);
+  return X_OG;
+}
+
+std::vector<GraspCandidate> SampleAntipodal(const PlannerModel& model,
+                                            const AntipodalParams& params, double mu,
+                                            std::mt19937_64& rng, int draw,
+                                            RejectionCounts* rejections) {
+  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kParallelJaw);
+  std::vector<GraspCandidate> candidates;
+  const ParallelJawParams& jaw = model.gripper().gripper.jaw;
+  auto reject = [&](Rejection r) { ++(*rejections)[static_cast<int>(r)]; };
+  const std::optional<AntipodalPair> pair =
+      SampleAntipodalPair(model, jaw.max_opening, mu, rng, rejections);
+  if (!pair) return candidates;
+
+  // opened just wide enough, then the approach angles about the grasp axis
+  const double opening = std::min(jaw.max_opening, pair->width + 2.0 * params.opening_margin);
   const int angles = std::max(params.approach_angles, 1);
   for (int k = 0; k < angles; ++k) {
-    const double theta = theta0 + 2.0 * M_PI * k / angles;
-    const Eigen::Vector3d z_G = std::cos(theta) * a + std::sin(theta) * b;
-    Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
-    X_OG.linear().col(0) = y_G.cross(z_G);
-    X_OG.linear().col(1) = y_G;
-    X_OG.linear().col(2) = z_G;
-    X_OG.translation() = center;
-    PadClosing closing = ClosePads(model, params, X_OG, opening);
+    PadClosing closing = ClosePads(model, params, AntipodalPose(*pair, k, angles), opening);
     if (!closing.candidate) {
       reject(closing.reason);
       continue;

@@ -17,6 +17,29 @@ namespace grasp::planner {
 
 struct AntipodalParams;
 
+/// The antipodal point pair of a draw: a surface point, a closing direction d into the object
+/// inside its friction cone, the ray's exit point on the opposite surface.
+struct AntipodalPair {
+  Eigen::Vector3d p_OFirst = Eigen::Vector3d::Zero();  ///< the surface point (left pad side)
+  Eigen::Vector3d p_OExit = Eigen::Vector3d::Zero();   ///< where the ray leaves the object
+  Eigen::Vector3d y_G = Eigen::Vector3d::UnitY();      ///< -d: the closing axis, unit
+  double width = 0.0;                                  ///< m, the pair's distance
+  double theta0 = 0.0;  ///< rad: the first approach angle about y_G (uniform)
+};
+
+/// The first part of a draw: an area-weighted surface point, a direction inside its friction
+/// cone, the ray to the opposite surface within `max_width` and the antipodal test. The engine
+/// is used in the same order by every jaw sampler.
+/// @returns the pair, or nullopt after counting kNoOppositeSurface, kTooWide or kNotAntipodal.
+/// @pre mu >= 0.
+std::optional<AntipodalPair> SampleAntipodalPair(const PlannerModel& model, double max_width,
+                                                 double mu, std::mt19937_64& rng,
+                                                 RejectionCounts* rejections);
+
+/// Approach `k` of `angles` (evenly spaced from pair.theta0) about the pair's axis: X_OG with
+/// y_G along the axis, z_G the approach and the origin midway between the two points.
+Eigen::Isometry3d AntipodalPose(const AntipodalPair& pair, int k, int angles);
+
 /// One draw: up to params.approach_angles candidates whose pads touch the object (collision
 /// not yet checked). Turned-down proposals are counted in `rejections`.
 /// @pre the model's gripper is a parallel jaw; mu >= 0.

@@ -293,6 +293,63 @@ ObjectCollider::SphereDistance ObjectCollider::DistanceToSphere(const Eigen::Vec
   return answer;
 }
 
+ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionShape& shape,
+                                                              const Eigen::Isometry3d& X_OG) const {
+  RequireMesh(shape, 0, "DistanceToShape");
+  const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+  ShapeDistance answer;
+  answer.p_OA = answer.p_ON = X_OS.translation();
+
+  // spheres exactly, by the nearest surface point
+  if (shape.kind == ShapeKind::kSphere ||
+      (shape.kind == ShapeKind::kCapsule && !(shape.size.y() > 0.0))) {
+    const SphereDistance sphere = DistanceToSphere(X_OS.translation(), shape.size.x());
+    if (sphere.distance <= 0.0) return answer;
+    answer.distance = sphere.distance;
+    answer.p_ON = sphere.p_ON;
+    answer.triangle = sphere.triangle;
+    const Eigen::Vector3d toward = sphere.p_ON - X_OS.translation();
+    answer.p_OA = X_OS.translation() + shape.size.x() * toward.normalized();
+    return answer;
+  }
+
+  // FCL leaves the distance of intersecting geometry undefined: a boolean query first
+  if (FirstCollision({shape}, X_OG) >= 0) return answer;
+  const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
+  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
+  fcl::DistanceRequestd request(true);
+  request.gjk_solver_type = kSolver;
+  fcl::DistanceResultd result;
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::distance(&object, X_OO, &box, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
+      break;
+    case ShapeKind::kSphere:
+      break;  // above
+  }
+  if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return answer;
+  answer.distance = result.min_distance;
+  answer.p_ON = result.nearest_points[0];
+  answer.p_OA = result.nearest_points[1];
+  answer.triangle = result.b1;
+  return answer;
+}
+
 const geometry::TriangleMesh& ObjectCollider::mesh() const { return mesh_.mesh(); }
 
 int FirstBelowPlane(const std::vector<CollisionShape>& shapes, const Eigen::Isometry3d& X_OG,

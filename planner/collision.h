@@ -96,6 +96,19 @@ class ObjectCollider {
   };
   SphereDistance DistanceToSphere(const Eigen::Vector3d& p_OC, double radius) const;
 
+  /// Distance from one shape, posed by X_OG, to the mesh surface (FCL), with the nearest
+  /// points: > 0 when apart, 0 when touching or intersecting (then the points are the shape's
+  /// origin and `triangle` is -1). Spheres go through DistanceToSphere (clamped at 0). As for
+  /// FirstCollision, a shape entirely inside a closed mesh is apart from its surface.
+  /// @throws std::invalid_argument for a kMesh shape without a mesh.
+  struct ShapeDistance {
+    double distance = 0.0;                           ///< m, >= 0
+    Eigen::Vector3d p_OA = Eigen::Vector3d::Zero();  ///< the shape's point nearest the mesh
+    Eigen::Vector3d p_ON = Eigen::Vector3d::Zero();  ///< the mesh's point nearest the shape
+    int triangle = -1;                               ///< the triangle of p_ON
+  };
+  ShapeDistance DistanceToShape(const CollisionShape& shape, const Eigen::Isometry3d& X_OG) const;
+
   const geometry::TriangleMesh& mesh() const;
 
  private:

@@ -24,6 +24,15 @@ struct GraspCandidate {
   /// Hands: fingertip centres in G as checked for collision (touching fingertips backed off
   /// by the clearance, the others fully closed). Empty for other grippers.
   std::vector<Eigen::Vector3d> p_GTips;
+  /// URDF grippers (Gripper::kinematic), else empty: every joint's value (KinematicTree::joints
+  /// order: fixed joints 0, mimic joints following) at the grasp, i.e. where the contact links
+  /// touch, and before closing (the open joints of the approach).
+  Eigen::VectorXd q;
+  Eigen::VectorXd q_open;
+  /// URDF grippers: the link (index into the tree's links) each contact lies on; else empty.
+  std::vector<int> contact_links;
+  /// URDF grippers: G at the start of the approach, params.standoff behind X_OG along -z_G.
+  Eigen::Isometry3d X_OGPregrasp = Eigen::Isometry3d::Identity();
   int draw = -1;    ///< sampler draw that proposed it
   int variant = 0;  ///< which proposal of that draw (approach angle)
 };

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/gripper_geometry.h"
+#include "planner/kinematic_collision.h"
 
 namespace grasp::planner {
 namespace {
@@ -20,8 +21,8 @@ bool AnyBoxCentreInside(const PlannerModel& model, const std::vector<CollisionSh
   return false;
 }
 
-/// Whether the shapes collide with the object (surface or, for closed meshes, inside) or go
-/// below the table.
+}  // namespace
+
 std::optional<Rejection> CheckShapes(const PlannerModel& model,
                                      const std::vector<CollisionShape>& shapes,
                                      const Eigen::Isometry3d& X_OG, const CollisionParams& params,
@@ -32,7 +33,6 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
   return std::nullopt;
 }
 
-/// Approach poses from the standoff to the grasp pose, every `step` along -z_G.
 std::vector<Eigen::Isometry3d> ApproachPoses(const Eigen::Isometry3d& X_OG,
                                              const CollisionParams& params) {
   std::vector<Eigen::Isometry3d> poses;
@@ -46,11 +46,10 @@ std::vector<Eigen::Isometry3d> ApproachPoses(const Eigen::Isometry3d& X_OG,
   return poses;
 }
 
-}  // namespace
-
 std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCandidate& candidate,
                                         const CollisionParams& params) {
   const GripperModel& gripper = model.gripper();
+  if (gripper.gripper.kinematic) return CheckKinematicCollision(model, candidate, params);
   const Eigen::Isometry3d& X_OG = candidate.X_OG;
   if (gripper.gripper.kind == GripperKind::kParallelJaw) {
     const ParallelJawParams& jaw = gripper.gripper.jaw;

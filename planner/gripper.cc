@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/format.h"
+#include "planner/kinematic_gripper.h"
 
 namespace grasp::planner {
 namespace {
@@ -221,6 +222,7 @@ void ValidateGripper(const Gripper& gripper) {
     Fail(gripper.name(),
          "grip_force must be a finite number >= 0 (got " + Num(gripper.grip_force) + ")");
   }
+  if (gripper.kinematic) return;
   if (gripper.kind == GripperKind::kParallelJaw) {
     ValidateJaw(gripper.jaw);
   } else {
@@ -229,6 +231,7 @@ void ValidateGripper(const Gripper& gripper) {
 }
 
 double MaxSpan(const Gripper& gripper) {
+  if (gripper.kinematic) return gripper.kinematic->max_span;
   if (gripper.kind == GripperKind::kParallelJaw) return gripper.jaw.max_opening;
   // largest distance between the surfaces of two open fingertips
   const MultiFingerParams& hand = gripper.hand;

@@ -8,6 +8,7 @@
 /// gripper closes along y_G (left finger on +y_G, right finger on -y_G); x_G = y_G x z_G.
 /// Lengths are in meters (the object mesh's units must match).
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,8 @@ struct MultiFingerParams {
   std::vector<FingerParams> fingers;  ///< 3 to 5
 };
 
+struct KinematicGripper;  // planner/kinematic_gripper.h
+
 /// The two kinds of gripper.
 enum class GripperKind { kParallelJaw, kMultiFinger };
 
@@ -90,6 +93,10 @@ struct Gripper {
   /// N, the total grip normal force the gripper applies: the unit of the evaluator's radii
   /// (newtons = radius x grip_force). 0 = not configured.
   double grip_force = 0.0;
+  /// A gripper read from a URDF (planner/kinematic_gripper.h): its links, joints, collision
+  /// geometry and closing paths; null for the built-in kinds. When set, `kind` says how it is
+  /// planned (antipodal jaws or a hand) and only the name of `jaw` or `hand` is used.
+  std::shared_ptr<const KinematicGripper> kinematic;
 
   const std::string& name() const {
     return kind == GripperKind::kParallelJaw ? jaw.name : hand.name;
@@ -132,12 +139,14 @@ Gripper MakeBuiltinGripper(const std::string& name);
 /// least as long as its pad (finger_length >= pad_height), 3 to 5 fingers, finite fingertip
 /// and root positions, fingertips that move (|open - closed| > 1e-9 m), non-empty collision
 /// meshes with finite vertices, valid triangle indices, a finite pose and scale, and a finite
-/// grip_force >= 0.
+/// grip_force >= 0. A URDF gripper (kinematic set) was validated when it was built; only its
+/// name and grip force are checked.
 /// @throws std::invalid_argument naming the gripper and the field.
 void ValidateGripper(const Gripper& gripper);
 
 /// Largest distance between two points of the open gripper's contact geometry (maximum
-/// opening for a jaw; the largest distance between open fingertip surfaces for a hand), m.
+/// opening for a jaw; the largest distance between open fingertip surfaces for a hand;
+/// KinematicGripper::max_span for a URDF gripper), m.
 double MaxSpan(const Gripper& gripper);
 
 }  // namespace grasp::planner

@@ -90,12 +90,8 @@ FingerClosing CloseFingers(const PlannerModel& model, const HandSamplerParams& p
   return out;
 }
 
-std::optional<GraspCandidate> SampleHand(const PlannerModel& model, const HandSamplerParams& params,
-                                         double clearance, std::mt19937_64& rng, int draw,
-                                         RejectionCounts* rejections) {
-  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kMultiFinger);
-  auto reject = [&](Rejection r) { ++(*rejections)[static_cast<int>(r)]; };
-
+Eigen::Isometry3d SampleHandPose(const PlannerModel& model, const HandSamplerParams& params,
+                                 std::mt19937_64& rng) {
   // approach near the inward normal of a surface point, roll about it
   const SurfacePoint point = model.surface().Draw(rng);
   const Eigen::Vector3d z_G = SampleCap(rng, -point.n_O, params.approach_cone);
@@ -128,7 +124,15 @@ std::optional<GraspCandidate> SampleHand(const PlannerModel& model, const HandSa
   X_OG.linear().col(1) = z_G.cross(x_G);
   X_OG.linear().col(2) = z_G;
   X_OG.translation() = p_OAxis + (depth - p_OAxis.dot(z_G)) * z_G;
+  return X_OG;
+}
 
+std::optional<GraspCandidate> SampleHand(const PlannerModel& model, const HandSamplerParams& params,
+                                         double clearance, std::mt19937_64& rng, int draw,
+                                         RejectionCounts* rejections) {
+  GRASP_ASSERT(model.gripper().gripper.kind == GripperKind::kMultiFinger);
+  auto reject = [&](Rejection r) { ++(*rejections)[static_cast<int>(r)]; };
+  const Eigen::Isometry3d X_OG = SampleHandPose(model, params, rng);
   FingerClosing closing = CloseFingers(model, params, clearance, X_OG);
   if (!closing.candidate) {
     reject(closing.reason);

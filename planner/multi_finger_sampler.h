@@ -30,10 +30,19 @@ struct FingerClosing {
 FingerClosing CloseFingers(const PlannerModel& model, const HandSamplerParams& params,
                            double clearance, const Eigen::Isometry3d& X_OG);
 
+/// The pose of one draw: an approach direction within params.approach_cone of a surface
+/// point's inward normal, a uniform roll, an approach axis through a uniform point of the ball
+/// of radius axis_offset * r_max about the centroid, and the closing plane z_G = 0 at a uniform
+/// fraction in [min_depth, max_depth] of the object's extent along the approach. The engine is
+/// used in the same order by every hand sampler.
+Eigen::Isometry3d SampleHandPose(const PlannerModel& model, const HandSamplerParams& params,
+                                 std::mt19937_64& rng);
+
 /// One draw: an approach direction within params.approach_cone of a surface point's inward
 /// normal, a uniform roll, an approach axis through a uniform point of the ball of radius
 /// axis_offset * r_max about the centroid, and the closing plane z_G = 0 at a uniform fraction
-/// in [min_depth, max_depth] of the object's extent along the approach; then CloseFingers.
+/// in [min_depth, max_depth] of the object's extent along the approach (SampleHandPose); then
+/// CloseFingers.
 /// @pre the model's gripper is a hand.
 std::optional<GraspCandidate> SampleHand(const PlannerModel& model, const HandSamplerParams& params,
                                          double clearance, std::mt19937_64& rng, int draw,

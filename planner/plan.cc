@@ -13,6 +13,7 @@
 #include "planner/antipodal_sampler.h"
 #include "planner/contact_set_sampler.h"
 #include "planner/grasp_collision.h"
+#include "planner/kinematic_sampler.h"
 #include "planner/multi_finger_sampler.h"
 #include "planner/random.h"
 
@@ -51,12 +52,23 @@ std::vector<GraspCandidate> Propose(const PlannerModel& model, const PlanParams&
                                     RejectionCounts* rejections) {
   std::mt19937_64 rng = DrawEngine(params.seed, static_cast<std::uint64_t>(draw));
   std::vector<GraspCandidate> candidates;
+  const bool kinematic = model.gripper().gripper.kinematic != nullptr;
   switch (params.sampler) {
     case SamplerKind::kAntipodal:
+      if (kinematic) {
+        candidates = SampleKinematicJaw(model, params, rng, draw, rejections);
+        break;
+      }
       candidates =
           SampleAntipodal(model, params.antipodal, params.eval.friction.mu, rng, draw, rejections);
       break;
     case SamplerKind::kMultiFinger:
+      if (kinematic) {
+        if (auto c = SampleKinematicHand(model, params, rng, draw, rejections)) {
+          candidates.push_back(std::move(*c));
+        }
+        break;
+      }
       if (auto c =
               SampleHand(model, params.hand, params.collision.clearance, rng, draw, rejections)) {
         candidates.push_back(std::move(*c));

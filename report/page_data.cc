@@ -228,7 +228,7 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   // every grasp, read back into the planner's types
   std::vector<planner::PlannedGrasp> planned;
   for (std::size_t i = 0; i < grasps.Size(); ++i) {
-    planned.push_back(io::PlannedGraspFromJson(grasps.At(i), static_cast<int>(i)));
+    planned.push_back(io::PlannedGraspFromJson(grasps.At(i), static_cast<int>(i), &gripper));
   }
 
   // the top grasps: outline, contacts, approach, scores

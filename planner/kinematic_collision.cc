@@ -1,0 +1,84 @@
+#include "planner/kinematic_collision.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "common/assert.h"
+#include "planner/grasp_collision.h"
+#include "planner/kinematic_motion.h"
+#include "planner/kinematic_sampler.h"
+
+namespace grasp::planner {
+namespace {
+
+/// m: a moving link this close to the object on the closing path touches it.
+constexpr double kPathTolerance = 1e-6;
+/// Conservative-advancement steps of the closing path before it counts as blocked.
+constexpr int kMaxPathSteps = 300;
+
+/// The approach of the open gripper (its shapes in scratch): at the grasp pose, then from the
+/// standoff.
+std::optional<Rejection> CheckApproach(const PlannerModel& model, const Eigen::Isometry3d& X_OG,
+                                       const CollisionParams& params,
+                                       const std::vector<CollisionShape>& open) {
+  if (auto r = CheckShapes(model, open, X_OG, params, Rejection::kCollisionApproach)) return r;
+  for (const Eigen::Isometry3d& X_OGi : ApproachPoses(X_OG, params)) {
+    if (auto r = CheckShapes(model, open, X_OGi, params, Rejection::kCollisionApproach)) return r;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
+                                                 const GraspCandidate& candidate,
+                                                 const CollisionParams& params) {
+  GRASP_ASSERT(model.gripper().gripper.kinematic != nullptr);
+  const KinematicGripper& g = *model.gripper().gripper.kinematic;
+  const Eigen::Isometry3d& X_OG = candidate.X_OG;
+  KinematicScratch scratch;
+
+  if (g.kind == GripperKind::kParallelJaw) {
+    // the pads backed off to the width plus twice the clearance, then the open jaw's approach
+    const double s_open = SolvePadGap(g, candidate.opening, &scratch.fk);
+    const double s_clear = std::max(
+        s_open,
+        SolvePadGap(g, std::min(candidate.width + 2.0 * params.clearance, candidate.opening),
+                    &scratch.fk));
+    PoseGripper(g, ActuatedAlongPath(g, s_clear), &scratch);
+    if (auto r = CheckShapes(model, scratch.shapes_G, X_OG, params, Rejection::kCollisionGrasp)) {
+      return r;
+    }
+    PoseGripper(g, ActuatedAlongPath(g, s_open), &scratch);
+    if (auto r = CheckApproach(model, X_OG, params, scratch.shapes_G)) return r;
+    // the closing motion between them
+    if (!PathIsFree(model, g, X_OG, s_open, s_clear, kPathTolerance, kMaxPathSteps, &scratch)) {
+      return Rejection::kCollisionGrasp;
+    }
+    return std::nullopt;
+  }
+
+  // hands: touching fingers backed off by the clearance along their paths
+  Eigen::VectorXd q_a = g.q_open;
+  for (int f = 0; f < static_cast<int>(g.fingers.size()); ++f) {
+    const KinematicFinger& finger = g.fingers[f];
+    double s = FingerPathValue(g, f, candidate.q);
+    double slowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < finger.moving_links.size(); ++i) {
+      const int link = finger.moving_links[i];
+      const bool touches = std::find(candidate.contact_links.begin(), candidate.contact_links.end(),
+                                     link) != candidate.contact_links.end();
+      if (touches && finger.link_speed[i] > 0.0) slowest = std::min(slowest, finger.link_speed[i]);
+    }
+    if (std::isfinite(slowest)) s = std::max(0.0, s - params.clearance / slowest);
+    SetFingerAlongPath(g, f, s, &q_a);
+  }
+  PoseGripper(g, q_a, &scratch);
+  if (auto r = CheckShapes(model, scratch.shapes_G, X_OG, params, Rejection::kCollisionGrasp)) {
+    return r;
+  }
+  PoseGripper(g, g.q_open, &scratch);
+  return CheckApproach(model, X_OG, params, scratch.shapes_G);
+}
+
+}  // namespace grasp::planner

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// The collision verdict of a URDF gripper's candidate: the grasp pose, the closing motion
+/// along the joint path and the approach.
+
+#include <optional>
+
+#include "planner/grasp_candidate.h"
+#include "planner/plan_params.h"
+#include "planner/planner_model.h"
+
+namespace grasp::planner {
+
+/// The collision verdict of a candidate of the model's URDF gripper, in order (each part also
+/// against the table):
+/// - the grasp pose with the contact links backed off: a jaw at the pad gap width + 2
+///   clearance; a hand with each touching finger moved back along its path so that its
+///   touching links move by at most the clearance, the other fingers where they stopped;
+/// - the approach: the open gripper at the grasp pose and every approach_step from the
+///   standoff (kCollisionApproach);
+/// - a jaw's closing motion, from the open joints to the backed-off grasp, by conservative
+///   advancement of every moving link (kCollisionGrasp). A hand's fingers were advanced the
+///   same way by the sampler, which rejects one whose other links touch.
+/// @returns nullopt when free, else kTable, kCollisionGrasp or kCollisionApproach.
+/// @pre the model's gripper is a URDF gripper and the candidate one of its samplers'.
+std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
+                                                 const GraspCandidate& candidate,
+                                                 const CollisionParams& params);
+
+}  // namespace grasp::planner
