@@ -350,6 +350,53 @@ ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionSha
   return answer;
 }
 
+double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
+                                          const Eigen::Isometry3d& X_OG,
+                                          double relative_error) const {
+  RequireMesh(shape, 0, "DistanceLowerBound");
+  const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+  if (shape.kind == ShapeKind::kSphere ||
+      (shape.kind == ShapeKind::kCapsule && !(shape.size.y() > 0.0))) {
+    return std::max(0.0, DistanceToSphere(X_OS.translation(), shape.size.x()).distance);
+  }
+  // FCL leaves the distance of intersecting primitives undefined: a boolean query first
+  if (shape.kind != ShapeKind::kMesh && FirstCollision({shape}, X_OG) >= 0) return 0.0;
+  const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
+  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
+  // prune a pair of volumes at distance c when c (1 + rel_err) >= the best so far (the
+  // absolute test, c >= best - abs_err, always passes)
+  fcl::DistanceRequestd request(false, false, relative_error,
+                                std::numeric_limits<double>::infinity());
+  request.gjk_solver_type = kSolver;
+  fcl::DistanceResultd result;
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::distance(&object, X_OO, &box, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
+      break;
+    case ShapeKind::kSphere:
+      break;  // above
+  }
+  if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return 0.0;
+  // GJK (primitives against triangles) stops within its tolerance of the distance
+  const double gjk = shape.kind == ShapeKind::kMesh ? 0.0 : request.distance_tolerance;
+  return std::max(0.0, result.min_distance / (1.0 + relative_error) - gjk);
+}
+
 const geometry::TriangleMesh& ObjectCollider::mesh() const { return mesh_.mesh(); }
 
 int FirstBelowPlane(const std::vector<CollisionShape>& shapes, const Eigen::Isometry3d& X_OG,

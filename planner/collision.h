@@ -98,8 +98,9 @@ class ObjectCollider {
 
   /// Distance from one shape, posed by X_OG, to the mesh surface (FCL), with the nearest
   /// points: > 0 when apart, 0 when touching or intersecting (then the points are the shape's
-  /// origin and `triangle` is -1). Spheres go through DistanceToSphere (clamped at 0). As for
-  /// FirstCollision, a shape entirely inside a closed mesh is apart from its surface.
+  /// origin and `triangle` is -1). Primitives other than spheres are within GJK's tolerance
+  /// (1e-6 m) of the true distance; meshes exact. Spheres go through DistanceToSphere (clamped at
+  /// 0). As for FirstCollision, a shape entirely inside a closed mesh is apart from its surface.
   /// @throws std::invalid_argument for a kMesh shape without a mesh.
   struct ShapeDistance {
     double distance = 0.0;                           ///< m, >= 0
@@ -108,6 +109,15 @@ class ObjectCollider {
     int triangle = -1;                               ///< the triangle of p_ON
   };
   ShapeDistance DistanceToShape(const CollisionShape& shape, const Eigen::Isometry3d& X_OG) const;
+
+  /// A lower bound of DistanceToShape's distance, cheaper to get: FCL's search stops once no
+  /// other pair of bounding volumes can be nearer than 1 / (1 + relative_error) of the best
+  /// so far, so the true distance is at least the answer and at most (1 + relative_error)
+  /// times it (primitives less GJK's tolerance, 1e-6 m). 0 when touching or intersecting;
+  /// spheres exact.
+  /// @pre relative_error >= 0.
+  double DistanceLowerBound(const CollisionShape& shape, const Eigen::Isometry3d& X_OG,
+                            double relative_error) const;
 
   const geometry::TriangleMesh& mesh() const;
 

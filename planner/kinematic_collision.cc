@@ -51,8 +51,14 @@ std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
     }
     PoseGripper(g, ActuatedAlongPath(g, s_open), &scratch);
     if (auto r = CheckApproach(model, X_OG, params, scratch.shapes_G)) return r;
-    // the closing motion between them
-    if (!PathIsFree(model, g, X_OG, s_open, s_clear, kPathTolerance, kMaxPathSteps, &scratch)) {
+    // the closing motion: the pads to the backed-off grasp, the other links to the touch
+    if (!PathIsFree(model, g, X_OG, s_open, s_clear, PathLinks::kContact, kPathTolerance,
+                    kMaxPathSteps, &scratch)) {
+      return Rejection::kCollisionGrasp;
+    }
+    const double s_touch = std::max(s_clear, SolvePadGap(g, candidate.width, &scratch.fk));
+    if (!PathIsFree(model, g, X_OG, s_open, s_touch, PathLinks::kOther, kPathTolerance,
+                    kMaxPathSteps, &scratch)) {
       return Rejection::kCollisionGrasp;
     }
     return std::nullopt;

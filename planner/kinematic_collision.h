@@ -18,9 +18,10 @@ namespace grasp::planner {
 ///   touching links move by at most the clearance, the other fingers where they stopped;
 /// - the approach: the open gripper at the grasp pose and every approach_step from the
 ///   standoff (kCollisionApproach);
-/// - a jaw's closing motion, from the open joints to the backed-off grasp, by conservative
-///   advancement of every moving link (kCollisionGrasp). A hand's fingers were advanced the
-///   same way by the sampler, which rejects one whose other links touch.
+/// - a jaw's closing motion by conservative advancement of its moving links (kCollisionGrasp):
+///   the pads from the open joints to the backed-off grasp, the other links on to the touch.
+///   A hand's fingers were advanced the same way by the sampler, which rejects one whose
+///   other links touch.
 /// @returns nullopt when free, else kTable, kCollisionGrasp or kCollisionApproach.
 /// @pre the model's gripper is a URDF gripper and the candidate one of its samplers'.
 std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,

@@ -26,48 +26,46 @@ PathClearance ComputePathClearance(const PlannerModel& model, const KinematicGri
   out.step = std::numeric_limits<double>::infinity();
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < links.size(); ++k) {
-    ObjectCollider::ShapeDistance nearest;
-    nearest.distance = std::numeric_limits<double>::infinity();
+    double distance = std::numeric_limits<double>::infinity();
     for (int i : gripper.link_shapes[links[k]]) {
-      const ObjectCollider::ShapeDistance d =
-          model.collider().DistanceToShape(scratch.shapes_G[i], X_OG);
-      if (d.distance < nearest.distance) nearest = d;
-      if (nearest.distance <= 0.0) break;
+      distance = std::min(distance, model.collider().DistanceLowerBound(scratch.shapes_G[i], X_OG,
+                                                                        kAdvanceRelativeError));
+      if (distance <= 0.0) break;
     }
-    if (nearest.distance < least) {
-      least = nearest.distance;
+    if (distance < least) {
+      least = distance;
       out.nearest = static_cast<int>(k);
     }
-    if (speeds[k] > 0.0) out.step = std::min(out.step, nearest.distance / speeds[k]);
-    out.distances.push_back(nearest);
+    if (speeds[k] > 0.0) out.step = std::min(out.step, distance / speeds[k]);
+    out.distances.push_back(distance);
   }
   return out;
 }
 
 bool PathIsFree(const PlannerModel& model, const KinematicGripper& gripper,
-                const Eigen::Isometry3d& X_OG, double s_begin, double s_end, double tolerance,
-                int max_steps, KinematicScratch* scratch) {
-  // the links that move along the path, with their speed bounds
-  std::vector<int> links;
-  std::vector<double> speeds;
+                const Eigen::Isometry3d& X_OG, double s_begin, double s_end, PathLinks which,
+                double tolerance, int max_steps, KinematicScratch* scratch) {
+  // each moving link on its own: one that stays far needs a single step
   for (int l = 0; l < gripper.tree().num_links(); ++l) {
-    if (gripper.link_speed[l] > 0.0 && !gripper.link_shapes[l].empty()) {
-      links.push_back(l);
-      speeds.push_back(gripper.link_speed[l]);
+    const bool contact = gripper.is_contact_link[l] != 0;
+    if (which == PathLinks::kContact && !contact) continue;
+    if (which == PathLinks::kOther && contact) continue;
+    if (!(gripper.link_speed[l] > 0.0) || gripper.link_shapes[l].empty()) continue;
+    const std::vector<int> links = {l};
+    const std::vector<double> speeds = {gripper.link_speed[l]};
+    double s = s_begin;
+    for (int step = 0;; ++step) {
+      if (step == max_steps) return false;
+      PoseGripper(gripper, ActuatedAlongPath(gripper, s), scratch);
+      const PathClearance clearance =
+          ComputePathClearance(model, gripper, X_OG, links, speeds, *scratch);
+      if (clearance.distances[0] <= tolerance) return false;
+      // nothing can touch before s + step
+      s += clearance.step;
+      if (s >= s_end) break;
     }
   }
-  if (links.empty()) return true;
-  double s = s_begin;
-  for (int step = 0; step < max_steps; ++step) {
-    PoseGripper(gripper, ActuatedAlongPath(gripper, s), scratch);
-    const PathClearance clearance =
-        ComputePathClearance(model, gripper, X_OG, links, speeds, *scratch);
-    if (clearance.distances[clearance.nearest].distance <= tolerance) return false;
-    // nothing can touch before s + step
-    s += clearance.step;
-    if (s >= s_end) return true;
-  }
-  return false;
+  return true;
 }
 
 }  // namespace grasp::planner

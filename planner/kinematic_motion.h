@@ -30,10 +30,15 @@ void PoseGripper(const KinematicGripper& gripper, const Eigen::Ref<const Eigen::
 std::vector<CollisionShape> LinkShapes(const KinematicGripper& gripper, int link,
                                        const std::vector<CollisionShape>& shapes_G);
 
+/// Relative error of the distance bounds of the advancement (ObjectCollider::
+/// DistanceLowerBound): a link reported at distance d is between d and 1.3 d away.
+constexpr double kAdvanceRelativeError = 0.3;
+
 /// Distances of some links to the object at the posed shapes, and the step they allow.
 struct PathClearance {
-  /// Per link of the query: its nearest shape's distance and points (ObjectCollider).
-  std::vector<ObjectCollider::ShapeDistance> distances;
+  /// Per link of the query: a lower bound of its distance (DistanceLowerBound with
+  /// kAdvanceRelativeError), 0 when it touches.
+  std::vector<double> distances;
   /// The largest advance in s that cannot bring a link into contact: the least distance /
   /// speed over the links that move (+inf when none moves).
   double step = 0.0;
@@ -47,12 +52,15 @@ PathClearance ComputePathClearance(const PlannerModel& model, const KinematicGri
                                    const std::vector<double>& speeds,
                                    const KinematicScratch& scratch);
 
+/// Which links PathIsFree advances.
+enum class PathLinks { kAll, kContact, kOther };
+
 /// Conservative advancement of the whole closing path (every listed joint) from s_begin to
-/// s_end >= s_begin: true when no link with a speed bound comes within `tolerance` (m) of the
-/// object on the way (end included), false when one does or the advance needs more than
-/// `max_steps` steps.
+/// s_end >= s_begin: true when none of the moving `links` (all, the contact links, or the
+/// others) comes within `tolerance` (m) of the object on the way (end included), false when
+/// one does or the advance needs more than `max_steps` steps.
 bool PathIsFree(const PlannerModel& model, const KinematicGripper& gripper,
-                const Eigen::Isometry3d& X_OG, double s_begin, double s_end, double tolerance,
-                int max_steps, KinematicScratch* scratch);
+                const Eigen::Isometry3d& X_OG, double s_begin, double s_end, PathLinks links,
+                double tolerance, int max_steps, KinematicScratch* scratch);
 
 }  // namespace grasp::planner

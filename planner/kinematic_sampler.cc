@@ -71,9 +71,11 @@ void AddLinkContacts(const PlannerModel& model, const PlanParams& params, const 
       X_SF.linear().col(1) = sign * Eigen::Vector3d::Unit(k);
       X_SF.linear().col(2) = X_SF.linear().col(0).cross(X_SF.linear().col(1));
       X_SF.translation() = sign * half(k) * Eigen::Vector3d::Unit(k);
-      const FacePatch patch = CastFacePatch(
-          model.rays(), X_OS * X_SF, Eigen::Vector2d(half(kx), half(kz)), ap.pad_rays, kFaceBack,
-          2.0 * ap.pad_tolerance + touch, ap.pad_tolerance, ap.max_pad_contacts, x_G);
+      // every hit within pad_tolerance of the face (which touches within `touch`)
+      const double reach = ap.pad_tolerance + touch;
+      const FacePatch patch =
+          CastFacePatch(model.rays(), X_OS * X_SF, Eigen::Vector2d(half(kx), half(kz)), ap.pad_rays,
+                        kFaceBack, reach, reach + kFaceBack, ap.max_pad_contacts, x_G);
       contacts = patch.contacts;
     }
     if (contacts.empty()) {
@@ -114,7 +116,7 @@ bool OpenHandTouches(const PlannerModel& model, const KinematicGripper& g,
   for (const KinematicFinger& finger : g.fingers) {
     const PathClearance c =
         ComputePathClearance(model, g, X_OG, finger.moving_links, finger.link_speed, scratch);
-    if (c.nearest >= 0 && c.distances[c.nearest].distance <= tolerance) return true;
+    if (c.nearest >= 0 && c.distances[c.nearest] <= tolerance) return true;
     if (!model.solid()) continue;
     for (int link : finger.moving_links) {
       for (int i : g.link_shapes[link]) {
@@ -262,7 +264,7 @@ KinematicClosing CloseKinematicFingers(const PlannerModel& model, const PlanPara
     const KinematicFinger& finger = g.fingers[f];
     const PathClearance c =
         ComputePathClearance(model, g, X_OG, finger.moving_links, finger.link_speed, *scratch);
-    if (c.nearest >= 0 && c.distances[c.nearest].distance <= touch) {
+    if (c.nearest >= 0 && c.distances[c.nearest] <= touch) {
       const int link = finger.moving_links[c.nearest];
       if (!g.is_contact_link[link]) *blocked = true;
       touched[f] = link;
@@ -320,8 +322,11 @@ KinematicClosing CloseKinematicFingers(const PlannerModel& model, const PlanPara
   for (int f = 0; f < count; ++f) {
     if (touched[f] < 0) continue;
     const std::size_t before = candidate.contacts.size();
+    // the advance stopped within `touch` by a distance bound: the link is that much nearer
+    // than (1 + kAdvanceRelativeError) touch
     for (int link : g.fingers[f].contact_links) {
-      AddLinkContacts(model, params, g, link, X_OG, scratch->shapes_G, touch, &candidate);
+      AddLinkContacts(model, params, g, link, X_OG, scratch->shapes_G,
+                      (1.0 + kAdvanceRelativeError) * touch, &candidate);
     }
     if (candidate.contacts.size() > before) ++touching;
   }

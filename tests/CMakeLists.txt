@@ -51,11 +51,14 @@ grasp_add_suite(planner_tests
   SOURCES
     planner/antipodal_sampler_test.cc
     planner/collision_test.cc
+    planner/contact_patch_test.cc
     planner/contact_set_sampler_test.cc
     planner/grasp_collision_test.cc
     planner/gripper_geometry_test.cc
     planner/forward_kinematics_test.cc
     planner/gripper_test.cc
+    planner/kinematic_gripper_test.cc
+    planner/kinematic_sampler_test.cc
     planner/kinematic_tree_test.cc
     planner/multi_finger_sampler_test.cc
     planner/plan_params_test.cc

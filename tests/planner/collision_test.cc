@@ -691,3 +691,51 @@ TEST_CASE("collision queries print nothing and agree across threads", "[collisio
 
 }  // namespace
 }  // namespace grasp::planner
+
+namespace grasp::planner {
+namespace {
+
+TEST_CASE("DistanceToShape and its lower bound match the gap between boxes", "[collision]") {
+  // a 40 x 60 x 100 mm box object; shapes 10 mm cubes along +x at a known gap
+  const ObjectCollider object(geometry::MakeBox({0.04, 0.06, 0.10}));
+  const CollisionMesh cube_mesh(geometry::MakeBox({0.01, 0.01, 0.01}));
+  for (const double gap : {0.03, 0.004, 1e-4}) {
+    INFO("gap " << gap);
+    const Eigen::Vector3d centre(0.02 + gap + 0.005, 0.003, -0.01);
+    CollisionShape box = BoxShape({0.01, 0.01, 0.01}, centre);
+    CollisionShape mesh;
+    mesh.kind = ShapeKind::kMesh;
+    mesh.mesh = &cube_mesh;
+    mesh.X_GS.translation() = centre;
+    const CollisionShape capsule = CapsuleShape(0.005, centre - Eigen::Vector3d(0, 0, 0.01),
+                                                centre + Eigen::Vector3d(0, 0, 0.01));
+    for (const CollisionShape& shape : {box, mesh, capsule}) {
+      const ObjectCollider::ShapeDistance d =
+          object.DistanceToShape(shape, Eigen::Isometry3d::Identity());
+      // GJK's tolerance for the primitives
+      const double tol = shape.kind == ShapeKind::kMesh ? 1e-12 : 1e-6;
+      CHECK(d.distance == Approx(gap).margin(tol));
+      CHECK(d.p_ON.x() == Approx(0.02).margin(tol));
+      CHECK(d.p_OA.x() == Approx(0.02 + gap).margin(tol));
+      CHECK(d.triangle >= 0);
+      for (const double relative : {0.0, 0.3, 1.0}) {
+        const double bound =
+            object.DistanceLowerBound(shape, Eigen::Isometry3d::Identity(), relative);
+        CHECK(bound <= gap + 1e-12);
+        CHECK(bound >= gap / (1.0 + relative) - 2.0 * tol);
+      }
+    }
+  }
+  // overlapping: 0, and the sphere's distance as DistanceToSphere
+  const CollisionShape overlapping = BoxShape({0.01, 0.01, 0.01}, Eigen::Vector3d(0.02, 0, 0));
+  CHECK(object.DistanceToShape(overlapping, Eigen::Isometry3d::Identity()).distance == 0.0);
+  CHECK(object.DistanceLowerBound(overlapping, Eigen::Isometry3d::Identity(), 0.3) == 0.0);
+  const CollisionShape sphere = SphereShape(0.005, Eigen::Vector3d(0.04, 0, 0));
+  CHECK(object.DistanceToShape(sphere, Eigen::Isometry3d::Identity()).distance ==
+        Approx(0.015).margin(1e-12));
+  CHECK(object.DistanceLowerBound(sphere, Eigen::Isometry3d::Identity(), 0.3) ==
+        Approx(0.015).margin(1e-12));
+}
+
+}  // namespace
+}  // namespace grasp::planner

@@ -4,11 +4,17 @@
 /// (independent of the library's forward kinematics), shared by the kinematics tests.
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 
+#include "planner/gripper.h"
+#include "planner/kinematic_gripper.h"
 #include "planner/kinematic_tree.h"
 
 namespace grasp::testing {
@@ -104,6 +110,170 @@ inline planner::KinematicTree PlanarArm() {
                 Translation(Eigen::Vector3d(0.0, 0.0, 0.1)), Eigen::Vector3d::UnitZ(), -2.0, 2.0),
   };
   return tree;
+}
+
+/// A sphere of `radius` at p_L.
+inline planner::LinkGeometry SphereGeometry(double radius, const Eigen::Vector3d& p_L) {
+  planner::LinkGeometry geometry;
+  geometry.kind = planner::GeometryKind::kSphere;
+  geometry.size = Eigen::Vector3d(radius, 0.0, 0.0);
+  geometry.X_LS = Translation(p_L);
+  return geometry;
+}
+
+/// A link with one box.
+inline planner::Link BoxLink(const std::string& name, const Eigen::Vector3d& size,
+                             const Eigen::Vector3d& p_L) {
+  planner::Link link = MakeLink(name);
+  link.collisions.push_back(BoxGeometry(size, Translation(p_L)));
+  return link;
+}
+
+/// Pad of the jaw fixtures: 20 mm along x, 10 mm thick, 30 mm along z.
+inline const Eigen::Vector3d kFixturePad(0.02, 0.01, 0.03);
+
+/// A parallel jaw on two prismatic joints: a palm box (60 x 140 x 20 mm, its front face at
+/// z = -0.02), the left finger sliding along +y by `left_slide` in [0, 0.04] m, the right one
+/// mimicking it along -y; each finger is a pad box whose inner face is at y = +-q (gap 2 q).
+inline planner::KinematicTree SlideJaw() {
+  using planner::JointType;
+  planner::KinematicTree tree;
+  tree.name = "slide_jaw";
+  tree.source = "slide_jaw.urdf";
+  tree.links = {BoxLink("palm", {0.06, 0.14, 0.02}, {0, 0, -0.03}),
+                BoxLink("left", kFixturePad, {0, 0.005, 0}),
+                BoxLink("right", kFixturePad, {0, -0.005, 0})};
+  tree.joints = {MakeJoint("left_slide", JointType::kPrismatic, "palm", "left",
+                           Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitY(), 0.0, 0.04),
+                 MakeJoint("right_slide", JointType::kPrismatic, "palm", "right",
+                           Eigen::Isometry3d::Identity(), -Eigen::Vector3d::UnitY(), 0.0, 0.04)};
+  tree.joints[1].mimic = Mimic("left_slide", 1.0, 0.0);
+  return tree;
+}
+
+/// A linkage jaw: each finger a 50 mm bar turning about x at (0, +-0.02, -0.05) by `swing` in
+/// [0, 0.3] rad (the right one mirrored by a mimic), its pad on a joint that turns back by the
+/// same angle (mimic -1), so the pads stay parallel: the left pad's inner face is at
+/// y = 0.02 - 0.05 sin q, z = -0.05 + 0.05 cos q (the gap 2 (0.02 - 0.05 sin q), from 40 to
+/// 10.4 mm, with the pads dropping along z as they close).
+inline planner::KinematicTree SwingJaw() {
+  using planner::JointType;
+  planner::KinematicTree tree;
+  tree.name = "swing_jaw";
+  tree.source = "swing_jaw.urdf";
+  tree.links = {BoxLink("palm", {0.06, 0.1, 0.02}, {0, 0, -0.07}),
+                BoxLink("left_bar", {0.01, 0.004, 0.04}, {0, 0.008, 0.02}),
+                BoxLink("left_pad", kFixturePad, {0, 0.005, 0}),
+                BoxLink("right_bar", {0.01, 0.004, 0.04}, {0, -0.008, 0.02}),
+                BoxLink("right_pad", kFixturePad, {0, -0.005, 0})};
+  tree.joints = {
+      MakeJoint("swing", JointType::kRevolute, "palm", "left_bar",
+                Translation(Eigen::Vector3d(0, 0.02, -0.05)), Eigen::Vector3d::UnitX(), 0.0, 0.3),
+      MakeJoint("left_pad_joint", JointType::kRevolute, "left_bar", "left_pad",
+                Translation(Eigen::Vector3d(0, 0, 0.05)), Eigen::Vector3d::UnitX(), -0.3, 0.0),
+      MakeJoint("right_swing", JointType::kRevolute, "palm", "right_bar",
+                Translation(Eigen::Vector3d(0, -0.02, -0.05)), -Eigen::Vector3d::UnitX(), 0.0, 0.3),
+      MakeJoint("right_pad_joint", JointType::kRevolute, "right_bar", "right_pad",
+                Translation(Eigen::Vector3d(0, 0, 0.05)), -Eigen::Vector3d::UnitX(), -0.3, 0.0)};
+  tree.joints[1].mimic = Mimic("swing", -1.0, 0.0);
+  tree.joints[2].mimic = Mimic("swing", 1.0, 0.0);
+  tree.joints[3].mimic = Mimic("swing", -1.0, 0.0);
+  return tree;
+}
+
+/// Base radius, length and tip radius of ThreeFingerHand's fingers (m).
+constexpr double kHandBase = 0.05, kHandFinger = 0.06, kHandTip = 0.008;
+
+/// A hand of three fingers on a palm box (150 x 150 x 20 mm below z = -0.001): finger i stands
+/// at radius kHandBase, angle 2 pi i / 3 about z, a 10 x 10 x 60 mm box along +z turning
+/// inwards about the circle's tangent by `flex_i` in [0, 1.5] rad, with a fixed tip link
+/// carrying a sphere of radius kHandTip at its end.
+inline planner::KinematicTree ThreeFingerHand() {
+  using planner::JointType;
+  planner::KinematicTree tree;
+  tree.name = "three_finger_hand";
+  tree.source = "hand.urdf";
+  tree.links = {BoxLink("palm", {0.15, 0.15, 0.02}, {0, 0, -0.011})};
+  for (int i = 0; i < 3; ++i) {
+    const std::string n = std::to_string(i);
+    const double phi = 2.0 * M_PI * i / 3.0;
+    tree.links.push_back(
+        BoxLink("finger_" + n, {0.01, 0.01, kHandFinger}, {0, 0, 0.5 * kHandFinger}));
+    planner::Link tip = MakeLink("tip_" + n);
+    tip.collisions.push_back(SphereGeometry(kHandTip, Eigen::Vector3d::Zero()));
+    tree.links.push_back(tip);
+    tree.joints.push_back(MakeJoint(
+        "flex_" + n, JointType::kRevolute, "palm", "finger_" + n,
+        Translation(Eigen::Vector3d(kHandBase * std::cos(phi), kHandBase * std::sin(phi), 0)),
+        Eigen::Vector3d(std::sin(phi), -std::cos(phi), 0), 0.0, 1.5));
+    tree.joints.push_back(MakeJoint("tip_joint_" + n, JointType::kFixed, "finger_" + n, "tip_" + n,
+                                    Translation(Eigen::Vector3d(0, 0, kHandFinger))));
+  }
+  return tree;
+}
+
+/// The gripper params of a fixture: G on `tcp_link` at X_LG, `joints` {name, open, closed},
+/// the contact links by name.
+inline planner::KinematicGripperParams FixtureParams(
+    const planner::KinematicTree& tree, const std::string& tcp_link, const Eigen::Isometry3d& X_LG,
+    const std::vector<std::tuple<std::string, double, double>>& joints,
+    const std::vector<std::string>& contact_links) {
+  planner::KinematicGripperParams params;
+  params.urdf = tree.source;
+  params.root_link = tree.root;
+  params.tcp_link = planner::LinkIndex(tree, tcp_link);
+  params.X_LG = X_LG;
+  for (const auto& [name, open, closed] : joints) {
+    params.joints.push_back({planner::JointIndex(tree, name), open, closed});
+  }
+  for (const std::string& name : contact_links) {
+    params.contact_links.push_back(planner::LinkIndex(tree, name));
+  }
+  return params;
+}
+
+/// The slide jaw as a URDF gripper: G at the palm's origin, open 0.04 (80 mm), closed 0.
+inline planner::KinematicGripper SlideJawModel() {
+  const planner::KinematicTree tree = planner::BuildKinematicTree(SlideJaw());
+  return planner::BuildKinematicGripper(
+      tree,
+      FixtureParams(tree, "palm", Eigen::Isometry3d::Identity(), {{"left_slide", 0.04, 0.0}},
+                    {"left", "right"}),
+      planner::GripperKind::kParallelJaw);
+}
+
+/// The swing jaw as a URDF gripper: G at the palm's origin, open 0, closed 0.3.
+inline planner::KinematicGripper SwingJawModel() {
+  const planner::KinematicTree tree = planner::BuildKinematicTree(SwingJaw());
+  return planner::BuildKinematicGripper(
+      tree,
+      FixtureParams(tree, "palm", Eigen::Isometry3d::Identity(), {{"swing", 0.0, 0.3}},
+                    {"left_pad", "right_pad"}),
+      planner::GripperKind::kParallelJaw);
+}
+
+/// The three-finger hand as a URDF gripper: G 50 mm in front of the palm, fingers open 0 and
+/// closed 1.5, every finger and tip link a contact link.
+inline planner::KinematicGripper ThreeFingerHandModel(
+    planner::HandClosing closing = planner::HandClosing::kIndependent) {
+  const planner::KinematicTree tree = planner::BuildKinematicTree(ThreeFingerHand());
+  planner::KinematicGripperParams params =
+      FixtureParams(tree, "palm", Translation(Eigen::Vector3d(0, 0, 0.05)),
+                    {{"flex_0", 0.0, 1.5}, {"flex_1", 0.0, 1.5}, {"flex_2", 0.0, 1.5}},
+                    {"finger_0", "tip_0", "finger_1", "tip_1", "finger_2", "tip_2"});
+  params.closing = closing;
+  return planner::BuildKinematicGripper(tree, params, planner::GripperKind::kMultiFinger);
+}
+
+/// A planner gripper holding a kinematic model.
+inline planner::Gripper KinematicGripperOf(planner::KinematicGripper model,
+                                           const std::string& name) {
+  planner::Gripper gripper;
+  gripper.kind = model.kind;
+  (gripper.kind == planner::GripperKind::kParallelJaw ? gripper.jaw.name : gripper.hand.name) =
+      name;
+  gripper.kinematic = std::make_shared<const planner::KinematicGripper>(std::move(model));
+  return gripper;
 }
 
 }  // namespace grasp::testing
