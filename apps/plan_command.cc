@@ -10,6 +10,7 @@
 
 #include "apps/command_runner.h"
 #include "io/input_error.h"
+#include "io/mesh_list.h"
 #include "io/object_loader.h"
 #include "io/plan_config.h"
 #include "io/plan_csv.h"
@@ -93,7 +94,7 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   } else {
     io::PlanDocumentInput input;
     input.version = GRASP_VERSION;
-    input.object_name = std::filesystem::path(o.mesh).stem().string();
+    input.object_name = io::ObjectNameOf(o.mesh);
     input.mesh = mesh_json;
     input.gripper_source = setup.gripper;
     input.gripper = &settings.gripper;

@@ -83,7 +83,13 @@ std::string BarChart(const BenchReport& report, const std::string& name) {
     }
   }
   if (hi - lo <= 0.0) hi = lo + 1.0;
-  constexpr double kBar = 16, kGap = 24, kLeft = 60, kTop = 16, kPlot = 180, kBottom = 56;
+  constexpr double kBar = 16, kGap = 24, kLeft = 60, kTop = 16, kPlot = 180;
+  // the object labels turned by kLabelAngle below their groups, their room from the longest
+  constexpr double kLabelAngle = 40.0, kCharWidth = 6.2;
+  std::size_t longest = 0;
+  for (const auto& object : report.objects) longest = std::max(longest, object.name.size());
+  const double kBottom =
+      std::max(56.0, 24.0 + kCharWidth * longest * std::sin(kLabelAngle * M_PI / 180.0));
   const double group = configs * kBar + kGap;
   const double width = std::max(360.0, kLeft + objects * group + 10);
   const double height = kTop + kPlot + kBottom;
@@ -107,9 +113,10 @@ std::string BarChart(const BenchReport& report, const std::string& name) {
            << ": " << Num(value) << "</title></rect>\n";
       ++drawn;
     }
-    bars << "<text class=\"label\" x=\"" << Num(x0 + configs * kBar / 2, 6) << "\" y=\""
-         << Num(kTop + kPlot + 14, 6) << "\" text-anchor=\"middle\">"
-         << HtmlEscape(report.objects[o].name) << "</text>\n";
+    const double label_x = x0 + configs * kBar / 2, label_y = kTop + kPlot + 12;
+    bars << "<text class=\"label\" x=\"" << Num(label_x, 6) << "\" y=\"" << Num(label_y, 6)
+         << "\" text-anchor=\"end\" transform=\"rotate(" << -kLabelAngle << " " << Num(label_x, 6)
+         << " " << Num(label_y, 6) << ")\">" << HtmlEscape(report.objects[o].name) << "</text>\n";
   }
   std::ostringstream out;
   out << "<figure><figcaption>" << HtmlEscape(stat.header) << " <code>" << HtmlEscape(stat.name)
@@ -185,6 +192,29 @@ std::string Scatter(const BenchReport& report) {
   return out.str();
 }
 
+/// Counts, per chart, the labels whose drawn (turned) boxes overlap another's: data-overlaps.
+constexpr const char* kLabelScript =
+    "function quad(t) {\n"
+    "  var b = t.getBBox(), m = t.getCTM();\n"
+    "  return [[b.x, b.y], [b.x + b.width, b.y], [b.x + b.width, b.y + b.height],\n"
+    "          [b.x, b.y + b.height]].map(function (p) {\n"
+    "    return [m.a * p[0] + m.c * p[1] + m.e, m.b * p[0] + m.d * p[1] + m.f]; });\n"
+    "}\n"
+    "function apart(p, q) {\n"
+    "  return [p, q].some(function (r) { return r.some(function (a, i) {\n"
+    "    var b = r[(i + 1) % r.length], nx = a[1] - b[1], ny = b[0] - a[0];\n"
+    "    var dot = function (c) { return nx * c[0] + ny * c[1]; };\n"
+    "    var lo1 = Math.min.apply(null, p.map(dot)), hi1 = Math.max.apply(null, p.map(dot));\n"
+    "    var lo2 = Math.min.apply(null, q.map(dot)), hi2 = Math.max.apply(null, q.map(dot));\n"
+    "    return hi1 <= lo2 || hi2 <= lo1; }); });\n"
+    "}\n"
+    "document.querySelectorAll('svg.chart').forEach(function (svg) {\n"
+    "  var quads = Array.prototype.map.call(svg.querySelectorAll('text.label'), quad), n = 0;\n"
+    "  for (var i = 0; i < quads.length; i++)\n"
+    "    for (var j = i + 1; j < quads.length; j++) if (!apart(quads[i], quads[j])) n++;\n"
+    "  svg.dataset.overlaps = String(n);\n"
+    "});\n";
+
 }  // namespace
 
 std::string BenchToHtml(const BenchReport& report, const std::string& version) {
@@ -218,7 +248,9 @@ std::string BenchToHtml(const BenchReport& report, const std::string& version) {
   out << "</p>\n<div id=\"charts\">\n";
   for (const char* name : kBarCharts) out << BarChart(report, name);
   out << Scatter(report) << "</div>\n<h2>Table</h2>\n<pre>" << HtmlEscape(BenchTable(report))
-      << "</pre>\n<script>\ndocument.body.dataset.charts = "
+      << "</pre>\n<script>\n"
+      << kLabelScript
+      << "document.body.dataset.charts = "
          "String(document.querySelectorAll('svg.chart').length);\n"
          "document.body.dataset.ready = \"1\";\n</script>\n</body>\n</html>\n";
   return out.str();

@@ -60,6 +60,23 @@ std::vector<std::string> ParseExtensions(const std::string& text, const std::str
   return out;
 }
 
+bool IsGenericMeshName(const std::string& stem) {
+  for (const char* generic : {"textured", "nontextured", "textured_simple", "model", "mesh",
+                              "object", "untitled", "google_16k", "poisson", "tsdf"}) {
+    if (stem == generic) return true;
+  }
+  return false;
+}
+
+std::string ObjectNameOf(const std::string& path) {
+  const fs::path file(path);
+  const std::string stem = file.stem().string();
+  if (!IsGenericMeshName(stem)) return stem;
+  const std::string folder =
+      fs::absolute(file).lexically_normal().parent_path().filename().string();
+  return folder.empty() ? stem : folder;
+}
+
 std::vector<MeshEntry> ListMeshes(const std::string& source,
                                   const std::vector<std::string>& extensions,
                                   const std::string& option) {
@@ -79,9 +96,9 @@ std::vector<MeshEntry> ListMeshes(const std::string& source,
     std::sort(out.begin(), out.end(),
               [](const MeshEntry& a, const MeshEntry& b) { return a.path < b.path; });
   } else if (IsMeshFile(source, extensions)) {
-    // one mesh, named by its stem
+    // one mesh, named by its stem (or folder)
     const fs::path file = fs::absolute(source).lexically_normal();
-    out.push_back({file.stem().string(), file.string()});
+    out.push_back({ObjectNameOf(file.string()), file.string()});
   } else {
     std::ifstream in(source);
     if (!in) throw InputError(where + ": cannot read the list file");

@@ -16,9 +16,18 @@ struct MeshEntry {
   std::string path;  ///< absolute path of the file
 };
 
+/// Whether a mesh file's stem says nothing about the object: "textured" (YCB's
+/// textured.obj), "nontextured", "textured_simple", "model", "mesh", "object", "untitled",
+/// "google_16k", "poisson", "tsdf".
+bool IsGenericMeshName(const std::string& stem);
+
+/// The name of the object in a mesh file: its stem, or its folder's name when the stem is
+/// generic (".../011_banana/textured.obj" is "011_banana").
+std::string ObjectNameOf(const std::string& path);
+
 /// The meshes of `source`: if it is a directory, every regular file below it whose extension
 /// (case-insensitive, without the dot) is in `extensions`, sorted by path; if it is a file with
-/// one of those extensions, that mesh, named by its stem; otherwise a list file with one mesh
+/// one of those extensions, that mesh, named by ObjectNameOf; otherwise a list file with one mesh
 /// path per line (relative to the list file's directory; blank lines and lines starting with
 /// '#' are skipped), in the file's order.
 /// @throws InputError naming `option` and `source` if it does not exist, a listed file is

@@ -7,6 +7,7 @@ add_library(grasp_planner
   grasp_candidate.cc
   grasp_collision.cc
   gripper.cc
+  gripper_drawing.cc
   gripper_geometry.cc
   kinematic_collision.cc
   kinematic_gripper.cc

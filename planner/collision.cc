@@ -16,6 +16,14 @@ namespace {
 /// GJK for box and capsule against triangle: libccd's measured 10-15% faster than FCL's own on
 /// a scanned object (spheres use FCL's exact sphere-triangle test either way).
 constexpr fcl::GJKSolverType kSolver = fcl::GST_LIBCCD;
+/// GJK for distances: FCL's own measured 40% faster than libccd for boxes against a scanned
+/// object in a URDF hand's closing.
+constexpr fcl::GJKSolverType kDistanceSolver = fcl::GST_INDEP;
+/// m: GJK's distance tolerance; FCL's default (1e-6) leaves its own solver 5e-6 m off on a
+/// capsule.
+constexpr double kDistanceTolerance = 1e-8;
+/// m: how far GJK's distances of primitives stay from the truth (measured: 3e-7).
+constexpr double kGjkMargin = 1e-6;
 
 /// A sphere centre closer to the surface than this, relative to the mesh's bounding-box
 /// diagonal, is on it: the rest is rounding in the nearest-point computation.
@@ -318,7 +326,8 @@ ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionSha
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
   const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
   fcl::DistanceRequestd request(true);
-  request.gjk_solver_type = kSolver;
+  request.gjk_solver_type = kDistanceSolver;
+  request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
   switch (shape.kind) {
     case ShapeKind::kBox: {
@@ -367,7 +376,8 @@ double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
   // absolute test, c >= best - abs_err, always passes)
   fcl::DistanceRequestd request(false, false, relative_error,
                                 std::numeric_limits<double>::infinity());
-  request.gjk_solver_type = kSolver;
+  request.gjk_solver_type = kDistanceSolver;
+  request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
   switch (shape.kind) {
     case ShapeKind::kBox: {
@@ -393,7 +403,7 @@ double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
   }
   if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return 0.0;
   // GJK (primitives against triangles) stops within its tolerance of the distance
-  const double gjk = shape.kind == ShapeKind::kMesh ? 0.0 : request.distance_tolerance;
+  const double gjk = shape.kind == ShapeKind::kMesh ? 0.0 : kGjkMargin;
   return std::max(0.0, result.min_distance / (1.0 + relative_error) - gjk);
 }
 

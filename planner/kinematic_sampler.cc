@@ -111,21 +111,80 @@ double ContactSpan(const std::vector<evaluator::Contact>& contacts) {
 
 /// Whether a moving link of the open hand touches the object or (closed mesh) is inside it.
 bool OpenHandTouches(const PlannerModel& model, const KinematicGripper& g,
-                     const Eigen::Isometry3d& X_OG, double tolerance,
-                     const KinematicScratch& scratch) {
+                     const Eigen::Isometry3d& X_OG, const KinematicScratch& scratch) {
+  std::vector<CollisionShape> moving;
   for (const KinematicFinger& finger : g.fingers) {
-    const PathClearance c =
-        ComputePathClearance(model, g, X_OG, finger.moving_links, finger.link_speed, scratch);
-    if (c.nearest >= 0 && c.distances[c.nearest] <= tolerance) return true;
-    if (!model.solid()) continue;
     for (int link : finger.moving_links) {
-      for (int i : g.link_shapes[link]) {
-        if (scratch.shapes_G[i].kind == ShapeKind::kMesh) continue;
-        if (model.Inside(X_OG * scratch.shapes_G[i].X_GS.translation())) return true;
-      }
+      for (int i : g.link_shapes[link]) moving.push_back(scratch.shapes_G[i]);
+    }
+  }
+  if (model.collider().FirstCollision(moving, X_OG) >= 0) return true;
+  if (!model.solid()) return false;
+  for (const CollisionShape& shape : moving) {
+    if (shape.kind != ShapeKind::kMesh && model.Inside(X_OG * shape.X_GS.translation())) {
+      return true;
     }
   }
   return false;
+}
+
+/// A finger's conservative advancement: where it is on its path and, per moving link, a lower
+/// bound of its distance to the object there (`fresh` when computed at this s, else carried
+/// over from an earlier s less the most the link can have moved since).
+struct FingerAdvance {
+  double s = 0.0;
+  std::vector<double> bound;
+  std::vector<char> fresh;
+  int touched = -1;  ///< the link within the touch tolerance
+  bool done = false;
+  int queries = 0;
+};
+
+/// The step finger f may take from its s (the gripper posed with it there): the least bound /
+/// speed over its moving links, recomputing the bound of the limiting link while it is stale.
+/// Marks the finger done when the limiting link's fresh bound is within `touch`.
+double FingerStep(const PlannerModel& model, const KinematicGripper& g, int f,
+                  const Eigen::Isometry3d& X_OG, const KinematicScratch& scratch, double touch,
+                  FingerAdvance* a) {
+  const KinematicFinger& finger = g.fingers[f];
+  for (;;) {
+    int limiting = -1;
+    double step = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < finger.moving_links.size(); ++k) {
+      if (!(finger.link_speed[k] > 0.0) || g.link_shapes[finger.moving_links[k]].empty()) continue;
+      const double allowed = std::max(0.0, a->bound[k]) / finger.link_speed[k];
+      if (allowed < step) {
+        step = allowed;
+        limiting = static_cast<int>(k);
+      }
+    }
+    if (limiting < 0) return step;
+    if (!a->fresh[limiting]) {
+      const PathClearance c = ComputePathClearance(model, g, X_OG,
+                                                   {finger.moving_links[limiting]},
+                                                   {finger.link_speed[limiting]}, scratch);
+      a->bound[limiting] = c.distances[0];
+      a->fresh[limiting] = 1;
+      ++a->queries;
+      continue;
+    }
+    if (a->bound[limiting] <= touch) {
+      a->touched = finger.moving_links[limiting];
+      a->done = true;
+      return 0.0;
+    }
+    return step;
+  }
+}
+
+/// Moves the finger on by `step`: every bound shrinks by the most its link can move.
+void Advance(const KinematicFinger& finger, double step, FingerAdvance* a) {
+  a->s = std::min(1.0, a->s + step);
+  for (std::size_t k = 0; k < a->bound.size(); ++k) {
+    a->bound[k] -= finger.link_speed[k] * step;
+    a->fresh[k] = 0;
+  }
+  if (a->s >= 1.0) a->done = true;  // fully closed without touching
 }
 
 }  // namespace
@@ -250,68 +309,58 @@ KinematicClosing CloseKinematicFingers(const PlannerModel& model, const PlanPara
   Eigen::VectorXd& q_a = scratch->q_a;
   q_a = g.q_open;
   PoseGripper(g, q_a, scratch);
-  if (OpenHandTouches(model, g, X_OG, touch, *scratch)) {
+  if (OpenHandTouches(model, g, X_OG, *scratch)) {
     out.reason = Rejection::kPadInside;
     return out;
   }
 
-  // per finger: where it stopped and the link that touched (-1: none)
-  std::vector<double> s(count, 0.0);
-  std::vector<int> touched(count, -1);
-  std::vector<char> active(count, 1);
-  // one step of finger f at its current s: stop it when a link touches; returns its safe step
-  auto step_finger = [&](int f, bool* blocked) {
-    const KinematicFinger& finger = g.fingers[f];
-    const PathClearance c =
-        ComputePathClearance(model, g, X_OG, finger.moving_links, finger.link_speed, *scratch);
-    if (c.nearest >= 0 && c.distances[c.nearest] <= touch) {
-      const int link = finger.moving_links[c.nearest];
-      if (!g.is_contact_link[link]) *blocked = true;
-      touched[f] = link;
-      active[f] = 0;
-    }
-    return c.step;
-  };
-  bool blocked = false;
+  // every finger from its open end, all bounds stale
+  std::vector<FingerAdvance> fingers(count);
+  for (int f = 0; f < count; ++f) {
+    const std::size_t links = g.fingers[f].moving_links.size();
+    fingers[f].bound.assign(links, 0.0);
+    fingers[f].fresh.assign(links, 0);
+  }
   if (g.params.closing == HandClosing::kIndependent) {
-    for (int f = 0; f < count && !blocked; ++f) {
-      for (int step = 0; step < kMaxSteps && active[f] && !blocked; ++step) {
-        SetFingerAlongPath(g, f, s[f], &q_a);
+    // one finger after the other; the others stay where they are
+    for (int f = 0; f < count; ++f) {
+      FingerAdvance& a = fingers[f];
+      while (!a.done && a.queries < kMaxSteps) {
+        SetFingerAlongPath(g, f, a.s, &q_a);
         PoseGripper(g, q_a, scratch);
-        const double advance = step_finger(f, &blocked);
-        if (!active[f]) break;
-        if (s[f] >= 1.0) {
-          active[f] = 0;  // fully closed without touching
-          break;
-        }
-        s[f] = std::min(1.0, s[f] + advance);
+        const double step = FingerStep(model, g, f, X_OG, *scratch, touch, &a);
+        if (!a.done) Advance(g.fingers[f], step, &a);
       }
-      // out of steps: the finger stays where it got, not touching
-      active[f] = 0;
-      SetFingerAlongPath(g, f, s[f], &q_a);
+      SetFingerAlongPath(g, f, a.s, &q_a);
     }
   } else {
-    // the synergy: one s for the fingers still closing
-    double common = 0.0;
-    for (int step = 0; step < kMaxSteps && !blocked; ++step) {
-      for (int f = 0; f < count; ++f) {
-        if (active[f]) s[f] = common;
-        SetFingerAlongPath(g, f, s[f], &q_a);
-      }
+    // the synergy: the fingers still closing move on together by the least step
+    for (;;) {
       PoseGripper(g, q_a, scratch);
-      double advance = std::numeric_limits<double>::infinity();
-      for (int f = 0; f < count && !blocked; ++f) {
-        if (active[f]) advance = std::min(advance, step_finger(f, &blocked));
+      double step = std::numeric_limits<double>::infinity();
+      bool active = false;
+      for (int f = 0; f < count; ++f) {
+        FingerAdvance& a = fingers[f];
+        if (a.done || a.queries >= kMaxSteps) continue;
+        step = std::min(step, FingerStep(model, g, f, X_OG, *scratch, touch, &a));
+        active = active || !a.done;
       }
-      if (std::none_of(active.begin(), active.end(), [](char a) { return a != 0; })) break;
-      if (common >= 1.0) break;
-      common = std::min(1.0, common + advance);
+      if (!active) break;
+      for (int f = 0; f < count; ++f) {
+        FingerAdvance& a = fingers[f];
+        if (a.done || a.queries >= kMaxSteps) continue;
+        Advance(g.fingers[f], step, &a);
+        SetFingerAlongPath(g, f, a.s, &q_a);
+      }
     }
-    for (int f = 0; f < count; ++f) SetFingerAlongPath(g, f, s[f], &q_a);
   }
-  if (blocked) {
-    out.reason = Rejection::kCollisionGrasp;
-    return out;
+  std::vector<int> touched(count, -1);
+  for (int f = 0; f < count; ++f) {
+    touched[f] = fingers[f].touched;
+    if (touched[f] >= 0 && !g.is_contact_link[touched[f]]) {
+      out.reason = Rejection::kCollisionGrasp;  // a link that carries no contacts touched
+      return out;
+    }
   }
 
   // the contacts of the fingers that touched

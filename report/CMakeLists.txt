@@ -3,6 +3,7 @@
 set(report_assets
   kReportCss=${CMAKE_CURRENT_SOURCE_DIR}/assets/report.css
   kObjectPageBody=${CMAKE_CURRENT_SOURCE_DIR}/assets/object_page.html
+  kView3dScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/view3d.js
   kObjectPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/object_page.js
   kIndexPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/index_page.js
 )

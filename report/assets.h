@@ -11,6 +11,10 @@ extern const char kReportCss[];
 /// canvases, SVG holders, the grasp selector and the table.
 extern const char kObjectPageBody[];
 
+/// view3d.js: the 3-D views shared by the pages (GraspView: rotations, the painter's renderer,
+/// data-* records, drag to rotate, overlapping SVG labels).
+extern const char kView3dScript[];
+
 /// object_page.js: reads the JSON in #report-data and draws the views, the cross-sections of S,
 /// the histograms and the table; records what it drew in data-* attributes (data-triangles,
 /// data-grasps, data-contacts, data-points, data-bars, data-rows) and sets

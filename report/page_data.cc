@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
+#include <map>
 
 #include <Eigen/Geometry>
 
@@ -13,10 +15,15 @@
 #include "io/eval_json.h"
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
+#include "io/mesh_list.h"
 #include "io/object_loader.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/scores.h"
+#include "planner/forward_kinematics.h"
+#include "planner/gripper_drawing.h"
+#include "planner/kinematic_gripper.h"
+#include "planner/tree_collision.h"
 
 namespace grasp::report {
 namespace {
@@ -54,7 +61,61 @@ double NumberOr(const Json& object, const char* key, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
 }
 
+/// Triangles per gripper mesh at most, for drawing (SimplifyForDrawing).
+constexpr int kMaxDrawnTriangles = 3000;
+
+/// The meshes of the gripper drawings on a page, each once (simplified), and their parts.
+class DrawingTable {
+ public:
+  explicit DrawingTable(const planner::GripperModel& model) : drawer_(model) {}
+
+  /// The parts of the gripper at `grasp` in O: [mesh, contact (0 or 1), X_OP as 3 rows of 4].
+  Json PartsAt(const planner::GraspCandidate& grasp) {
+    Json parts = Json::array();
+    for (const planner::DrawnPart& part : drawer_.Draw(grasp)) {
+      if (!part.mesh || part.mesh->num_triangles() == 0) continue;
+      const auto [it, added] = index_.emplace(part.mesh.get(), static_cast<int>(meshes_.size()));
+      if (added) meshes_.push_back(planner::SimplifyForDrawing(part.mesh, kMaxDrawnTriangles));
+      Json entry = Json::array({it->second, part.contact ? 1 : 0});
+      const Eigen::Matrix4d X = (grasp.X_OG * part.X_GP).matrix();
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 4; ++j) entry.push_back(Rounded(X(i, j)));
+      }
+      parts.push_back(entry);
+    }
+    return parts;
+  }
+
+  /// Every mesh: {"vertices": flat, "triangles": flat}.
+  Json Meshes() const {
+    Json out = Json::array();
+    for (const auto& mesh : meshes_) {
+      Json m;
+      m["vertices"] = FlatPoints(mesh->vertices);
+      Json triangles = Json::array();
+      for (int f = 0; f < mesh->num_triangles(); ++f) {
+        for (int k = 0; k < 3; ++k) triangles.push_back(mesh->triangles(f, k));
+      }
+      m["triangles"] = triangles;
+      out.push_back(m);
+    }
+    return out;
+  }
+
+ private:
+  planner::GripperDrawer drawer_;
+  std::map<const geometry::TriangleMesh*, int> index_;
+  std::vector<std::shared_ptr<const geometry::TriangleMesh>> meshes_;
+};
+
 }  // namespace
+
+std::string ObjectDisplayName(const std::string& name, const std::string& mesh_path) {
+  if (!io::IsGenericMeshName(name) || std::filesystem::path(mesh_path).stem().string() != name) {
+    return name;
+  }
+  return io::ObjectNameOf(mesh_path);
+}
 
 geometry::DirectionSet CircleDirections(int a, int b, int count) {
   GRASP_ASSERT(a >= 0 && a <= 2 && b >= 0 && b <= 2 && a != b && count >= 1);
@@ -85,6 +146,17 @@ std::string FormatRadius(double radius, double grip_force) {
 std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel& model,
                                                      const planner::GraspCandidate& grasp) {
   const planner::Gripper& gripper = model.gripper;
+  if (gripper.kinematic) {
+    // the collision geometry at the grasp's joints (the open joints when it has none)
+    const planner::KinematicGripper& k = *gripper.kinematic;
+    const Eigen::VectorXd q = grasp.q.size() == k.tree().num_joints()
+                                  ? grasp.q
+                                  : planner::JointValuesFromActuated(k.tree(), k.q_open);
+    std::vector<planner::CollisionShape> shapes;
+    planner::PoseCollisionShapes(k.collision, planner::ComputeLinkPoses(k.tree(), q), k.X_GR,
+                                 &shapes);
+    return shapes;
+  }
   if (gripper.kind == planner::GripperKind::kParallelJaw) {
     return planner::JawShapes(model, grasp.opening > 0.0 ? grasp.opening : grasp.width);
   }
@@ -185,9 +257,11 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
     throw InputError(where + ": cannot read mesh '" + mesh_path + "': " + e.what());
   }
 
-  // the gripper and the evaluator as the plan used them
-  const planner::Gripper gripper =
-      io::ParseGripperYaml(doc.Get("gripper").Get("yaml").String(), where + ": gripper.yaml", "");
+  // the gripper (with its visual meshes, for drawing) and the evaluator as the plan used them
+  io::GripperLoadParams load;
+  load.visual_meshes = true;
+  const planner::Gripper gripper = io::ParseGripperYaml(doc.Get("gripper").Get("yaml").String(),
+                                                        where + ": gripper.yaml", "", load);
   planner::GripperModel gripper_model;
   try {
     gripper_model = planner::BuildGripperModel(gripper);
@@ -202,7 +276,7 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   const bool min_radius = setup.params.score == planner::ScoreKind::kMinRadius;
 
   Json data;
-  data["name"] = name;
+  data["name"] = ObjectDisplayName(name, mesh_path);
   data["file"] = file;
   data["mesh_path"] = mesh_path;
   data["gripper"] = gripper.name();
@@ -231,7 +305,8 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
     planned.push_back(io::PlannedGraspFromJson(grasps.At(i), static_cast<int>(i), &gripper));
   }
 
-  // the top grasps: outline, contacts, approach, scores
+  // the top grasps: outline, drawn parts, contacts, approach, scores
+  DrawingTable drawings(gripper_model);
   Json shown = Json::array();
   const int count = std::min<int>(params.top, static_cast<int>(planned.size()));
   for (int i = 0; i < count; ++i) {
@@ -252,6 +327,7 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
     out["approach"] = Point(z_G);
     if (draw_gripper) {
       out["outline"] = GripperOutline(GripperShapesAt(gripper_model, c), c.X_OG);
+      out["parts"] = drawings.PartsAt(c);
       // the arrow ends at the grasp centre, coming along +z_G
       const Eigen::Vector3d tip = c.X_OG.translation();
       out["arrow"] = Json::array({Point(tip - 1.5 * model.r_max * z_G), Point(tip)});
@@ -265,6 +341,10 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   }
   data["grasps"] = shown;
   data["draw_gripper"] = draw_gripper;
+  data["gripper_meshes"] = drawings.Meshes();
+  data["gripper_drawing"] = gripper.kinematic              ? "urdf"
+                            : gripper_model.meshes.empty() ? "shapes"
+                                                           : "meshes";
 
   // every grasp's scores, for the histograms
   Json histograms = Json::array();

@@ -32,10 +32,17 @@ geometry::DirectionSet CircleDirections(int a, int b, int count);
 /// infinite.
 std::string FormatRadius(double radius, double grip_force);
 
-/// The gripper's collision shapes at a planned grasp, in G. Hands: the plan's fingertips when
-/// it has one per finger; otherwise (older documents) each fingertip sits where a contact puts
-/// it (the contact backed off by the tip radius along the outward normal, on the finger nearest
-/// it), the other fingers fully closed. Jaws: at the grasp's opening (its width when none).
+/// The name a page shows for an object: `name`, or the mesh's folder when `name` is the mesh
+/// file's generic stem (io::ObjectNameOf: "textured" of .../011_banana/textured.obj becomes
+/// "011_banana"; plans written before `grasp plan` named objects so).
+std::string ObjectDisplayName(const std::string& name, const std::string& mesh_path);
+
+/// The gripper's collision shapes at a planned grasp, in G. URDF grippers: every link's
+/// collision geometry at the grasp's joints (its open joints when the grasp has none). Hands: the
+/// plan's fingertips when it has one per finger; otherwise (older documents) each fingertip sits
+/// where a contact puts it (the contact backed off by the tip radius along the outward normal, on
+/// the finger nearest it), the other fingers fully closed. Jaws: at the grasp's opening (its width
+/// when none).
 std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel& model,
                                                      const planner::GraspCandidate& grasp);
 
@@ -45,10 +52,12 @@ std::vector<planner::CollisionShape> GripperShapesAt(const planner::GripperModel
 Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
                     const Eigen::Isometry3d& X_OG);
 
-/// The data one object page draws: the mesh, the top grasps' gripper outlines, contacts and
-/// approach arrows, the best grasp's S (cross-sections in the xy, xz and yz planes and over
-/// the document's direction set) re-evaluated with the document's `params`, its worst-case
-/// disturbance, and the scores of every grasp. `file` is the page's file name.
+/// The data one object page draws: the mesh, the top grasps' gripper outlines and drawings
+/// (planner::GripperDrawer: `gripper_meshes`, each once and simplified to 3000 triangles, and
+/// per grasp its `parts` [mesh, contact, X_OP as 3 rows of 4]), contacts and approach arrows, the
+/// best grasp's S (cross-sections in the xy, xz and yz planes and over the document's direction
+/// set) re-evaluated with the document's `params`, its worst-case disturbance, and the scores of
+/// every grasp. `file` is the page's file name.
 /// @throws io::InputError, one line naming the object and field, for a document without grasps
 ///         or a field it needs, a mesh that cannot be read, or a gripper that does not parse.
 Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params);

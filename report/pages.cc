@@ -69,6 +69,7 @@ std::string ObjectPageHtml(const Json& data) {
   html += "<body>\n\n" + std::string(assets::kObjectPageBody);
   html +=
       "<script type=\"application/json\" id=\"report-data\">" + ScriptJson(data) + "</script>\n";
+  html += "<script>\n\n" + std::string(assets::kView3dScript) + "</script>\n";
   html += "<script>\n\n" + std::string(assets::kObjectPageScript) + "</script>\n</body>\n</html>\n";
   return html;
 }
@@ -111,7 +112,13 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
   for (const Json& plan : plans) {
     const bool named = plan.is_object() && plan.contains("object") && plan["object"].is_object() &&
                        plan["object"].contains("name") && plan["object"]["name"].is_string();
-    object_names.push_back(named ? plan["object"]["name"].get<std::string>() : "object");
+    const bool has_path =
+        named && plan["object"].contains("mesh") && plan["object"]["mesh"].is_object() &&
+        plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string();
+    object_names.push_back(
+        named ? ObjectDisplayName(plan["object"]["name"].get<std::string>(),
+                                  has_path ? plan["object"]["mesh"]["path"].get<std::string>() : "")
+              : "object");
   }
   const std::vector<std::string> files = ReportFileNames(object_names);
   io::StagedDirectoryParams staging;

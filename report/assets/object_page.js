@@ -28,109 +28,11 @@
     return t;
   }
 
-  // ---- 3-D views: a rotation whose rows are (right, up, toward the viewer), orthographic
-  function mul(a, b) {
-    var c = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
-    for (var i = 0; i < 3; i++)
-      for (var j = 0; j < 3; j++)
-        for (var k = 0; k < 3; k++) c[i][j] += a[i][k] * b[k][j];
-    return c;
-  }
-  function rotX(t) {
-    var c = Math.cos(t), s = Math.sin(t);
-    return [[1, 0, 0], [0, c, -s], [0, s, c]];
-  }
-  function rotZ(t) {
-    var c = Math.cos(t), s = Math.sin(t);
-    return [[c, -s, 0], [s, c, 0], [0, 0, 1]];
-  }
-  var FRONT = [[1, 0, 0], [0, 0, 1], [0, -1, 0]];
-  var SIDE = [[0, 1, 0], [0, 0, 1], [1, 0, 0]];
-  var TOP = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-
-  // Draws triangles shaded by their normals, farthest first (painter's algorithm), then the
-  // overlay; returns the number of triangles drawn and what the overlay reports.
-  function render(canvas, R, centre, extent, positions, indices, colorOf, overlay) {
-    var ctx = canvas.getContext('2d');
-    var w = canvas.width, h = canvas.height;
-    var s = 0.48 * Math.min(w, h) / extent;
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, w, h);
-    function project(p) {
-      var x = p[0] - centre[0], y = p[1] - centre[1], z = p[2] - centre[2];
-      return [w / 2 + s * (R[0][0] * x + R[0][1] * y + R[0][2] * z),
-              h / 2 - s * (R[1][0] * x + R[1][1] * y + R[1][2] * z),
-              R[2][0] * x + R[2][1] * y + R[2][2] * z];
-    }
-    var nv = positions.length / 3;
-    var sx = new Float64Array(nv), sy = new Float64Array(nv), sz = new Float64Array(nv);
-    for (var i = 0; i < nv; i++) {
-      var q = project([positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]]);
-      sx[i] = q[0]; sy[i] = q[1]; sz[i] = s * q[2];
-    }
-    var nt = indices.length / 3;
-    var depth = new Float64Array(nt), order = new Uint32Array(nt);
-    for (var t = 0; t < nt; t++) {
-      depth[t] = sz[indices[3 * t]] + sz[indices[3 * t + 1]] + sz[indices[3 * t + 2]];
-      order[t] = t;
-    }
-    order.sort(function (p, q) { return depth[p] - depth[q]; });
-    ctx.lineWidth = 0.6;
-    for (var k = 0; k < nt; k++) {
-      var f = order[k];
-      var a = indices[3 * f], b = indices[3 * f + 1], c = indices[3 * f + 2];
-      // view-space normal (screen y points down)
-      var ux = sx[b] - sx[a], uy = sy[a] - sy[b], uz = sz[b] - sz[a];
-      var vx = sx[c] - sx[a], vy = sy[a] - sy[c], vz = sz[c] - sz[a];
-      var nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-      var len = Math.sqrt(nx * nx + ny * ny + nz * nz) || 1;
-      var shade = 0.35 + 0.65 * Math.abs(nz / len);
-      var rgb = colorOf(f);
-      var color = 'rgb(' + Math.round(rgb[0] * shade) + ',' + Math.round(rgb[1] * shade) + ',' +
-                  Math.round(rgb[2] * shade) + ')';
-      ctx.fillStyle = color;
-      ctx.strokeStyle = color;
-      ctx.beginPath();
-      ctx.moveTo(sx[a], sy[a]);
-      ctx.lineTo(sx[b], sy[b]);
-      ctx.lineTo(sx[c], sy[c]);
-      ctx.closePath();
-      ctx.fill();
-      ctx.stroke();
-    }
-    var counts = overlay ? overlay(ctx, project, s) : {};
-    counts.triangles = nt;
-    return counts;
-  }
-
-  // what a canvas drew, as data-* attributes; data-draws counts the redraws
-  function record(canvas, counts) {
-    Object.keys(counts).forEach(function (k) { canvas.dataset[k] = counts[k]; });
-    canvas.dataset.draws = Number(canvas.dataset.draws || 0) + 1;
-  }
-
-  function line(ctx, p, q) {
-    ctx.beginPath();
-    ctx.moveTo(p[0], p[1]);
-    ctx.lineTo(q[0], q[1]);
-    ctx.stroke();
-  }
-  // An arrow from p to q (screen points), head at q; a ring when it points at the viewer.
-  function arrow(ctx, p, q) {
-    var dx = q[0] - p[0], dy = q[1] - p[1], len = Math.sqrt(dx * dx + dy * dy);
-    if (len < 3) {
-      ctx.beginPath();
-      ctx.arc(q[0], q[1], 5, 0, 2 * Math.PI);
-      ctx.stroke();
-      return;
-    }
-    line(ctx, p, q);
-    var ux = dx / len, uy = dy / len, head = Math.min(10, 0.4 * len);
-    for (var side = -1; side <= 1; side += 2) {
-      var c = Math.cos(0.45), s = side * Math.sin(0.45);
-      line(ctx, q, [q[0] - head * (c * ux - s * uy), q[1] - head * (s * ux + c * uy)]);
-    }
-  }
+  // ---- 3-D views (view3d.js)
+  var mul = GraspView.mul, rotX = GraspView.rotX, rotZ = GraspView.rotZ;
+  var FRONT = GraspView.FRONT, SIDE = GraspView.SIDE, TOP = GraspView.TOP;
+  var render = GraspView.render, record = GraspView.record, line = GraspView.line;
+  var arrow = GraspView.arrow, rotatable = GraspView.rotatable;
   function at(list, k) { return [list[3 * k], list[3 * k + 1], list[3 * k + 2]]; }
   function add(p, v, t) { return [p[0] + t * v[0], p[1] + t * v[1], p[2] + t * v[2]]; }
 
@@ -151,18 +53,43 @@
       extent = Math.max(extent, d);
     });
   });
-  function meshColor() { return [190, 198, 215]; }
+  // the highlighted grasp's gripper as triangles (its parts: [mesh, contact, X_OP 3 x 4]),
+  // painted with the object's
+  var gripperMeshes = data.gripper_meshes || [];
+  var objectTriangles = mesh.triangles.length / 3;
+  var scene = null;
+  function buildScene(g) {
+    var positions = mesh.vertices.slice(), indices = mesh.triangles.slice(), contact = [];
+    (g.parts || []).forEach(function (p) {
+      var m = gripperMeshes[p[0]], v = m.vertices, base = positions.length / 3;
+      for (var k = 0; k < v.length; k += 3) {
+        var x = v[k], y = v[k + 1], z = v[k + 2];
+        positions.push(p[2] * x + p[3] * y + p[4] * z + p[5], p[6] * x + p[7] * y + p[8] * z + p[9],
+                       p[10] * x + p[11] * y + p[12] * z + p[13]);
+      }
+      for (var t = 0; t < m.triangles.length; t++) indices.push(base + m.triangles[t]);
+      for (var f = 0; f < m.triangles.length / 3; f++) contact.push(p[1]);
+    });
+    return {positions: positions, indices: indices, contact: contact};
+  }
+  function sceneColor(f) {
+    if (f < objectTriangles) return [190, 198, 215];
+    return scene.contact[f - objectTriangles] ? [238, 150, 60] : [96, 108, 136];
+  }
+  var showOthers = document.getElementById('show-others');
 
   function drawOverlay(ctx, project, scale) {
     var counts = {grasps: 0, contacts: 0, worst: 0};
+    // the other top grasps: faint outlines, on demand
     data.grasps.forEach(function (g, i) {
-      if (i === selected || !g.outline) return;
-      drawGripper(ctx, project, scale, g, 'rgba(90, 90, 90, 0.45)', 1);
+      if (i === selected || !g.outline || !showOthers.checked) return;
+      drawGripper(ctx, project, scale, g, 'rgba(90, 90, 90, 0.22)', 1);
       counts.grasps++;
     });
     var g = data.grasps[selected];
     if (g.outline) {
-      drawGripper(ctx, project, scale, g, '#d62728', 2);
+      // drawn solid when it has parts (with the triangles), else as its outline
+      if (!(g.parts && g.parts.length)) drawGripper(ctx, project, scale, g, '#d62728', 2);
       counts.grasps++;
       ctx.strokeStyle = '#1f77b4';
       ctx.lineWidth = 2;
@@ -224,40 +151,22 @@
     [document.getElementById('view-front'), function () { return FRONT; }],
     [document.getElementById('view-side'), function () { return SIDE; }],
     [document.getElementById('view-top'), function () { return TOP; }]];
+  // one view: the object and the highlighted gripper's triangles, then the overlay
+  function drawView(canvas, R) {
+    var counts = render(canvas, R, data.centroid, extent, scene.positions, scene.indices,
+                        sceneColor, drawOverlay);
+    counts.gripperTriangles = counts.triangles - objectTriangles;
+    counts.triangles = objectTriangles;
+    record(canvas, counts);
+  }
   function drawObjectViews() {
-    objectCanvases.forEach(function (entry) {
-      var canvas = entry[0];
-      record(canvas, render(canvas, entry[1](), data.centroid, extent, mesh.vertices,
-                            mesh.triangles, meshColor, drawOverlay));
-    });
+    objectCanvases.forEach(function (entry) { drawView(entry[0], entry[1]()); });
   }
 
-  // drag to rotate; redraws at most once per frame
-  function rotatable(canvas, view, redraw) {
-    var last = null, pending = false;
-    canvas.addEventListener('pointerdown', function (e) {
-      last = [e.clientX, e.clientY];
-      canvas.setPointerCapture(e.pointerId);
-    });
-    canvas.addEventListener('pointermove', function (e) {
-      if (!last) return;
-      view.yaw += 0.01 * (e.clientX - last[0]);
-      view.pitch = Math.max(-1.57, Math.min(1.57, view.pitch + 0.01 * (e.clientY - last[1])));
-      last = [e.clientX, e.clientY];
-      if (!pending) {
-        pending = true;
-        requestAnimationFrame(function () { pending = false; redraw(); });
-      }
-    });
-    function stop() { last = null; }
-    canvas.addEventListener('pointerup', stop);
-    canvas.addEventListener('pointercancel', stop);
-  }
   rotatable(objectCanvases[0][0], mainView, function () {
-    var canvas = objectCanvases[0][0];
-    record(canvas, render(canvas, mainRotation(), data.centroid, extent, mesh.vertices,
-                          mesh.triangles, meshColor, drawOverlay));
+    drawView(objectCanvases[0][0], mainRotation());
   });
+  showOthers.addEventListener('change', drawObjectViews);
 
   // ---- the grasp selector and the table
   var gf = data.grip_force;
@@ -309,6 +218,7 @@
 
   function choose(i) {
     selected = i;
+    scene = buildScene(data.grasps[i]);
     select.value = String(i);
     for (var r = 0; r < body.rows.length; r++) body.rows[r].className = r === i ? 'selected' : '';
     var g = data.grasps[i];
@@ -347,14 +257,17 @@
     var size = 280, c = size / 2, R = 115, scale = R / clip;
     var svg = svgEl('svg', {width: size, height: size, viewBox: '0 0 ' + size + ' ' + size});
     figure.insertBefore(svg, figure.firstChild);
+    // the ring labels on the diagonal between the axes, the axis letters past the rings' ends
     for (var k = 1; k <= 4; k++) {
       svgEl('circle', {cx: c, cy: c, r: R * k / 4, 'class': 'grid'}, svg);
-      svgText(svg, c + 2, c - R * k / 4 - 2, fmt(clip * k / 4), 'start');
+      var ring = svgText(svg, c + 0.7071 * R * k / 4 + 2, c - 0.7071 * R * k / 4 - 2,
+                         fmt(clip * k / 4), 'start');
+      ring.setAttribute('class', 'ring-label');
     }
     svgEl('line', {x1: c - R - 8, y1: c, x2: c + R + 8, y2: c, 'class': 'axis'}, svg);
     svgEl('line', {x1: c, y1: c - R - 8, x2: c, y2: c + R + 8, 'class': 'axis'}, svg);
-    svgText(svg, c + R + 8, c + 12, axisNames[sec.axes[0]], 'end');
-    svgText(svg, c + 8, c - R - 2, axisNames[sec.axes[1]], 'start');
+    svgText(svg, c + R + 12, c + 4, axisNames[sec.axes[0]], 'middle').setAttribute('class', 'axis-label');
+    svgText(svg, c, c - R - 12, axisNames[sec.axes[1]], 'middle').setAttribute('class', 'axis-label');
     var n = sec.radius.length, path = '', open = 0, minIndex = -1;
     for (var i = 0; i < n; i++) {
       var r = sec.radius[i];
@@ -378,6 +291,7 @@
     }
     svg.dataset.points = n;
     svg.dataset.open = open;
+    svg.dataset.overlaps = GraspView.textOverlaps(svg);
     svg.dataset.plane = sec.plane;
     svg.classList.add('section');
   });

@@ -8,7 +8,9 @@ prints one JSON object per page, one per line:
 `ready` is whether the page set document.body.dataset.ready = "1" within the timeout;
 `elements` lists every canvas, svg and table with its data-* attributes (what the page script
 recorded it drew). With --drag, every canvas of class "rotatable" is first dragged with the
-mouse (W3C actions), and "dragged" lists their ids.
+mouse (W3C actions), and "dragged" lists their ids. With --click SELECTOR (repeatable), the
+first element matching each CSS selector is clicked (W3C element click) before the report, in
+order; "clicked" lists the selectors that matched.
 
 Exit code 0 when every page got ready without SEVERE or WARNING console entries, 1 otherwise,
 2 for bad usage; when Chromium or chromedriver is missing it prints "SKIPPED: ..." and exits 0.
@@ -130,7 +132,21 @@ def drag_rotatables(driver):
     return ids
 
 
-def check_page(driver, page, timeout, drag=False):
+def click_all(driver, selectors):
+    """Clicks the first element matching each selector; returns the selectors that matched."""
+    clicked = []
+    for selector in selectors:
+        found = driver.command("POST", "/elements", {"using": "css selector", "value": selector})
+        if not found:
+            continue
+        driver.command("POST", "/element/%s/click" % found[0][ELEMENT], {})
+        clicked.append(selector)
+    # redraws may wait for an animation frame
+    time.sleep(0.3)
+    return clicked
+
+
+def check_page(driver, page, timeout, drag=False, clicks=()):
     """Loads one page and reports what it drew."""
     url = pathlib.Path(page).resolve().as_uri()
     driver.command("POST", "/url", {"url": url})
@@ -141,10 +157,12 @@ def check_page(driver, page, timeout, drag=False):
             ready = True
             break
         time.sleep(0.1)
+    clicked = click_all(driver, clicks) if clicks and ready else []
     dragged = drag_rotatables(driver) if drag and ready else []
     console = [{"level": entry.get("level"), "message": entry.get("message")}
                for entry in driver.command("POST", "/se/log", {"type": "browser"}) or []]
     return {"page": page, "ready": ready, "console": console, "dragged": dragged,
+            "clicked": clicked,
             "elements": driver.execute(COLLECT_SCRIPT)}
 
 
@@ -155,6 +173,8 @@ def main():
                         help="seconds to wait for a page to set its ready flag (default 60)")
     parser.add_argument("--drag", action="store_true",
                         help="drag the mouse across every rotatable canvas before reporting")
+    parser.add_argument("--click", action="append", default=[], metavar="SELECTOR",
+                        help="click the first element matching this CSS selector (repeatable)")
     parser.add_argument("--chromium", default="/usr/bin/chromium")
     parser.add_argument("--chromedriver", default="/usr/bin/chromedriver")
     args = parser.parse_args()
@@ -171,7 +191,7 @@ def main():
     ok = True
     try:
         for page in args.pages:
-            result = check_page(driver, page, args.timeout, args.drag)
+            result = check_page(driver, page, args.timeout, args.drag, args.click)
             bad = [e for e in result["console"] if e["level"] in ("SEVERE", "WARNING")]
             ok = ok and result["ready"] and not bad
             print(json.dumps(result), flush=True)
