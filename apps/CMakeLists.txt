@@ -7,6 +7,7 @@ add_library(grasp_apps STATIC
   db_build_command.cc
   db_command.cc
   eval_command.cc
+  gripper_command.cc
   help_formatter.cc
   plan_command.cc
   report_command.cc

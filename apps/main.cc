@@ -10,6 +10,7 @@
 #include "apps/db_build_command.h"
 #include "apps/db_command.h"
 #include "apps/eval_command.h"
+#include "apps/gripper_command.h"
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
 #include "apps/report_command.h"
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
   }
   grasp::apps::ReportCommandOptions report_options;
   CLI::App* report = grasp::apps::AddReportCommand(app, &report_options);
+  grasp::apps::GripperCommandOptions gripper_options;
+  const auto [gripper_check, gripper_show] = grasp::apps::AddGripperCommands(app, &gripper_options);
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -90,5 +93,7 @@ int main(int argc, char** argv) {
   }
   if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   if (report->parsed()) return grasp::apps::RunReport(report_options);
+  if (gripper_check->parsed()) return grasp::apps::RunGripperCheck(gripper_options);
+  if (gripper_show->parsed()) return grasp::apps::RunGripperShow(gripper_options);
   return 2;
 }

@@ -16,6 +16,7 @@
 #include "io/plan_csv.h"
 #include "io/plan_document.h"
 #include "io/staged_outputs.h"
+#include "planner/kinematic_gripper.h"
 #include "planner/planner_model.h"
 
 #ifndef GRASP_VERSION
@@ -59,6 +60,11 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
   o.plan.Apply(&setup);
   const io::PlanSettings settings = io::ResolvePlanSetup(setup);
+  if (settings.gripper.kinematic) {
+    for (const std::string& warning : settings.gripper.kinematic->warnings) {
+      warnings->push_back(warning);
+    }
+  }
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (!o.out.empty()) {
     io::CheckOutputPath(o.out, "--out");

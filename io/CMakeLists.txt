@@ -6,6 +6,7 @@ add_library(grasp_io
   database_records.cc
   document_reader.cc
   eval_json.cc
+  gripper_check.cc
   gripper_yaml.cc
   html.cc
   input_file.cc

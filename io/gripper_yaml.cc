@@ -301,12 +301,7 @@ void ReadUrdfGripper(const DocumentNode& top, const std::string& base_dir,
   const DocumentNode contacts = Require(top, "contact_links", "a list of link names");
   for (std::size_t i = 0; i < contacts.Size("a list of link names"); ++i) {
     const DocumentNode node = contacts.At(i);
-    const int link = LinkNamed(node, tree);
-    if (tree.links[link].collisions.empty()) {
-      node.Fail("link '" + tree.links[link].name + "' has no collision geometry in '" +
-                tree.source + "' (a contact link needs some)");
-    }
-    params.contact_links.push_back(link);
+    params.contact_links.push_back(LinkNamed(node, tree));
   }
   if (const auto closing = top.Find("closing")) {
     const std::string text = closing->String();

@@ -149,6 +149,44 @@ void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
   }
 }
 
+void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& parts,
+                     const std::string& comment) {
+  std::vector<ColoredVertex> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  for (const planner::DrawnPart& part : parts) {
+    if (!part.mesh) continue;
+    const int base = static_cast<int>(vertices.size());
+    const int r = part.contact ? 238 : 96, g = part.contact ? 150 : 108,
+              b = part.contact ? 60 : 136;
+    for (int i = 0; i < part.mesh->num_vertices(); ++i) {
+      vertices.push_back(
+          {part.X_GP * Eigen::Vector3d(part.mesh->vertices.row(i).transpose()), r, g, b});
+    }
+    for (int f = 0; f < part.mesh->num_triangles(); ++f) {
+      faces.push_back(part.mesh->triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
+    }
+  }
+  std::string line = comment;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  out << "ply\nformat ascii 1.0\n";
+  out << "comment " << line << "\n";
+  out << "comment gripper frame G, meters; contact parts orange, the others grey-blue\n";
+  out << "element vertex " << vertices.size() << "\n";
+  out << "property float x\nproperty float y\nproperty float z\n";
+  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out << "element face " << faces.size() << "\n";
+  out << "property list uchar int vertex_indices\nend_header\n";
+  for (const ColoredVertex& v : vertices) {
+    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
+        << v.g << " " << v.b << "\n";
+  }
+  for (const Eigen::Vector3i& t : faces) {
+    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
+  }
+}
+
 double DefaultArrowLength(const geometry::TriangleMesh& mesh) {
   if (mesh.num_vertices() == 0) return 1.0;
   const Eigen::Vector3d extent =

@@ -1,14 +1,17 @@
 #pragma once
 /// @file
-/// ASCII PLY output: the disturbance-force surface S, and the object with its contacts.
+/// ASCII PLY output: the disturbance-force surface S, the object with its contacts, and a
+/// gripper drawing.
 
 #include <Eigen/Core>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "evaluator/contact.h"
 #include "geometry/mesh.h"
 #include "geometry/sphere_directions.h"
+#include "planner/gripper_drawing.h"
 
 namespace grasp::io {
 
@@ -33,6 +36,12 @@ SurfacePlyStats WriteSurfacePly(std::ostream& out, const geometry::DirectionSet&
 /// ends at the contact point; `arrow_length` is in mesh units.
 void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
                    const std::vector<evaluator::Contact>& contacts, double arrow_length);
+
+/// Writes a gripper drawing (planner::GripperDrawer) as an ascii PLY triangle mesh with
+/// per-vertex colours, in G and meters: the parts that carry contacts orange, the others
+/// grey-blue. A comment line names the gripper and the configuration.
+void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& parts,
+                     const std::string& comment);
 
 /// A good arrow length for a mesh: 15 % of its bounding-box diagonal.
 double DefaultArrowLength(const geometry::TriangleMesh& mesh);

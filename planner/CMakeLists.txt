@@ -8,6 +8,7 @@ add_library(grasp_planner
   grasp_collision.cc
   gripper.cc
   gripper_drawing.cc
+  gripper_summary.cc
   gripper_geometry.cc
   kinematic_collision.cc
   kinematic_gripper.cc

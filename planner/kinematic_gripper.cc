@@ -320,16 +320,25 @@ KinematicGripper BuildKinematicGripper(KinematicTree tree_in, KinematicGripperPa
          "joints: every open value equals its closed value: the gripper cannot open to any width");
   }
 
-  // the contact links
+  // the contact links; a hand's without collision geometry can never touch: left out
   g.is_contact_link.assign(tree.num_links(), 0);
+  std::vector<int> contacts;
+  std::vector<char> listed_link(tree.num_links(), 0);
   for (int link : p.contact_links) {
     CheckLink(tree, link, "contact_links");
     const Link& l = tree.links[link];
+    if (listed_link[link]) Fail(tree, l.line, "link '" + l.name + "': listed twice");
+    listed_link[link] = 1;
     if (l.collisions.empty()) {
-      Fail(tree, l.line, "link '" + l.name + "': a contact link needs collision geometry");
+      if (kind == GripperKind::kParallelJaw) {
+        Fail(tree, l.line, "link '" + l.name + "': a pad needs collision geometry");
+      }
+      g.warnings.push_back(WhereInSource(tree, l.line) + ": link '" + l.name +
+                           "': a contact link without collision geometry never touches (left out)");
+      continue;
     }
-    if (g.is_contact_link[link]) Fail(tree, l.line, "link '" + l.name + "': listed twice");
     g.is_contact_link[link] = 1;
+    contacts.push_back(link);
   }
 
   g.link_shapes.assign(tree.num_links(), {});
@@ -350,26 +359,26 @@ KinematicGripper BuildKinematicGripper(KinematicTree tree_in, KinematicGripperPa
 
   if (kind == GripperKind::kParallelJaw) {
     // two pads, one on each side of the x_G z_G plane at the open end
-    if (p.contact_links.size() != 2) {
+    if (contacts.size() != 2) {
       Fail(tree, 0,
            "contact_links: a parallel jaw needs exactly two (its pads), got " +
-               std::to_string(p.contact_links.size()));
+               std::to_string(contacts.size()));
     }
     double y[2];
     for (int i = 0; i < 2; ++i) {
-      const std::vector<Eigen::Vector3d>& c = corners[p.contact_links[i]];
+      const std::vector<Eigen::Vector3d>& c = corners[contacts[i]];
       Eigen::Vector3d centre = Eigen::Vector3d::Zero();
       for (const Eigen::Vector3d& q : c) centre += q / static_cast<double>(c.size());
-      y[i] = (g.X_GR * workspace.X_RL[p.contact_links[i]] * centre).y();
+      y[i] = (g.X_GR * workspace.X_RL[contacts[i]] * centre).y();
     }
     if (!(y[0] * y[1] < 0.0)) {
-      Fail(tree, tree.links[p.contact_links[0]].line,
-           "contact_links: the pads '" + tree.links[p.contact_links[0]].name + "' and '" +
-               tree.links[p.contact_links[1]].name +
+      Fail(tree, tree.links[contacts[0]].line,
+           "contact_links: the pads '" + tree.links[contacts[0]].name + "' and '" +
+               tree.links[contacts[1]].name +
                "' must lie on either side of the x_G z_G plane (jaws close along y_G; check tcp)");
     }
-    const int left = y[0] > 0.0 ? p.contact_links[0] : p.contact_links[1];
-    const int right = y[0] > 0.0 ? p.contact_links[1] : p.contact_links[0];
+    const int left = y[0] > 0.0 ? contacts[0] : contacts[1];
+    const int right = y[0] > 0.0 ? contacts[1] : contacts[0];
     g.pads[0] = FindPadFace(g, left, -Eigen::Vector3d::UnitY(), workspace.X_RL);
     g.pads[1] = FindPadFace(g, right, Eigen::Vector3d::UnitY(), workspace.X_RL);
 
@@ -414,38 +423,38 @@ KinematicGripper BuildKinematicGripper(KinematicTree tree_in, KinematicGripperPa
   // hands: contact links sharing a moving actuated joint are one finger
   std::vector<std::set<int>> deps(tree.num_links());
   for (int l = 0; l < tree.num_links(); ++l) deps[l] = Dependencies(tree, l, moving);
-  std::vector<int> group(p.contact_links.size());
+  std::vector<int> group(contacts.size());
   std::iota(group.begin(), group.end(), 0);
   std::function<int(int)> find = [&](int i) {
     return group[i] == i ? i : group[i] = find(group[i]);
   };
-  for (std::size_t i = 0; i < p.contact_links.size(); ++i) {
-    const Link& l = tree.links[p.contact_links[i]];
-    if (deps[p.contact_links[i]].empty()) {
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Link& l = tree.links[contacts[i]];
+    if (deps[contacts[i]].empty()) {
       Fail(tree, l.line,
            "link '" + l.name + "': a contact link must move when the hand closes (no listed " +
                "joint with different open and closed values moves it)");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      const std::set<int>& a = deps[p.contact_links[i]];
-      const std::set<int>& b = deps[p.contact_links[j]];
+      const std::set<int>& a = deps[contacts[i]];
+      const std::set<int>& b = deps[contacts[j]];
       if (std::any_of(a.begin(), a.end(), [&](int x) { return b.count(x) > 0; })) {
         group[find(static_cast<int>(i))] = find(static_cast<int>(j));
       }
     }
   }
   std::vector<int> roots;
-  for (std::size_t i = 0; i < p.contact_links.size(); ++i) {
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
     const int r = find(static_cast<int>(i));
     if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
   }
   for (int r : roots) {
     KinematicFinger finger;
     std::set<int> actuated;
-    for (std::size_t i = 0; i < p.contact_links.size(); ++i) {
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
       if (find(static_cast<int>(i)) != r) continue;
-      finger.contact_links.push_back(p.contact_links[i]);
-      actuated.insert(deps[p.contact_links[i]].begin(), deps[p.contact_links[i]].end());
+      finger.contact_links.push_back(contacts[i]);
+      actuated.insert(deps[contacts[i]].begin(), deps[contacts[i]].end());
     }
     finger.name = tree.links[finger.contact_links.front()].name;
     finger.actuated.assign(actuated.begin(), actuated.end());
@@ -493,7 +502,7 @@ KinematicGripper BuildKinematicGripper(KinematicTree tree_in, KinematicGripperPa
   // the span: the largest distance between two open contact links' boxes
   ComputeKinematics(tree, g.q_open, &workspace);
   std::vector<Eigen::Vector3d> open_points;
-  for (int link : p.contact_links) {
+  for (int link : contacts) {
     for (const Eigen::Vector3d& c : corners[link]) {
       open_points.push_back(g.X_GR * workspace.X_RL[link] * c);
     }

@@ -95,6 +95,9 @@ struct KinematicGripper {
   /// (every listed joint together), m per unit s; 0 for links that do not move.
   std::vector<double> link_speed;
   double max_span = 0.0;  ///< m: a jaw's open pad gap; a hand's largest open contact distance
+  /// What is odd but usable, one line each naming the source: a hand's contact links without
+  /// collision geometry (left out of the contact links).
+  std::vector<std::string> warnings;
 
   // parallel jaws
   PadFace pads[2];  ///< [0] the left pad (+y_G side), [1] the right pad
@@ -112,8 +115,9 @@ struct KinematicGripper {
 /// finds a jaw's pad faces and tabulates its gap, or groups a hand's contact links into fingers,
 /// and bounds every link's speed along the paths.
 /// Checks: root and tcp links fixed to the tree's root (no moving joint between); listed joints
-/// actuated, each once, with open and closed values inside the limits; contact links with
-/// collision geometry, each once. Jaws: exactly two contact links, on either side of the x_G z_G
+/// actuated, each once, with open and closed values inside the limits; contact links listed
+/// once (a hand's without collision geometry are left out with a warning; a jaw's pads need
+/// some). Jaws: exactly two contact links, on either side of the x_G z_G
 /// plane, whose faces look at each other along y_G (within 20 degrees) and stay parallel; a
 /// pad gap that is positive when open (else the gripper "cannot open to any width") and falls
 /// monotonically along the path. Hands: contact links on at least three fingers (groups of

@@ -6,6 +6,8 @@ set(report_assets
   kView3dScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/view3d.js
   kObjectPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/object_page.js
   kIndexPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/index_page.js
+  kGripperPageBody=${CMAKE_CURRENT_SOURCE_DIR}/assets/gripper_page.html
+  kGripperPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/gripper_page.js
 )
 set(report_asset_files)
 foreach(asset ${report_assets})
@@ -24,6 +26,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(grasp_report
+  gripper_page.cc
   page_data.cc
   pages.cc
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc

@@ -24,4 +24,11 @@ extern const char kObjectPageScript[];
 /// index_page.js: records the index's rows (data-rows) and sets the ready flag.
 extern const char kIndexPageScript[];
 
+/// gripper_page.html: the body of `grasp gripper show`'s page up to its data and script.
+extern const char kGripperPageBody[];
+
+/// gripper_page.js: reads the JSON in #gripper-data and draws the gripper in the 3-D, front,
+/// side and top views; records data-triangles and data-parts; sets the ready flag.
+extern const char kGripperPageScript[];
+
 }  // namespace grasp::report::assets
