@@ -67,8 +67,20 @@ std::vector<evaluator::Contact> PatchCorners(std::vector<PatchHit> hits, double 
 
 FacePatch CastFacePatch(const RayCaster& rays, const Eigen::Isometry3d& X_OF,
                         const Eigen::Vector2d& half_size, int rays_per_side, double back,
-                        double reach, double tolerance, int max_corners,
-                        const Eigen::Vector3d& t_C) {
+                        double reach, double tolerance, int max_corners, const Eigen::Vector3d& t_C,
+                        const std::vector<Eigen::Vector2d>& outline) {
+  // whether a face point is on the face (inside the outline, when there is one)
+  auto on_face = [&](const Eigen::Vector2d& q) {
+    if (outline.size() < 3) return true;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+      const Eigen::Vector2d& a = outline[i];
+      const Eigen::Vector2d& b = outline[(i + 1) % outline.size()];
+      const Eigen::Vector2d edge = b - a;
+      const double side = edge.x() * (q.y() - a.y()) - edge.y() * (q.x() - a.x());
+      if (side < -1e-9 * edge.norm()) return false;
+    }
+    return true;
+  };
   const int n = std::max(rays_per_side, 1);
   const Eigen::Vector3d direction = X_OF.linear().col(1);
   FacePatch out;
@@ -77,6 +89,7 @@ FacePatch CastFacePatch(const RayCaster& rays, const Eigen::Isometry3d& X_OF,
     for (int j = 0; j < n; ++j) {
       const double x = n == 1 ? 0.0 : half_size.x() * (2.0 * i / (n - 1) - 1.0);
       const double z = n == 1 ? 0.0 : half_size.y() * (2.0 * j / (n - 1) - 1.0);
+      if (!on_face(Eigen::Vector2d(x, z))) continue;
       const Eigen::Vector3d origin = X_OF * Eigen::Vector3d(x, -back, z);
       const std::optional<RayHit> hit = rays.Cast(origin, direction, back + reach);
       if (!hit) continue;

@@ -39,11 +39,13 @@ struct FacePatch {
 /// `half_size`), each starting `back` behind the face (along -y_F) and going along +y_F for
 /// `back + reach`. Hits meeting a triangle at more than 60 degrees from head-on are the side
 /// of an edge the face rests on and are left out; the hits within `tolerance` of the first
-/// touch form the patch (inward normals from the hit triangles, first tangent `t_C`).
+/// touch form the patch (inward normals from the hit triangles, first tangent `t_C`). With an
+/// `outline` (a convex polygon in (x_F, z_F), counter-clockwise), only the grid points inside
+/// it (within 1e-9 of its edges) cast.
 /// @returns the patch, empty when no ray hits.
 FacePatch CastFacePatch(const RayCaster& rays, const Eigen::Isometry3d& X_OF,
                         const Eigen::Vector2d& half_size, int rays_per_side, double back,
-                        double reach, double tolerance, int max_corners,
-                        const Eigen::Vector3d& t_C);
+                        double reach, double tolerance, int max_corners, const Eigen::Vector3d& t_C,
+                        const std::vector<Eigen::Vector2d>& outline = {});
 
 }  // namespace grasp::planner

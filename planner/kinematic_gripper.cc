@@ -169,9 +169,11 @@ PadFace FindPadFace(const KinematicGripper& g, int link, const Eigen::Vector3d& 
   Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
+  std::vector<Eigen::Vector2d> on_face;
   for (const Eigen::Vector3d& p : points) {
     if (p.dot(y_F) < extreme - kFaceTolerance) continue;
     const Eigen::Vector2d q(p.dot(x_F), p.dot(z_F));
+    on_face.push_back(q);
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
@@ -179,6 +181,9 @@ PadFace FindPadFace(const KinematicGripper& g, int link, const Eigen::Vector3d& 
   face.link = link;
   face.half_size = 0.5 * (hi - lo);
   const Eigen::Vector2d mid = 0.5 * (hi + lo);
+  // the outline about the rectangle's centre
+  for (Eigen::Vector2d& q : on_face) q -= mid;
+  face.outline = ConvexOutline(on_face);
   face.X_LF.linear().col(0) = x_F;
   face.X_LF.linear().col(1) = y_F;
   face.X_LF.linear().col(2) = z_F;
@@ -189,6 +194,30 @@ PadFace FindPadFace(const KinematicGripper& g, int link, const Eigen::Vector3d& 
              "the other pad (a pad needs a box or mesh face towards it)");
   }
   return face;
+}
+
+/// The convex hull of 2-D points, counter-clockwise (monotone chain; collinear points dropped).
+std::vector<Eigen::Vector2d> ConvexOutline(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const Eigen::Vector2d& p : points) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  return hull;
 }
 
 void CheckLink(const KinematicTree& tree, int link, const char* what) {

@@ -59,12 +59,16 @@ struct KinematicGripperParams {
 };
 
 /// A flat face of a jaw's pad: the rectangle of the pad's collision geometry that faces the
-/// other pad, in the pad link's frame L. Its frame F: origin at the rectangle's centre, y_F
-/// the face's outward normal (towards the other pad), x_F and z_F along the rectangle.
+/// other pad, in the pad link's frame L (the rectangle around it and its outline). Its frame
+/// F: origin at the rectangle's centre, y_F the face's outward normal (towards the other pad),
+/// x_F and z_F along the rectangle.
 struct PadFace {
   int link = -1;
   Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();
   Eigen::Vector2d half_size = Eigen::Vector2d::Zero();  ///< m, half extents along x_F, z_F
+  /// The face itself: the convex hull of its vertices in (x_F, z_F), counter-clockwise (a
+  /// mesh's pad need not fill its rectangle: the Franka finger's corners are cut).
+  std::vector<Eigen::Vector2d> outline;
 };
 
 /// A finger of a hand: the actuated joints it closes and the links that move with them.

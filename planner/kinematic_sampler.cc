@@ -160,8 +160,7 @@ double FingerStep(const PlannerModel& model, const KinematicGripper& g, int f,
     }
     if (limiting < 0) return step;
     if (!a->fresh[limiting]) {
-      const PathClearance c = ComputePathClearance(model, g, X_OG,
-                                                   {finger.moving_links[limiting]},
+      const PathClearance c = ComputePathClearance(model, g, X_OG, {finger.moving_links[limiting]},
                                                    {finger.link_speed[limiting]}, scratch);
       a->bound[limiting] = c.distances[0];
       a->fresh[limiting] = 1;
@@ -212,8 +211,9 @@ KinematicClosing CloseKinematicPads(const PlannerModel& model, const PlanParams&
     for (int pad = 0; pad < 2; ++pad) {
       Eigen::Isometry3d X_GF = PadFaceInG(g, pad, scratch->fk.X_RL);
       X_GF.translation().y() = y_open[pad];
-      patch[pad] = CastFacePatch(model.rays(), X_OG * X_GF, g.pads[pad].half_size, ap.pad_rays, 0.0,
-                                 opening, ap.pad_tolerance, ap.max_pad_contacts, x_G);
+      patch[pad] =
+          CastFacePatch(model.rays(), X_OG * X_GF, g.pads[pad].half_size, ap.pad_rays, 0.0, opening,
+                        ap.pad_tolerance, ap.max_pad_contacts, x_G, g.pads[pad].outline);
       if (patch[pad].inside) {
         out.reason = Rejection::kPadInside;
         return out;

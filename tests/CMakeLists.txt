@@ -113,7 +113,9 @@ grasp_add_suite(apps_tests
     apps/grasp_bench_test.cc
     apps/grasp_db_test.cc
     apps/grasp_eval_test.cc
+    apps/grasp_gripper_test.cc
     apps/grasp_plan_test.cc
+    apps/grasp_plan_urdf_test.cc
     apps/grasp_report_test.cc
     apps/help_formatter_test.cc
   LIBS grasp::apps PkgConfig::SQLITE3)

@@ -193,6 +193,8 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   const std::string index = scratch.out("report/index.html");
   const std::string can = scratch.out("report/can.html");
   const BrowserRun browser = CheckInBrowser(scratch, {index, can}, "--drag");
+  // the other top grasps on demand: the box clicked
+  const BrowserRun others = CheckInBrowser(scratch, {can}, "--click '#show-others'");
   REQUIRE(browser.skipped.empty());
   CHECK(browser.code == 0);
   REQUIRE(browser.pages.count(index) == 1);
@@ -213,16 +215,25 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   const int triangles = doc["object"]["mesh"]["triangles"];
   const int grasps = static_cast<int>(doc["grasps"].size());
   REQUIRE(grasps == 6);
+  REQUIRE(others.pages.count(can) == 1);
+  CHECK(others.pages.at(can)["clicked"] == json::array({"#show-others"}));
   for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
     const json view = ElementById(page, id);
     CHECK(IntOf(view, "triangles") == triangles);
-    CHECK(IntOf(view, "grasps") == grasps);
+    // the highlighted grasp drawn solid: the panda's three boxes; the others on demand
+    CHECK(IntOf(view, "gripperTriangles") == 36);
+    CHECK(IntOf(view, "grasps") == 1);
+    CHECK(IntOf(ElementById(others.pages.at(can), id), "grasps") == grasps);
     CHECK(IntOf(view, "contacts") == static_cast<int>(doc["grasps"][0]["contacts"].size()));
     CHECK(IntOf(view, "worst") == 1);
   }
   const std::vector<json> sections = ElementsOf(page, "section");
   REQUIRE(sections.size() == 3);
-  for (const json& section : sections) CHECK(IntOf(section, "points") == 360);
+  for (const json& section : sections) {
+    CHECK(IntOf(section, "points") == 360);
+    // no label overlaps another (ring values, axis letters, the minimum's note)
+    CHECK(IntOf(section, "overlaps") == 0);
+  }
   CHECK(IntOf(ElementById(page, "surface-3d"), "triangles") > 0);
   const std::vector<json> histograms = ElementsOf(page, "histogram");
   REQUIRE(histograms.size() == 3);
@@ -269,7 +280,9 @@ TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
   const Run run = RunGrasp(
       scratch, "report --quiet --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
   REQUIRE(run.code == 0);
-  const std::string page_path = scratch.out("report/textured.html");
+  // named after its folder, not its file
+  CHECK(doc["object"]["name"] == "011_banana");
+  const std::string page_path = scratch.out("report/011_banana.html");
   const BrowserRun browser = CheckInBrowser(scratch, {page_path});
   REQUIRE(browser.pages.count(page_path) == 1);
   const json& page = browser.pages.at(page_path);
@@ -324,7 +337,8 @@ TEST_CASE("grasp report --db: a page per object of a database, drawn in headless
       CHECK(IntOf(ElementById(page, "objects"), "rows") == 2);
     } else {
       CHECK(IntOf(ElementById(page, "view-3d"), "triangles") > 0);
-      CHECK(IntOf(ElementById(page, "view-3d"), "grasps") == 4);
+      CHECK(IntOf(ElementById(page, "view-3d"), "grasps") == 1);
+      CHECK(IntOf(ElementById(page, "view-3d"), "gripperTriangles") > 0);
       CHECK(IntOf(ElementById(page, "grasp-table"), "rows") == 4);
       CHECK(ElementsOf(page, "section").size() == 3);
     }
@@ -425,4 +439,84 @@ TEST_CASE("grasp report: a relative mesh path is also looked up beside the plan 
   INFO("stderr: " << run.err);
   CHECK(run.code == 0);
   CHECK(fs::exists(scratch.out("report/can.html")));
+}
+
+TEST_CASE("grasp report: a URDF gripper's real meshes at the grasp's joints, in headless Chromium",
+          "[apps][report][browser][urdf]") {
+  GRASP_REQUIRE_SHARED(urdf, "grippers/robotiq_2f85/robotiq_2f85.urdf");
+  GRASP_REQUIRE_SHARED(mug, "meshes/ycb/005_tomato_soup_can/textured.obj");
+  GRASP_REQUIRE_BROWSER();
+  Scratch scratch;
+  std::vector<std::string> pages;
+  for (const char* gripper :
+       {"robotiq_2f85", "franka_hand_urdf", "allegro_right", "franka_hand_mesh"}) {
+    const std::string plan = scratch.in(std::string(gripper) + ".json");
+    const std::string mesh =
+        std::string(gripper) == "allegro_right" ? grasp::testing::SourceFile("data/can.obj") : mug;
+    const Run run =
+        RunGrasp(scratch, "plan --quiet --mesh " + Quote(mesh) + " --gripper " +
+                              Quote(grasp::testing::SourceFile("configs/grippers/" +
+                                                               std::string(gripper) + ".yaml")) +
+                              " --samples 60 --top 3 --out " + Quote(plan));
+    INFO(gripper << ": " << run.err);
+    REQUIRE(run.code == 0);
+    REQUIRE(RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --out " +
+                                  Quote(scratch.out(gripper)))
+                .code == 0);
+    for (const auto& entry : fs::directory_iterator(scratch.out(gripper))) {
+      if (entry.path().filename() != "index.html") pages.push_back(entry.path().string());
+    }
+  }
+  REQUIRE(pages.size() == 4);
+  const BrowserRun browser = CheckInBrowser(scratch, pages, "--drag");
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 0);
+  for (const auto& [path, page] : browser.pages) {
+    INFO(path << ": " << page.dump().substr(0, 3000));
+    CHECK(page["ready"] == true);
+    CHECK(page["console"].empty());
+    // the meshes drawn: thousands of triangles (the Robotiq's and Franka's visual meshes, the
+    // Allegro's, the Franka collision meshes of franka_hand_mesh.yaml), not 3 boxes
+    for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
+      CHECK(IntOf(ElementById(page, id), "gripperTriangles") > 200);
+      CHECK(IntOf(ElementById(page, id), "grasps") == 1);
+    }
+    CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
+  }
+}
+
+TEST_CASE("grasp bench --html: long object names do not overlap under the bars",
+          "[apps][bench][browser]") {
+  GRASP_REQUIRE_BROWSER();
+  Scratch scratch;
+  // twelve copies of the can with YCB-like names (textured.obj in numbered folders)
+  for (const char* name :
+       {"003_cracker_box", "004_sugar_box", "005_tomato_soup_can", "006_mustard_bottle",
+        "009_gelatin_box", "010_potted_meat_can", "011_banana", "021_bleach_cleanser", "025_mug",
+        "035_power_drill", "037_scissors", "048_hammer"}) {
+    fs::create_directories(scratch.in(std::string("ycb/") + name));
+    fs::copy_file(grasp::testing::SourceFile("data/can.obj"),
+                  scratch.in(std::string("ycb/") + name + "/textured.obj"));
+  }
+  std::ofstream(scratch.in("a.yaml")) << "gripper: panda\nsamples: 10\ntop: 2\n";
+  std::ofstream(scratch.in("b.yaml")) << "gripper: generic\nsamples: 10\ntop: 2\n";
+  const Run run = RunGrasp(scratch, "bench --quiet --objects " + Quote(scratch.in("ycb")) +
+                                        " --config " + Quote(scratch.in("a.yaml")) + " --config " +
+                                        Quote(scratch.in("b.yaml")) + " --html " +
+                                        Quote(scratch.out("bench.html")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const BrowserRun browser = CheckInBrowser(scratch, {scratch.out("bench.html")});
+  REQUIRE(browser.pages.size() == 1);
+  const json& page = browser.pages.begin()->second;
+  CHECK(page["ready"] == true);
+  int bars = 0;
+  for (const json& e : page["elements"]) {
+    if (!e.contains("chart") || e["chart"] != "bars") continue;
+    ++bars;
+    INFO(e.dump());
+    CHECK(IntOf(e, "groups") == 12);
+    CHECK(IntOf(e, "overlaps") == 0);
+  }
+  CHECK(bars >= 9);
 }

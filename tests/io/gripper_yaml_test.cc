@@ -8,6 +8,8 @@
 
 #include "io/input_error.h"
 #include "io/io_test_common.h"
+#include "io/urdf_fixtures.h"
+#include "planner/kinematic_gripper.h"
 #include "test_common.h"
 
 namespace grasp::io {
@@ -461,6 +463,173 @@ TEST_CASE("gripper config: bad grip_force values are rejected") {
                {"bad.yaml", "grip_force", "number", "'strong'"});
   CheckMessage(YamlError(std::string(kHandHead) + "grip_force: [1]\nfingers: {count: 3}\n"),
                {"bad.yaml", "grip_force", "number"});
+}
+
+}  // namespace
+}  // namespace grasp::io
+
+// ---- URDF grippers
+
+namespace grasp::io {
+namespace {
+
+/// Writes the slide jaw's URDF and YAML (with `yaml`'s text) into `dir`; returns the YAML path.
+std::string WriteSlideJaw(const ScratchDir& dir, const std::string& yaml) {
+  dir.Write("slide_jaw.urdf", grasp::testing::SlideJawUrdf());
+  return dir.Write("slide.yaml", yaml);
+}
+
+TEST_CASE("URDF gripper config: names resolved, G placed, the jaw's pads and gap") {
+  ScratchDir dir;
+  const planner::Gripper gripper = LoadGripper(WriteSlideJaw(dir, grasp::testing::SlideJawYaml()));
+  REQUIRE(gripper.kinematic);
+  const planner::KinematicGripper& k = *gripper.kinematic;
+  CHECK(gripper.kind == planner::GripperKind::kParallelJaw);
+  CHECK(gripper.name() == "slide");
+  CHECK(gripper.grip_force == 50.0);
+  CHECK(k.params.urdf == fs::path(dir.path("slide_jaw.urdf")).lexically_normal().string());
+  CHECK(k.tree().links[k.params.root_link].name == "palm");
+  CHECK(k.tree().links[k.params.tcp_link].name == "marker");
+  // G at the palm's origin: marker 0.01 in front, the offset back
+  CHECK_ALL_CLOSE(k.X_GR.matrix(), Eigen::Matrix4d::Identity(), kPoseTol);
+  CHECK(k.tree().links[k.pads[0].link].name == "left");
+  CHECK(planner::MaxSpan(gripper) == Approx(0.08).margin(1e-12));
+  CHECK(gripper.jaw.max_opening == Approx(0.08).margin(1e-12));
+  REQUIRE(k.q_open.size() == 1);
+  CHECK(k.q_open(0) == 0.04);
+  CHECK(k.q_closed(0) == 0.0);
+  // only planning's geometry unless asked: the left pad's visual box is always there
+  CHECK(k.tree().links[k.pads[0].link].visuals.size() == 1);
+}
+
+TEST_CASE("URDF gripper config: GripperToYaml round-trips jaws and hands") {
+  ScratchDir dir;
+  dir.Write("hand.urdf", grasp::testing::HandUrdf());
+  for (const std::string& path :
+       {WriteSlideJaw(dir, grasp::testing::SlideJawYaml()),
+        dir.Write("hand.yaml", grasp::testing::HandYaml("hand.urdf", "synergy")),
+        dir.Write("hand_rpy.yaml", grasp::testing::HandYaml() + "root: palm\n")}) {
+    INFO(path);
+    const planner::Gripper a = LoadGripper(path);
+    const std::string yaml = GripperToYaml(a);
+    INFO(yaml);
+    const planner::Gripper b = ParseGripperYaml(yaml, "again.yaml", "");
+    REQUIRE(b.kinematic);
+    const planner::KinematicGripperParams &x = a.kinematic->params, &y = b.kinematic->params;
+    CHECK(a.name() == b.name());
+    CHECK(a.kind == b.kind);
+    CHECK(a.grip_force == b.grip_force);
+    CHECK(x.urdf == y.urdf);
+    CHECK(x.root_link == y.root_link);
+    CHECK(x.tcp_link == y.tcp_link);
+    CHECK_ALL_CLOSE(x.X_LG.matrix(), y.X_LG.matrix(), kPoseTol);
+    REQUIRE(x.joints.size() == y.joints.size());
+    for (std::size_t i = 0; i < x.joints.size(); ++i) {
+      CHECK(x.joints[i].joint == y.joints[i].joint);
+      CHECK(x.joints[i].open == y.joints[i].open);
+      CHECK(x.joints[i].closed == y.joints[i].closed);
+    }
+    CHECK(x.contact_links == y.contact_links);
+    CHECK(x.closing == y.closing);
+    // and the text is a fixed point
+    CHECK(GripperToYaml(b) == yaml);
+  }
+  const planner::Gripper hand = LoadGripper(dir.path("hand.yaml"));
+  CHECK(hand.kinematic->params.closing == planner::HandClosing::kSynergy);
+  CHECK(hand.kinematic->fingers.size() == 3);
+}
+
+TEST_CASE("URDF gripper config: bad input is one line naming the file and the element") {
+  ScratchDir dir;
+  dir.Write("slide_jaw.urdf", grasp::testing::SlideJawUrdf());
+  dir.Write("hand.urdf", grasp::testing::HandUrdf());
+  const std::string jaw = grasp::testing::SlideJawYaml();
+  auto replace = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  auto error = [&](const std::string& yaml) {
+    return InputErrorOf([&] { LoadGripper(dir.Write("bad.yaml", yaml)); });
+  };
+  const std::string bad = dir.path("bad.yaml");
+
+  // the URDF: missing, unparsable, a missing mesh, a mimic of a missing joint, a loop
+  CheckMessage(error(replace(jaw, "slide_jaw.urdf", "absent.urdf")),
+               {bad, "urdf (line 3)", "absent.urdf: file not found"});
+  dir.Write("broken.urdf", "<robot name=\"r\"><link name=\"a\">\n</robot>\n");
+  CheckMessage(error(replace(jaw, "slide_jaw.urdf", "broken.urdf")),
+               {bad, "urdf", "broken.urdf:2", "XML error"});
+  dir.Write("mesh.urdf", replace(grasp::testing::SlideJawUrdf(), "<box size=\"0.06 0.14 0.02\"/>",
+                                 "<mesh filename=\"meshes/palm.stl\"/>"));
+  CheckMessage(error(replace(jaw, "slide_jaw.urdf", "mesh.urdf")),
+               {bad, "urdf", "link 'palm'", "meshes/palm.stl", "file not found"});
+  dir.Write("ghost.urdf", replace(grasp::testing::SlideJawUrdf(), "<mimic joint=\"left_slide\"/>",
+                                  "<mimic joint=\"ghost\"/>"));
+  CheckMessage(error(replace(jaw, "slide_jaw.urdf", "ghost.urdf")),
+               {bad, "urdf", "joint 'right_slide'", "mimics joint 'ghost'"});
+  dir.Write("loop.urdf", replace(grasp::testing::SlideJawUrdf(), "</robot>",
+                                 "  <joint name=\"extra\" type=\"fixed\"><parent link=\"right\"/>"
+                                 "<child link=\"left\"/></joint>\n</robot>"));
+  CheckMessage(error(replace(jaw, "slide_jaw.urdf", "loop.urdf")),
+               {bad, "urdf", "joint 'extra'", "loop in the kinematic tree"});
+
+  // names the URDF lacks
+  CheckMessage(error(replace(jaw, "[left, right]", "[left, nope]")),
+               {bad, "contact_links[1]", "no link 'nope'", "its links: palm, left, right, marker"});
+  CheckMessage(error(replace(jaw, "link: marker", "link: nope")),
+               {bad, "tcp.link", "no link 'nope'"});
+  CheckMessage(error(replace(jaw, "root: palm", "root: nope")), {bad, "root", "no link 'nope'"});
+  CheckMessage(error(replace(jaw, "name: left_slide", "name: nope")),
+               {bad, "joints[0].name", "no joint 'nope'", "its joints: left_slide"});
+  CheckMessage(error(replace(jaw, "name: left_slide", "name: right_slide")),
+               {bad, "joints[0].name", "mimics 'left_slide'"});
+  CheckMessage(error(replace(jaw, "name: left_slide", "name: marker_joint")),
+               {bad, "joints[0].name", "is fixed"});
+
+  // values outside the limits, a gripper that cannot open, G on a moving link
+  CheckMessage(error(replace(jaw, "open: 0.04", "open: 0.05")),
+               {bad, "joints[0].open", "0.05 is outside the limits [0, 0.04]", "slide_jaw.urdf"});
+  CheckMessage(error(replace(jaw, "open: 0.04", "open: 0")), {bad, "cannot open to any width"});
+  CheckMessage(error(replace(jaw, "link: marker", "link: left")),
+               {bad, "slide_jaw.urdf", "tcp link 'left' moves with joint 'left_slide'"});
+
+  // the schema: box keys with a URDF, closing for a jaw, a bad closing, a missing key
+  CheckMessage(error(jaw + "max_opening: 0.1\n"), {bad, "max_opening", "unknown key"});
+  CheckMessage(error(jaw + "closing: synergy\n"), {bad, "closing", "unknown key"});
+  CheckMessage(error(replace(grasp::testing::HandYaml(), "closing: independent", "closing: maybe")),
+               {bad, "closing", "unknown closing 'maybe'"});
+  CheckMessage(error(replace(jaw, "contact_links: [left, right]\n", "")),
+               {bad, "contact_links", "missing"});
+}
+
+TEST_CASE("URDF gripper config: the shipped URDF configs load", "[shared]") {
+  GRASP_REQUIRE_SHARED(robotiq, "grippers/robotiq_2f85/robotiq_2f85.urdf");
+  struct Case {
+    const char* file;
+    planner::GripperKind kind;
+    int actuated, non_fixed, fingers;
+  };
+  for (const Case& c :
+       {Case{"configs/grippers/robotiq_2f85.yaml", planner::GripperKind::kParallelJaw, 1, 6, 0},
+        Case{"configs/grippers/franka_hand_urdf.yaml", planner::GripperKind::kParallelJaw, 1, 2, 0},
+        Case{"configs/grippers/allegro_right.yaml", planner::GripperKind::kMultiFinger, 16, 16,
+             4}}) {
+    INFO(c.file);
+    const planner::Gripper gripper = LoadGripper(grasp::testing::SourceFile(c.file));
+    REQUIRE(gripper.kinematic);
+    const planner::KinematicGripper& k = *gripper.kinematic;
+    CHECK(gripper.kind == c.kind);
+    CHECK(k.tree().num_actuated() == c.actuated);
+    CHECK(static_cast<int>(planner::NonFixedJoints(k.tree()).size()) == c.non_fixed);
+    CHECK(static_cast<int>(k.fingers.size()) == c.fingers);
+    CHECK(k.warnings.empty());
+  }
+  // the Robotiq opens to 86 mm between its pads, the Franka to 80 mm
+  CHECK(planner::MaxSpan(LoadGripper(grasp::testing::SourceFile(
+            "configs/grippers/robotiq_2f85.yaml"))) == Approx(0.0860).margin(1e-4));
+  CHECK(planner::MaxSpan(LoadGripper(grasp::testing::SourceFile(
+            "configs/grippers/franka_hand_urdf.yaml"))) == Approx(0.08).margin(1e-5));
 }
 
 }  // namespace

@@ -15,6 +15,9 @@
 #include "io/io_test_common.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
+#include "io/urdf_fixtures.h"
+#include "planner/forward_kinematics.h"
+#include "planner/kinematic_gripper.h"
 
 namespace grasp::report {
 namespace {
@@ -277,6 +280,60 @@ TEST_CASE("report: a hand's fingertips are drawn where the plan put them") {
   plan["grasps"][0].erase("fingertips");
   const Json fallback = ObjectPageData(plan, "box", {});
   CHECK(fallback["grasps"][0]["outline"]["spheres"].size() == 4);
+}
+
+}  // namespace
+}  // namespace grasp::report
+
+namespace grasp::report {
+namespace {
+
+TEST_CASE("report: objects in generically named files are named after their folder") {
+  CHECK(ObjectDisplayName("textured", "/data/ycb/011_banana/textured.obj") == "011_banana");
+  CHECK(ObjectDisplayName("model", "meshes/mug/model.stl") == "mug");
+  CHECK(ObjectDisplayName("can", "data/can.obj") == "can");
+  // a name the plan chose itself is kept
+  CHECK(ObjectDisplayName("011_banana/textured", "/data/ycb/011_banana/textured.obj") ==
+        "011_banana/textured");
+  CHECK(ObjectDisplayName("textured", "elsewhere/other.obj") == "textured");
+}
+
+TEST_CASE("report: a URDF gripper's parts at the grasp's joints; built-ins' shapes") {
+  ScratchDir dir;
+  dir.Write("slide_jaw.urdf", grasp::testing::SlideJawUrdf());
+  const planner::Gripper jaw =
+      io::LoadGripper(dir.Write("slide.yaml", grasp::testing::SlideJawYaml()));
+  Json plan = BoxPlan("box", jaw);
+  // the grasp at 10 mm a side: its joints by name, the root where G is
+  planner::PlannedGrasp grasp =
+      io::PlannedGraspFromJson(io::DocumentNode(plan["grasps"][0], "grasp"), 0, &jaw);
+  const planner::KinematicTree& tree = jaw.kinematic->tree();
+  grasp.candidate.q = planner::JointValuesFromActuated(tree, Eigen::VectorXd::Constant(1, 0.01));
+  grasp.candidate.q_open = planner::JointValuesFromActuated(tree, jaw.kinematic->q_open);
+  grasp.candidate.contact_links = {1, 2, 1, 2};
+  plan["grasps"][0] = io::PlannedGraspToJson(grasp, &jaw);
+  CHECK(plan["grasps"][0]["joints"] == Json::parse(R"({"left_slide": 0.01, "right_slide": 0.01})"));
+  CHECK(plan["grasps"][0]["contacts"][0]["link"] == "left");
+
+  const Json data = ObjectPageData(plan, "box", ReportParams{});
+  CHECK(data["gripper_drawing"] == "urdf");
+  // palm and right: collision boxes; left: its visual box (one mesh, the three boxes equal in
+  // size only for the pads)
+  REQUIRE(data["grasps"][0]["parts"].size() == 3);
+  CHECK(data["gripper_meshes"].size() == 2);
+  for (const Json& part : data["grasps"][0]["parts"]) CHECK(part.size() == 14);
+  // the left pad at y = q + 5 mm (its box centre), a contact part
+  const Json& left = data["grasps"][0]["parts"][1];
+  CHECK(left[1] == 1);
+  CHECK(left[9].get<double>() == Approx(0.015).margin(kPageTol));
+  // the outline: every collision box at the grasp's joints
+  CHECK(data["grasps"][0]["outline"]["boxes"].size() == 3);
+
+  // built-ins: the panda's three boxes, shapes
+  const Json panda =
+      ObjectPageData(BoxPlan("box", planner::MakePandaHand()), "box", ReportParams{});
+  CHECK(panda["gripper_drawing"] == "shapes");
+  CHECK(panda["grasps"][0]["parts"].size() == 3);
 }
 
 }  // namespace
