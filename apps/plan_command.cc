@@ -10,11 +10,13 @@
 
 #include "apps/command_runner.h"
 #include "io/input_error.h"
+#include "io/mesh_list.h"
 #include "io/object_loader.h"
 #include "io/plan_config.h"
 #include "io/plan_csv.h"
 #include "io/plan_document.h"
 #include "io/staged_outputs.h"
+#include "planner/kinematic_gripper.h"
 #include "planner/planner_model.h"
 
 #ifndef GRASP_VERSION
@@ -58,6 +60,11 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
   o.plan.Apply(&setup);
   const io::PlanSettings settings = io::ResolvePlanSetup(setup);
+  if (settings.gripper.kinematic) {
+    for (const std::string& warning : settings.gripper.kinematic->warnings) {
+      warnings->push_back(warning);
+    }
+  }
   const std::string ext = std::filesystem::path(o.out).extension().string();
   if (!o.out.empty()) {
     io::CheckOutputPath(o.out, "--out");
@@ -95,11 +102,11 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // the document
   std::string text;
   if (ext == ".csv") {
-    text = io::PlanToCsv(plan);
+    text = io::PlanToCsv(plan, &settings.gripper);
   } else {
     io::PlanDocumentInput input;
     input.version = GRASP_VERSION;
-    input.object_name = std::filesystem::path(o.mesh).stem().string();
+    input.object_name = io::ObjectNameOf(o.mesh);
     input.mesh = mesh_json;
     input.gripper_source = setup.gripper;
     input.gripper = &settings.gripper;

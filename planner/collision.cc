@@ -66,6 +66,14 @@ void SilenceFclNoise() {
 /// GJK for box and capsule against triangle: libccd's measured 10-15% faster than FCL's own on
 /// a scanned object (spheres use FCL's exact sphere-triangle test either way).
 constexpr fcl::GJKSolverType kSolver = fcl::GST_LIBCCD;
+/// GJK for distances: FCL's own measured 40% faster than libccd for boxes against a scanned
+/// object in a URDF hand's closing.
+constexpr fcl::GJKSolverType kDistanceSolver = fcl::GST_INDEP;
+/// m: GJK's distance tolerance; FCL's default (1e-6) leaves its own solver 5e-6 m off on a
+/// capsule.
+constexpr double kDistanceTolerance = 1e-8;
+/// m: how far GJK's distances of primitives stay from the truth (measured: 3e-7).
+constexpr double kGjkMargin = 1e-6;
 
 /// A sphere centre closer to the surface than this, relative to the mesh's bounding-box
 /// diagonal, is on it: the rest is rounding in the nearest-point computation.
@@ -342,6 +350,112 @@ ObjectCollider::SphereDistance ObjectCollider::DistanceToSphere(const Eigen::Vec
   answer.p_ON = nearest.point;
   answer.triangle = nearest.triangle;
   return answer;
+}
+
+ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionShape& shape,
+                                                              const Eigen::Isometry3d& X_OG) const {
+  RequireMesh(shape, 0, "DistanceToShape");
+  const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+  ShapeDistance answer;
+  answer.p_OA = answer.p_ON = X_OS.translation();
+
+  // spheres exactly, by the nearest surface point
+  if (shape.kind == ShapeKind::kSphere ||
+      (shape.kind == ShapeKind::kCapsule && !(shape.size.y() > 0.0))) {
+    const SphereDistance sphere = DistanceToSphere(X_OS.translation(), shape.size.x());
+    if (sphere.distance <= 0.0) return answer;
+    answer.distance = sphere.distance;
+    answer.p_ON = sphere.p_ON;
+    answer.triangle = sphere.triangle;
+    const Eigen::Vector3d toward = sphere.p_ON - X_OS.translation();
+    answer.p_OA = X_OS.translation() + shape.size.x() * toward.normalized();
+    return answer;
+  }
+
+  // FCL leaves the distance of intersecting geometry undefined: a boolean query first
+  if (FirstCollision({shape}, X_OG) >= 0) return answer;
+  const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
+  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
+  fcl::DistanceRequestd request(true);
+  request.gjk_solver_type = kDistanceSolver;
+  request.distance_tolerance = kDistanceTolerance;
+  fcl::DistanceResultd result;
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::distance(&object, X_OO, &box, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
+      break;
+    case ShapeKind::kSphere:
+      break;  // above
+  }
+  if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return answer;
+  answer.distance = result.min_distance;
+  answer.p_ON = result.nearest_points[0];
+  answer.p_OA = result.nearest_points[1];
+  answer.triangle = result.b1;
+  return answer;
+}
+
+double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
+                                          const Eigen::Isometry3d& X_OG,
+                                          double relative_error) const {
+  RequireMesh(shape, 0, "DistanceLowerBound");
+  const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+  if (shape.kind == ShapeKind::kSphere ||
+      (shape.kind == ShapeKind::kCapsule && !(shape.size.y() > 0.0))) {
+    return std::max(0.0, DistanceToSphere(X_OS.translation(), shape.size.x()).distance);
+  }
+  // FCL leaves the distance of intersecting primitives undefined: a boolean query first
+  if (shape.kind != ShapeKind::kMesh && FirstCollision({shape}, X_OG) >= 0) return 0.0;
+  const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
+  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
+  // prune a pair of volumes at distance c when c (1 + rel_err) >= the best so far (the
+  // absolute test, c >= best - abs_err, always passes)
+  fcl::DistanceRequestd request(false, false, relative_error,
+                                std::numeric_limits<double>::infinity());
+  request.gjk_solver_type = kDistanceSolver;
+  request.distance_tolerance = kDistanceTolerance;
+  fcl::DistanceResultd result;
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::distance(&object, X_OO, &box, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
+      break;
+    case ShapeKind::kSphere:
+      break;  // above
+  }
+  if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return 0.0;
+  // GJK (primitives against triangles) stops within its tolerance of the distance
+  const double gjk = shape.kind == ShapeKind::kMesh ? 0.0 : kGjkMargin;
+  return std::max(0.0, result.min_distance / (1.0 + relative_error) - gjk);
 }
 
 const geometry::TriangleMesh& ObjectCollider::mesh() const { return mesh_.mesh(); }

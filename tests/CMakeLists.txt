@@ -53,11 +53,14 @@ grasp_add_suite(planner_tests
   SOURCES
     planner/antipodal_sampler_test.cc
     planner/collision_test.cc
+    planner/contact_patch_test.cc
     planner/contact_set_sampler_test.cc
     planner/grasp_collision_test.cc
     planner/gripper_geometry_test.cc
     planner/forward_kinematics_test.cc
     planner/gripper_test.cc
+    planner/kinematic_gripper_test.cc
+    planner/kinematic_sampler_test.cc
     planner/kinematic_tree_test.cc
     planner/multi_finger_sampler_test.cc
     planner/pad_wrench_hull_test.cc
@@ -115,7 +118,9 @@ grasp_add_suite(apps_tests
     apps/grasp_bench_test.cc
     apps/grasp_db_test.cc
     apps/grasp_eval_test.cc
+    apps/grasp_gripper_test.cc
     apps/grasp_plan_test.cc
+    apps/grasp_plan_urdf_test.cc
     apps/grasp_report_test.cc
     apps/help_formatter_test.cc
     apps/hostile_input_test.cc
