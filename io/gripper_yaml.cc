@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -28,9 +29,10 @@ constexpr double kDefaultSpan = 0.2;
 
 const std::vector<std::string> kJawKeys = {
     "name",          "type",      "max_opening", "pad_width", "pad_height", "finger_thickness",
-    "finger_length", "palm_size", "meshes",      "grip_force"};
+    "finger_length", "palm_size", "meshes",      "grip_force", "units"};
 const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_radius", "link_radius",
-                                            "palm_size", "palm_offset", "fingers",    "grip_force"};
+                                            "palm_size", "palm_offset", "fingers",    "grip_force",
+                                            "units"};
 const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
 const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
 const std::vector<std::string> kGeneratedKeys = {"count", "span"};
@@ -70,6 +72,41 @@ void ReadOptional(const DocumentNode& map, const std::string& key, Eigen::Vector
   if (const auto node = map.Find(key)) *value = node->Vector3();
 }
 
+/// A length in the YAML's unit, as meters (`m_per_unit` from its `units` key, 1 without).
+void ReadLength(const DocumentNode& map, const std::string& key, double m_per_unit,
+                double* value_m) {
+  if (const auto node = map.Find(key)) *value_m = m_per_unit * node->Number();
+}
+
+void ReadLength(const DocumentNode& map, const std::string& key, double m_per_unit,
+                Eigen::Vector3d* value_m) {
+  if (const auto node = map.Find(key)) *value_m = m_per_unit * node->Vector3();
+}
+
+/// Sizes a gripper may have when its YAML gives no `units`: outside, the YAML is refused.
+constexpr double kMinPlainSize = 0.001;  // m
+constexpr double kMaxPlainSize = 1.0;    // m
+
+/// Meters per unit of the YAML's `units` key (m, cm or mm); nullopt without the key.
+std::optional<double> ReadUnits(const DocumentNode& top) {
+  const auto node = top.Find("units");
+  if (!node) return std::nullopt;
+  const std::string unit = node->String();
+  if (unit == "m") return 1.0;
+  if (unit == "cm") return 0.01;
+  if (unit == "mm") return 0.001;
+  node->Fail("unknown unit '" + unit + "' (expected m, cm or mm)");
+}
+
+/// Refuses a gripper size outside 1 mm .. 1 m when the YAML says nothing of its units.
+void CheckPlainSize(const DocumentNode& node, const std::string& what, double size) {
+  if (size >= kMinPlainSize && size <= kMaxPlainSize) return;
+  const char* guess = size > kMaxPlainSize ? "millimetres? add 'units: mm'"
+                                           : "kilometres? give the sizes in meters";
+  node.Fail(what + " " + FormatNumber(size) + " is outside 1 mm .. 1 m (" + guess +
+            ", or 'units: m' to keep these values)");
+}
+
 /// R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's fixed-axis roll-pitch-yaw).
 Eigen::Matrix3d RotationFromRpy(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
@@ -89,7 +126,8 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
   return rpy.array() + 0.0;
 }
 
-planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_dir) {
+planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_dir,
+                             double m_per_unit) {
   CheckMap(map, kMeshKeys, "a map with part and file");
   planner::GripperMesh part;
 
@@ -114,7 +152,7 @@ planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_d
     map.Get("scale").Fail("must be a positive number, got " + FormatNumber(part.scale));
   }
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
-  ReadOptional(map, "xyz", &xyz);
+  ReadLength(map, "xyz", m_per_unit, &xyz);
   ReadOptional(map, "rpy", &rpy);
   part.X_GP = Eigen::Isometry3d::Identity();
   part.X_GP.translation() = xyz;
@@ -139,22 +177,33 @@ planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_d
   return part;
 }
 
-void ReadJaw(const DocumentNode& map, const std::string& base_dir,
+void ReadJaw(const DocumentNode& map, const std::string& base_dir, double m_per_unit,
              planner::ParallelJawParams* jaw) {
-  ReadOptional(map, "max_opening", &jaw->max_opening);
-  ReadOptional(map, "pad_width", &jaw->pad_width);
-  ReadOptional(map, "pad_height", &jaw->pad_height);
-  ReadOptional(map, "finger_thickness", &jaw->finger_thickness);
-  ReadOptional(map, "finger_length", &jaw->finger_length);
-  ReadOptional(map, "palm_size", &jaw->palm_size);
+  ReadLength(map, "max_opening", m_per_unit, &jaw->max_opening);
+  ReadLength(map, "pad_width", m_per_unit, &jaw->pad_width);
+  ReadLength(map, "pad_height", m_per_unit, &jaw->pad_height);
+  ReadLength(map, "finger_thickness", m_per_unit, &jaw->finger_thickness);
+  ReadLength(map, "finger_length", m_per_unit, &jaw->finger_length);
+  ReadLength(map, "palm_size", m_per_unit, &jaw->palm_size);
   const auto meshes = map.Find("meshes");
   if (!meshes) return;
   for (std::size_t i = 0; i < meshes->Size("a list of meshes"); ++i) {
-    jaw->meshes.push_back(ReadMesh(meshes->At(i), base_dir));
+    jaw->meshes.push_back(ReadMesh(meshes->At(i), base_dir, m_per_unit));
   }
 }
 
-void ReadHand(const DocumentNode& map, planner::MultiFingerParams* hand) {
+/// The largest distance between two open fingertips, in m.
+double OpenSpan(const planner::MultiFingerParams& hand) {
+  double span = 0.0;
+  for (const planner::FingerParams& a : hand.fingers) {
+    for (const planner::FingerParams& b : hand.fingers) {
+      span = std::max(span, (a.p_GOpen - b.p_GOpen).norm());
+    }
+  }
+  return span;
+}
+
+void ReadHand(const DocumentNode& map, double m_per_unit, planner::MultiFingerParams* hand) {
   const DocumentNode fingers = Require(map, "fingers", "a list of fingers or {count: N, span: S}");
 
   // generated fingers: the other keys default to MakeHand's values
@@ -164,36 +213,36 @@ void ReadHand(const DocumentNode& map, planner::MultiFingerParams* hand) {
     const int count = count_node.Int();
     if (count < 3 || count > 5) count_node.Fail("must be 3, 4 or 5, got " + std::to_string(count));
     double span = kDefaultSpan;
-    ReadOptional(fingers, "span", &span);
+    ReadLength(fingers, "span", m_per_unit, &span);
     if (!(span > 0.0)) {
       fingers.Get("span").Fail("must be a positive number, got " + FormatNumber(span));
     }
     const std::string name = hand->name;
     *hand = planner::MakeHand(count, span).hand;
     hand->name = name;
-    ReadOptional(map, "tip_radius", &hand->tip_radius);
-    ReadOptional(map, "link_radius", &hand->link_radius);
-    ReadOptional(map, "palm_size", &hand->palm_size);
-    ReadOptional(map, "palm_offset", &hand->palm_offset);
+    ReadLength(map, "tip_radius", m_per_unit, &hand->tip_radius);
+    ReadLength(map, "link_radius", m_per_unit, &hand->link_radius);
+    ReadLength(map, "palm_size", m_per_unit, &hand->palm_size);
+    ReadLength(map, "palm_offset", m_per_unit, &hand->palm_offset);
     hand->fingers =
         planner::MakeHandFingers(count, span, -hand->palm_offset + 0.5 * hand->palm_size.z());
     return;
   }
 
   // listed fingers
-  ReadOptional(map, "tip_radius", &hand->tip_radius);
-  ReadOptional(map, "link_radius", &hand->link_radius);
-  ReadOptional(map, "palm_size", &hand->palm_size);
-  ReadOptional(map, "palm_offset", &hand->palm_offset);
+  ReadLength(map, "tip_radius", m_per_unit, &hand->tip_radius);
+  ReadLength(map, "link_radius", m_per_unit, &hand->link_radius);
+  ReadLength(map, "palm_size", m_per_unit, &hand->palm_size);
+  ReadLength(map, "palm_offset", m_per_unit, &hand->palm_offset);
   const std::size_t count = fingers.Size("a list of fingers or {count: N, span: S}");
   for (std::size_t i = 0; i < count; ++i) {
     const DocumentNode finger = fingers.At(i);
     CheckMap(finger, kFingerKeys, "a map {open: [x, y, z], closed: [x, y, z], base: [x, y, z]}");
     planner::FingerParams params;
     for (const std::string& name : kFingerKeys) Require(finger, name, "[x, y, z] in G, meters");
-    params.p_GOpen = finger.Get("open").Vector3();
-    params.p_GClosed = finger.Get("closed").Vector3();
-    params.p_GBase = finger.Get("base").Vector3();
+    params.p_GOpen = m_per_unit * finger.Get("open").Vector3();
+    params.p_GClosed = m_per_unit * finger.Get("closed").Vector3();
+    params.p_GBase = m_per_unit * finger.Get("base").Vector3();
     hand->fingers.push_back(params);
   }
 }
@@ -375,15 +424,22 @@ planner::Gripper ParseGripperYaml(const std::string& text, const std::string& so
     return gripper;
   }
 
-  // the parameters of that kind
+  // the parameters of that kind, in the YAML's units; without them, sizes of 1 mm .. 1 m
   ReadOptional(top, "grip_force", &gripper.grip_force);
+  const std::optional<double> m_per_unit = ReadUnits(top);
   try {
     if (jaw) {
       gripper.jaw.name = name;
-      ReadJaw(top, base_dir, &gripper.jaw);
+      ReadJaw(top, base_dir, m_per_unit.value_or(1.0), &gripper.jaw);
+      if (!m_per_unit && top.Has("max_opening")) {
+        CheckPlainSize(top.Get("max_opening"), "max_opening", gripper.jaw.max_opening);
+      }
     } else {
       gripper.hand.name = name;
-      ReadHand(top, &gripper.hand);
+      ReadHand(top, m_per_unit.value_or(1.0), &gripper.hand);
+      if (!m_per_unit) {
+        CheckPlainSize(top.Get("fingers"), "the open fingertips' span", OpenSpan(gripper.hand));
+      }
     }
     planner::ValidateGripper(gripper);
   } catch (const std::invalid_argument& e) {

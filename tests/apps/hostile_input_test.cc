@@ -88,7 +88,11 @@ TEST_CASE("hostile: absurd sizes, counts and values are refused", "[apps][hostil
   const std::string span = scratch.Write("span.yaml",
                                          "name: huge\ntype: multi_finger\n"
                                          "fingers: {count: 3, span: 1e20}\n");
-  CheckRefused(scratch, "plan", can + " --gripper " + Quote(span), "at most 10 m");
+  CheckRefused(scratch, "plan", can + " --gripper " + Quote(span), "outside 1 mm .. 1 m");
+  const std::string span_m = scratch.Write("span_m.yaml",
+                                           "name: huge\ntype: multi_finger\nunits: m\n"
+                                           "fingers: {count: 3, span: 1e20}\n");
+  CheckRefused(scratch, "plan", can + " --gripper " + Quote(span_m), "at most 10 m");
   const std::string pad =
       scratch.Write("pad.yaml", "name: wide\ntype: parallel_jaw\npad_width: 1e20\n");
   CheckRefused(scratch, "plan", can + " --gripper " + Quote(pad), "pad_width");

@@ -632,5 +632,78 @@ TEST_CASE("URDF gripper config: the shipped URDF configs load", "[shared]") {
             "configs/grippers/franka_hand_urdf.yaml"))) == Approx(0.08).margin(1e-5));
 }
 
+TEST_CASE("gripper YAML units: millimetres and centimetres give the meter gripper") {
+  const planner::Gripper jaw_m = ParseGripperYaml(
+      "name: j\ntype: parallel_jaw\nmax_opening: 0.085\npad_width: 0.022\npad_height: 0.0375\n"
+      "finger_thickness: 0.008\nfinger_length: 0.06\npalm_size: [0.05, 0.15, 0.04]\n",
+      "m.yaml", "");
+  const planner::Gripper jaw_mm = ParseGripperYaml(
+      "name: j\ntype: parallel_jaw\nunits: mm\nmax_opening: 85\npad_width: 22\n"
+      "pad_height: 37.5\nfinger_thickness: 8\nfinger_length: 60\npalm_size: [50, 150, 40]\n",
+      "mm.yaml", "");
+  // x mm is 0.001 x m: equal up to the rounding of the product
+  constexpr double kTol = 1e-15;
+  CHECK(jaw_mm.jaw.max_opening == Approx(jaw_m.jaw.max_opening).margin(kTol));
+  CHECK(jaw_mm.jaw.pad_width == Approx(jaw_m.jaw.pad_width).margin(kTol));
+  CHECK(jaw_mm.jaw.pad_height == Approx(jaw_m.jaw.pad_height).margin(kTol));
+  CHECK(jaw_mm.jaw.finger_thickness == Approx(jaw_m.jaw.finger_thickness).margin(kTol));
+  CHECK(jaw_mm.jaw.finger_length == Approx(jaw_m.jaw.finger_length).margin(kTol));
+  CHECK_ALL_CLOSE(jaw_mm.jaw.palm_size, jaw_m.jaw.palm_size, kTol);
+
+  const planner::Gripper hand_m = ParseGripperYaml(
+      "name: h\ntype: multi_finger\ntip_radius: 0.01\nfingers: {count: 4, span: 0.15}\n",
+      "m.yaml", "");
+  const planner::Gripper hand_cm = ParseGripperYaml(
+      "name: h\ntype: multi_finger\nunits: cm\ntip_radius: 1\nfingers: {count: 4, span: 15}\n",
+      "cm.yaml", "");
+  CHECK(hand_cm.hand.tip_radius == Approx(hand_m.hand.tip_radius).margin(kTol));
+  REQUIRE(hand_cm.hand.fingers.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CHECK_ALL_CLOSE(hand_cm.hand.fingers[i].p_GOpen, hand_m.hand.fingers[i].p_GOpen, kTol);
+    CHECK_ALL_CLOSE(hand_cm.hand.fingers[i].p_GClosed, hand_m.hand.fingers[i].p_GClosed, kTol);
+  }
+  const planner::Gripper listed_mm = ParseGripperYaml(
+      "name: h\ntype: multi_finger\nunits: mm\nfingers:\n"
+      "  - {open: [60, 0, 0], closed: [5, 0, 0], base: [40, 0, -80]}\n"
+      "  - {open: [-30, 52, 0], closed: [-2.5, 4.33, 0], base: [-20, 34.6, -80]}\n"
+      "  - {open: [-30, -52, 0], closed: [-2.5, -4.33, 0], base: [-20, -34.6, -80]}\n",
+      "listed.yaml", "");
+  CHECK_ALL_CLOSE(listed_mm.hand.fingers[0].p_GOpen, Eigen::Vector3d(0.06, 0, 0), kTol);
+  CHECK_ALL_CLOSE(listed_mm.hand.fingers[2].p_GBase, Eigen::Vector3d(-0.02, -0.0346, -0.08), kTol);
+}
+
+TEST_CASE("gripper YAML units: sizes outside 1 mm .. 1 m need a units key") {
+  // an 85 mm gripper written in millimetres without saying so
+  CheckMessage(InputErrorOf([] {
+                 ParseGripperYaml("name: j\ntype: parallel_jaw\nmax_opening: 85\n", "j.yaml", "");
+               }),
+               {"j.yaml", "max_opening", "85", "outside 1 mm .. 1 m", "units: mm"});
+  CheckMessage(InputErrorOf([] {
+                 ParseGripperYaml("name: h\ntype: multi_finger\nfingers: {count: 3, span: 150}\n",
+                                  "h.yaml", "");
+               }),
+               {"h.yaml", "fingers", "span", "outside 1 mm .. 1 m", "units: mm"});
+  CheckMessage(InputErrorOf([] {
+                 ParseGripperYaml("name: j\ntype: parallel_jaw\nmax_opening: 0.0005\n", "t.yaml",
+                                  "");
+               }),
+               {"t.yaml", "max_opening", "outside 1 mm .. 1 m"});
+  // said: a 2 m jaw in meters and an 85 mm jaw in millimetres are read
+  CHECK(ParseGripperYaml("name: j\ntype: parallel_jaw\nunits: m\nmax_opening: 2\n", "big.yaml", "")
+            .jaw.max_opening == 2.0);
+  CHECK(ParseGripperYaml("name: j\ntype: parallel_jaw\nunits: mm\nmax_opening: 85\n", "j.yaml", "")
+            .jaw.max_opening == Approx(0.085).margin(1e-15));
+  // an unknown unit names the key
+  CheckMessage(InputErrorOf([] {
+                 ParseGripperYaml("name: j\ntype: parallel_jaw\nunits: inch\n", "u.yaml", "");
+               }),
+               {"u.yaml", "units", "inch", "m, cm or mm"});
+  // the shipped box grippers are within 1 mm .. 1 m without units
+  for (const char* name : {"generic", "panda", "hand3", "hand4", "hand5"}) {
+    INFO(name);
+    CHECK_NOTHROW(LoadGripper(grasp::testing::SourceFile(std::string("configs/grippers/") + name + ".yaml")));
+  }
+}
+
 }  // namespace
 }  // namespace grasp::io
