@@ -334,8 +334,9 @@ TEST_CASE("Qhull's own flat-input error maps to kRankDeficient, nothing printed"
                                                                       {&antipodal, "QH6154"}};
   for (const auto& [w, code] : cases) {
     WrenchHull hull;
-    const std::string printed =
-        testing::CaptureOutput([&] { hull = internal::ComputeWrenchHullWithoutRankCheck(*w); });
+    const Wrenches* wrenches = w;  // a structured binding cannot be captured (C++17)
+    const std::string printed = testing::CaptureOutput(
+        [&] { hull = internal::ComputeWrenchHullWithoutRankCheck(*wrenches); });
     CHECK(printed.empty());
     CHECK(hull.status == WrenchHullStatus::kRankDeficient);
     INFO(hull.message);

@@ -1,0 +1,5 @@
+# URDF grippers beside the box Panda (benchmarks/README.md, "Real grippers"); run from the repository root
+gripper: panda
+samples: 2000
+top: 20
+seed: 0
