@@ -1,7 +1,5 @@
 #include "apps/eval_command.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -18,14 +16,13 @@
 #include "evaluator/evaluate.h"
 #include "geometry/sphere_directions.h"
 #include "io/contacts_file.h"
+#include "io/eval_batch.h"
 #include "io/eval_json.h"
 #include "io/input_error.h"
 #include "io/object_loader.h"
 #include "io/params_io.h"
 #include "io/ply_writer.h"
 #include "io/staged_outputs.h"
-#include "planner/collision.h"
-#include "planner/contact_placement.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -65,30 +62,6 @@ struct EvalRunParams {
 
 /// Most radii a run writes (grasps times directions; each costs about 60 bytes of JSON).
 constexpr long long kMaxOutputRadii = 5000000;
-
-/// The placement problems of a grasp's contacts: off the surface or with an outward normal.
-std::vector<std::string> PlacementProblems(const planner::ObjectCollider& object,
-                                           const std::vector<evaluator::Contact>& contacts,
-                                           double tolerance, double size) {
-  std::vector<std::string> problems;
-  const std::vector<planner::ContactPlacement> placements =
-      planner::MeasureContactPlacement(object, contacts);
-  for (std::size_t i = 0; i < placements.size(); ++i) {
-    std::ostringstream problem;
-    problem.precision(3);
-    if (placements[i].distance > tolerance * size) {
-      problem << "contact " << i << " is " << placements[i].distance
-              << " from the mesh surface (mesh units; the mesh is " << size
-              << " across): are the contacts in the mesh's units?";
-    } else if (placements[i].normal_cosine < 0.0) {
-      problem << "contact " << i << "'s normal points out of the object ("
-              << std::acos(std::clamp(placements[i].normal_cosine, -1.0, 1.0)) * 180.0 / M_PI
-              << " degrees from the surface's inward normal); normals point into the object";
-    }
-    if (!problem.str().empty()) problems.push_back(problem.str());
-  }
-  return problems;
-}
 
 /// `path` for grasp `index` of `count`: unchanged for one grasp, else "stem_INDEX.ext".
 std::string IndexedPath(const std::string& path, std::size_t index, std::size_t count) {
@@ -207,72 +180,24 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   const evaluator::ObjectModel& model = object.model;
   for (const std::string& warning : object.warnings) warnings->push_back(warning);
 
-  // contacts off the surface, or with outward normals, are most likely a mistake
-  {
-    const planner::ObjectCollider collider(model.mesh);
-    const double size =
-        (model.mesh.vertices.colwise().maxCoeff() - model.mesh.vertices.colwise().minCoeff())
-            .norm();
-    for (std::size_t g = 0; g < contacts.grasps.size(); ++g) {
-      try {
-        evaluator::ValidateContacts(contacts.grasps[g].contacts, params.friction);
-      } catch (const std::invalid_argument&) {
-        continue;  // reported with its field when evaluated
-      }
-      const std::string label = contacts.many ? "grasp " + std::to_string(g) + ": " : "";
-      for (const std::string& problem :
-           PlacementProblems(collider, contacts.grasps[g].contacts, run.contact_tolerance, size)) {
-        if (o.strict) {
-          throw InputError("contacts file '" + o.contacts + "': " + label + problem +
-                           " (--strict)");
-        }
-        warnings->push_back(label + problem);
-      }
-    }
-  }
-
-  // the disturbance set once, then every grasp
-  evaluator::DisturbanceSet set;
-  try {
-    set = evaluator::BuildDisturbanceSet(model, params.disturbance);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("--task-region '" + io::FormatText(params.disturbance.region) +
-                     "': " + e.what());
-  }
-  // grasps in parallel, one workspace per thread; results keep the input order
+  // the contacts checked, the disturbance set built once, the grasps in parallel
+  io::EvalBatchRequest batch;
+  batch.grasps = contacts.grasps;
+  batch.params = params;
+  batch.contact_tolerance = run.contact_tolerance;
+  batch.strict = o.strict;
+  batch.threads = run.threads;
+  batch.source = "contacts file '" + o.contacts + "'";
+  batch.many = contacts.many;
+  io::EvalBatchResult evaluation = io::EvaluateBatch(object, directions, batch);
+  for (std::string& warning : evaluation.warnings) warnings->push_back(std::move(warning));
+  const std::vector<evaluator::EvalResult>& evaluated = evaluation.results;
   const std::size_t count = contacts.grasps.size();
-  std::vector<evaluator::EvalResult> evaluated(count);
-  std::vector<std::exception_ptr> failures(count);
-  const int threads = run.threads > 0 ? run.threads : omp_get_max_threads();
-#pragma omp parallel num_threads(threads)
-  {
-    evaluator::EvalWorkspace workspace;
-#pragma omp for schedule(dynamic)
-    for (std::ptrdiff_t g = 0; g < static_cast<std::ptrdiff_t>(count); ++g) {
-      try {
-        evaluator::EvalRequest request;
-        request.contacts = contacts.grasps[g].contacts;
-        request.directions = &directions;
-        request.params = params;
-        evaluated[g] = evaluator::Evaluate(model, set, workspace, request);
-      } catch (...) {
-        failures[g] = std::current_exception();
-      }
-    }
-  }
 
   io::StagedOutputs outputs;
   Json results = Json::array();
   for (std::size_t g = 0; g < count; ++g) {
     const io::GraspInput& grasp = contacts.grasps[g];
-    if (failures[g]) {
-      try {
-        std::rethrow_exception(failures[g]);
-      } catch (const std::invalid_argument& e) {
-        const std::string where = contacts.many ? ", grasps[" + std::to_string(g) + "]" : "";
-        throw InputError("contacts file '" + o.contacts + "'" + where + ": " + e.what());
-      }
-    }
     const evaluator::EvalResult& result = evaluated[g];
     const Eigen::VectorXd radius = io::SurfaceRadius(result, directions);
     Json json = io::ResultToJson(result, grasp, directions, radius);

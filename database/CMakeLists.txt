@@ -5,5 +5,7 @@ add_library(grasp_database
   shard.cc
 )
 add_library(grasp::database ALIAS grasp_database)
-target_include_directories(grasp_database PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_database PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_database PROPERTIES EXPORT_NAME database)
 target_link_libraries(grasp_database PUBLIC grasp::common PRIVATE PkgConfig::SQLITE3)

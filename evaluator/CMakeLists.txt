@@ -10,5 +10,7 @@ add_library(grasp_evaluator
   wrench_hull.cc
 )
 add_library(grasp::evaluator ALIAS grasp_evaluator)
-target_include_directories(grasp_evaluator PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_evaluator PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_evaluator PROPERTIES EXPORT_NAME evaluator)
 target_link_libraries(grasp_evaluator PUBLIC grasp::geometry PRIVATE Qhull::qhull_r)

@@ -9,5 +9,7 @@ add_library(grasp_geometry
   vertex_cones.cc
 )
 add_library(grasp::geometry ALIAS grasp_geometry)
-target_include_directories(grasp_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_geometry PROPERTIES EXPORT_NAME geometry)
 target_link_libraries(grasp_geometry PUBLIC grasp::common PRIVATE Qhull::qhull_r assimp::assimp)

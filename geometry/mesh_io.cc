@@ -308,6 +308,11 @@ std::vector<int> MergeByPosition(const std::vector<Eigen::Vector3d>& positions, 
   return representative;
 }
 
+/// Merges, drops degenerate and unused, checks finiteness and orients the triangles of `raw`
+/// into `loaded` (whose report has its input counts); `path` names the mesh in errors.
+void CleanRawMesh(const RawMesh& raw, const std::string& path, const MeshLoadParams& params,
+                  LoadedMesh* loaded);
+
 }  // namespace
 
 LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
@@ -350,6 +355,42 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
     throw MeshError(path + ": no triangles (" + std::to_string(raw.points) + " points, " +
                     std::to_string(raw.lines) + " lines dropped)");
   }
+  CleanRawMesh(raw, path, params, &result);
+  return result;
+}
+
+LoadedMesh CleanMesh(const Points3& vertices, const Triangles& triangles, const std::string& name,
+                     const MeshLoadParams& params) {
+  LoadedMesh result;
+  result.report.input_vertices = static_cast<int>(vertices.rows());
+  result.report.input_faces = static_cast<int>(triangles.rows());
+  RawMesh raw;
+  raw.positions.reserve(vertices.rows());
+  for (Eigen::Index i = 0; i < vertices.rows(); ++i) {
+    raw.positions.push_back(vertices.row(i).transpose());
+  }
+  raw.triangles.reserve(triangles.rows());
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      if (triangles(f, k) < 0 || triangles(f, k) >= vertices.rows()) {
+        throw MeshError(name + ": face " + std::to_string(f) + " has vertex index " +
+                        std::to_string(triangles(f, k)) + ", out of range for " +
+                        std::to_string(vertices.rows()) + " vertices");
+      }
+    }
+    raw.triangles.push_back({triangles(f, 0), triangles(f, 1), triangles(f, 2)});
+  }
+  if (raw.triangles.empty()) throw MeshError(name + ": no triangles (no faces given)");
+  CleanRawMesh(raw, name, params, &result);
+  return result;
+}
+
+namespace {
+
+void CleanRawMesh(const RawMesh& raw, const std::string& path, const MeshLoadParams& params,
+                  LoadedMesh* loaded) {
+  LoadedMesh& result = *loaded;
+  MeshLoadReport& report = result.report;
 
   // every vertex of a triangle must be finite
   std::vector<char> referenced(raw.positions.size(), 0);
@@ -440,7 +481,8 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
     report.inverted_components = orientation.inverted_components;
     report.conflicting_triangles = orientation.conflicting_triangles;
   }
-  return result;
 }
+
+}  // namespace
 
 }  // namespace grasp::geometry

@@ -65,4 +65,13 @@ struct LoadedMesh {
 ///         is not finite. Does not check closedness or volume: see mesh_check.h.
 LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params = {});
 
+/// Cleans a mesh given as arrays (V x 3 positions, F x 3 vertex indices) the way LoadMesh
+/// cleans a file's: merges duplicate vertices, drops zero-area triangles and unused vertices,
+/// orients the triangles outward. `name` names the mesh in errors; the report's input counts
+/// are V and F.
+/// @throws MeshError "NAME: ..." for a vertex index out of range, no faces, a non-finite
+///         coordinate of a triangle's vertex, or no triangle of non-zero area.
+LoadedMesh CleanMesh(const Points3& vertices, const Triangles& triangles, const std::string& name,
+                     const MeshLoadParams& params = {});
+
 }  // namespace grasp::geometry

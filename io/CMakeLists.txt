@@ -5,6 +5,7 @@ add_library(grasp_io
   csv.cc
   database_records.cc
   document_reader.cc
+  eval_batch.cc
   eval_json.cc
   file_names.cc
   gripper_yaml.cc
@@ -25,6 +26,8 @@ add_library(grasp_io
   yaml.cc
 )
 add_library(grasp::io ALIAS grasp_io)
-target_include_directories(grasp_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(grasp_io PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp urdfdom::urdfdom_model)
+                      PRIVATE yaml-cpp urdfdom::urdfdom_model OpenMP::OpenMP_CXX)

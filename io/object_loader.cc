@@ -68,7 +68,11 @@ double UnitsPerMeter(LengthUnit unit) {
 
 LoadedObject LoadObject(const std::string& path, const ObjectLoadParams& params) {
   CheckInputFile(path, "mesh file");
-  geometry::LoadedMesh loaded = geometry::LoadMesh(path);
+  return MakeObject(geometry::LoadMesh(path), path, params);
+}
+
+LoadedObject MakeObject(geometry::LoadedMesh loaded, const std::string& path,
+                        const ObjectLoadParams& params) {
   if (const double per_meter = UnitsPerMeter(params.units); per_meter != 1.0) {
     loaded.mesh.vertices /= per_meter;
   }

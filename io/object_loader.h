@@ -58,6 +58,13 @@ struct LoadedObject {
 ///         mesh cannot be read or evaluated (both name the file).
 LoadedObject LoadObject(const std::string& path, const ObjectLoadParams& params = {});
 
+/// The object of a mesh already loaded and cleaned (geometry::LoadMesh or geometry::CleanMesh),
+/// with the same model and warnings as LoadObject; `path` names it in the warnings and the
+/// `mesh` block.
+/// @throws geometry::MeshError if the mesh cannot be evaluated.
+LoadedObject MakeObject(geometry::LoadedMesh loaded, const std::string& path,
+                        const ObjectLoadParams& params = {});
+
 /// The `mesh` block: file, units, sizes, topology, what the loader merged, dropped and
 /// reoriented, mass properties.
 Json MeshToJson(const LoadedObject& object);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 #include "io/document_reader.h"
 #include "io/gripper_yaml.h"
@@ -28,8 +29,12 @@ void ReadPlanConfig(const std::string& path, PlanSetup* setup) {
 }
 
 PlanSettings ResolvePlanSetup(const PlanSetup& setup) {
+  return ResolvePlanSetup(setup, LoadGripper(setup.gripper));
+}
+
+PlanSettings ResolvePlanSetup(const PlanSetup& setup, planner::Gripper gripper) {
   PlanSettings settings;
-  settings.gripper = LoadGripper(setup.gripper);
+  settings.gripper = std::move(gripper);
   planner::ValidatePlanParams(setup.params);
   settings.params = planner::ResolvePlanParams(setup.params, settings.gripper);
   settings.directions = geometry::BuildDirectionSet(settings.params.eval.directions);

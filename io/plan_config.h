@@ -59,6 +59,10 @@ struct PlanSettings {
 ///         the planner rejects (naming the field).
 PlanSettings ResolvePlanSetup(const PlanSetup& setup);
 
+/// As ResolvePlanSetup, with a gripper already loaded (setup.gripper then only names it).
+/// @throws std::invalid_argument for params the planner rejects (naming the field).
+PlanSettings ResolvePlanSetup(const PlanSetup& setup, planner::Gripper gripper);
+
 /// The `params` block of a plan: every field (with the resolved sampler and pose symmetry of
 /// `settings`), then "config" (the file or null).
 Json PlanParamsToJson(const PlanSetup& setup, const PlanSettings& settings);

@@ -20,5 +20,7 @@ add_library(grasp_planner
   tree_collision.cc
 )
 add_library(grasp::planner ALIAS grasp_planner)
-target_include_directories(grasp_planner PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_planner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_planner PROPERTIES EXPORT_NAME planner)
 target_link_libraries(grasp_planner PUBLIC grasp::evaluator PRIVATE fcl embree OpenMP::OpenMP_CXX)

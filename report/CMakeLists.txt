@@ -28,5 +28,7 @@ add_library(grasp_report
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc
 )
 add_library(grasp::report ALIAS grasp_report)
-target_include_directories(grasp_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(grasp_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(grasp_report PROPERTIES EXPORT_NAME report)
 target_link_libraries(grasp_report PUBLIC grasp::io)

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev
   chromium chromium-driver python3
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

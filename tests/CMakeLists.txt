@@ -131,3 +131,13 @@ set_tests_properties(layering_rejects_upward_include PROPERTIES PASS_REGULAR_EXP
 add_test(NAME layering_rejects_same_level_include
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture_same_level -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering_rejects_same_level_include PROPERTIES PASS_REGULAR_EXPRESSION "report/bad.h.*includes bench/")
+
+# the installed package: tests/consumer built against it with find_package(grasp) and run
+# (the README's library example); python_installed imports the installed Python module
+set(GRASP_TEST_PREFIX ${CMAKE_BINARY_DIR}/install_test/prefix)
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${GRASP_TEST_PREFIX}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test/consumer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES FIXTURES_SETUP grasp_installed
+                     PASS_REGULAR_EXPRESSION "box: ok, 416 hyperplanes.*install_consumer: ok")

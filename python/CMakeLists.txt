@@ -1,0 +1,49 @@
+# The Python module `grasp`: the package python/grasp/ (pure Python: numpy arrays, warnings,
+# result classes) around the extension grasp._grasp (pybind11), a thin layer over grasp::io.
+pybind11_add_module(grasp_python MODULE grasp_module.cc)
+target_link_libraries(grasp_python PRIVATE grasp::io)
+# the commands write the version into their outputs; so does the module
+target_compile_definitions(grasp_python PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
+
+# the importable package in the build tree: BUILD/python/grasp/
+set(GRASP_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+set_target_properties(grasp_python PROPERTIES OUTPUT_NAME _grasp
+                      LIBRARY_OUTPUT_DIRECTORY ${GRASP_PYTHON_DIR}/grasp)
+set(GRASP_PYTHON_SOURCES __init__.py __init__.pyi py.typed)
+foreach(file ${GRASP_PYTHON_SOURCES})
+  configure_file(grasp/${file} ${GRASP_PYTHON_DIR}/grasp/${file} COPYONLY)
+endforeach()
+
+# installed as PREFIX/lib/python3/dist-packages/grasp (PYTHONPATH=PREFIX/lib/python3/dist-packages)
+set(GRASP_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where the Python package grasp is installed, relative to the prefix")
+install(TARGETS grasp_python LIBRARY DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
+foreach(file ${GRASP_PYTHON_SOURCES})
+  install(FILES grasp/${file} DESTINATION ${GRASP_PYTHON_INSTALL_DIR}/grasp)
+endforeach()
+
+# the pytest suite, one ctest test per file, against the build's module and `grasp` command
+if(GRASP_BUILD_TESTS)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import numpy, pytest"
+                  RESULT_VARIABLE GRASP_PYTEST_MISSING OUTPUT_QUIET ERROR_QUIET)
+  if(GRASP_PYTEST_MISSING)
+    message(STATUS "grasp: ${Python_EXECUTABLE} lacks numpy or pytest; no Python tests")
+  else()
+    foreach(suite mesh evaluate plan errors threads database)
+      add_test(NAME python_${suite}
+               COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)
+      set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${GRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;GRASP_CLI=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRASP_SHARED_DIR=${GRASP_SHARED_DIR}")
+    endforeach()
+    # the installed module imports from a clean PYTHONPATH (tests/CMakeLists.txt installs it)
+    set(prefix ${CMAKE_BINARY_DIR}/install_test/prefix)
+    add_test(NAME python_installed
+             COMMAND ${CMAKE_COMMAND} -E env --unset=PYTHONHOME
+                     PYTHONPATH=${prefix}/${GRASP_PYTHON_INSTALL_DIR} ${Python_EXECUTABLE} -c
+                     "import grasp, sys; assert grasp.__file__.startswith(sys.argv[1]), grasp.__file__; r = grasp.evaluate(grasp.Mesh.load(sys.argv[2]), [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0]], [[-1,0,0],[1,0,0],[0,-1,0],[0,1,0]]); print('installed grasp', grasp.__version__, r.num_hyperplanes)"
+                     ${prefix} ${PROJECT_SOURCE_DIR}/data/box_2x2x5.obj)
+    set_tests_properties(python_installed PROPERTIES FIXTURES_REQUIRED grasp_installed
+                         PASS_REGULAR_EXPRESSION "installed grasp .* 416")
+  endif()
+endif()

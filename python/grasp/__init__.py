@@ -1,0 +1,493 @@
+"""Grasp evaluation and planning by disturbance-force rejection (Strandberg & Wahlberg).
+
+A thin layer over the C++ library: the same loading, cleaning, validation, warnings and
+numbers as the ``grasp`` command. Results carry the field names of ``grasp eval`` and
+``grasp plan`` (README.md lists them), with numpy arrays for vectors, poses and surfaces.
+
+Frames: O is the mesh's frame; contact positions are in O and normals point into the object;
+a planned grasp's ``pose`` is X_OG, the gripper frame G in O.
+
+Errors: bad input raises ValueError (FileNotFoundError for a missing file) with the command's
+one-line message. Warnings (an open mesh, a contact off the surface, ...) go through Python's
+``warnings`` module as GraspWarning.
+"""
+
+import math
+import os
+import warnings as _warnings
+
+import numpy as np
+
+from . import _grasp
+
+__version__ = _grasp.__version__
+
+__all__ = [
+    "Contacts",
+    "Database",
+    "EvalResult",
+    "GraspWarning",
+    "Gripper",
+    "Mesh",
+    "Plan",
+    "PlannedGrasp",
+    "Surface",
+    "evaluate",
+    "evaluate_many",
+    "plan",
+]
+
+
+class GraspWarning(UserWarning):
+    """A warning of the library, worded as the ``grasp`` command prints it."""
+
+
+def _emit(messages):
+    for message in messages:
+        _warnings.warn(message, GraspWarning, stacklevel=3)
+
+
+def _text(value):
+    """A value as the command line writes it: numbers exactly (repr), sequences comma-separated."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (bool, np.bool_)):
+        return "true" if value else "false"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    try:
+        items = list(np.asarray(value, dtype=object).ravel())
+    except TypeError:
+        return str(value)
+    return ",".join(_text(item) for item in items)
+
+
+def _options(**values):
+    return {key: _text(value) for key, value in values.items() if value is not None}
+
+
+def _number(value):
+    """A JSON number; null (a radius where S is open) reads as +inf."""
+    return math.inf if value is None else value
+
+
+def _vector(value, dtype=np.float64):
+    if value is None:
+        return None
+    return np.array([math.nan if v is None else v for v in value], dtype=dtype)
+
+
+def _rows(value, columns):
+    if not value:
+        return np.zeros((0, columns), dtype=np.float64)
+    return np.array([[math.nan if v is None else v for v in row] for row in value], np.float64)
+
+
+class Mesh:
+    """An object mesh, cleaned and checked as ``grasp eval --mesh`` does.
+
+    ``Mesh(vertices, faces)`` takes a float (N, 3) array of positions and an integer (M, 3)
+    array of vertex indices, or one object with ``.vertices`` and ``.faces`` (a trimesh mesh,
+    for instance). ``Mesh.load(path)`` reads a file (OBJ, STL, PLY, OFF, ...). Either way
+    duplicate vertices are merged, zero-area triangles and unused vertices dropped and the
+    triangles oriented outward; warnings (an open or non-manifold mesh, reoriented triangles)
+    are issued as GraspWarning. The evaluator's object model (hull, cones, centroid) is built
+    once, here, and shared by every evaluation and plan of the mesh.
+
+    Raises ValueError for arrays of the wrong shape or type, an index out of range or a mesh
+    that cannot be evaluated (no volume, not finite), FileNotFoundError for a missing file.
+    """
+
+    __slots__ = ("_mesh",)
+
+    def __init__(self, vertices, faces=None, *, name="<arrays>"):
+        if faces is None:
+            if not (hasattr(vertices, "vertices") and hasattr(vertices, "faces")):
+                raise ValueError(
+                    "Mesh(vertices, faces): give two (N, 3) arrays, or one object with "
+                    ".vertices and .faces (a trimesh mesh)")
+            vertices, faces = vertices.vertices, vertices.faces
+        try:
+            v = np.asarray(vertices, dtype=np.float64)
+        except (TypeError, ValueError) as e:
+            raise ValueError(f"vertices must be a float (N, 3) array ({e})") from None
+        f = np.asarray(faces)
+        if f.size > 0 and not np.issubdtype(f.dtype, np.integer):
+            raise ValueError(f"faces must hold integer vertex indices, not {f.dtype}")
+        self._mesh = _grasp.Mesh.from_arrays(v, f.astype(np.int64, copy=False), str(name))
+        _emit(self._mesh.warnings)
+
+    @classmethod
+    def load(cls, path, *, units="auto"):
+        """Loads a mesh file. ``units`` ("auto", "m", "cm", "mm", as ``grasp plan --units``)
+        divides the coordinates by 1, 100 or 1000 so that planning works in meters."""
+        mesh = cls.__new__(cls)
+        mesh._mesh = _grasp.Mesh.load(os.fspath(path), _options(units=units))
+        _emit(mesh._mesh.warnings)
+        return mesh
+
+    @property
+    def vertices(self):
+        """(V, 3) float64 vertex positions in O, after cleaning."""
+        return self._mesh.vertices
+
+    @property
+    def faces(self):
+        """(F, 3) int64 vertex indices, counter-clockwise seen from outside."""
+        return self._mesh.faces
+
+    @property
+    def path(self):
+        """The file the mesh was loaded from (or the name given to Mesh(...))."""
+        return self._mesh.path
+
+    @property
+    def info(self):
+        """The ``mesh`` block of ``grasp eval``'s output as a dict: sizes, topology, what the
+        loader merged and dropped, area, volume, centroid, r_max."""
+        return self._mesh.info
+
+    @property
+    def warnings(self):
+        """The warnings issued when the mesh was made, one line each."""
+        return list(self._mesh.warnings)
+
+    @property
+    def centroid(self):
+        """(3,) the torque origin R (volume centroid of a closed mesh), in O."""
+        return _vector(self.info["centroid"])
+
+    def __repr__(self):
+        info = self.info
+        return (f"grasp.Mesh({info['path']!r}, {info['vertices']} vertices, "
+                f"{info['triangles']} triangles, closed={info['closed']})")
+
+
+class Surface:
+    """The disturbance-force surface S on a direction set: ``directions`` (D, 3) unit vectors
+    in O and ``radius`` (D,) the largest force along each that the grasp resists (+inf where S
+    is open), in units of the total grip normal force."""
+
+    __slots__ = ("directions", "radius")
+
+    def __init__(self, fields):
+        self.directions = _rows(fields["directions"], 3)
+        self.radius = np.array([_number(r) for r in fields["radius"]], dtype=np.float64)
+
+    def points(self):
+        """(D, 3) the surface's points radius * direction (inf where open)."""
+        return self.directions * self.radius[:, None]
+
+
+_NUMBER_FIELDS = ("epsilon", "torque_scale", "gws_volume", "min_radius", "min_radius_exact",
+                  "volume")
+
+
+class EvalResult:
+    """One grasp's evaluation, with the field names of a ``grasp eval`` result.
+
+    Attributes: status ("ok", "wrench_set_flat", "hull_failed", "offset_not_resistible"),
+    message (non-ok statuses), num_contacts, force_closure, offset_resistible,
+    num_hyperplanes, epsilon, torque_scale, gws_volume, min_radius, min_radius_exact,
+    worst_direction ((3,) or None), worst_vertex (int or None), closed, volume, volume_method,
+    num_directions, num_vertices, centroid ((3,)), surface (a Surface; planned grasps' metrics
+    have none) and params (the ``params`` block: every value used). Radii are in units of the
+    total grip normal force; null radii of the JSON read as +inf.
+    """
+
+    def __init__(self, fields):
+        self._fields = fields
+        self.name = fields.get("name")
+        self.message = fields.get("message", "")
+        for key, value in fields.items():
+            if key in _NUMBER_FIELDS:
+                value = _number(value)
+            elif key in ("worst_direction", "centroid"):
+                value = _vector(value)
+            elif key == "surface":
+                value = Surface(value)
+            setattr(self, key, value)
+        if "surface" not in fields:
+            self.surface = None
+
+    def as_dict(self):
+        """The result exactly as ``grasp eval`` writes it (JSON values)."""
+        return dict(self._fields)
+
+    def __repr__(self):
+        return (f"grasp.EvalResult(status={self.status!r}, force_closure={self.force_closure}, "
+                f"min_radius_exact={self.min_radius_exact!r}, volume={self.volume!r}, "
+                f"epsilon={self.epsilon!r})")
+
+
+def _grasp_arrays(grasp):
+    """(positions, normals, tangents) of one grasp given as a tuple, a dict or a result."""
+    if isinstance(grasp, PlannedGrasp):
+        grasp = grasp.contacts
+    if isinstance(grasp, Contacts):
+        return (grasp.positions, grasp.normals, grasp.tangents)
+    if isinstance(grasp, dict):
+        return (grasp["positions"], grasp["normals"], grasp.get("tangents"))
+    items = tuple(grasp)
+    if len(items) == 2:
+        items = items + (None,)
+    if len(items) != 3:
+        raise ValueError("a grasp is (positions, normals) or (positions, normals, tangents)")
+    return tuple(None if a is None else np.asarray(a, dtype=np.float64) for a in items)
+
+
+def evaluate_many(mesh, grasps, *, mu=0.3, edges=8, mu_disturbance=1.5, gravity=(0, 0, 0),
+                  offset_wrench=None, directions="grid:10", task_region="all",
+                  algorithm="fast", buckets=None, threads=0, contact_tolerance=0.01,
+                  strict=False):
+    """Evaluates many grasps of one mesh with one parameter set, as ``grasp eval`` evaluates a
+    contacts file of several grasps.
+
+    ``grasps`` is a sequence of (positions, normals[, tangents]) tuples of (K, 3) arrays (in O,
+    normals pointing into the object), dicts with those keys, Contacts or PlannedGrasps. The
+    mesh's object model was built once when the Mesh was made; the disturbance set (the task
+    region's vertices and cones) and the direction set are built once per call, and the grasps
+    are evaluated in parallel on ``threads`` OpenMP threads (0: every core), one workspace per
+    thread, with the GIL released, so other Python threads run meanwhile. Results keep the
+    input order and do not depend on ``threads``.
+
+    The keywords are ``grasp eval``'s options of the same names (``grasp eval --help``).
+    Contacts off the surface or with outward normals are warned about (errors with
+    ``strict``). Returns a list of EvalResult. Raises ValueError with the command's message.
+    """
+    if isinstance(mesh, (str, os.PathLike)):
+        mesh = Mesh.load(mesh)
+    arrays = [_grasp_arrays(g) for g in grasps]
+    results, messages = _grasp.evaluate_many(
+        mesh._mesh, arrays,
+        _options(mu=mu, edges=edges, mu_disturbance=mu_disturbance, gravity=gravity,
+                 offset_wrench=offset_wrench, directions=directions, task_region=task_region,
+                 algorithm=algorithm, buckets=buckets),
+        int(threads), float(contact_tolerance), bool(strict))
+    _emit(messages)
+    return [EvalResult(r) for r in results]
+
+
+def evaluate(mesh, positions, normals, tangents=None, *, mu=0.3, edges=8, mu_disturbance=1.5,
+             gravity=(0, 0, 0), offset_wrench=None, directions="grid:10", task_region="all",
+             algorithm="fast", buckets=None, contact_tolerance=0.01, strict=False):
+    """Evaluates one grasp: force closure, epsilon, GWS volume and the disturbance-force
+    surface S, as ``grasp eval`` does.
+
+    ``positions`` and ``normals`` are (K, 3) arrays in O (normals pointing into the object);
+    ``tangents`` (K, 3) optionally sets each friction pyramid's first edge. ``mu`` (friction
+    coefficient), ``edges`` (pyramid edges), ``mu_disturbance`` (inf: every vertex eligible),
+    ``gravity`` (force at the centroid, in units of the total grip normal force),
+    ``offset_wrench`` (6 numbers, force and torque about the centroid), ``directions``
+    ("grid:DEG" or "geodesic:LEVEL"), ``task_region`` ("all", "box:...", "sphere:...",
+    "vertices:...") and ``algorithm`` ("fast", "paper", "naive") are ``grasp eval``'s options.
+    Returns an EvalResult. Raises ValueError with the command's message.
+    """
+    return evaluate_many(
+        mesh, [(positions, normals, tangents)], mu=mu, edges=edges,
+        mu_disturbance=mu_disturbance, gravity=gravity, offset_wrench=offset_wrench,
+        directions=directions, task_region=task_region, algorithm=algorithm, buckets=buckets,
+        threads=1, contact_tolerance=contact_tolerance, strict=strict)[0]
+
+
+class Gripper:
+    """A gripper: a built-in one by name ("generic", "panda", "hand3", "hand4", "hand5"), a
+    gripper YAML file, or YAML text (README.md, "Grippers")."""
+
+    __slots__ = ("_gripper",)
+
+    def __init__(self, loaded):
+        self._gripper = loaded
+
+    @classmethod
+    def load(cls, name_or_yaml):
+        """Loads a gripper as ``grasp plan --gripper`` does; text with a line break is read
+        as YAML. Raises ValueError (FileNotFoundError for a missing file)."""
+        return cls(_grasp.Gripper.load(os.fspath(name_or_yaml)))
+
+    @staticmethod
+    def builtin():
+        """The names of the built-in grippers."""
+        return list(_grasp.builtin_grippers())
+
+    name = property(lambda self: self._gripper.name, doc="The gripper's name.")
+    type = property(lambda self: self._gripper.type, doc='"parallel_jaw" or "multi_finger".')
+    source = property(lambda self: self._gripper.source, doc="The name or file given.")
+    grip_force = property(lambda self: self._gripper.grip_force,
+                          doc="N, total grip normal force (0 = not configured).")
+    max_span = property(lambda self: self._gripper.max_span,
+                        doc="m, the widest the open gripper spans.")
+    yaml = property(lambda self: self._gripper.yaml, doc="The gripper as YAML (every key).")
+
+    def __repr__(self):
+        return f"grasp.Gripper({self.name!r}, {self.type})"
+
+
+class Contacts:
+    """A grasp's contacts: ``positions``, ``normals`` (inward) and ``tangents``, (K, 3) each,
+    in O."""
+
+    __slots__ = ("positions", "normals", "tangents")
+
+    def __init__(self, contacts):
+        self.positions = _rows([c["position"] for c in contacts], 3)
+        self.normals = _rows([c["normal"] for c in contacts], 3)
+        self.tangents = _rows([c["tangent"] for c in contacts], 3)
+
+    def __len__(self):
+        return len(self.positions)
+
+
+class PlannedGrasp:
+    """A grasp of ``grasp plan``: rank (0 = best), score, ``pose`` (4, 4) X_OG (the gripper
+    frame G in O), ``position`` (3,), ``quaternion_wxyz`` (4,) with w >= 0, width (m between
+    the contacts across the jaw), opening (the jaw's opening, None for hands), approach (z_G
+    in O), draw (the sampler draw), fingertips ((T, 3) in G, hands), contacts (Contacts, as
+    ``grasp eval --contacts`` reads them) and metrics (an EvalResult without surface)."""
+
+    def __init__(self, fields):
+        self._fields = fields
+        pose = fields["pose"]
+        self.rank = fields["rank"]
+        self.score = _number(fields["score"])
+        self.pose = _rows(pose["matrix"], 4)
+        self.position = _vector(pose["position"])
+        self.quaternion_wxyz = _vector(pose["quaternion_wxyz"])
+        self.width = _number(fields["width"])
+        self.opening = fields["opening"]
+        self.approach = _vector(fields["approach"])
+        self.draw = fields["draw"]
+        self.fingertips = _rows(fields["fingertips"], 3)
+        self.contacts = Contacts(fields["contacts"])
+        self.metrics = EvalResult(fields["metrics"])
+
+    def as_dict(self):
+        """The grasp exactly as ``grasp plan`` writes it (JSON values)."""
+        return dict(self._fields)
+
+    def __repr__(self):
+        return f"grasp.PlannedGrasp(rank={self.rank}, score={self.score!r}, width={self.width!r})"
+
+
+class Plan:
+    """The result of ``plan``: ``grasps`` (PlannedGrasps by rank), ``stats`` (the ``stats``
+    block: counters, rejections, seconds), ``params`` (every value used) and ``document`` (the
+    whole ``grasp plan`` document as a dict). Iterating a Plan iterates its grasps."""
+
+    def __init__(self, document):
+        self.document = document
+        self.grasps = [PlannedGrasp(g) for g in document["grasps"]]
+        self.stats = document["stats"]
+        self.params = document["params"]
+
+    def __iter__(self):
+        return iter(self.grasps)
+
+    def __len__(self):
+        return len(self.grasps)
+
+    def __getitem__(self, index):
+        return self.grasps[index]
+
+    def __repr__(self):
+        return f"grasp.Plan({len(self.grasps)} grasps)"
+
+
+def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed=0, threads=0,
+         **options):
+    """Plans grasps of a mesh as ``grasp plan`` does: samples candidates, rejects colliding
+    gripper poses, scores the rest by disturbance-force rejection, keeps the best ``top``
+    distinct ones. The same seed gives the same grasps as ``grasp plan --seed`` for any
+    ``threads``.
+
+    ``mesh`` is a Mesh (lengths in meters; give ``units`` to Mesh.load otherwise) or a path,
+    ``gripper`` a Gripper or what Gripper.load takes. Further keywords are ``grasp plan``'s
+    options with '_' for '-' (``mu=0.5``, ``gravity=(0, 0, -0.1)``, ``sampler="antipodal"``,
+    ``table=(0, 0, 1, 0)``, ...). Runs with the GIL released. Returns a Plan. Raises
+    ValueError with the command's message (an unknown option lists the allowed ones).
+    """
+    if isinstance(mesh, (str, os.PathLike)):
+        mesh = Mesh.load(mesh)
+    if not isinstance(gripper, Gripper):
+        gripper = Gripper.load(gripper)
+    document, messages = _grasp.plan(
+        mesh._mesh, gripper._gripper,
+        _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options))
+    _emit(messages)
+    return Plan(document)
+
+
+_SCORE_COLUMNS = ("status", "force_closure", "min_radius_exact", "min_radius", "volume",
+                  "epsilon", "gws_volume", "num_hyperplanes", "closed", "offset_resistible")
+
+
+class Database:
+    """A grasp database (``grasp db build``), opened read-only; the schema is README.md's
+    "Database schema". Raises FileNotFoundError for a missing file, ValueError for a file that
+    is not a grasp database."""
+
+    def __init__(self, path):
+        self.path = os.fspath(path)
+        _grasp.db_runs(self.path)  # checks that it opens
+
+    def runs(self):
+        """The runs by id: id, config_hash, config (every parameter), version, seed, gripper
+        {name, type, yaml}, created, objects_done, objects_failed, grasps."""
+        return _grasp.db_runs(self.path)
+
+    def results(self, object=None, run=None, top=0, min_score=None, include_failed=True):
+        """The stored results by object name and run: run, object {name, path, content_hash,
+        num_vertices, num_faces, volume, bbox_min, bbox_max}, status, reason, seconds,
+        finished and grasps (at most ``top`` per object, 0 = all, scoring at least
+        ``min_score``), each with its columns and ``grasp``, the grasp as ``grasp plan``
+        wrote it."""
+        return _grasp.db_results(self.path, object, run, int(top), min_score,
+                                 bool(include_failed))
+
+    def objects(self):
+        """The objects with a stored result (done or failed), one dict each as in results()."""
+        seen, out = set(), []
+        for r in self.results(top=1):
+            key = (r["object"]["name"], r["object"]["content_hash"])
+            if key not in seen:
+                seen.add(key)
+                out.append(r["object"])
+        return out
+
+    def grasps(self, object=None, run=None, top=0, min_score=None):
+        """The stored grasps of completed objects as columns of numpy arrays (N rows): object
+        (str), run, rank, draw, num_contacts (int64), score, width (float64), position (N, 3),
+        quaternion_wxyz (N, 4), approach (N, 3), pose (N, 4, 4) X_OG, and the score columns
+        status (str), force_closure, closed, offset_resistible (bool), min_radius_exact,
+        min_radius, volume, epsilon, gws_volume (float64), num_hyperplanes (int64)."""
+        rows = [(r, g) for r in self.results(object, run, top, min_score, False)
+                for g in r["grasps"]]
+        out = {
+            "object": np.array([r["object"]["name"] for r, _ in rows], dtype=str),
+            "run": np.array([r["run"] for r, _ in rows], dtype=np.int64),
+        }
+        for key in ("rank", "draw", "num_contacts"):
+            out[key] = np.array([g[key] for _, g in rows], dtype=np.int64)
+        for key in ("score", "width"):
+            out[key] = np.array([_number(g[key]) for _, g in rows], dtype=np.float64)
+        out["position"] = _rows([g["position"] for _, g in rows], 3)
+        out["quaternion_wxyz"] = _rows([g["quaternion_wxyz"] for _, g in rows], 4)
+        out["approach"] = _rows([g["approach"] for _, g in rows], 3)
+        out["pose"] = np.array([g["grasp"]["pose"]["matrix"] for _, g in rows],
+                               dtype=np.float64).reshape(len(rows), 4, 4)
+        for key in _SCORE_COLUMNS:
+            values = [g["scores"][key] for _, g in rows]
+            if key == "status":
+                out[key] = np.array(values, dtype=str)
+            elif key in ("force_closure", "closed", "offset_resistible"):
+                out[key] = np.array(values, dtype=bool)
+            elif key == "num_hyperplanes":
+                out[key] = np.array(values, dtype=np.int64)
+            else:
+                out[key] = np.array([_number(v) for v in values], dtype=np.float64)
+        return out
+
+    def __repr__(self):
+        return f"grasp.Database({self.path!r})"

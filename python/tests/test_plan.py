@@ -1,0 +1,69 @@
+"""grasp.plan and grasp.Gripper against `grasp plan`."""
+
+import json
+
+import numpy as np
+import pytest
+
+import grasp
+from conftest import DATA, run_cli
+
+
+def test_same_seed_same_grasps_as_cli(tmp_path):
+    out = tmp_path / "plan.json"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--gripper", "panda", "--samples", "60",
+            "--top", "4", "--seed", "7", "--threads", "2", "--mu", "0.4", "--quiet", "--out", out)
+    doc = json.loads(out.read_text())
+    planned = grasp.plan(grasp.Mesh.load(DATA / "can.obj"), grasp.Gripper.load("panda"),
+                         samples=60, top=4, seed=7, threads=1, mu=0.4)
+    assert len(planned) == len(doc["grasps"]) > 0
+    assert [g.as_dict() for g in planned] == doc["grasps"]
+    # the document's blocks, but for timings and the output file
+    assert planned.document["gripper"] == doc["gripper"]
+    assert planned.document["object"]["name"] == doc["object"]["name"] == "can"
+    for key, value in doc["params"].items():
+        if key not in ("out", "threads", "mesh"):
+            assert planned.params[key] == value, key
+    assert planned.stats["candidates"] == doc["stats"]["candidates"]
+
+
+def test_grasp_fields():
+    planned = grasp.plan(DATA / "can.obj", "panda", samples=40, top=3, seed=2)
+    g = planned[0]
+    assert g.rank == 0 and g.score == g.metrics.min_radius_exact
+    assert g.pose.shape == (4, 4) and g.pose.dtype == np.float64
+    np.testing.assert_array_equal(g.pose[:3, 3], g.position)
+    np.testing.assert_array_equal(g.pose[3], [0, 0, 0, 1])
+    R = g.pose[:3, :3]
+    np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-12)
+    np.testing.assert_array_equal(R[:, 2], g.approach)
+    assert g.quaternion_wxyz.shape == (4,) and g.quaternion_wxyz[0] >= 0
+    assert g.contacts.positions.shape == (len(g.contacts), 3)
+    assert g.contacts.normals.shape == g.contacts.tangents.shape == g.contacts.positions.shape
+    assert g.width > 0 and g.metrics.force_closure
+    assert g.metrics.surface is None
+    assert [h.rank for h in planned] == list(range(len(planned)))
+
+
+def test_gripper_load():
+    panda = grasp.Gripper.load("panda")
+    assert panda.name == "panda" and panda.type == "parallel_jaw"
+    assert panda.max_span == pytest.approx(0.08)
+    assert "max_opening" in panda.yaml
+    # YAML text reads back as the same gripper
+    again = grasp.Gripper.load(panda.yaml)
+    assert again.yaml == panda.yaml
+    assert set(grasp.Gripper.builtin()) >= {"generic", "panda", "hand3"}
+    hand = grasp.Gripper.load("hand3")
+    assert hand.type == "multi_finger"
+
+
+def test_hand_plan_matches_cli(tmp_path):
+    out = tmp_path / "hand.json"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--gripper", "hand3", "--samples", "30",
+            "--top", "2", "--seed", "5", "--quiet", "--out", out)
+    doc = json.loads(out.read_text())
+    planned = grasp.plan(DATA / "can.obj", "hand3", samples=30, top=2, seed=5)
+    assert [g.as_dict() for g in planned] == doc["grasps"]
+    for g in planned:
+        assert g.fingertips.shape[1] == 3

@@ -1,0 +1,54 @@
+"""evaluate_many releases the GIL: Python threads run while it evaluates."""
+
+import threading
+import time
+
+import grasp
+
+
+def test_python_thread_runs_during_evaluate_many(box_path, box_contacts):
+    mesh = grasp.Mesh.load(box_path)
+    grasps = [box_contacts] * 40
+    ticks = []
+    done = threading.Event()
+
+    def ticker():
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=ticker)
+    thread.start()
+    time.sleep(0.01)
+    start = time.perf_counter()
+    results = grasp.evaluate_many(mesh, grasps, edges=8, threads=1)
+    end = time.perf_counter()
+    done.set()
+    thread.join()
+    # the ticker kept ticking while the batch ran (it could not hold the GIL otherwise)
+    during = [t for t in ticks if start < t < end]
+    assert end - start > 0.05
+    assert len(during) >= 10, (len(during), end - start)
+    assert len({r.min_radius_exact for r in results}) == 1
+
+
+def test_two_threads_evaluate_in_parallel(box_path, box_contacts):
+    mesh = grasp.Mesh.load(box_path)
+    grasps = [box_contacts] * 10
+    expected = [r.as_dict() for r in grasp.evaluate_many(mesh, grasps, threads=1)]
+    out = [None, None]
+    inside = []
+
+    def work(i, gravity):
+        inside.append(i)
+        out[i] = grasp.evaluate_many(mesh, grasps, threads=1, gravity=gravity)
+
+    threads = [threading.Thread(target=work, args=(i, g))
+               for i, g in enumerate([(0, 0, 0), (0, 0, -0.1)])]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [r.as_dict() for r in out[0]] == expected
+    assert out[1][0].min_radius_exact < out[0][0].min_radius_exact
+    assert sorted(inside) == [0, 1]
