@@ -233,7 +233,7 @@ py::tuple EvaluateMany(const io::LoadedObject& object, const std::vector<Contact
   }
   py::list out;
   for (const io::Json& result : results) {
-    py::dict dict = ToPython(result);
+    py::dict dict = ToPython(result).cast<py::dict>();
     dict["params"] = ToPython(params);
     out.append(dict);
   }

@@ -222,20 +222,29 @@ class EvalResult:
                 f"epsilon={self.epsilon!r})")
 
 
+def _float_array(value, what):
+    try:
+        return np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{what} must be a float (K, 3) array ({e})") from None
+
+
 def _grasp_arrays(grasp):
     """(positions, normals, tangents) of one grasp given as a tuple, a dict or a result."""
     if isinstance(grasp, PlannedGrasp):
         grasp = grasp.contacts
     if isinstance(grasp, Contacts):
-        return (grasp.positions, grasp.normals, grasp.tangents)
-    if isinstance(grasp, dict):
-        return (grasp["positions"], grasp["normals"], grasp.get("tangents"))
-    items = tuple(grasp)
-    if len(items) == 2:
-        items = items + (None,)
-    if len(items) != 3:
-        raise ValueError("a grasp is (positions, normals) or (positions, normals, tangents)")
-    return tuple(None if a is None else np.asarray(a, dtype=np.float64) for a in items)
+        items = (grasp.positions, grasp.normals, grasp.tangents)
+    elif isinstance(grasp, dict):
+        items = (grasp["positions"], grasp["normals"], grasp.get("tangents"))
+    else:
+        items = tuple(grasp)
+        if len(items) == 2:
+            items = items + (None,)
+        if len(items) != 3:
+            raise ValueError("a grasp is (positions, normals) or (positions, normals, tangents)")
+    names = ("positions", "normals", "tangents")
+    return tuple(None if a is None else _float_array(a, name) for a, name in zip(items, names))
 
 
 def evaluate_many(mesh, grasps, *, mu=0.3, edges=8, mu_disturbance=1.5, gravity=(0, 0, 0),
