@@ -43,7 +43,9 @@ if(GRASP_BUILD_TESTS)
                      PYTHONPATH=${prefix}/${GRASP_PYTHON_INSTALL_DIR} ${Python_EXECUTABLE} -c
                      "import grasp, sys; assert grasp.__file__.startswith(sys.argv[1]), grasp.__file__; r = grasp.evaluate(grasp.Mesh.load(sys.argv[2]), [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0]], [[-1,0,0],[1,0,0],[0,-1,0],[0,1,0]]); print('installed grasp', grasp.__version__, r.num_hyperplanes)"
                      ${prefix} ${PROJECT_SOURCE_DIR}/data/box_2x2x5.obj)
+    # run outside the build's python/ folder, which `python -c` would put first on sys.path
     set_tests_properties(python_installed PROPERTIES FIXTURES_REQUIRED grasp_installed
+                         WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/install_test
                          PASS_REGULAR_EXPRESSION "installed grasp .* 416")
   endif()
 endif()

@@ -97,7 +97,8 @@ def test_plan_millimetre_mesh_refused(tmp_path):
     lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in mesh.faces]
     scaled.write_text("\n".join(lines) + "\n")
     back = grasp.Mesh.load(scaled, units="mm")
-    np.testing.assert_allclose(back.vertices, mesh.vertices, rtol=1e-12, atol=1e-15)
+    # assimp reads OBJ coordinates as float32
+    np.testing.assert_allclose(back.vertices, mesh.vertices, rtol=1e-6)
 
 
 def test_database_errors(tmp_path):
