@@ -15,6 +15,7 @@
 #include "bench/stats.h"
 #include "database/grasp_database.h"
 #include "database/merge.h"
+#include "io/acronym_file.h"
 #include "io/csv.h"
 #include "io/database_records.h"
 #include "io/file_names.h"
@@ -113,7 +114,9 @@ void RunQuery(const DbReadOptions& o) {
 }
 
 void RunExport(const DbReadOptions& o) {
-  CheckFormat(o.format, {"json", "csv"});
+  CheckFormat(o.format, {"json", "csv", "acronym", "hdf5"});
+  // hdf5 is the ACRONYM layout by another name
+  const bool acronym = o.format == "acronym" || o.format == "hdf5";
   if (o.out.empty()) throw InputError("--out: no directory given");
   auto db = OpenForReading(o.db);
   database::ResultFilter filter = FilterOf(o, *db);
@@ -129,14 +132,15 @@ void RunExport(const DbReadOptions& o) {
 
   // every file into a staging directory beside the target, renamed when all are written
   io::StagedDirectory out(o.out);
-  const std::string extension = o.format == "csv" ? ".csv" : ".json";
+  const std::string extension = acronym ? ".h5" : o.format == "csv" ? ".csv" : ".json";
   std::vector<std::string> names;
   for (const database::StoredResult& r : results) names.push_back(r.object.name);
   const std::vector<std::string> files = io::UniqueFileNames(names, true);
   for (std::size_t i = 0; i < results.size(); ++i) {
     const database::StoredResult& r = results[i];
-    out.Write(files[i] + extension,
-              o.format == "csv" ? io::ResultsCsv({r}, false) : io::DumpJson(io::PlanDocumentOf(r)));
+    out.Write(files[i] + extension, acronym              ? io::AcronymFile(r)
+                                    : o.format == "csv" ? io::ResultsCsv({r}, false)
+                                                        : io::DumpJson(io::PlanDocumentOf(r)));
   }
   out.Commit();
   std::cout << "wrote " << results.size() << " " << extension.substr(1) << " files to " << o.out
@@ -295,13 +299,17 @@ void AddDbCommands(CLI::App* db, DbOptions* o) {
 
   o->export_command = db->add_subcommand(
       "export",
-      "One ranked list per object: DIR/NAME.json (a 'grasp plan' document) or DIR/NAME.csv.");
+      "One ranked list per object: DIR/NAME.json (a 'grasp plan' document), DIR/NAME.csv or "
+      "DIR/NAME.h5 (ACRONYM's HDF5 layout).");
   AddFilterOptions(o->export_command, &o->export_, true);
   o->export_command
       ->add_option("--out", o->export_.out, "The directory to create (must not exist or be empty).")
       ->type_name("DIR")
       ->required();
-  o->export_command->add_option("--format", o->export_.format, "json or csv.")
+  o->export_command
+      ->add_option("--format", o->export_.format,
+                   "json, csv, or acronym (also hdf5): DIR/NAME.h5 in the ACRONYM layout "
+                   "(grasps/transforms, ...; README.md, \"ACRONYM export\").")
       ->capture_default_str();
 
   o->stats_command =

@@ -1,6 +1,7 @@
 # The project's file formats and text values (nlohmann_json is part of the interface: documents
-# are JSON values; yaml-cpp stays inside).
+# are JSON values; yaml-cpp and HDF5 stay inside).
 add_library(grasp_io
+  acronym_file.cc
   contacts_file.cc
   csv.cc
   database_records.cc
@@ -30,4 +31,4 @@ target_include_directories(grasp_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(grasp_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(grasp_io PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp urdfdom::urdfdom_model OpenMP::OpenMP_CXX)
+                      PRIVATE yaml-cpp urdfdom::urdfdom_model OpenMP::OpenMP_CXX HDF5::HDF5)

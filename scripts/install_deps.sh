@@ -5,10 +5,10 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libqhull-dev libfcl-dev libccd-dev libassimp-dev
-  libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev
+  libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev libhdf5-dev
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev
   chromium chromium-driver python3
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-h5py
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi

@@ -83,6 +83,7 @@ grasp_add_suite(io_tests
   SOURCES
     io/contacts_file_test.cc
     io/document_reader_test.cc
+    io/eval_batch_test.cc
     io/eval_json_test.cc
     io/gripper_yaml_test.cc
     io/json_test.cc

@@ -55,3 +55,60 @@ def test_grasps_match_query(database):
     # filters
     can = db.grasps(object="can", top=1)
     assert list(can["object"]) == ["can"] and list(can["rank"]) == [0]
+
+
+# ACRONYM's Panda finger markers (acronym_tools' create_gripper_marker), in its hand frame H:
+# the fingers at x_H = +-0.041 from z_H 0.066 to 0.11217, the TCP at z_H 0.1034
+MARKER_LEFT = np.array([[4.1e-02, 0, 6.6e-02], [4.1e-02, 0, 1.1217e-01]])
+MARKER_RIGHT = np.array([[-4.1e-02, 0, 6.6e-02], [-4.1e-02, 0, 1.1217e-01]])
+
+
+def test_acronym_export(database, tmp_path):
+    h5py = pytest.importorskip("h5py")
+    out = tmp_path / "acronym"
+    run_cli("db", "export", "--db", database, "--format", "acronym", "--out", out)
+    db = grasp.Database(database)
+    # X_GH: x_H = y_G (closing), y_H = -x_G, z_H = z_G, the TCP 0.1034 m ahead of H
+    X_GH = np.array([[0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, -0.1034], [0, 0, 0, 1]], float)
+    panda = grasp.Gripper.load("panda")
+    for name in ("can", "bracket"):
+        columns = db.grasps(object=name)
+        n = len(columns["rank"])
+        with h5py.File(out / f"{name}.h5", "r") as f:
+            transforms = f["grasps/transforms"][()]
+            assert transforms.shape == (n, 4, 4) and transforms.dtype == np.float64
+            np.testing.assert_array_equal(f["grasps/tcp_transforms"][()], columns["pose"])
+            np.testing.assert_allclose(transforms, columns["pose"] @ X_GH, rtol=0, atol=1e-15)
+            np.testing.assert_array_equal(f["grasps/widths"][()], columns["width"])
+            for key in ("min_radius_exact", "min_radius", "volume", "epsilon", "gws_volume"):
+                np.testing.assert_array_equal(f[f"grasps/qualities/disturbance/{key}"][()],
+                                              columns[key])
+            assert "flex" not in f["grasps/qualities"]
+            assert f["object/file"][()].decode().endswith(f"{name}.obj")
+            assert f["object/scale"][()] == 1.0
+            assert f["gripper/type"][()].decode() == "panda"
+            assert f["gripper/tcp_offset"][()] == pytest.approx(0.1034)
+            counts = f["grasps/num_contacts"][()]
+            positions = f["grasps/contacts/positions"][()]
+            assert positions.shape[:2] == (n, counts.max())
+            results = db.results(object=name)[0]["grasps"]
+            for i in range(n):
+                # the stored contacts, read back
+                expected = np.array([c["position"] for c in results[i]["grasp"]["contacts"]])
+                np.testing.assert_array_equal(positions[i, :counts[i]], expected)
+                assert np.isnan(positions[i, counts[i]:]).all()
+                # ACRONYM's finger markers drawn through the transform land on our pads: in G
+                # they pass the pad centres (x_G = 0, z_G = 0 between the marker's ends) on the
+                # sides of the contacts, outside them (the marker shows the open hand)
+                X_GO = np.linalg.inv(columns["pose"][i])
+                for marker, side in ((MARKER_LEFT, 1), (MARKER_RIGHT, -1)):
+                    ends = (X_GO @ transforms[i] @ np.c_[marker, np.ones(2)].T)[:3].T
+                    np.testing.assert_allclose(ends[:, 0], 0, atol=1e-12)
+                    np.testing.assert_allclose(ends[:, 1], side * 0.041, atol=1e-12)
+                    assert ends[0, 2] < -0.02 and ends[1, 2] > 0.008
+                    contacts_G = (X_GO @ np.c_[expected, np.ones(len(expected))].T)[:3].T
+                    pad = contacts_G[np.sign(contacts_G[:, 1]) == side]
+                    assert len(pad) > 0
+                    assert (np.abs(pad[:, 1]) <= 0.041).all()
+                    assert (np.abs(pad[:, 0]) <= 0.009 + 1e-9).all()
+                    assert (np.abs(pad[:, 2]) <= 0.0087 + 1e-9).all()

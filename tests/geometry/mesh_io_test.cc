@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -16,6 +17,7 @@
 
 #include "geometry/mass_properties.h"
 #include "geometry/mesh_check.h"
+#include "geometry/shapes.h"
 #include "test_common.h"
 
 namespace grasp::geometry {
@@ -448,6 +450,50 @@ TEST_CASE("the textured YCB mug is merged across its UV seams", "[mesh_io][share
   CHECK(topology.inconsistent_edges == 0);
   CHECK(topology.non_manifold_edges == 3);
   CHECK_NOTHROW(ValidateMesh(mug.mesh, path));
+}
+
+TEST_CASE("CleanMesh cleans arrays as LoadMesh cleans a file", "[mesh_io]") {
+  // a triangle soup of the box (every corner its own vertex), one face inside out, plus a
+  // degenerate face: merged back to 8 vertices, oriented outward, the degenerate face dropped
+  const TriangleMesh box = MakeBox(Eigen::Vector3d(2, 2, 5));
+  Points3 soup(3 * box.num_triangles(), 3);
+  Triangles faces(box.num_triangles() + 1, 3);
+  for (int f = 0; f < box.num_triangles(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      soup.row(3 * f + k) = box.vertices.row(box.triangles(f, k));
+      faces(f, k) = 3 * f + (f == 0 ? 2 - k : k);
+    }
+  }
+  faces.row(box.num_triangles()) << 0, 0, 1;
+  const LoadedMesh cleaned = CleanMesh(soup, faces, "soup");
+  CHECK(cleaned.mesh.num_vertices() == 8);
+  CHECK(cleaned.mesh.num_triangles() == 12);
+  CHECK(cleaned.report.input_vertices == 36);
+  CHECK(cleaned.report.input_faces == 13);
+  CHECK(cleaned.report.merged_vertices == 28);
+  CHECK(cleaned.report.dropped_degenerate == 1);
+  CHECK(cleaned.report.flipped_triangles == 1);
+  CHECK(ComputeMassProperties(cleaned.mesh, true).volume == Approx(20.0).epsilon(kTol));
+}
+
+TEST_CASE("CleanMesh refuses bad arrays, naming the mesh", "[mesh_io]") {
+  const TriangleMesh box = MakeBox(Eigen::Vector3d(1, 1, 1));
+  Triangles out_of_range = box.triangles;
+  out_of_range(3, 1) = 8;
+  CHECK_THROWS_WITH(CleanMesh(box.vertices, out_of_range, "arrays"),
+                    "arrays: face 3 has vertex index 8, out of range for 8 vertices");
+  Triangles negative = box.triangles;
+  negative(0, 0) = -1;
+  CHECK_THROWS_WITH(CleanMesh(box.vertices, negative, "arrays"), Contains("vertex index -1"));
+  CHECK_THROWS_WITH(CleanMesh(box.vertices, Triangles(0, 3), "arrays"),
+                    "arrays: no triangles (no faces given)");
+  Points3 not_finite = box.vertices;
+  not_finite(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THROWS_WITH(CleanMesh(not_finite, box.triangles, "arrays"),
+                    "arrays: vertex 2 has a non-finite coordinate");
+  Triangles flat = box.triangles;
+  flat.col(2) = flat.col(1);
+  CHECK_THROWS_WITH(CleanMesh(box.vertices, flat, "arrays"), StartsWith("arrays: no triangles"));
 }
 
 }  // namespace

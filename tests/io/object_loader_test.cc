@@ -149,5 +149,18 @@ TEST_CASE("LoadObject warns about reoriented triangles") {
   CHECK_THAT(object.warnings[0], Catch::Contains("inward-facing triangles flipped"));
 }
 
+TEST_CASE("MakeObject builds the model and warns as LoadObject, naming the mesh", "[io]") {
+  // the box without its last triangle: open
+  geometry::LoadedMesh loaded;
+  loaded.mesh = geometry::MakeBox(Eigen::Vector3d(2, 2, 5));
+  loaded.mesh.triangles.conservativeResize(loaded.mesh.num_triangles() - 1, 3);
+  const LoadedObject object = MakeObject(loaded, "open box");
+  CHECK(object.path == "open box");
+  CHECK_FALSE(object.model.closed());
+  REQUIRE(object.warnings.size() == 1);
+  CHECK_THAT(object.warnings[0], Catch::StartsWith("mesh 'open box': "));
+  CHECK(MeshToJson(object)["path"] == "open box");
+}
+
 }  // namespace
 }  // namespace grasp::io
