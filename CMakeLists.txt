@@ -31,9 +31,10 @@ find_package(fcl 0.7 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# HDF5's C library (the ACRONYM export); FindHDF5 would need the C language enabled
+pkg_check_modules(GRASP_HDF5 REQUIRED IMPORTED_TARGET hdf5)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

@@ -31,4 +31,4 @@ target_include_directories(grasp_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DI
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(grasp_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(grasp_io PUBLIC grasp::planner grasp::database nlohmann_json::nlohmann_json
-                      PRIVATE yaml-cpp urdfdom::urdfdom_model OpenMP::OpenMP_CXX HDF5::HDF5)
+                      PRIVATE yaml-cpp urdfdom::urdfdom_model OpenMP::OpenMP_CXX PkgConfig::GRASP_HDF5)

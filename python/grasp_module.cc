@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
@@ -263,6 +264,9 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
   ApplyOptions(options, &setup.params);
   std::vector<std::string> warnings;
   io::Json document;
+  // Ctrl-C: the planner's progress calls (from this thread) check for signals and cancel
+  std::atomic<bool> cancel{false};
+  bool interrupted = false;
   {
     py::gil_scoped_release release;
     const io::PlanSettings settings = io::ResolvePlanSetup(setup, gripper.gripper);
@@ -273,23 +277,34 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
     planner::PlanRequest request;
     request.params = settings.params;
     request.directions = &settings.directions;
+    request.cancel = &cancel;
+    request.progress = [&](long, long) {
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        cancel = true;
+      }
+    };
     const planner::PlanResult plan = planner::Plan(model, request);
-    if (plan.grasps.empty()) {
-      warnings.push_back(
-          "no force-closure, collision-free grasp was found (try more samples, another "
-          "gripper or a larger mu)");
+    if (!interrupted) {
+      if (plan.grasps.empty()) {
+        warnings.push_back(
+            "no force-closure, collision-free grasp was found (try more samples, another "
+            "gripper or a larger mu)");
+      }
+      io::PlanDocumentInput input;
+      input.version = GRASP_VERSION;
+      input.object_name = std::filesystem::path(object.path).stem().string();
+      input.mesh = io::MeshToJson(object);
+      input.gripper_source = setup.gripper;
+      input.gripper = &settings.gripper;
+      input.params = io::PlanParamsToJson(setup, settings);
+      input.params["mesh"] = object.path;
+      input.params["out"] = nullptr;
+      document = io::PlanDocument(input, plan);
     }
-    io::PlanDocumentInput input;
-    input.version = GRASP_VERSION;
-    input.object_name = std::filesystem::path(object.path).stem().string();
-    input.mesh = io::MeshToJson(object);
-    input.gripper_source = setup.gripper;
-    input.gripper = &settings.gripper;
-    input.params = io::PlanParamsToJson(setup, settings);
-    input.params["mesh"] = object.path;
-    input.params["out"] = nullptr;
-    document = io::PlanDocument(input, plan);
   }
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt
   return py::make_tuple(ToPython(document), warnings);
 }
 

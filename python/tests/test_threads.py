@@ -52,3 +52,22 @@ def test_two_threads_evaluate_in_parallel(box_path, box_contacts):
     assert [r.as_dict() for r in out[0]] == expected
     assert out[1][0].min_radius_exact < out[0][0].min_radius_exact
     assert sorted(inside) == [0, 1]
+
+
+def test_ctrl_c_stops_plan():
+    import _thread
+
+    from conftest import DATA
+    mesh = grasp.Mesh.load(DATA / "can.obj")
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    try:
+        # a million draws would take minutes
+        grasp.plan(mesh, "panda", samples=1000000, top=3, threads=1)
+        raise AssertionError("plan was not interrupted")
+    except KeyboardInterrupt:
+        pass
+    finally:
+        timer.cancel()
+    assert time.perf_counter() - start < 20
