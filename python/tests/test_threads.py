@@ -63,8 +63,8 @@ def test_ctrl_c_stops_plan():
     timer.start()
     start = time.perf_counter()
     try:
-        # a million draws would take minutes
-        grasp.plan(mesh, "panda", samples=1000000, top=3, threads=1)
+        # 400,000 draws would take minutes
+        grasp.plan(mesh, "panda", samples=400000, top=3, threads=1)
         raise AssertionError("plan was not interrupted")
     except KeyboardInterrupt:
         pass

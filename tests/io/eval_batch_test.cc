@@ -32,7 +32,7 @@ TEST_CASE("EvaluateBatch gives Evaluate's results in order for any thread count"
   const geometry::DirectionSet directions = geometry::SphericalGrid(30.0);
   EvalBatchRequest request;
   request.grasps = {FourContacts(), FourContacts()};
-  request.grasps[1].contacts.pop_back();  // three contacts: no force closure
+  request.grasps[1].contacts.resize(2);  // two opposite contacts: no force closure
   request.params.gravity = Eigen::Vector3d(0, 0, -0.1);
   request.many = true;
   for (int threads : {1, 2}) {
