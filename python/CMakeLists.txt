@@ -36,6 +36,18 @@ if(GRASP_BUILD_TESTS)
       set_tests_properties(python_${suite} PROPERTIES ENVIRONMENT
         "PYTHONPATH=${GRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;GRASP_CLI=$<TARGET_FILE:grasp>;GRASP_SOURCE_DIR=${PROJECT_SOURCE_DIR};GRASP_SHARED_DIR=${GRASP_SHARED_DIR}")
     endforeach()
+    # the examples run (the YCB one skips without ../shared; it writes its PNG into the build)
+    add_test(NAME python_example_box
+             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/evaluate_box.py)
+    add_test(NAME python_example_ycb_sections
+             COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/plan_ycb_sections.py
+                     ${CMAKE_CURRENT_BINARY_DIR}/ycb_sections.png)
+    set_tests_properties(python_example_box python_example_ycb_sections PROPERTIES
+                         ENVIRONMENT "PYTHONPATH=${GRASP_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+    set_tests_properties(python_example_box PROPERTIES
+                         PASS_REGULAR_EXPRESSION "status ok, force closure True, 416 hyperplanes")
+    set_tests_properties(python_example_ycb_sections PROPERTIES
+                         PASS_REGULAR_EXPRESSION "wrote .*ycb_sections.png" SKIP_REGULAR_EXPRESSION "skipped:")
     # the installed module imports from a clean PYTHONPATH (tests/CMakeLists.txt installs it)
     set(prefix ${CMAKE_BINARY_DIR}/install_test/prefix)
     add_test(NAME python_installed
