@@ -60,9 +60,6 @@ struct EvalRunParams {
   }
 };
 
-/// Most radii a run writes (grasps times directions; each costs about 60 bytes of JSON).
-constexpr long long kMaxOutputRadii = 5000000;
-
 /// `path` for grasp `index` of `count`: unchanged for one grasp, else "stem_INDEX.ext".
 std::string IndexedPath(const std::string& path, std::size_t index, std::size_t count) {
   if (path.empty() || count <= 1) return path;
@@ -168,14 +165,8 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
 
   // inputs
   const io::ContactsFile contacts = io::ReadContactsFile(o.contacts);
-  const long long radii = static_cast<long long>(contacts.grasps.size()) * directions.size();
-  if (radii > kMaxOutputRadii) {
-    throw InputError(
-        "contacts file '" + o.contacts + "': " + std::to_string(contacts.grasps.size()) +
-        " grasps of " + std::to_string(directions.size()) + " directions would write " +
-        std::to_string(radii) + " radii, more than " + std::to_string(kMaxOutputRadii) +
-        " (split the file, or use coarser --directions)");
-  }
+  io::CheckBatchSize(contacts.grasps.size(), directions, "contacts file '" + o.contacts + "'",
+                     "split the file, or use coarser --directions");
   const io::LoadedObject object = io::LoadObject(o.mesh);
   const evaluator::ObjectModel& model = object.model;
   for (const std::string& warning : object.warnings) warnings->push_back(warning);

@@ -43,6 +43,17 @@ std::vector<std::string> PlacementProblems(const planner::ObjectCollider& object
 
 }  // namespace
 
+void CheckBatchSize(std::size_t grasps, const geometry::DirectionSet& directions,
+                    const std::string& source, const std::string& advice) {
+  const long long radii = static_cast<long long>(grasps) * directions.size();
+  if (radii > kMaxBatchRadii) {
+    throw InputError(source + ": " + std::to_string(grasps) + " grasps of " +
+                     std::to_string(directions.size()) + " directions would write " +
+                     std::to_string(radii) + " radii, more than " +
+                     std::to_string(kMaxBatchRadii) + " (" + advice + ")");
+  }
+}
+
 EvalBatchResult EvaluateBatch(const LoadedObject& object, const geometry::DirectionSet& directions,
                               const EvalBatchRequest& request) {
   const evaluator::ObjectModel& model = object.model;

@@ -34,6 +34,15 @@ struct EvalBatchResult {
   std::vector<std::string> warnings;           ///< contact placement, one line each
 };
 
+/// Most radii a batch gives (grasps times directions; each costs about 60 bytes of JSON).
+constexpr long long kMaxBatchRadii = 5000000;
+
+/// Checks that `grasps` grasps on `directions` stay within kMaxBatchRadii radii.
+/// @throws InputError "SOURCE: G grasps of D directions would write R radii, more than
+///         5000000 (ADVICE)".
+void CheckBatchSize(std::size_t grasps, const geometry::DirectionSet& directions,
+                    const std::string& source, const std::string& advice);
+
 /// Evaluates every grasp of `request` on `directions`: checks the contacts' placement on the
 /// mesh, builds the disturbance set once and evaluates the grasps in parallel (one workspace
 /// per thread). The results do not depend on the thread count. Thread-safe.

@@ -98,14 +98,19 @@ LoadedObject MakeObject(geometry::LoadedMesh loaded, const std::string& path,
   }
   const std::string topology = geometry::TopologyWarning(object.model.topology);
   if (!topology.empty()) object.warnings.push_back("mesh '" + path + "': " + topology);
-  if (params.meters && params.units == LengthUnit::kAuto && object.model.r_max > kMetersReach) {
-    std::ostringstream reach;
-    reach << std::setprecision(3) << object.model.r_max;
-    object.warnings.push_back("mesh '" + path + "' reaches " + reach.str() +
-                              " units from its centroid: lengths are taken as meters (is it in "
-                              "millimetres?)");
+  if (params.meters) {
+    const std::string warning = MetersWarning(object);
+    if (!warning.empty()) object.warnings.push_back(warning);
   }
   return object;
+}
+
+std::string MetersWarning(const LoadedObject& object) {
+  if (object.units != LengthUnit::kAuto || !(object.model.r_max > kMetersReach)) return "";
+  std::ostringstream reach;
+  reach << std::setprecision(3) << object.model.r_max;
+  return "mesh '" + object.path + "' reaches " + reach.str() +
+         " units from its centroid: lengths are taken as meters (is it in millimetres?)";
 }
 
 Json MeshToJson(const LoadedObject& object) {

@@ -65,6 +65,10 @@ LoadedObject LoadObject(const std::string& path, const ObjectLoadParams& params 
 LoadedObject MakeObject(geometry::LoadedMesh loaded, const std::string& path,
                         const ObjectLoadParams& params = {});
 
+/// With kAuto units, the warning of a mesh reaching farther than 2 units from its centroid
+/// (planned in meters: millimetres?); "" otherwise. LoadObject adds it with `meters`.
+std::string MetersWarning(const LoadedObject& object);
+
 /// The `mesh` block: file, units, sizes, topology, what the loader merged, dropped and
 /// reoriented, mass properties.
 Json MeshToJson(const LoadedObject& object);

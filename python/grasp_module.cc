@@ -223,6 +223,8 @@ py::tuple EvaluateMany(const io::LoadedObject& object, const std::vector<Contact
     py::gil_scoped_release release;
     ValidateFields(request.params);
     const geometry::DirectionSet directions = geometry::BuildDirectionSet(request.params.directions);
+    io::CheckBatchSize(request.grasps.size(), directions, "evaluate_many",
+                       "split the batch, or use coarser directions");
     batch = io::EvaluateBatch(object, directions, request);
     for (std::size_t g = 0; g < batch.results.size(); ++g) {
       const evaluator::EvalResult& result = batch.results[g];
@@ -273,6 +275,9 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
     if (settings.params.sampler != planner::SamplerKind::kContactSet) {
       io::CheckObjectUnits(object, settings.gripper);
     }
+    // planning takes lengths as meters, as `grasp plan` loads its mesh
+    const std::string meters = io::MetersWarning(object);
+    if (!meters.empty()) warnings.push_back(meters);
     const planner::PlannerModel model(object.model, settings.gripper);
     planner::PlanRequest request;
     request.params = settings.params;

@@ -67,3 +67,20 @@ def test_hand_plan_matches_cli(tmp_path):
     assert [g.as_dict() for g in planned] == doc["grasps"]
     for g in planned:
         assert g.fingertips.shape[1] == 3
+
+
+def test_long_mesh_warns_as_cli(tmp_path):
+    # a 3 cm x 3 cm x 5 m rod: planned in meters, it reaches 2.5 units from its centroid
+    corners = np.array([[x, y, z] for x in (-0.015, 0.015) for y in (-0.015, 0.015)
+                        for z in (-2.5, 2.5)])
+    faces = [[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
+             [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]]
+    path = tmp_path / "rod.obj"
+    path.write_text("".join(f"v {x!r} {y!r} {z!r}\n" for x, y, z in corners) +
+                    "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in faces))
+    mesh = grasp.Mesh.load(path)
+    with pytest.warns(grasp.GraspWarning, match="reaches 2.5 units from its centroid") as caught:
+        grasp.plan(mesh, "panda", samples=5, top=1)
+    cli = run_cli("plan", "--mesh", path, "--samples", "5", "--top", "1", "--out",
+                  tmp_path / "rod.json")
+    assert str(caught[0].message) in cli.stderr
