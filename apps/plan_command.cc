@@ -14,6 +14,7 @@
 #include "io/plan_config.h"
 #include "io/plan_csv.h"
 #include "io/plan_document.h"
+#include "io/ply_writer.h"
 #include "io/staged_outputs.h"
 #include "planner/planner_model.h"
 
@@ -67,6 +68,16 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
       throw io::InputError("--out '" + o.out + "': the name must end in .json or .csv");
     }
   }
+  if (!o.scene_out.empty()) {
+    io::CheckOutputPath(o.scene_out, "--scene-out");
+    io::CheckNotAnInput(o.scene_out, "--scene-out",
+                        {{o.mesh, "--mesh"}, {o.config, "--config"}, {setup.gripper, "--gripper"}});
+    std::error_code error;
+    if (!o.out.empty() && std::filesystem::weakly_canonical(o.out, error) ==
+                              std::filesystem::weakly_canonical(o.scene_out, error)) {
+      throw io::InputError("output file '" + o.out + "' is named by two options");
+    }
+  }
 
   // the object
   io::ObjectLoadParams load;
@@ -108,9 +119,19 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
     input.params["out"] = o.out.empty() ? io::Json(nullptr) : io::Json(o.out);
     text = io::DumpJson(io::PlanDocument(input, plan));
   }
-  io::WriteTextOutput(o.out, text);
+  // the scene and the document written together, or neither
+  io::StagedOutputs outputs;
+  if (!o.scene_out.empty()) {
+    std::ostringstream ply;
+    io::WritePlanScenePly(ply, model.object().mesh, model.gripper(), plan.grasps);
+    outputs.Stage(o.scene_out, ply.str());
+  }
+  if (!o.out.empty()) outputs.Stage(o.out, text);
+  outputs.Commit();
+  if (o.out.empty()) std::cout << text << std::flush;
   if (!o.out.empty() && !o.quiet) {
-    std::cout << SummaryLine(plan, settings.params) << "\nwrote " << o.out << std::endl;
+    std::cout << SummaryLine(plan, settings.params) << "\nwrote " << o.out
+              << (o.scene_out.empty() ? "" : ", " + o.scene_out) << std::endl;
   }
 }
 
@@ -137,6 +158,11 @@ CLI::App* AddPlanCommand(CLI::App& app, PlanCommandOptions* o) {
                    "e.g. 'samples: 2000' or 'gravity: [0, 0, -0.1]'. Options on the command "
                    "line win.")
       ->type_name("FILE.yaml");
+  plan->add_option("--scene-out", o->scene_out,
+                   "Write the object (grey) and the kept grasps' grippers drawn in place (closed "
+                   "onto their contacts, one colour per rank) as an ascii PLY in O, for MeshLab "
+                   "or Blender.")
+      ->type_name("FILE.ply");
   plan->add_flag("--quiet", o->quiet, "No progress bar, warnings or summary.");
   plan->footer(
       "The output is written to a temporary file and renamed into place only when the run "

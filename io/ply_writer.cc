@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/assert.h"
+#include "geometry/shapes.h"
 
 namespace grasp::io {
 namespace {
@@ -135,6 +136,113 @@ void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
   out << "ply\nformat ascii 1.0\n";
   out << "comment object mesh (grey) and " << contacts.size()
       << " contacts (red arrows along the inward normal, tip at the contact point)\n";
+  out << "element vertex " << vertices.size() << "\n";
+  out << "property float x\nproperty float y\nproperty float z\n";
+  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out << "element face " << faces.size() << "\n";
+  out << "property list uchar int vertex_indices\nend_header\n";
+  for (const ColoredVertex& v : vertices) {
+    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
+        << v.g << " " << v.b << "\n";
+  }
+  for (const Eigen::Vector3i& t : faces) {
+    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
+  }
+}
+
+namespace {
+
+/// Sides of the scene's capsules and cylinders.
+constexpr int kShapeSegments = 16;
+
+/// One colour per rank (Tableau 10), repeated after ten.
+constexpr int kRankColors[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
+                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194},
+                                    {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+
+/// Appends `mesh` moved by X_OS, in one colour.
+void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS,
+                const int* color, std::vector<ColoredVertex>* vertices,
+                std::vector<Eigen::Vector3i>* faces) {
+  const int base = static_cast<int>(vertices->size());
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    vertices->push_back({X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0],
+                         color[1], color[2]});
+  }
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    faces->push_back(mesh.triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
+  }
+}
+
+/// A sphere of `radius` at the origin: the level-1 geodesic dome.
+geometry::TriangleMesh Sphere(double radius) {
+  const geometry::DirectionSet dome = geometry::GeodesicDome(1);
+  geometry::TriangleMesh sphere;
+  sphere.vertices = radius * dome.directions;
+  sphere.triangles = dome.triangles;
+  return sphere;
+}
+
+/// Appends one collision shape of a gripper posed at X_OG.
+void AppendShape(const planner::CollisionShape& shape, const Eigen::Isometry3d& X_OG,
+                 const int* color, std::vector<ColoredVertex>* vertices,
+                 std::vector<Eigen::Vector3i>* faces) {
+  const Eigen::Isometry3d X_OS = X_OG * shape.X_GS;
+  switch (shape.kind) {
+    case planner::ShapeKind::kBox:
+      AppendMesh(geometry::MakeBox(shape.size), X_OS, color, vertices, faces);
+      break;
+    case planner::ShapeKind::kSphere:
+      AppendMesh(Sphere(shape.size.x()), X_OS, color, vertices, faces);
+      break;
+    case planner::ShapeKind::kCylinder:
+      AppendMesh(geometry::MakeCylinder(shape.size.x(), shape.size.y(), kShapeSegments), X_OS,
+                 color, vertices, faces);
+      break;
+    case planner::ShapeKind::kCapsule: {
+      // the segment along z_S, centred: a cylinder and a sphere at each end
+      const double half = shape.size.y() / 2.0;
+      if (shape.size.y() > 0.0) {
+        AppendMesh(geometry::MakeCylinder(shape.size.x(), shape.size.y(), kShapeSegments), X_OS,
+                   color, vertices, faces);
+      }
+      for (const double z : {-half, half}) {
+        AppendMesh(Sphere(shape.size.x()), X_OS * Eigen::Translation3d(0, 0, z), color, vertices,
+                   faces);
+      }
+      break;
+    }
+    case planner::ShapeKind::kMesh:
+      if (shape.mesh != nullptr) AppendMesh(shape.mesh->mesh(), X_OS, color, vertices, faces);
+      break;
+  }
+}
+
+}  // namespace
+
+void WritePlanScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
+                       const planner::GripperModel& gripper,
+                       const std::vector<planner::PlannedGrasp>& grasps) {
+  std::vector<ColoredVertex> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  constexpr int kGrey[3] = {200, 200, 200};
+  AppendMesh(mesh, Eigen::Isometry3d::Identity(), kGrey, &vertices, &faces);
+  // each gripper at its grasp: a jaw closed onto the contacts, a hand's fingertips touching
+  for (const planner::PlannedGrasp& grasp : grasps) {
+    const planner::GraspCandidate& c = grasp.candidate;
+    const std::vector<planner::CollisionShape> shapes =
+        gripper.gripper.kind == planner::GripperKind::kParallelJaw
+            ? planner::JawShapes(gripper, c.width)
+            : planner::HandShapes(gripper.gripper.hand, c.p_GTips);
+    const int* color = kRankColors[grasp.rank % 10];
+    for (const planner::CollisionShape& shape : shapes) {
+      AppendShape(shape, c.X_OG, color, &vertices, &faces);
+    }
+  }
+
+  out << "ply\nformat ascii 1.0\n";
+  out << "comment object mesh (grey) and " << grasps.size()
+      << " grippers at their grasps, one colour per rank\n";
   out << "element vertex " << vertices.size() << "\n";
   out << "property float x\nproperty float y\nproperty float z\n";
   out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";

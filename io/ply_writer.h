@@ -9,6 +9,8 @@
 #include "evaluator/contact.h"
 #include "geometry/mesh.h"
 #include "geometry/sphere_directions.h"
+#include "planner/gripper_geometry.h"
+#include "planner/plan.h"
 
 namespace grasp::io {
 
@@ -33,6 +35,15 @@ SurfacePlyStats WriteSurfacePly(std::ostream& out, const geometry::DirectionSet&
 /// ends at the contact point; `arrow_length` is in mesh units.
 void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
                    const std::vector<evaluator::Contact>& contacts, double arrow_length);
+
+/// Writes the object mesh (grey) and the grippers of `grasps` drawn in place (their collision
+/// shapes at the grasp: a jaw closed to the grasp's width, a hand's fingertips where they
+/// touched), one colour per rank (a fixed palette, repeated after ten), as an ascii PLY
+/// triangle mesh with per-vertex colours, in O. Spheres are geodesic domes, capsules and
+/// cylinders 16-sided; meshes are drawn as they are.
+void WritePlanScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
+                       const planner::GripperModel& gripper,
+                       const std::vector<planner::PlannedGrasp>& grasps);
 
 /// A good arrow length for a mesh: 15 % of its bounding-box diagonal.
 double DefaultArrowLength(const geometry::TriangleMesh& mesh);

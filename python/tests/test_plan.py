@@ -84,3 +84,17 @@ def test_long_mesh_warns_as_cli(tmp_path):
     cli = run_cli("plan", "--mesh", path, "--samples", "5", "--top", "1", "--out",
                   tmp_path / "rod.json")
     assert str(caught[0].message) in cli.stderr
+
+
+def test_cli_scene_out(tmp_path):
+    # `grasp plan --scene-out`: the object, then one gripper per kept grasp in its own colour
+    out, scene = tmp_path / "plan.json", tmp_path / "scene.ply"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--samples", "40", "--top", "3", "--seed", "2",
+            "--quiet", "--out", out, "--scene-out", scene)
+    kept = len(json.loads(out.read_text())["grasps"])
+    lines = scene.read_text().splitlines()
+    assert lines[0] == "ply" and f"and {kept} grippers at their grasps" in lines[2]
+    count = int(next(l for l in lines if l.startswith("element vertex")).split()[2])
+    start = lines.index("end_header") + 1
+    colours = {tuple(l.split()[3:]) for l in lines[start:start + count]}
+    assert len(colours) == kept + 1

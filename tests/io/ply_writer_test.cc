@@ -12,6 +12,7 @@
 
 #include "geometry/shapes.h"
 #include "geometry/sphere_directions.h"
+#include "planner/gripper.h"
 #include "test_common.h"
 
 namespace grasp::io {
@@ -336,6 +337,54 @@ TEST_CASE("DefaultArrowLength is 15 % of the bounding-box diagonal", "[apps][ply
   geometry::TriangleMesh point;
   point.vertices = Points3::Constant(3, 3, 0.5);
   CHECK(DefaultArrowLength(point) == 1.0);
+}
+
+TEST_CASE("WritePlanScenePly: the object, then each gripper in place in its rank's colour",
+          "[apps][ply]") {
+  const geometry::TriangleMesh box = geometry::MakeBox(Eigen::Vector3d(0.04, 0.04, 0.1));
+  const planner::GripperModel panda = planner::BuildGripperModel(planner::MakePandaHand());
+  // two grasps across the box's x faces: one from +z, one turned a half turn about x
+  std::vector<planner::PlannedGrasp> grasps(2);
+  for (int k = 0; k < 2; ++k) {
+    grasps[k].rank = k;
+    grasps[k].candidate.width = 0.04;
+    grasps[k].candidate.X_OG.linear() =
+        Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (k == 1) {
+      grasps[k].candidate.X_OG.linear() =
+          Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()) * grasps[k].candidate.X_OG.linear();
+    }
+  }
+  std::ostringstream out;
+  WritePlanScenePly(out, box, panda, grasps);
+  const Ply ply = ReadPly(out.str());
+  CHECK_FALSE(ply.trailing);
+  // boxes only: palm and two fingers (and their pads) per gripper
+  const std::size_t shapes = planner::JawShapes(panda, 0.04).size();
+  REQUIRE(ply.vertices.size() == 8 + 2 * 8 * shapes);
+  CHECK(ply.faces.size() == 12 + 2 * 12 * shapes);
+  std::map<std::vector<double>, int> colors;
+  for (std::size_t v = 0; v < ply.vertices.size(); ++v) {
+    const std::vector<double>& row = ply.vertices[v];
+    const std::vector<double> color(row.begin() + 3, row.end());
+    const int part = v < 8 ? -1 : static_cast<int>((v - 8) / (8 * shapes));
+    if (colors.count(color)) {
+      CHECK(colors[color] == part);  // one colour per part: the object, then each rank
+    }
+    colors[color] = part;
+    // the grippers close along x_O onto the box's x faces: inner pad faces at |x| = 0.02
+    if (part >= 0) CHECK(std::abs(row[2]) < 0.3);
+  }
+  CHECK(colors.size() == 3);
+  // the first gripper reaches in from -z (approach +z), the second from +z
+  double min_z0 = 1, max_z1 = -1;
+  for (std::size_t v = 8; v < ply.vertices.size(); ++v) {
+    const bool first = v < 8 + 8 * shapes;
+    if (first) min_z0 = std::min(min_z0, ply.vertices[v][2]);
+    if (!first) max_z1 = std::max(max_z1, ply.vertices[v][2]);
+  }
+  CHECK(min_z0 < -0.1);
+  CHECK(max_z1 > 0.1);
 }
 
 }  // namespace
