@@ -114,7 +114,7 @@ void RunQuery(const DbReadOptions& o) {
 }
 
 void RunExport(const DbReadOptions& o) {
-  CheckFormat(o.format, {"json", "csv", "acronym", "hdf5"});
+  CheckFormat(o.format, {"json", "csv", "acronym", "hdf5", "ply"});
   // hdf5 is the ACRONYM layout by another name
   const bool acronym = o.format == "acronym" || o.format == "hdf5";
   if (o.out.empty()) throw InputError("--out: no directory given");
@@ -132,7 +132,7 @@ void RunExport(const DbReadOptions& o) {
 
   // every file into a staging directory beside the target, renamed when all are written
   io::StagedDirectory out(o.out);
-  const std::string extension = acronym ? ".h5" : o.format == "csv" ? ".csv" : ".json";
+  const std::string extension = acronym ? ".h5" : "." + o.format;
   std::vector<std::string> names;
   for (const database::StoredResult& r : results) names.push_back(r.object.name);
   const std::vector<std::string> files = io::UniqueFileNames(names, true);
@@ -140,6 +140,7 @@ void RunExport(const DbReadOptions& o) {
     const database::StoredResult& r = results[i];
     out.Write(files[i] + extension, acronym              ? io::AcronymFile(r)
                                     : o.format == "csv" ? io::ResultsCsv({r}, false)
+                                    : o.format == "ply" ? io::ScenePlyOf(r)
                                                         : io::DumpJson(io::PlanDocumentOf(r)));
   }
   out.Commit();
@@ -300,7 +301,7 @@ void AddDbCommands(CLI::App* db, DbOptions* o) {
   o->export_command = db->add_subcommand(
       "export",
       "One ranked list per object: DIR/NAME.json (a 'grasp plan' document), DIR/NAME.csv or "
-      "DIR/NAME.h5 (ACRONYM's HDF5 layout).");
+      "DIR/NAME.h5 (ACRONYM's HDF5 layout) or DIR/NAME.ply (a scene).");
   AddFilterOptions(o->export_command, &o->export_, true);
   o->export_command
       ->add_option("--out", o->export_.out, "The directory to create (must not exist or be empty).")
@@ -308,8 +309,9 @@ void AddDbCommands(CLI::App* db, DbOptions* o) {
       ->required();
   o->export_command
       ->add_option("--format", o->export_.format,
-                   "json, csv, or acronym (also hdf5): DIR/NAME.h5 in the ACRONYM layout "
-                   "(grasps/transforms, ...; README.md, \"ACRONYM export\").")
+                   "json, csv, acronym (also hdf5): DIR/NAME.h5 in the ACRONYM layout "
+                   "(grasps/transforms, ...; README.md, \"ACRONYM export\"), or ply: the "
+                   "object and its grasps' grippers, as 'grasp plan --scene-out' draws them.")
       ->capture_default_str();
 
   o->stats_command =

@@ -8,11 +8,10 @@
 #include <limits>
 #include <vector>
 
-#include "io/document_reader.h"
+#include "io/database_records.h"
 #include "io/input_error.h"
 #include "io/json.h"
 #include "io/object_loader.h"
-#include "io/plan_document.h"
 
 namespace grasp::io {
 namespace {
@@ -138,32 +137,13 @@ std::string AcronymFile(const database::StoredResult& stored) {
   const double tcp_offset = AcronymTcpOffset(stored.gripper.name);
   const Eigen::Isometry3d X_GH = AcronymRootFrame(tcp_offset);
 
-  // the grasps as `grasp plan` wrote them
-  std::vector<planner::PlannedGrasp> grasps;
-  for (const database::GraspRecord& record : stored.result.grasps) {
-    Json json;
-    try {
-      json = Json::parse(record.grasp_json);
-    } catch (const Json::exception& e) {
-      throw InputError(where + ": stored JSON is malformed (" + std::string(e.what()) + ")");
-    }
-    grasps.push_back(PlannedGraspFromJson(DocumentNode(json, where + ": grasp"), record.rank));
-  }
+  const std::vector<planner::PlannedGrasp> grasps = StoredGrasps(stored);
   const std::size_t n = grasps.size();
   std::size_t k = 0;
   for (const planner::PlannedGrasp& g : grasps) k = std::max(k, g.candidate.contacts.size());
 
-  // the mesh's unit, from the plan's params
-  double scale = 1.0;
-  try {
-    const Json plan = Json::parse(stored.result.plan_json);
-    const std::string units = plan.at("params").value("units", "auto");
-    for (LengthUnit unit : AllValues(LengthUnit{})) {
-      if (units == ToString(unit)) scale = 1.0 / UnitsPerMeter(unit);
-    }
-  } catch (const Json::exception& e) {
-    throw InputError(where + ": stored plan JSON is malformed (" + std::string(e.what()) + ")");
-  }
+  // meters per mesh unit
+  const double scale = 1.0 / UnitsPerMeter(StoredUnits(stored));
 
   Writer file(where);
   std::vector<double> transforms, tcp_transforms, widths, openings, scores;

@@ -1,7 +1,12 @@
 #include "io/database_records.h"
 
+#include <sstream>
+
+#include "io/document_reader.h"
+#include "io/gripper_yaml.h"
 #include "io/input_error.h"
 #include "io/plan_document.h"
+#include "io/ply_writer.h"
 #include "io/scores.h"
 
 namespace grasp::io {
@@ -49,6 +54,47 @@ Json FailureOf(const database::StoredResult& stored) {
   out["reason"] = stored.result.reason;
   out["seconds"] = Number(stored.result.seconds);
   return out;
+}
+
+std::vector<planner::PlannedGrasp> StoredGrasps(const database::StoredResult& stored) {
+  const std::string where = "object '" + stored.object.name + "'";
+  std::vector<planner::PlannedGrasp> grasps;
+  for (const database::GraspRecord& record : stored.result.grasps) {
+    Json json;
+    try {
+      json = Json::parse(record.grasp_json);
+    } catch (const Json::exception& e) {
+      throw InputError(where + ": stored JSON is malformed (" + std::string(e.what()) + ")");
+    }
+    grasps.push_back(PlannedGraspFromJson(DocumentNode(json, where + ": grasp"), record.rank));
+  }
+  return grasps;
+}
+
+LengthUnit StoredUnits(const database::StoredResult& stored) {
+  try {
+    const Json plan = Json::parse(stored.result.plan_json);
+    const std::string units = plan.at("params").value("units", "auto");
+    for (LengthUnit unit : AllValues(LengthUnit{})) {
+      if (units == ToString(unit)) return unit;
+    }
+    return LengthUnit::kAuto;
+  } catch (const Json::exception& e) {
+    throw InputError("object '" + stored.object.name + "': stored plan JSON is malformed (" +
+                     std::string(e.what()) + ")");
+  }
+}
+
+std::string ScenePlyOf(const database::StoredResult& stored) {
+  ObjectLoadParams load;
+  load.units = StoredUnits(stored);
+  const LoadedObject object = LoadObject(stored.object.path, load);
+  const planner::GripperModel gripper = planner::BuildGripperModel(ParseGripperYaml(
+      stored.gripper.yaml, "gripper '" + stored.gripper.name + "' of run " +
+                               std::to_string(stored.run_id), ""));
+  std::ostringstream ply;
+  WritePlanScenePly(ply, object.model.mesh, gripper, StoredGrasps(stored));
+  return ply.str();
 }
 
 std::vector<database::StoredResult> ReadCompletedResults(const std::string& path,

@@ -112,3 +112,13 @@ def test_acronym_export(database, tmp_path):
                     assert (np.abs(pad[:, 1]) <= 0.041).all()
                     assert (np.abs(pad[:, 0]) <= 0.009 + 1e-9).all()
                     assert (np.abs(pad[:, 2]) <= 0.0087 + 1e-9).all()
+
+
+def test_ply_export(database, tmp_path):
+    out = tmp_path / "scenes"
+    run_cli("db", "export", "--db", database, "--format", "ply", "--out", out)
+    db = grasp.Database(database)
+    for name in ("can", "bracket"):
+        kept = len(db.grasps(object=name)["rank"])
+        lines = (out / f"{name}.ply").read_text().splitlines()
+        assert f"and {kept} grippers at their grasps" in lines[2]
