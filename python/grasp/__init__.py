@@ -213,7 +213,8 @@ class EvalResult:
             self.surface = None
 
     def as_dict(self):
-        """The result exactly as ``grasp eval`` writes it (JSON values)."""
+        """The result exactly as ``grasp eval`` writes it (JSON values), with the document's
+        ``params`` block under "params"."""
         return dict(self._fields)
 
     def __repr__(self):
