@@ -138,7 +138,7 @@ void RunExport(const DbReadOptions& o) {
   const std::vector<std::string> files = io::UniqueFileNames(names, true);
   for (std::size_t i = 0; i < results.size(); ++i) {
     const database::StoredResult& r = results[i];
-    out.Write(files[i] + extension, acronym              ? io::AcronymFile(r)
+    out.Write(files[i] + extension, acronym             ? io::AcronymFile(r)
                                     : o.format == "csv" ? io::ResultsCsv({r}, false)
                                     : o.format == "ply" ? io::ScenePlyOf(r)
                                                         : io::DumpJson(io::PlanDocumentOf(r)));

@@ -11,9 +11,9 @@ namespace grasp::apps {
 
 /// The options of `grasp plan`.
 struct PlanCommandOptions {
-  std::string mesh;    ///< object mesh file (meters)
-  std::string out;     ///< FILE.json or FILE.csv; "" = JSON on standard output
-  std::string config;  ///< planning config YAML ("" = none)
+  std::string mesh;       ///< object mesh file (meters)
+  std::string out;        ///< FILE.json or FILE.csv; "" = JSON on standard output
+  std::string config;     ///< planning config YAML ("" = none)
   std::string scene_out;  ///< the object and the grippers at their grasps, PLY ("" = none)
   bool quiet = false;
   CliParams plan;  ///< io::PlanSetup's fields

@@ -85,9 +85,9 @@ class Writer {
   }
   void Write(const std::string& path, const std::vector<hsize_t>& dims, hid_t file_type,
              hid_t memory_type, const void* data, std::size_t count) {
-    const hid_t space = dims.empty() ? H5Screate(H5S_SCALAR)
-                                     : H5Screate_simple(static_cast<int>(dims.size()),
-                                                        dims.data(), nullptr);
+    const hid_t space = dims.empty()
+                            ? H5Screate(H5S_SCALAR)
+                            : H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
     Check(space, path);
     const hid_t set =
         H5Dcreate2(file_, path.c_str(), file_type, space, lcpl_, H5P_DEFAULT, H5P_DEFAULT);

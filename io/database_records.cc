@@ -90,8 +90,8 @@ std::string ScenePlyOf(const database::StoredResult& stored) {
   load.units = StoredUnits(stored);
   const LoadedObject object = LoadObject(stored.object.path, load);
   const planner::GripperModel gripper = planner::BuildGripperModel(ParseGripperYaml(
-      stored.gripper.yaml, "gripper '" + stored.gripper.name + "' of run " +
-                               std::to_string(stored.run_id), ""));
+      stored.gripper.yaml,
+      "gripper '" + stored.gripper.name + "' of run " + std::to_string(stored.run_id), ""));
   std::ostringstream ply;
   WritePlanScenePly(ply, object.model.mesh, gripper, StoredGrasps(stored));
   return ply.str();

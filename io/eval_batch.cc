@@ -49,8 +49,8 @@ void CheckBatchSize(std::size_t grasps, const geometry::DirectionSet& directions
   if (radii > kMaxBatchRadii) {
     throw InputError(source + ": " + std::to_string(grasps) + " grasps of " +
                      std::to_string(directions.size()) + " directions would write " +
-                     std::to_string(radii) + " radii, more than " +
-                     std::to_string(kMaxBatchRadii) + " (" + advice + ")");
+                     std::to_string(radii) + " radii, more than " + std::to_string(kMaxBatchRadii) +
+                     " (" + advice + ")");
   }
 }
 

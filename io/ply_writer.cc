@@ -156,18 +156,17 @@ namespace {
 constexpr int kShapeSegments = 16;
 
 /// One colour per rank (Tableau 10), repeated after ten.
-constexpr int kRankColors[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40},
-                                    {148, 103, 189}, {140, 86, 75}, {227, 119, 194},
-                                    {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+constexpr int kRankColors[10][3] = {
+    {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+    {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
 
 /// Appends `mesh` moved by X_OS, in one colour.
-void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS,
-                const int* color, std::vector<ColoredVertex>* vertices,
-                std::vector<Eigen::Vector3i>* faces) {
+void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS, const int* color,
+                std::vector<ColoredVertex>* vertices, std::vector<Eigen::Vector3i>* faces) {
   const int base = static_cast<int>(vertices->size());
   for (int i = 0; i < mesh.num_vertices(); ++i) {
-    vertices->push_back({X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0],
-                         color[1], color[2]});
+    vertices->push_back(
+        {X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0], color[1], color[2]});
   }
   for (int f = 0; f < mesh.num_triangles(); ++f) {
     faces->push_back(mesh.triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));

@@ -52,10 +52,10 @@ struct LoadedGripper {
 };
 
 /// One grasp's contacts as arrays: positions, normals and (optionally) tangents, K x 3 each.
-using ContactArrays = std::tuple<py::array_t<double, py::array::c_style | py::array::forcecast>,
-                                 py::array_t<double, py::array::c_style | py::array::forcecast>,
-                                 std::optional<py::array_t<double, py::array::c_style |
-                                                                       py::array::forcecast>>>;
+using ContactArrays =
+    std::tuple<py::array_t<double, py::array::c_style | py::array::forcecast>,
+               py::array_t<double, py::array::c_style | py::array::forcecast>,
+               std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>>;
 
 /// One line, as the commands print errors.
 std::string OneLine(std::string text) {
@@ -67,14 +67,16 @@ std::string OneLine(std::string text) {
 
 /// True when `text` ends with `tail`.
 bool EndsWith(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 /// Raises FileNotFoundError for the library's missing-file messages, ValueError otherwise.
 void SetInputError(const std::string& what) {
   const std::string message = OneLine(what);
   const bool missing = EndsWith(message, "does not exist") ||
-                       EndsWith(message, ": file not found") || message.find(": no such file") != std::string::npos;
+                       EndsWith(message, ": file not found") ||
+                       message.find(": no such file") != std::string::npos;
   PyErr_SetString(missing ? PyExc_FileNotFoundError : PyExc_ValueError, message.c_str());
 }
 
@@ -204,8 +206,7 @@ std::shared_ptr<io::LoadedObject> MeshFromArrays(
 
 /// (results, warnings): one `grasp eval` result per grasp.
 py::tuple EvaluateMany(const io::LoadedObject& object, const std::vector<ContactArrays>& grasps,
-                       const Options& options, int threads, double contact_tolerance,
-                       bool strict) {
+                       const Options& options, int threads, double contact_tolerance, bool strict) {
   io::EvalBatchRequest request;
   ApplyOptions(options, &request.params);
   request.threads = threads;
@@ -222,7 +223,8 @@ py::tuple EvaluateMany(const io::LoadedObject& object, const std::vector<Contact
   {
     py::gil_scoped_release release;
     ValidateFields(request.params);
-    const geometry::DirectionSet directions = geometry::BuildDirectionSet(request.params.directions);
+    const geometry::DirectionSet directions =
+        geometry::BuildDirectionSet(request.params.directions);
     io::CheckBatchSize(request.grasps.size(), directions, "evaluate_many",
                        "split the batch, or use coarser directions");
     batch = io::EvaluateBatch(object, directions, request);
@@ -400,7 +402,8 @@ PYBIND11_MODULE(_grasp, m) {
     } catch (const std::invalid_argument& e) {
       SetInputError(e.what());
     } catch (const io::Json::exception& e) {
-      PyErr_SetString(PyExc_ValueError, (std::string("stored JSON is malformed: ") + e.what()).c_str());
+      PyErr_SetString(PyExc_ValueError,
+                      (std::string("stored JSON is malformed: ") + e.what()).c_str());
     }
   });
 
@@ -410,15 +413,16 @@ PYBIND11_MODULE(_grasp, m) {
                   py::arg("name"))
       .def_property_readonly("path", [](const io::LoadedObject& o) { return o.path; })
       .def_property_readonly("warnings", [](const io::LoadedObject& o) { return o.warnings; })
-      .def_property_readonly("info", [](const io::LoadedObject& o) {
-        return ToPython(io::MeshToJson(o));
-      })
-      .def_property_readonly("vertices", [](const io::LoadedObject& o) {
-        const Points3& v = o.model.mesh.vertices;
-        py::array_t<double> out({static_cast<py::ssize_t>(v.rows()), py::ssize_t{3}});
-        std::copy(v.data(), v.data() + v.size(), out.mutable_data());
-        return out;
-      })
+      .def_property_readonly("info",
+                             [](const io::LoadedObject& o) { return ToPython(io::MeshToJson(o)); })
+      .def_property_readonly(
+          "vertices",
+          [](const io::LoadedObject& o) {
+            const Points3& v = o.model.mesh.vertices;
+            py::array_t<double> out({static_cast<py::ssize_t>(v.rows()), py::ssize_t{3}});
+            std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+            return out;
+          })
       .def_property_readonly("faces", [](const io::LoadedObject& o) {
         const Triangles& t = o.model.mesh.triangles;
         py::array_t<std::int64_t> out({static_cast<py::ssize_t>(t.rows()), py::ssize_t{3}});
@@ -432,12 +436,15 @@ PYBIND11_MODULE(_grasp, m) {
   py::class_<LoadedGripper>(m, "Gripper")
       .def_static("load", &python::LoadGripper, py::arg("name_or_yaml"))
       .def_property_readonly("name", [](const LoadedGripper& g) { return g.gripper.name(); })
-      .def_property_readonly("type",
-                             [](const LoadedGripper& g) { return planner::ToString(g.gripper.kind); })
+      .def_property_readonly(
+          "type", [](const LoadedGripper& g) { return planner::ToString(g.gripper.kind); })
       .def_property_readonly("source", [](const LoadedGripper& g) { return g.source; })
-      .def_property_readonly("grip_force", [](const LoadedGripper& g) { return g.gripper.grip_force; })
-      .def_property_readonly("max_span", [](const LoadedGripper& g) { return planner::MaxSpan(g.gripper); })
-      .def_property_readonly("yaml", [](const LoadedGripper& g) { return io::GripperToYaml(g.gripper); });
+      .def_property_readonly("grip_force",
+                             [](const LoadedGripper& g) { return g.gripper.grip_force; })
+      .def_property_readonly("max_span",
+                             [](const LoadedGripper& g) { return planner::MaxSpan(g.gripper); })
+      .def_property_readonly("yaml",
+                             [](const LoadedGripper& g) { return io::GripperToYaml(g.gripper); });
 
   m.def("plan", &PlanGrasps, py::arg("mesh"), py::arg("gripper"), py::arg("options"));
 
