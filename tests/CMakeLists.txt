@@ -81,6 +81,7 @@ grasp_add_suite(database_tests
 
 grasp_add_suite(io_tests
   SOURCES
+    io/acronym_file_test.cc
     io/contacts_file_test.cc
     io/document_reader_test.cc
     io/eval_batch_test.cc
@@ -96,7 +97,7 @@ grasp_add_suite(io_tests
     io/text_values_test.cc
     io/urdf_test.cc
     io/yaml_test.cc
-  LIBS grasp::io yaml-cpp)
+  LIBS grasp::io yaml-cpp PkgConfig::GRASP_HDF5)
 
 grasp_add_suite(report_tests
   SOURCES
