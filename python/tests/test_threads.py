@@ -71,3 +71,29 @@ def test_ctrl_c_stops_plan():
     finally:
         timer.cancel()
     assert time.perf_counter() - start < 20
+
+
+def test_short_batch_finishes_during_long_batch(box_path, box_contacts):
+    # with the GIL held by the long batch, the short one could only finish after it
+    mesh = grasp.Mesh.load(box_path)
+    finished = []
+    started = threading.Event()
+
+    def long_batch():
+        started.set()
+        grasp.evaluate_many(mesh, [box_contacts] * 80, threads=1)
+        finished.append("long")
+
+    def short_batch():
+        grasp.evaluate_many(mesh, [box_contacts] * 2, threads=1)
+        finished.append("short")
+
+    first = threading.Thread(target=long_batch)
+    first.start()
+    started.wait()
+    time.sleep(0.02)
+    second = threading.Thread(target=short_batch)
+    second.start()
+    first.join()
+    second.join()
+    assert finished == ["short", "long"]
