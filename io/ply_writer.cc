@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/assert.h"
+#include "geometry/shapes.h"
 
 namespace grasp::io {
 namespace {
@@ -173,6 +174,62 @@ void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& p
   out << "ply\nformat ascii 1.0\n";
   out << "comment " << line << "\n";
   out << "comment gripper frame G, meters; contact parts orange, the others grey-blue\n";
+  out << "element vertex " << vertices.size() << "\n";
+  out << "property float x\nproperty float y\nproperty float z\n";
+  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out << "element face " << faces.size() << "\n";
+  out << "property list uchar int vertex_indices\nend_header\n";
+  for (const ColoredVertex& v : vertices) {
+    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
+        << v.g << " " << v.b << "\n";
+  }
+  for (const Eigen::Vector3i& t : faces) {
+    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
+  }
+}
+
+namespace {
+
+/// One colour per rank (Tableau 10), repeated after ten.
+constexpr int kRankColors[10][3] = {
+    {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
+    {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
+
+/// Appends `mesh` moved by X_OS, in one colour.
+void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS, const int* color,
+                std::vector<ColoredVertex>* vertices, std::vector<Eigen::Vector3i>* faces) {
+  const int base = static_cast<int>(vertices->size());
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    vertices->push_back(
+        {X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0], color[1], color[2]});
+  }
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    faces->push_back(mesh.triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
+  }
+}
+
+}  // namespace
+
+void WritePlanScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
+                       const planner::GripperModel& gripper,
+                       const std::vector<planner::PlannedGrasp>& grasps) {
+  std::vector<ColoredVertex> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  constexpr int kGrey[3] = {200, 200, 200};
+  AppendMesh(mesh, Eigen::Isometry3d::Identity(), kGrey, &vertices, &faces);
+  // each gripper drawn at its grasp (planner::GripperDrawer: URDF meshes at the grasp's joints,
+  // a jaw at its width, a hand's fingertips where they touched)
+  planner::GripperDrawer drawer(gripper);
+  for (const planner::PlannedGrasp& grasp : grasps) {
+    const int* color = kRankColors[grasp.rank % 10];
+    for (const planner::DrawnPart& part : drawer.Draw(grasp.candidate)) {
+      if (part.mesh) AppendMesh(*part.mesh, grasp.candidate.X_OG * part.X_GP, color, &vertices, &faces);
+    }
+  }
+
+  out << "ply\nformat ascii 1.0\n";
+  out << "comment object mesh (grey) and " << grasps.size()
+      << " grippers at their grasps, one colour per rank\n";
   out << "element vertex " << vertices.size() << "\n";
   out << "property float x\nproperty float y\nproperty float z\n";
   out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";

@@ -12,6 +12,7 @@
 #include "geometry/mesh.h"
 #include "geometry/sphere_directions.h"
 #include "planner/gripper_drawing.h"
+#include "planner/plan.h"
 
 namespace grasp::io {
 
@@ -42,6 +43,14 @@ void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
 /// grey-blue. A comment line names the gripper and the configuration.
 void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& parts,
                      const std::string& comment);
+/// Writes the object mesh (grey) and the grippers of `grasps` drawn in place (their collision
+/// shapes at the grasp: a jaw closed to the grasp's width, a hand's fingertips where they
+/// touched), one colour per rank (a fixed palette, repeated after ten), as an ascii PLY
+/// triangle mesh with per-vertex colours, in O. Spheres are geodesic domes, capsules and
+/// cylinders 16-sided; meshes are drawn as they are.
+void WritePlanScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
+                       const planner::GripperModel& gripper,
+                       const std::vector<planner::PlannedGrasp>& grasps);
 
 /// A good arrow length for a mesh: 15 % of its bounding-box diagonal.
 double DefaultArrowLength(const geometry::TriangleMesh& mesh);

@@ -85,8 +85,10 @@ grasp_add_suite(database_tests
 
 grasp_add_suite(io_tests
   SOURCES
+    io/acronym_file_test.cc
     io/contacts_file_test.cc
     io/document_reader_test.cc
+    io/eval_batch_test.cc
     io/eval_json_test.cc
     io/gripper_yaml_test.cc
     io/json_test.cc
@@ -101,7 +103,7 @@ grasp_add_suite(io_tests
     io/yaml_test.cc
     fuzz/fuzz_regression_test.cc
     fuzz/fuzz_targets.cc
-  LIBS grasp::io yaml-cpp)
+  LIBS grasp::io yaml-cpp PkgConfig::GRASP_HDF5)
 
 grasp_add_suite(report_tests
   SOURCES
@@ -139,3 +141,13 @@ set_tests_properties(layering_rejects_upward_include PROPERTIES PASS_REGULAR_EXP
 add_test(NAME layering_rejects_same_level_include
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture_same_level -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(layering_rejects_same_level_include PROPERTIES PASS_REGULAR_EXPRESSION "report/bad.h.*includes bench/")
+
+# the installed package: tests/consumer built against it with find_package(grasp) and run
+# (the README's library example); python_installed imports the installed Python module
+set(GRASP_TEST_PREFIX ${CMAKE_BINARY_DIR}/install_test/prefix)
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DPREFIX=${GRASP_TEST_PREFIX}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test/consumer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES FIXTURES_SETUP grasp_installed
+                     PASS_REGULAR_EXPRESSION "box: ok, 416 hyperplanes.*install_consumer: ok")
