@@ -133,8 +133,9 @@ PairOutcome CheckAgainstQhull(const Wrenches& w, double torque_scale, bool volum
   }
   outcome.qhull_ok = true;
   if (walk.status != WrenchHullStatus::kOk) {
-    // the only reason the walk leaves to Qhull on these inputs
-    CHECK(walk.message == "structured hull: two adjacent facets are nearly coplanar");
+    // the walk refused to certify (usually nearly coplanar adjacent facets; which check trips
+    // first depends on the compiler's rounding): kAuto must then give Qhull's hull
+    CHECK(walk.message.rfind("structured hull: ", 0) == 0);
     const WrenchHull automatic = Hull(w, WrenchHullMethod::kAuto, torque_scale, volume, edges);
     CHECK(automatic.method == WrenchHullMethod::kQhull);
     CHECK(CompareHulls(automatic, qhull) == "");
