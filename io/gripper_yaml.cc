@@ -437,7 +437,9 @@ planner::Gripper ParseGripperYaml(const std::string& text, const std::string& so
     } else {
       gripper.hand.name = name;
       ReadHand(top, m_per_unit.value_or(1.0), &gripper.hand);
-      if (!m_per_unit) {
+      // (a wrong finger count is ValidateGripper's to report)
+      const std::size_t fingers = gripper.hand.fingers.size();
+      if (!m_per_unit && fingers >= 3 && fingers <= 5) {
         CheckPlainSize(top.Get("fingers"), "the open fingertips' span", OpenSpan(gripper.hand));
       }
     }
@@ -497,6 +499,10 @@ std::string GripperToYaml(const planner::Gripper& gripper) {
     }
     return out.str();
   }
+  // sizes outside 1 mm .. 1 m are read back only with a units key (meters: the values as they are)
+  const double size = gripper.kind == planner::GripperKind::kParallelJaw ? gripper.jaw.max_opening
+                                                                        : OpenSpan(gripper.hand);
+  if (!(size >= kMinPlainSize && size <= kMaxPlainSize)) out << "units: m\n";
   if (gripper.kind == planner::GripperKind::kParallelJaw) {
     // jaw sizes, then the collision meshes
     const planner::ParallelJawParams& jaw = gripper.jaw;
