@@ -15,6 +15,7 @@
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
 #include "apps/report_command.h"
+#include "apps/validate_command.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
   }
   grasp::apps::ReportCommandOptions report_options;
   CLI::App* report = grasp::apps::AddReportCommand(app, &report_options);
+  grasp::apps::ValidateCommandOptions validate_options;
+  CLI::App* validate = grasp::apps::AddValidateCommand(app, &validate_options);
 
   // an unknown command gets its own message (CLI11 would say a subcommand is required)
   bool known = argc < 2 || argv[1][0] == '-';
@@ -100,5 +103,6 @@ int main(int argc, char** argv) {
   }
   if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   if (report->parsed()) return grasp::apps::RunReport(report_options);
+  if (validate->parsed()) return grasp::apps::RunValidate(validate_options);
   return 2;
 }

@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libqhull-dev libfcl-dev libccd-dev libassimp-dev
-  libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev
+  libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev libmujoco-dev
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev
   chromium chromium-driver python3
 )

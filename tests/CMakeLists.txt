@@ -107,6 +107,12 @@ grasp_add_suite(bench_tests
     bench/stats_test.cc
   LIBS grasp::bench)
 
+grasp_add_suite(validate_tests
+  SOURCES
+    validate/mjcf_scene_test.cc
+    validate/validate_test.cc
+  LIBS grasp::validate grasp::io)
+
 grasp_add_suite(apps_tests
   SOURCES
     apps/cli_params_test.cc
@@ -115,6 +121,7 @@ grasp_add_suite(apps_tests
     apps/grasp_eval_test.cc
     apps/grasp_plan_test.cc
     apps/grasp_report_test.cc
+    apps/grasp_validate_test.cc
     apps/help_formatter_test.cc
     apps/hostile_input_test.cc
   LIBS grasp::apps PkgConfig::SQLITE3)

@@ -1,8 +1,8 @@
 # Fails when a module includes a header of a module at its own level or above, or when a
 # library module's public header includes a third-party library it does not expose.
 # Levels, lowest first (README.md, "Layout"); modules of one level are independent:
-#   common <- geometry, database <- evaluator <- planner <- io <- report, bench <- apps
-set(levels "common" "geometry|database" "evaluator" "planner" "io" "report|bench" "apps")
+#   common <- geometry, database <- evaluator <- planner <- io <- report, bench, validate <- apps
+set(levels "common" "geometry|database" "evaluator" "planner" "io" "report|bench|validate" "apps")
 # third-party headers a module's public headers may include (Eigen is everyone's)
 set(allowed_io "nlohmann")
 set(allowed_report "nlohmann")

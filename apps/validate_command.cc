@@ -1,0 +1,339 @@
+#include "apps/validate_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "apps/command_runner.h"
+#include "database/grasp_database.h"
+#include "geometry/mesh_io.h"
+#include "io/database_records.h"
+#include "io/document_reader.h"
+#include "io/gripper_yaml.h"
+#include "io/input_error.h"
+#include "io/json.h"
+#include "io/object_loader.h"
+#include "io/params_io.h"
+#include "io/plan_config.h"
+#include "io/plan_document.h"
+#include "io/staged_outputs.h"
+#include "validate/validate.h"
+
+#ifndef GRASP_VERSION
+#define GRASP_VERSION "unknown"
+#endif
+
+namespace grasp::apps {
+namespace {
+
+namespace fs = std::filesystem;
+using io::InputError;
+using io::Json;
+
+constexpr const char* kCommand = "grasp validate";
+
+/// A progress bar on stderr: "grasp validate: [#####.....] 50% 5/10 grasps (object)".
+void PrintProgress(const std::string& object, int done, int total) {
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? kWidth * done / total : kWidth;
+  std::string bar(filled, '#');
+  bar.append(kWidth - filled, '.');
+  std::cerr << "\r" << kCommand << ": [" << bar << "] " << (total ? 100 * done / total : 100)
+            << "% " << done << "/" << total << " grasps (" << object << ")" << std::flush;
+  if (done == total) std::cerr << std::endl;
+}
+
+Json Optional(const std::optional<double>& value) {
+  return value ? io::Number(*value) : Json(nullptr);
+}
+
+/// The collision pieces: the files given, or the mesh files of one folder (sorted by name).
+std::vector<std::string> PartFiles(const std::vector<std::string>& given) {
+  std::vector<std::string> files;
+  for (const std::string& path : given) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      std::vector<std::string> inside;
+      for (const fs::directory_entry& entry : fs::directory_iterator(path, ec)) {
+        if (entry.is_regular_file(ec)) inside.push_back(entry.path().string());
+      }
+      std::sort(inside.begin(), inside.end());
+      if (inside.empty()) throw InputError("--object-parts '" + path + "': the folder is empty");
+      files.insert(files.end(), inside.begin(), inside.end());
+    } else if (!fs::exists(path, ec)) {
+      throw InputError("--object-parts '" + path + "': no such file");
+    } else {
+      files.push_back(path);
+    }
+  }
+  return files;
+}
+
+/// Validates the grasps of one plan document; returns its `objects[]` entry.
+Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOptions& o,
+                  const std::vector<std::string>& part_files, std::vector<std::string>* warnings) {
+  if (!plan.is_object()) throw InputError(where + ": a plan document must be a JSON object");
+  const io::DocumentNode doc(plan, where);
+  const std::string name = doc.Get("object").Get("name").String();
+  const std::string mesh_path = doc.Get("object").Get("mesh").Get("path").String();
+  const io::DocumentNode grasps = doc.Get("grasps");
+  if (!grasps.IsArray() || grasps.Size() == 0) {
+    throw InputError(where + ": the plan has no grasps (nothing to validate)");
+  }
+
+  // the plan's settings: gripper, units, friction
+  const io::PlanSetup setup = io::PlanSetupFromJson(doc.Get("params").json(), where + ": params");
+  const planner::Gripper gripper =
+      io::ParseGripperYaml(doc.Get("gripper").Get("yaml").String(), where + ": gripper.yaml", "");
+  validate::ValidateParams params;
+  params.mu = setup.params.eval.friction.mu;
+  o.params.Apply(&params);
+
+  // the object as the plan loaded it (vertex indices must match the plan's worst_vertex)
+  io::ObjectLoadParams load;
+  load.meters = true;
+  load.units = setup.units;
+  io::LoadedObject object;
+  try {
+    object = io::LoadObject(mesh_path, load);
+  } catch (const std::exception& e) {
+    throw InputError(where + ": cannot read mesh '" + mesh_path + "': " + e.what());
+  }
+  validate::SimObject sim_object;
+  sim_object.mesh = object.model.mesh;
+  for (const std::string& file : part_files) {
+    geometry::LoadedMesh part;
+    try {
+      part = geometry::LoadMesh(file);
+    } catch (const std::exception& e) {
+      throw InputError("--object-parts '" + file + "': " + e.what());
+    }
+    part.mesh.vertices /= io::UnitsPerMeter(setup.units);
+    sim_object.parts.push_back(std::move(part.mesh));
+  }
+
+  // the grasps
+  validate::ValidateRequest request;
+  request.object = &sim_object;
+  request.gripper = gripper;
+  request.params = params;
+  const int count = static_cast<int>(grasps.Size());
+  const int n = o.top > 0 ? std::min(o.top, count) : count;
+  for (int i = 0; i < n; ++i) {
+    const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i);
+    validate::SimGrasp s;
+    s.rank = g.rank;
+    s.X_OG = g.candidate.X_OG;
+    s.opening = g.candidate.opening;
+    s.min_radius = g.metrics.min_radius_exact;
+    s.epsilon = g.metrics.epsilon;
+    s.volume = g.metrics.volume;
+    const int vertex = g.metrics.worst_vertex;
+    s.has_worst = vertex >= 0 && vertex < sim_object.mesh.num_vertices() &&
+                  g.metrics.worst_direction.norm() > 0.0;
+    if (s.has_worst) {
+      s.worst_direction = g.metrics.worst_direction.normalized();
+      s.p_OWorst = sim_object.mesh.vertices.row(vertex).transpose();
+    }
+    request.grasps.push_back(s);
+  }
+  if (!o.quiet && isatty(STDERR_FILENO)) {
+    request.progress = [name](int done, int total) { PrintProgress(name, done, total); };
+  }
+  validate::ValidateResult result;
+  try {
+    result = validate::Validate(request);
+  } catch (const std::runtime_error& e) {
+    // MuJoCo's errors come from the scene, that is from the input
+    if (std::string(e.what()).rfind("MuJoCo:", 0) == 0) throw InputError(where + ": " + e.what());
+    throw;
+  }
+  for (const std::string& w : result.warnings) warnings->push_back(name + ": " + w);
+
+  // the object's entry
+  Json out;
+  out["name"] = name;
+  out["mesh"] = mesh_path;
+  out["collision"] = result.collision;
+  out["parts"] = part_files;
+  out["mass"] = io::Number(result.mass);
+  out["gripper"] = gripper.name();
+  out["grip_force"] = io::Number(result.grip_force);
+  out["squeeze"] = io::Number(0.5 * result.grip_force);
+  out["params"] = io::ParamsToJson(params);
+  Json validations = Json::array();
+  for (std::size_t i = 0; i < result.validations.size(); ++i) {
+    const validate::GraspValidation& v = result.validations[i];
+    const validate::SimGrasp& g = request.grasps[i];
+    Json j;
+    j["rank"] = v.rank;
+    j["status"] = validate::ToString(v.status);
+    j["message"] = v.message;
+    j["hold_success"] = v.hold_success;
+    j["hold_distance"] = io::Number(v.hold_distance);
+    j["hold_angle"] = io::Number(v.hold_angle);
+    j["breaking_force"] = Optional(v.breaking_force);
+    j["predicted_force"] = io::Number(v.predicted_force);
+    j["force_ratio"] = Optional(v.force_ratio);
+    j["max_penetration"] = io::Number(v.max_penetration);
+    j["settle_contacts"] = v.settle_contacts;
+    j["sim_seconds"] = io::Number(v.sim_seconds);
+    j["wall_seconds"] = io::Number(v.wall_seconds);
+    j["min_radius"] = io::Number(g.min_radius);
+    j["epsilon"] = io::Number(g.epsilon);
+    j["volume"] = io::Number(g.volume);
+    j["push_direction"] = g.has_worst ? io::Vector(g.worst_direction) : Json(nullptr);
+    j["push_point"] = g.has_worst ? io::Vector(g.p_OWorst) : Json(nullptr);
+    validations.push_back(j);
+  }
+  out["validations"] = validations;
+  Json spearman;
+  spearman["min_radius"] = Optional(result.spearman_min_radius);
+  spearman["epsilon"] = Optional(result.spearman_epsilon);
+  spearman["volume"] = Optional(result.spearman_volume);
+  out["spearman"] = spearman;
+  out["hold_success_rate"] = io::Number(result.hold_success_rate);
+  return out;
+}
+
+void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
+  // options and outputs before any work
+  if (o.plan.empty() == o.db.empty()) throw InputError("give either --plan or --db");
+  if (!o.plan.empty() && (o.run != 0 || !o.object.empty())) {
+    throw InputError("--run and --object select from a --db");
+  }
+  validate::ValidateParams check;
+  o.params.Apply(&check);
+  try {
+    validate::ValidateValidateParams(check);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  if (!o.out.empty()) {
+    io::CheckOutputPath(o.out, "--out");
+    std::vector<std::pair<std::string, std::string>> inputs;
+    if (!o.plan.empty()) inputs.push_back({o.plan, "--plan"});
+    if (!o.db.empty()) inputs.push_back({o.db, "--db"});
+    io::CheckNotAnInput(o.out, "--out", inputs);
+    if (fs::path(o.out).extension() != ".json") {
+      throw InputError("--out '" + o.out + "': the name must end in .json");
+    }
+  }
+  const std::vector<std::string> part_files = PartFiles(o.object_parts);
+
+  // the plans: one file, or the completed objects of one database run
+  std::vector<std::pair<Json, std::string>> plans;
+  if (!o.plan.empty()) {
+    Json plan = io::ReadPlanDocument(o.plan);
+    // a relative mesh path not found from here may be relative to the plan's directory
+    if (plan.contains("object") && plan["object"].contains("mesh") &&
+        plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string()) {
+      const fs::path mesh = plan["object"]["mesh"]["path"].get<std::string>();
+      const fs::path beside = fs::path(o.plan).parent_path() / mesh;
+      std::error_code ec;
+      if (mesh.is_relative() && !fs::exists(mesh, ec) && fs::exists(beside, ec)) {
+        plan["object"]["mesh"]["path"] = beside.string();
+      }
+    }
+    plans.push_back({plan, "plan '" + o.plan + "'"});
+  } else {
+    database::ResultFilter filter;
+    if (o.run != 0) filter.run = o.run;
+    if (!o.object.empty()) filter.object = o.object;
+    const std::vector<database::StoredResult> results =
+        database::GraspDatabase(o.db, database::OpenMode::kReadOnly).ReadResults(filter);
+    std::set<std::int64_t> runs;
+    for (const database::StoredResult& r : results) runs.insert(r.run_id);
+    if (runs.size() > 1) {
+      throw InputError("'" + o.db + "' holds " + std::to_string(runs.size()) +
+                       " runs: pick one with --run ID (see 'grasp db stats')");
+    }
+    for (const database::StoredResult& r : results) {
+      if (r.result.status == database::ResultStatus::kDone) {
+        plans.push_back({io::PlanDocumentOf(r), "object '" + r.object.name + "'"});
+      }
+    }
+    if (plans.empty()) {
+      throw InputError("'" + o.db + "': no completed object" +
+                       (o.object.empty() ? std::string() : " named '" + o.object + "'") +
+                       (o.run ? " in run " + std::to_string(o.run) : std::string()));
+    }
+  }
+  if (!part_files.empty() && plans.size() > 1) {
+    throw InputError("--object-parts belongs to one object: select it with --object NAME");
+  }
+
+  // simulate, then the document
+  Json objects = Json::array();
+  int grasps = 0, held = 0;
+  for (const auto& [plan, where] : plans) {
+    objects.push_back(ValidatePlan(plan, where, o, part_files, warnings));
+    for (const Json& v : objects.back()["validations"]) {
+      ++grasps;
+      held += v["hold_success"].get<bool>() ? 1 : 0;
+    }
+  }
+  Json doc;
+  doc["grasp_version"] = GRASP_VERSION;
+  doc["source"] = o.plan.empty() ? o.db : o.plan;
+  doc["objects"] = objects;
+  // one object: its fields at the top too, as the issue names them
+  if (objects.size() == 1) {
+    doc["validations"] = objects[0]["validations"];
+    doc["spearman"] = objects[0]["spearman"];
+  }
+  doc["hold_success_rate"] = io::Number(grasps > 0 ? static_cast<double>(held) / grasps : 0.0);
+  io::WriteTextOutput(o.out, io::DumpJson(doc));
+  if (!o.out.empty() && !o.quiet) {
+    std::cout << grasps << " grasps of " << objects.size() << " object"
+              << (objects.size() == 1 ? "" : "s") << " validated; " << held << " held\nwrote "
+              << o.out << std::endl;
+  }
+}
+
+}  // namespace
+
+CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "Simulate planned grasps in MuJoCo: close and settle, hold (lift and shake under "
+      "gravity), and push at the evaluator's worst vertex along its worst direction until the "
+      "object slips; compare that breaking force with the predicted one.");
+  cmd->add_option("--plan", o->plan, "A plan document (grasp plan --out FILE.json).")
+      ->type_name("FILE.json");
+  cmd->add_option("--db", o->db, "A grasp database: its completed objects.")->type_name("FILE");
+  cmd->add_option("--run", o->run, "--db: the run (default: the only one).")->type_name("ID");
+  cmd->add_option("--object", o->object, "--db: only this object.")->type_name("NAME");
+  cmd->add_option("--object-parts", o->object_parts,
+                  "Convex pieces of the object (files, or a folder of them, in the mesh's "
+                  "units), e.g. a CoACD decomposition; default: the object's convex hull.")
+      ->type_name("FILE...");
+  cmd->add_option("--top", o->top, "Validate the first N grasps of each object (0: all).")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out,
+                  "Write the results to FILE.json instead of standard output; standard output "
+                  "then gets a summary.")
+      ->type_name("FILE.json");
+  o->params.Add(cmd, validate::ValidateParams{});
+  cmd->add_flag("--quiet", o->quiet, "No progress bar, warnings or summary.");
+  cmd->footer(
+      "The output is written to a temporary file and renamed into place only when the run "
+      "succeeded.\n"
+      "Exit codes: 0 success, 2 bad input or option (also a scene MuJoCo rejects), 1 internal "
+      "error.\n"
+      "Example: grasp validate --plan can_grasps.json --top 5 --out can_validation.json");
+  return cmd;
+}
+
+int RunValidate(ValidateCommandOptions& options) {
+  return RunCommand(
+      kCommand, options.quiet, [&](std::vector<std::string>* warnings) { Run(options, warnings); },
+      "fewer grasps (--top)?");
+}
+
+}  // namespace grasp::apps

@@ -1,0 +1,78 @@
+// Tests of the MuJoCo scene text and the rigid-body inertia of a mesh.
+
+#include "validate/mjcf_scene.h"
+
+#include <catch2/catch.hpp>
+
+
+namespace {
+
+constexpr double kTol = 1e-12;
+
+/// An axis-aligned box of extents a x b x c centred at `centre`.
+grasp::geometry::TriangleMesh Box(double a, double b, double c, const Eigen::Vector3d& centre) {
+  grasp::geometry::TriangleMesh mesh;
+  mesh.vertices.resize(8, 3);
+  for (int i = 0; i < 8; ++i) {
+    mesh.vertices.row(i) = centre.transpose() +
+                           Eigen::RowVector3d((i & 1 ? 0.5 : -0.5) * a, (i & 2 ? 0.5 : -0.5) * b,
+                                              (i & 4 ? 0.5 : -0.5) * c);
+  }
+  // outward, counter-clockwise seen from outside
+  mesh.triangles.resize(12, 3);
+  mesh.triangles << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4,
+      2, 2, 4, 6, 1, 3, 5, 3, 7, 5;
+  return mesh;
+}
+
+}  // namespace
+
+TEST_CASE("ComputeRigidInertia: a box's mass, centre and inertia are the textbook values",
+          "[validate][inertia]") {
+  const double a = 0.02, b = 0.03, c = 0.05, rho = 500.0;
+  const Eigen::Vector3d centre(0.1, -0.2, 0.3);
+  const grasp::validate::RigidInertia r = grasp::validate::ComputeRigidInertia(Box(a, b, c, centre), rho);
+  const double m = rho * a * b * c;
+  CHECK(r.volume == Approx(a * b * c).epsilon(1e-12));
+  CHECK(r.mass == Approx(m).epsilon(1e-12));
+  CHECK((r.p_OCm - centre).norm() < kTol);
+  CHECK(r.I_Cm(0, 0) == Approx(m * (b * b + c * c) / 12).epsilon(1e-9));
+  CHECK(r.I_Cm(1, 1) == Approx(m * (a * a + c * c) / 12).epsilon(1e-9));
+  CHECK(r.I_Cm(2, 2) == Approx(m * (a * a + b * b) / 12).epsilon(1e-9));
+  CHECK(std::abs(r.I_Cm(0, 1)) < 1e-15);
+  // a given mass replaces the density
+  CHECK(grasp::validate::ComputeRigidInertia(Box(a, b, c, centre), rho, 2.0).mass ==
+        Approx(2.0).epsilon(1e-12));
+}
+
+TEST_CASE("ComputeRigidInertia: an inside-out mesh has no volume and is rejected",
+          "[validate][inertia]") {
+  grasp::geometry::TriangleMesh mesh = Box(1, 1, 1, Eigen::Vector3d::Zero());
+  mesh.triangles.col(1).swap(mesh.triangles.col(2));
+  CHECK_THROWS_WITH(grasp::validate::ComputeRigidInertia(mesh, 500.0),
+                    Catch::Contains("encloses no volume"));
+}
+
+TEST_CASE("BuildSceneMjcf: pads are grids of small boxes, the palm is welded to a mocap target",
+          "[validate][mjcf]") {
+  grasp::validate::SceneInput in;
+  in.parts.push_back(Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero()).vertices);
+  in.inertia = grasp::validate::ComputeRigidInertia(Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero()), 500);
+  in.gripper = grasp::planner::MakePandaHand();
+  in.opening = 0.04;
+  in.squeeze = 35.0;
+  in.params.pad_grid = 3;
+  const std::string xml = grasp::validate::BuildSceneMjcf(in);
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (std::size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("class=\"pad\" type=\"box\"") == 2 * 9);
+  CHECK(count("mocap=\"true\"") == 1);
+  CHECK(count("<weld ") == 1);
+  CHECK(count("type=\"slide\"") == 2);
+  CHECK(count("<motor ") == 2);
+  CHECK(count("type=\"mesh\"") == 1);
+  CHECK(xml.find("gravity=\"0 0 0\"") != std::string::npos);
+}

@@ -1,0 +1,198 @@
+// Physics tests of grasp validation: real MuJoCo runs on the repository's box, checked against
+// friction analysis and against themselves (determinism), not against recorded outputs.
+
+#include "validate/validate.h"
+
+#include <catch2/catch.hpp>
+
+#include "io/object_loader.h"
+#include "planner/plan.h"
+#include "planner/planner_model.h"
+#include "test_common.h"
+
+namespace {
+
+using grasp::validate::GraspValidation;
+using grasp::validate::SimGrasp;
+using grasp::validate::SimObject;
+using grasp::validate::ValidateParams;
+using grasp::validate::ValidateRequest;
+using grasp::validate::ValidateResult;
+
+/// Agreement of the measured breaking force with mu x grip force (the ramp overshoots by the
+/// few milliseconds the object needs to move 2 mm; the contacts creep slightly).
+constexpr double kForceTol = 0.10;
+
+/// The paper's 2 x 2 x 5 box, read in centimetres: 20 x 20 x 50 mm, 10 g at 500 kg/m^3.
+grasp::io::LoadedObject PaperBox() {
+  grasp::io::ObjectLoadParams load;
+  load.meters = true;
+  load.units = grasp::io::LengthUnit::kCentimeters;
+  return grasp::io::LoadObject(grasp::testing::SourceFile("data/box_2x2x5.obj"), load);
+}
+
+/// The Panda from above (approach -z_O), closing along x_O across the box's x faces, the pads
+/// centred on the box's centre: two flat pad contacts.
+SimGrasp TopGrasp() {
+  SimGrasp g;
+  Eigen::Matrix3d R;
+  R.col(0) = Eigen::Vector3d::UnitY();   // x_G
+  R.col(1) = Eigen::Vector3d::UnitX();   // y_G: the closing axis
+  R.col(2) = -Eigen::Vector3d::UnitZ();  // z_G: the approach
+  g.X_OG.linear() = R;
+  g.opening = 0.04;
+  // the evaluator's S along the pads' tangent at the centre: mu (friction only)
+  g.min_radius = 0.3;
+  g.worst_direction = Eigen::Vector3d::UnitY();
+  g.p_OWorst = Eigen::Vector3d::Zero();
+  g.has_worst = true;
+  return g;
+}
+
+/// Short trials: one shake per axis.
+ValidateParams QuickParams() {
+  ValidateParams p;
+  p.shake_cycles = 1;
+  p.push_rate = 20.0;
+  return p;
+}
+
+ValidateResult RunOne(const SimObject& object, const SimGrasp& grasp, const ValidateParams& p) {
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = grasp::planner::MakePandaHand();
+  request.grasps = {grasp};
+  request.params = p;
+  return grasp::validate::Validate(request);
+}
+
+}  // namespace
+
+TEST_CASE("Validate: the Panda holds the box across its faces; the breaking force is mu x grip",
+          "[validate][physics]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  const ValidateResult result = RunOne(object, TopGrasp(), QuickParams());
+  REQUIRE(result.validations.size() == 1);
+  const GraspValidation& v = result.validations[0];
+  INFO("status " << grasp::validate::ToString(v.status) << " " << v.message << ", hold "
+                 << v.hold_distance << " m " << v.hold_angle << " deg, breaking "
+                 << v.breaking_force.value_or(-1) << " N, penetration " << v.max_penetration);
+  CHECK(v.status == grasp::validate::SimStatus::kOk);
+  CHECK(result.collision == "convex_hull");
+  CHECK(result.warnings.empty());
+  CHECK(result.mass == Approx(0.01).epsilon(1e-9));
+  CHECK(v.hold_success);
+  CHECK(v.settle_contacts >= 2 * 4);  // several points per flat pad
+  CHECK(v.max_penetration < 0.001);
+  // two pads squeezing with 35 N each: friction resists mu x 70 N along the pads
+  const double analytic = 0.3 * 70.0;
+  REQUIRE(v.breaking_force);
+  CHECK(*v.breaking_force == Approx(analytic).epsilon(kForceTol));
+  CHECK(v.predicted_force == Approx(analytic).epsilon(1e-12));
+  REQUIRE(v.force_ratio);
+  CHECK(*v.force_ratio == Approx(1.0).epsilon(kForceTol));
+}
+
+TEST_CASE("Validate: with almost no friction the box slips out under gravity",
+          "[validate][physics]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  ValidateParams p = QuickParams();
+  p.mu = 0.001;  // friction 0.07 N against a weight of 0.098 N
+  SimGrasp grasp = TopGrasp();
+  grasp.min_radius = p.mu;
+  const GraspValidation v = RunOne(object, grasp, p).validations.at(0);
+  CHECK(!v.hold_success);
+  REQUIRE(v.breaking_force);
+  CHECK(*v.breaking_force < 0.5);
+}
+
+TEST_CASE("Validate: the same request gives the same numbers, for any thread count",
+          "[validate][physics]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  ValidateParams p = QuickParams();
+  p.shake_cycles = 0;
+  SimGrasp a = TopGrasp();
+  SimGrasp b = TopGrasp();
+  b.rank = 1;
+  b.X_OG.translation() = Eigen::Vector3d(0.0, 0.0, 0.01);
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = grasp::planner::MakePandaHand();
+  request.grasps = {a, b};
+  request.params = p;
+  request.params.threads = 1;
+  const ValidateResult one = grasp::validate::Validate(request);
+  request.params.threads = 2;
+  const ValidateResult two = grasp::validate::Validate(request);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(one.validations[i].breaking_force == two.validations[i].breaking_force);
+    CHECK(one.validations[i].hold_distance == two.validations[i].hold_distance);
+    CHECK(one.validations[i].max_penetration == two.validations[i].max_penetration);
+  }
+}
+
+TEST_CASE("Validate: planned Panda grasps of the box hold", "[validate][physics][plan]") {
+  grasp::io::LoadedObject box = PaperBox();
+  SimObject object;
+  object.mesh = box.model.mesh;
+  const grasp::planner::PlannerModel model(std::move(box.model), grasp::planner::MakePandaHand());
+  grasp::planner::PlanRequest plan_request;
+  plan_request.params.samples = 40;
+  plan_request.params.top = 2;
+  plan_request.params.threads = 1;
+  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
+  REQUIRE(!plan.grasps.empty());
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = grasp::planner::MakePandaHand();
+  request.params = QuickParams();
+  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
+    SimGrasp s;
+    s.rank = g.rank;
+    s.X_OG = g.candidate.X_OG;
+    s.opening = g.candidate.opening;
+    s.min_radius = g.metrics.min_radius_exact;
+    s.worst_direction = g.metrics.worst_direction;
+    s.has_worst = g.metrics.worst_vertex >= 0;
+    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
+    request.grasps.push_back(s);
+  }
+  const ValidateResult result = grasp::validate::Validate(request);
+  for (const GraspValidation& v : result.validations) {
+    INFO("rank " << v.rank << " " << grasp::validate::ToString(v.status) << ": hold "
+                 << v.hold_distance << " m, breaking " << v.breaking_force.value_or(-1)
+                 << " N, predicted " << v.predicted_force << " N");
+    CHECK(v.status == grasp::validate::SimStatus::kOk);
+    CHECK(v.hold_success);
+    CHECK(v.max_penetration < 0.001);
+  }
+  CHECK(result.hold_success_rate == 1.0);
+}
+
+TEST_CASE("Validate: bad parameters and grippers are rejected with the field named",
+          "[validate]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  ValidateParams p;
+  p.density = -1;
+  CHECK_THROWS_WITH(RunOne(object, TopGrasp(), p), Catch::StartsWith("density -1"));
+  p = ValidateParams();
+  p.contact_time = p.timestep;
+  CHECK_THROWS_WITH(RunOne(object, TopGrasp(), p), Catch::Contains("twice the timestep"));
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = grasp::planner::MakeHand(3);
+  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("box parallel-jaw"));
+}
+
+TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[validate]") {
+  using grasp::validate::SpearmanCorrelation;
+  CHECK(*SpearmanCorrelation({1, 2, 3, 4}, {10, 20, 30, 100}) == Approx(1.0));
+  CHECK(*SpearmanCorrelation({1, 2, 3, 4}, {4, 3, 2, 1}) == Approx(-1.0));
+  CHECK(!SpearmanCorrelation({1, 2}, {1, 2}));
+  CHECK(!SpearmanCorrelation({1, 1, 1}, {1, 2, 3}));
+  CHECK(*SpearmanCorrelation({1, 2, 2, 3}, {1, 2, 3, 4}) == Approx(0.9486832981).epsilon(1e-9));
+}

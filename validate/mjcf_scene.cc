@@ -1,0 +1,178 @@
+#include "validate/mjcf_scene.h"
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace grasp::validate {
+namespace {
+
+/// A number with every bit kept.
+std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+std::string Vec(const Eigen::Vector3d& v) {
+  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
+}
+
+/// MuJoCo's quaternion order: w x y z.
+std::string Quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " + Num(q.z());
+}
+
+/// A box geom of full extents `size` centred at `p`, colliding with the object only.
+void Box(std::ostringstream& out, const Eigen::Vector3d& size, const Eigen::Vector3d& p,
+         const char* cls) {
+  out << "        <geom class=\"" << cls << "\" type=\"box\" size=\"" << Vec(0.5 * size)
+      << "\" pos=\"" << Vec(p) << "\"/>\n";
+}
+
+/// A finger body: pads (a grid of small boxes) in front, the finger box behind them. `side`
+/// is +1 (left, +y_G) or -1 (right).
+void Finger(std::ostringstream& out, const SceneInput& in, int side, const char* name) {
+  const planner::ParallelJawParams& jaw = in.gripper.jaw;
+  const ValidateParams& p = in.params;
+  const double y0 = side * 0.5 * in.opening;
+  // the joint opens the finger along +-y_G; closing to the centre is its lower limit
+  const double close = -0.5 * in.opening;
+  const double open = 0.5 * std::max(jaw.max_opening - in.opening, 0.0);
+  const double damping = in.squeeze / p.finger_speed;
+  out << "      <body name=\"" << name << "\" pos=\"0 " << Num(y0) << " 0\">\n"
+      << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"0 " << side
+      << " 0\" limited=\"true\" range=\"" << Num(close) << " " << Num(open) << "\" damping=\""
+      << Num(damping) << "\"/>\n"
+      << "        <inertial pos=\"0 " << Num(side * 0.5 * jaw.finger_thickness)
+      << " 0\" mass=\"" << Num(kFingerMass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
+  // pads: pad_grid^2 boxes tiling the pad face, the face at the body origin
+  const int n = p.pad_grid;
+  const Eigen::Vector3d cell(jaw.pad_width / n, p.pad_depth, jaw.pad_height / n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const Eigen::Vector3d c(-0.5 * jaw.pad_width + (i + 0.5) * cell.x(),
+                              side * 0.5 * p.pad_depth,
+                              -0.5 * jaw.pad_height + (j + 0.5) * cell.z());
+      Box(out, cell, c, "pad");
+    }
+  }
+  // the finger box behind the pads, from the fingertip back
+  const double tip_z = 0.5 * jaw.pad_height;
+  const Eigen::Vector3d finger(jaw.pad_width, jaw.finger_thickness, jaw.finger_length);
+  Box(out, finger,
+      Eigen::Vector3d(0.0, side * (p.pad_depth + 0.5 * jaw.finger_thickness),
+                      tip_z - 0.5 * jaw.finger_length),
+      "hand");
+  out << "      </body>\n";
+}
+
+}  // namespace
+
+RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double density,
+                                 double mass) {
+  // signed tetrahedra from the origin: volume, first and second moments
+  double volume = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d shift = mesh.vertices.colwise().mean().transpose();
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)).transpose() - shift;
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1)).transpose() - shift;
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2)).transpose() - shift;
+    const double v = a.dot(b.cross(c)) / 6.0;
+    volume += v;
+    first += v * (a + b + c) / 4.0;
+    const Eigen::Vector3d s = a + b + c;
+    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
+                          s * s.transpose());
+  }
+  if (!(volume > 0.0)) {
+    throw std::invalid_argument("the object encloses no volume (" + Num(volume) +
+                                " m^3): it cannot be simulated as a solid");
+  }
+  RigidInertia r;
+  r.volume = volume;
+  const Eigen::Vector3d centre = first / volume;
+  const double rho = mass > 0.0 ? mass / volume : density;
+  r.mass = rho * volume;
+  r.p_OCm = centre + shift;
+  // second moment about the centre of mass, then the inertia tensor
+  const Eigen::Matrix3d C = rho * (second - volume * centre * centre.transpose());
+  r.I_Cm = C.trace() * Eigen::Matrix3d::Identity() - C;
+  return r;
+}
+
+std::string BuildSceneMjcf(const SceneInput& in) {
+  const ValidateParams& p = in.params;
+  const planner::ParallelJawParams& jaw = in.gripper.jaw;
+  std::ostringstream out;
+  // stiff contacts: solref time constant contact_time, critical damping; solimp from 0.99 at
+  // contact to 0.999 at 1 mm penetration; elliptic cones and noslip iterations against creep
+  out << "<mujoco model=\"grasp_validate\">\n"
+      << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" "
+         "boundinertia=\"0\"/>\n"
+      << "  <option timestep=\"" << Num(p.timestep)
+      << "\" gravity=\"0 0 0\" cone=\"elliptic\" impratio=\"10\" iterations=\"100\" "
+         "tolerance=\"1e-10\" noslip_iterations=\"10\"/>\n"
+      << "  <size nconmax=\"500\" njmax=\"3000\"/>\n"
+      << "  <default>\n"
+      << "    <geom solref=\"" << Num(p.contact_time)
+      << " 1\" solimp=\"0.99 0.999 0.001 0.5 2\" condim=\"3\" friction=\"" << Num(p.mu)
+      << " 0 0\"/>\n"
+      << "    <default class=\"object\"><geom contype=\"1\" conaffinity=\"2\"/></default>\n"
+      << "    <default class=\"pad\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
+      << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
+      << "  </default>\n";
+
+  // the object's pieces as meshes of points (MuJoCo takes their convex hulls)
+  out << "  <asset>\n";
+  for (std::size_t k = 0; k < in.parts.size(); ++k) {
+    out << "    <mesh name=\"part" << k << "\" vertex=\"";
+    for (int i = 0; i < in.parts[k].rows(); ++i) {
+      out << (i ? " " : "") << Vec(in.parts[k].row(i).transpose());
+    }
+    out << "\"/>\n";
+  }
+  out << "  </asset>\n  <worldbody>\n";
+
+  // the object: a free body whose frame is O
+  const RigidInertia& m = in.inertia;
+  out << "    <body name=\"" << kObjectBody << "\">\n"
+      << "      <freejoint name=\"object\"/>\n"
+      << "      <inertial pos=\"" << Vec(m.p_OCm) << "\" mass=\"" << Num(m.mass)
+      << "\" fullinertia=\"" << Num(m.I_Cm(0, 0)) << " " << Num(m.I_Cm(1, 1)) << " "
+      << Num(m.I_Cm(2, 2)) << " " << Num(m.I_Cm(0, 1)) << " " << Num(m.I_Cm(0, 2)) << " "
+      << Num(m.I_Cm(1, 2)) << "\"/>\n";
+  for (std::size_t k = 0; k < in.parts.size(); ++k) {
+    out << "      <geom class=\"object\" type=\"mesh\" mesh=\"part" << k << "\"/>\n";
+  }
+  out << "    </body>\n";
+
+  // the hand: a mocap target and the palm welded to it, both at X_OG
+  const std::string pose = "pos=\"" + Vec(in.X_OG.translation()) + "\" quat=\"" +
+                           Quat(in.X_OG.linear()) + "\"";
+  out << "    <body name=\"" << kTargetBody << "\" mocap=\"true\" " << pose << "/>\n"
+      << "    <body name=\"" << kPalmBody << "\" " << pose << ">\n"
+      << "      <freejoint name=\"palm\"/>\n";
+  const double tip_z = 0.5 * jaw.pad_height;
+  const double palm_z = tip_z - jaw.finger_length - 0.5 * jaw.palm_size.z();
+  out << "      <inertial pos=\"0 0 " << Num(palm_z) << "\" mass=\"" << Num(kPalmMass)
+      << "\" diaginertia=\"0.01 0.01 0.01\"/>\n";
+  Box(out, jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z), "hand");
+  Finger(out, in, +1, kLeftBody);
+  Finger(out, in, -1, kRightBody);
+  out << "    </body>\n  </worldbody>\n";
+
+  // the weld holding the palm at the target, and the finger motors
+  out << "  <equality>\n    <weld body1=\"" << kPalmBody << "\" body2=\"" << kTargetBody
+      << "\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n  </equality>\n"
+      << "  <actuator>\n"
+      << "    <motor name=\"" << kLeftBody << "\" joint=\"" << kLeftBody << "\"/>\n"
+      << "    <motor name=\"" << kRightBody << "\" joint=\"" << kRightBody << "\"/>\n"
+      << "  </actuator>\n</mujoco>\n";
+  return out.str();
+}
+
+}  // namespace grasp::validate

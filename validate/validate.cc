@@ -1,0 +1,456 @@
+#include "validate/validate.h"
+
+#include <mujoco/mujoco.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <stdexcept>
+
+#include "evaluator/object_model.h"
+#include "geometry/convex_hull.h"
+#include "geometry/mass_properties.h"
+#include "validate/mjcf_scene.h"
+
+namespace grasp::validate {
+namespace {
+
+constexpr double kGravity = 9.81;     ///< m/s^2, along -z of the world (O)
+constexpr double kHoldRest = 0.2;     ///< s, still after the shake before the hold is judged
+constexpr double kConvexSlack = 0.99; ///< volume / hull volume below this: not convex
+constexpr double kDeg = M_PI / 180.0;
+
+// MuJoCo's errors become exceptions (never its printf and exit), its warnings are counted in
+// mjData and otherwise dropped.
+[[noreturn]] void ThrowMujocoError(const char* message) {
+  std::string text = message;
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  throw std::runtime_error("MuJoCo: " + text);
+}
+void IgnoreMujocoWarning(const char*) {}
+
+void InstallMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = ThrowMujocoError;
+    mju_user_warning = IgnoreMujocoWarning;
+  });
+}
+
+/// Owns a compiled model and its data.
+struct Sim {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  int object = -1, palm = -1, left = -1, right = -1, target = -1;
+  ~Sim() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+};
+
+/// Compiles MJCF text through MuJoCo's virtual file system (nothing touches the disk).
+void LoadScene(const std::string& xml, Sim* sim) {
+  // mjVFS holds every file name inline (megabytes): on the heap
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "grasp_validate.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error("MuJoCo: cannot make the in-memory scene file");
+  }
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1000] = "";
+  {
+    // the MJCF parser keeps global state
+    static std::mutex parser;
+    std::lock_guard<std::mutex> lock(parser);
+    sim->m = mj_loadXML(name, vfs.get(), error, sizeof(error));
+  }
+  mj_deleteVFS(vfs.get());
+  if (sim->m == nullptr) {
+    std::string text = error;
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    throw std::runtime_error("MuJoCo: cannot compile the scene: " + text);
+  }
+  sim->d = mj_makeData(sim->m);
+  sim->object = mj_name2id(sim->m, mjOBJ_BODY, kObjectBody);
+  sim->palm = mj_name2id(sim->m, mjOBJ_BODY, kPalmBody);
+  sim->left = mj_name2id(sim->m, mjOBJ_BODY, kLeftBody);
+  sim->right = mj_name2id(sim->m, mjOBJ_BODY, kRightBody);
+  sim->target = mj_name2id(sim->m, mjOBJ_BODY, kTargetBody);
+}
+
+Eigen::Isometry3d BodyPose(const mjData* d, int body) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1],
+                                    d->xpos[3 * body + 2]);
+  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+  return X;
+}
+
+/// The object in the hand: X_GO from the palm's and the object's poses.
+Eigen::Isometry3d ObjectInHand(const Sim& s) {
+  return BodyPose(s.d, s.palm).inverse() * BodyPose(s.d, s.object);
+}
+
+/// How far the object moved in the hand since `X_GO_ref`: its centre of mass (m) and its
+/// rotation (deg).
+struct Motion {
+  double distance = 0.0;
+  double angle = 0.0;
+};
+Motion MotionInHand(const Sim& s, const Eigen::Isometry3d& X_GO_ref, const Eigen::Vector3d& p_OCm) {
+  const Eigen::Isometry3d X_GO = ObjectInHand(s);
+  Motion motion;
+  motion.distance = (X_GO * p_OCm - X_GO_ref * p_OCm).norm();
+  motion.angle = Eigen::AngleAxisd(X_GO_ref.linear().transpose() * X_GO.linear()).angle() / kDeg;
+  return motion;
+}
+
+/// Object-gripper contacts: deepest penetration (m) and the count per finger.
+struct ContactSummary {
+  double penetration = 0.0;
+  int left = 0, right = 0, total = 0;
+};
+ContactSummary Contacts(const Sim& s) {
+  ContactSummary c;
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const mjContact& contact = s.d->contact[i];
+    const int b1 = s.m->geom_bodyid[contact.geom1];
+    const int b2 = s.m->geom_bodyid[contact.geom2];
+    if (b1 != s.object && b2 != s.object) continue;
+    const int other = b1 == s.object ? b2 : b1;
+    c.penetration = std::max(c.penetration, -contact.dist);
+    ++c.total;
+    if (other == s.left) ++c.left;
+    if (other == s.right) ++c.right;
+  }
+  return c;
+}
+
+/// Holds the hand up against gravity (the arm's job): forces on the palm and the fingers.
+void CompensateHand(const Sim& s) {
+  for (int body : {s.palm, s.left, s.right}) {
+    s.d->xfrc_applied[6 * body + 2] = -s.m->body_mass[body] * s.m->opt.gravity[2];
+  }
+}
+
+bool Unstable(const Sim& s) {
+  return s.d->warning[mjWARN_BADQACC].number > 0 || s.d->warning[mjWARN_BADQPOS].number > 0 ||
+         s.d->warning[mjWARN_BADQVEL].number > 0;
+}
+
+/// Steps once and tracks the deepest penetration.
+void Step(const Sim& s, double* max_penetration) {
+  mj_step(s.m, s.d);
+  *max_penetration = std::max(*max_penetration, Contacts(s).penetration);
+}
+
+/// Sets the mocap target at `X_WG`.
+void SetTarget(const Sim& s, const Eigen::Isometry3d& X_WG) {
+  const int mocap = s.m->body_mocapid[s.target];
+  const Eigen::Quaterniond q(X_WG.linear());
+  for (int k = 0; k < 3; ++k) s.d->mocap_pos[3 * mocap + k] = X_WG.translation()[k];
+  s.d->mocap_quat[4 * mocap] = q.w();
+  s.d->mocap_quat[4 * mocap + 1] = q.x();
+  s.d->mocap_quat[4 * mocap + 2] = q.y();
+  s.d->mocap_quat[4 * mocap + 3] = q.z();
+}
+
+/// The hold trajectory of the hand at time t from the settled pose X_WG0: a smooth lift along
+/// +z, then shake_cycles sine oscillations along x, y, z of the world and about x_G, y_G, z_G.
+/// @returns false once the trajectory is over.
+bool HoldTarget(const ValidateParams& p, const Eigen::Isometry3d& X_WG0, double t,
+                Eigen::Isometry3d* X_WG) {
+  *X_WG = X_WG0;
+  const double lift = std::min(t / p.lift_time, 1.0);
+  X_WG->translation().z() += p.lift_height * lift * lift * (3.0 - 2.0 * lift);
+  double tau = t - p.lift_time;
+  if (tau < 0.0) return true;
+  const double axis_time = p.shake_cycles / p.shake_frequency;
+  const int axis = axis_time > 0.0 ? static_cast<int>(tau / axis_time) : 6;
+  if (axis >= 6) return tau < 6 * axis_time + kHoldRest;
+  const double phase = std::sin(2.0 * M_PI * p.shake_frequency * (tau - axis * axis_time));
+  if (axis < 3) {
+    X_WG->translation()[axis] += p.shake_amplitude * phase;
+  } else {
+    X_WG->rotate(Eigen::AngleAxisd(p.shake_angle * kDeg * phase, Eigen::Vector3d::Unit(axis - 3)));
+  }
+  return true;
+}
+
+/// The three trials of one grasp.
+GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, double grip_force) {
+  const auto start = std::chrono::steady_clock::now();
+  const ValidateParams& p = scene.params;
+  GraspValidation v;
+  v.rank = grasp.rank;
+  v.predicted_force = grasp.has_worst ? grasp.min_radius * grip_force : 0.0;
+  Sim s;
+  LoadScene(BuildSceneMjcf(scene), &s);
+  const int left_act = mj_name2id(s.m, mjOBJ_ACTUATOR, kLeftBody);
+  const int right_act = mj_name2id(s.m, mjOBJ_ACTUATOR, kRightBody);
+  const Eigen::Vector3d p_OCm = scene.inertia.p_OCm;
+  double sim_time = 0.0;
+  auto finish = [&](SimStatus status, const std::string& message) {
+    v.status = status;
+    v.message = message;
+    v.sim_seconds = sim_time;
+    v.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return v;
+  };
+
+  // trial 1: close with the squeeze and settle, no gravity
+  mj_forward(s.m, s.d);
+  s.d->ctrl[left_act] = -scene.squeeze;
+  s.d->ctrl[right_act] = -scene.squeeze;
+  const int settle_steps = static_cast<int>(std::ceil(p.settle_time / p.timestep));
+  for (int i = 0; i < settle_steps; ++i) Step(s, &v.max_penetration);
+  sim_time += settle_steps * p.timestep;
+  if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
+  const ContactSummary settled = Contacts(s);
+  v.settle_contacts = settled.total;
+  if (settled.left == 0 || settled.right == 0) {
+    return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
+  }
+  const Eigen::Isometry3d X_GO_settled = ObjectInHand(s);
+  const Eigen::Isometry3d X_WG_settled = BodyPose(s.d, s.palm);
+  mjData* settled_data = mj_copyData(nullptr, s.m, s.d);
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjData, DataDeleter> settled_owner(settled_data);
+
+  // trial 2: hold, gravity on, lift and shake
+  s.m->opt.gravity[2] = -kGravity;
+  v.hold_success = true;
+  {
+    const double t0 = s.d->time;
+    // the target starts where the palm settled (the weld has held it there)
+    Eigen::Isometry3d X_WG;
+    while (HoldTarget(p, X_WG_settled, s.d->time - t0, &X_WG)) {
+      SetTarget(s, X_WG);
+      CompensateHand(s);
+      Step(s, &v.max_penetration);
+      sim_time += p.timestep;
+      const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
+      v.hold_distance = std::max(v.hold_distance, motion.distance);
+      v.hold_angle = std::max(v.hold_angle, motion.angle);
+      if (motion.distance >= p.hold_distance || motion.angle >= p.hold_angle || Unstable(s)) {
+        v.hold_success = false;
+        break;
+      }
+    }
+    if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
+  }
+
+  // trial 3: from the settled grasp, no gravity, push at the worst vertex along u
+  if (!grasp.has_worst) {
+    return finish(SimStatus::kNoPrediction, "the grasp has no worst direction and vertex");
+  }
+  s.m->opt.gravity[2] = 0.0;
+  mj_copyData(s.d, s.m, settled_data);
+  SetTarget(s, X_WG_settled);
+  for (int body : {s.palm, s.left, s.right}) s.d->xfrc_applied[6 * body + 2] = 0.0;
+  const double limit = p.max_push * grip_force;
+  const Eigen::Vector3d u = grasp.worst_direction.normalized();
+  const double t0 = s.d->time;
+  double push = 0.0;
+  while (push <= limit) {
+    // the push follows the object: at the vertex, along u turned with the object
+    const Eigen::Isometry3d X_WO = BodyPose(s.d, s.object);
+    const Eigen::Vector3d p_W = X_WO * grasp.p_OWorst;
+    const Eigen::Vector3d f_W = push * (X_WO.linear() * u);
+    const Eigen::Vector3d com(s.d->xipos[3 * s.object], s.d->xipos[3 * s.object + 1],
+                              s.d->xipos[3 * s.object + 2]);
+    const Eigen::Vector3d torque = (p_W - com).cross(f_W);
+    for (int k = 0; k < 3; ++k) {
+      s.d->xfrc_applied[6 * s.object + k] = f_W[k];
+      s.d->xfrc_applied[6 * s.object + 3 + k] = torque[k];
+    }
+    Step(s, &v.max_penetration);
+    sim_time += p.timestep;
+    if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
+    const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
+    if (motion.distance > p.slip_distance || motion.angle > p.slip_angle) {
+      v.breaking_force = push;
+      break;
+    }
+    push = p.push_rate * (s.d->time - t0);
+  }
+  if (v.breaking_force && v.predicted_force > 0.0) {
+    v.force_ratio = *v.breaking_force / v.predicted_force;
+  }
+  return finish(SimStatus::kOk, "");
+}
+
+}  // namespace
+
+const char* ToString(SimStatus status) {
+  switch (status) {
+    case SimStatus::kOk:
+      return "ok";
+    case SimStatus::kNoGrasp:
+      return "no_grasp";
+    case SimStatus::kUnstable:
+      return "unstable";
+    case SimStatus::kNoPrediction:
+      return "no_prediction";
+  }
+  return "unknown";
+}
+
+void ValidateValidateParams(const ValidateParams& params) {
+  ValidateFields(params);
+  if (params.contact_time < 2.0 * params.timestep) {
+    throw std::invalid_argument("contact_time " + FormatNumber(params.contact_time) +
+                                ": must be at least twice the timestep (" +
+                                FormatNumber(params.timestep) + " s)");
+  }
+}
+
+std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
+                                          const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  if (n < 3 || y.size() != n) return std::nullopt;
+  // average ranks, ties sharing the mean of their positions
+  auto ranks = [n](const std::vector<double>& v) {
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::vector<double> r(n);
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i;
+      while (j + 1 < n && v[order[j + 1]] == v[order[i]]) ++j;
+      for (std::size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * (i + j);
+      i = j + 1;
+    }
+    return r;
+  };
+  const std::vector<double> rx = ranks(x), ry = ranks(y);
+  const double mx = std::accumulate(rx.begin(), rx.end(), 0.0) / n;
+  const double my = std::accumulate(ry.begin(), ry.end(), 0.0) / n;
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxy += (rx[i] - mx) * (ry[i] - my);
+    sxx += (rx[i] - mx) * (rx[i] - mx);
+    syy += (ry[i] - my) * (ry[i] - my);
+  }
+  if (sxx <= 0.0 || syy <= 0.0) return std::nullopt;
+  return sxy / std::sqrt(sxx * syy);
+}
+
+ValidateResult Validate(const ValidateRequest& request) {
+  ValidateValidateParams(request.params);
+  if (request.object == nullptr) throw std::invalid_argument("validate: no object");
+  const planner::Gripper& gripper = request.gripper;
+  if (gripper.kind != planner::GripperKind::kParallelJaw || !gripper.jaw.meshes.empty()) {
+    throw std::invalid_argument("gripper '" + gripper.name() +
+                                "': only box parallel-jaw grippers can be simulated yet");
+  }
+  if (!(gripper.grip_force > 0.0)) {
+    throw std::invalid_argument("gripper '" + gripper.name() +
+                                "' has no grip_force: give it one to simulate its squeeze");
+  }
+  InstallMujocoHandlers();
+  ValidateResult result;
+  result.grip_force = gripper.grip_force;
+
+  // the scene common to every grasp: inertia and collision pieces
+  SceneInput scene;
+  scene.gripper = gripper;
+  scene.params = request.params;
+  scene.squeeze = 0.5 * gripper.grip_force;
+  const SimObject& object = *request.object;
+  scene.inertia = ComputeRigidInertia(object.mesh, request.params.density, request.params.mass);
+  result.mass = scene.inertia.mass;
+  if (object.parts.empty()) {
+    result.collision = "convex_hull";
+    const std::optional<geometry::ConvexHull3> hull = geometry::ComputeConvexHull(object.mesh.vertices);
+    if (!hull || !(hull->volume > 0.0)) {
+      throw std::invalid_argument("the object's convex hull is flat: it cannot be simulated");
+    }
+    Points3 points(hull->vertex_indices.size(), 3);
+    for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
+      points.row(i) = object.mesh.vertices.row(hull->vertex_indices[i]);
+    }
+    scene.parts.push_back(points);
+    if (scene.inertia.volume < kConvexSlack * hull->volume) {
+      result.warnings.push_back(
+          "the object is not convex (" + FormatNumber(std::round(1000 * scene.inertia.volume /
+                                                                 hull->volume) / 10) +
+          " % of its convex hull): MuJoCo collides it as its hull; give --object-parts for a "
+          "convex decomposition");
+    }
+  } else {
+    result.collision = "parts";
+    for (std::size_t k = 0; k < object.parts.size(); ++k) {
+      const std::optional<geometry::ConvexHull3> hull =
+          geometry::ComputeConvexHull(object.parts[k].vertices);
+      if (!hull || !(hull->volume > 0.0)) {
+        throw std::invalid_argument("object part " + std::to_string(k + 1) +
+                                    " is flat (fewer than 4 non-coplanar points): not a convex "
+                                    "piece");
+      }
+      Points3 points(hull->vertex_indices.size(), 3);
+      for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
+        points.row(i) = object.parts[k].vertices.row(hull->vertex_indices[i]);
+      }
+      scene.parts.push_back(points);
+    }
+  }
+
+  // one model and data per grasp, each grasp on one thread
+  const int n = static_cast<int>(request.grasps.size());
+  result.validations.resize(n);
+  std::vector<std::string> errors(n);
+  std::atomic<int> done{0};
+  const int threads = request.params.threads > 0 ? request.params.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int i = 0; i < n; ++i) {
+    try {
+      SceneInput grasp_scene = scene;
+      const SimGrasp& g = request.grasps[i];
+      grasp_scene.X_OG = g.X_OG;
+      grasp_scene.opening = g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening)
+                                            : gripper.jaw.max_opening;
+      result.validations[i] = SimulateGrasp(grasp_scene, g, gripper.grip_force);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+    const int count = ++done;
+    if (request.progress && omp_get_thread_num() == 0) request.progress(count, n);
+  }
+  for (const std::string& error : errors) {
+    if (!error.empty()) throw std::runtime_error(error);
+  }
+  if (request.progress) request.progress(n, n);
+
+  // run summaries: hold rate, rank correlations with the breaking force
+  std::vector<double> breaking, min_radius, epsilon, volume;
+  int held = 0;
+  for (int i = 0; i < n; ++i) {
+    const GraspValidation& v = result.validations[i];
+    held += v.hold_success ? 1 : 0;
+    if (!v.breaking_force) continue;
+    breaking.push_back(*v.breaking_force);
+    min_radius.push_back(request.grasps[i].min_radius);
+    epsilon.push_back(request.grasps[i].epsilon);
+    volume.push_back(request.grasps[i].volume);
+  }
+  result.hold_success_rate = n > 0 ? static_cast<double>(held) / n : 0.0;
+  result.spearman_min_radius = SpearmanCorrelation(min_radius, breaking);
+  result.spearman_epsilon = SpearmanCorrelation(epsilon, breaking);
+  result.spearman_volume = SpearmanCorrelation(volume, breaking);
+  return result;
+}
+
+}  // namespace grasp::validate

@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// Physics validation of planned grasps in MuJoCo: per grasp, close and settle without
+/// gravity, a hold trial (lift and shake under gravity) and a disturbance trial (a push ramped
+/// from 0 at the evaluator's worst vertex along its worst direction until the object slips).
+/// MuJoCo stays inside the .cc files (README.md, "Physics validation").
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "geometry/mesh.h"
+#include "planner/gripper.h"
+#include "validate/validate_params.h"
+
+namespace grasp::validate {
+
+/// The grasped object, in its frame O (meters). World = O at the start of every trial, with
+/// gravity along -z of O.
+struct SimObject {
+  geometry::TriangleMesh mesh;  ///< the object (its volume, centroid and inertia)
+  /// Convex collision pieces in O; empty = the convex hull of `mesh`.
+  std::vector<geometry::TriangleMesh> parts;
+};
+
+/// One grasp to validate: the gripper pose and the evaluator's prediction.
+struct SimGrasp {
+  int rank = 0;
+  Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();  ///< gripper frame G in O
+  double opening = 0.0;  ///< m, the jaw opening the fingers close from (0: the maximum)
+  /// S along the worst direction in grip-force units (min_radius_exact).
+  double min_radius = 0.0;
+  Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< u, unit, in O
+  Eigen::Vector3d p_OWorst = Eigen::Vector3d::Zero();  ///< the worst vertex, in O
+  bool has_worst = false;                               ///< direction and vertex are known
+  double epsilon = 0.0;                                 ///< scores, for the rank correlations
+  double volume = 0.0;
+};
+
+/// What can go wrong with one grasp's simulation. Not errors: a result.
+enum class SimStatus {
+  kOk,          ///< all three trials ran
+  kNoGrasp,     ///< after settling, a finger does not touch the object
+  kUnstable,    ///< MuJoCo reported an unstable simulation (bad accelerations)
+  kNoPrediction,  ///< the grasp has no worst direction: the disturbance trial was skipped
+};
+/// "ok", "no_grasp", "unstable", "no_prediction".
+const char* ToString(SimStatus status);
+
+/// One grasp's validation (README.md, "grasp validate" output).
+struct GraspValidation {
+  int rank = 0;
+  SimStatus status = SimStatus::kOk;
+  std::string message;         ///< detail for non-ok statuses
+  bool hold_success = false;   ///< the object stayed in the hand through lift and shake
+  double hold_distance = 0.0;  ///< m, largest centroid displacement in the hand during hold
+  double hold_angle = 0.0;     ///< deg, largest rotation in the hand during hold
+  /// N: the push at slip; nullopt when the object did not slip up to max_push grip forces.
+  std::optional<double> breaking_force;
+  double predicted_force = 0.0;  ///< N, S along the pushed direction x grip force
+  /// breaking / predicted; nullopt without a breaking force or a positive prediction.
+  std::optional<double> force_ratio;
+  double max_penetration = 0.0;  ///< m, deepest object-gripper penetration in any trial
+  int settle_contacts = 0;       ///< object-gripper contact points after settling
+  double sim_seconds = 0.0;      ///< simulated time, all trials
+  double wall_seconds = 0.0;     ///< wall-clock time of this grasp
+};
+
+/// A validation run.
+struct ValidateRequest {
+  const SimObject* object = nullptr;  ///< not owned
+  planner::Gripper gripper;           ///< a box parallel-jaw built-in, with a grip force
+  std::vector<SimGrasp> grasps;
+  ValidateParams params;
+  /// Called from one thread with (grasps done, grasps in all); may be empty.
+  std::function<void(int, int)> progress;
+};
+
+/// What a run produces.
+struct ValidateResult {
+  std::vector<GraspValidation> validations;  ///< in the request's order
+  std::string collision;  ///< "convex_hull" or "parts": the object's collision geometry
+  double mass = 0.0;      ///< kg, object mass simulated
+  double grip_force = 0.0;  ///< N, total normal force (each finger squeezes half of it)
+  /// Spearman rank correlation of each score with the breaking force over the grasps with one
+  /// (nullopt for fewer than 3 such grasps or a constant score).
+  std::optional<double> spearman_min_radius;
+  std::optional<double> spearman_epsilon;
+  std::optional<double> spearman_volume;
+  double hold_success_rate = 0.0;  ///< fraction of grasps held
+  std::vector<std::string> warnings;  ///< e.g. a non-convex object collided as its hull
+};
+
+/// Validates every grasp: builds a MuJoCo model per grasp (MJCF in memory, README.md
+/// "Physics validation") and runs the three trials. Deterministic: the same request gives the
+/// same numbers for any thread count. Never prints.
+/// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper that
+///         is not a box parallel jaw or has no grip force, an object with no volume, or a part
+///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
+///         line, "MuJoCo: ...").
+ValidateResult Validate(const ValidateRequest& request);
+
+/// Spearman rank correlation of x and y (average ranks for ties); nullopt for fewer than 3
+/// pairs or a constant x or y.
+/// @pre x.size() == y.size().
+std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
+                                          const std::vector<double>& y);
+
+}  // namespace grasp::validate
