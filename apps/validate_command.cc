@@ -177,6 +177,8 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["hold_distance"] = io::Number(v.hold_distance);
     j["hold_angle"] = io::Number(v.hold_angle);
     j["breaking_force"] = Optional(v.breaking_force);
+    j["slip_distance"] = io::Number(v.slip_distance);
+    j["slip_angle"] = io::Number(v.slip_angle);
     j["predicted_force"] = io::Number(v.predicted_force);
     j["force_ratio"] = Optional(v.force_ratio);
     j["max_penetration"] = io::Number(v.max_penetration);

@@ -47,13 +47,14 @@ void Finger(std::ostringstream& out, const SceneInput& in, int side, const char*
       << Num(damping) << "\"/>\n"
       << "        <inertial pos=\"0 " << Num(side * 0.5 * jaw.finger_thickness)
       << " 0\" mass=\"" << Num(kFingerMass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
-  // pads: pad_grid^2 boxes tiling the pad face, the face at the body origin
+  // pads: pad_grid^2 boxes tiling the pad face, the face at the body origin (each touches
+  // the object in at most one point, so a flat face is touched in several)
   const int n = p.pad_grid;
-  const Eigen::Vector3d cell(jaw.pad_width / n, p.pad_depth, jaw.pad_height / n);
+  const double r = p.pad_depth;
+  const Eigen::Vector3d cell(jaw.pad_width / n, r, jaw.pad_height / n);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
-      const Eigen::Vector3d c(-0.5 * jaw.pad_width + (i + 0.5) * cell.x(),
-                              side * 0.5 * p.pad_depth,
+      const Eigen::Vector3d c(-0.5 * jaw.pad_width + (i + 0.5) * cell.x(), side * 0.5 * r,
                               -0.5 * jaw.pad_height + (j + 0.5) * cell.z());
       Box(out, cell, c, "pad");
     }
@@ -62,7 +63,7 @@ void Finger(std::ostringstream& out, const SceneInput& in, int side, const char*
   const double tip_z = 0.5 * jaw.pad_height;
   const Eigen::Vector3d finger(jaw.pad_width, jaw.finger_thickness, jaw.finger_length);
   Box(out, finger,
-      Eigen::Vector3d(0.0, side * (p.pad_depth + 0.5 * jaw.finger_thickness),
+      Eigen::Vector3d(0.0, side * (r + 0.5 * jaw.finger_thickness),
                       tip_z - 0.5 * jaw.finger_length),
       "hand");
   out << "      </body>\n";
@@ -114,8 +115,8 @@ std::string BuildSceneMjcf(const SceneInput& in) {
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" "
          "boundinertia=\"0\"/>\n"
       << "  <option timestep=\"" << Num(p.timestep)
-      << "\" gravity=\"0 0 0\" cone=\"elliptic\" impratio=\"10\" iterations=\"100\" "
-         "tolerance=\"1e-10\" noslip_iterations=\"10\"/>\n"
+      << "\" gravity=\"0 0 0\" cone=\"elliptic\" impratio=\"10\" iterations=\"50\" "
+         "tolerance=\"1e-8\" noslip_iterations=\"10\"/>\n"
       << "  <size nconmax=\"500\" njmax=\"3000\"/>\n"
       << "  <default>\n"
       << "    <geom solref=\"" << Num(p.contact_time)
@@ -165,9 +166,14 @@ std::string BuildSceneMjcf(const SceneInput& in) {
   Finger(out, in, -1, kRightBody);
   out << "    </body>\n  </worldbody>\n";
 
-  // the weld holding the palm at the target, and the finger motors
+  // the weld holding the palm at the target; the fingers coupled symmetric about the palm (as
+  // the Panda's are), so that a push along y_G shifts the squeeze from one pad to the other
+  // while the total normal force stays 2 x squeeze; the finger motors
   out << "  <equality>\n    <weld body1=\"" << kPalmBody << "\" body2=\"" << kTargetBody
-      << "\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n  </equality>\n"
+      << "\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n"
+      << "    <joint joint1=\"" << kLeftBody << "\" joint2=\"" << kRightBody
+      << "\" polycoef=\"0 1 0 0 0\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n"
+      << "  </equality>\n"
       << "  <actuator>\n"
       << "    <motor name=\"" << kLeftBody << "\" joint=\"" << kLeftBody << "\"/>\n"
       << "    <motor name=\"" << kRightBody << "\" joint=\"" << kRightBody << "\"/>\n"

@@ -279,6 +279,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     sim_time += p.timestep;
     if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
     const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
+    v.slip_distance = motion.distance;
+    v.slip_angle = motion.angle;
     if (motion.distance > p.slip_distance || motion.angle > p.slip_angle) {
       v.breaking_force = push;
       break;

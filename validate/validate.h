@@ -61,6 +61,10 @@ struct GraspValidation {
   double hold_angle = 0.0;     ///< deg, largest rotation in the hand during hold
   /// N: the push at slip; nullopt when the object did not slip up to max_push grip forces.
   std::optional<double> breaking_force;
+  /// The object's motion in the hand when the push stopped (at slip, or at the push limit):
+  /// centroid displacement (m) and rotation (deg).
+  double slip_distance = 0.0;
+  double slip_angle = 0.0;
   double predicted_force = 0.0;  ///< N, S along the pushed direction x grip force
   /// breaking / predicted; nullopt without a breaking force or a positive prediction.
   std::optional<double> force_ratio;

@@ -13,12 +13,12 @@ struct ValidateParams {
   double density = 500.0;  ///< kg/m^3, object mass = volume x density (unless mass > 0)
   double mass = 0.0;       ///< kg; > 0 overrides density
   double mu = 0.3;         ///< Coulomb friction between object and pads (the plan's mu by default)
-  int pad_grid = 3;        ///< a pad is pad_grid x pad_grid small boxes (several contact points)
-  double pad_depth = 0.001;      ///< m, thickness of the pad boxes in front of the finger
+  int pad_grid = 3;  ///< a pad is pad_grid x pad_grid small boxes tiling it
+  double pad_depth = 0.001;  ///< m, thickness of the pad boxes in front of the finger
   double timestep = 0.0005;      ///< s, MuJoCo integration step
   double contact_time = 0.004;   ///< s, contact solref time constant (stiffness)
   double finger_speed = 0.05;    ///< m/s, closing speed (joint damping = squeeze / speed)
-  double settle_time = 0.4;      ///< s, close and settle without gravity
+  double settle_time = 1.0;      ///< s, close and settle without gravity
   double lift_height = 0.10;     ///< m, hold: lift along +z of the world (the object frame O)
   double lift_time = 0.5;        ///< s
   double shake_amplitude = 0.02; ///< m, hold: linear shake amplitude along x, y and z
@@ -54,8 +54,8 @@ struct ValidateParams {
                  .Placeholder("X"),
              &mu);
     a->Visit(FieldInfo("pad_grid",
-                       "Each pad is N x N small boxes, so that a flat pad touches in several "
-                       "points (MuJoCo gives one contact per pair of convex geoms)")
+                       "Each pad is N x N small boxes tiling it, so that a flat pad touches in "
+                       "several points (MuJoCo gives one contact per pair of convex geoms)")
                  .In(Range::Between(1, 8))
                  .Placeholder("N"),
              &pad_grid);

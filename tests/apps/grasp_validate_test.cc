@@ -1,0 +1,109 @@
+// End-to-end tests of `grasp validate`: the real binary on plans of the shipped objects, and
+// bad inputs (one line, exit code 2, no output file).
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "apps/cli_runner.h"
+#include "test_common.h"
+
+namespace {
+
+using grasp::apps::testing::Quote;
+using grasp::apps::testing::ReadFile;
+using grasp::apps::testing::Run;
+using grasp::apps::testing::RunGrasp;
+using grasp::apps::testing::Scratch;
+using nlohmann::json;
+
+/// Trials shortened for the tests: one oscillation per shake axis, a faster push.
+constexpr const char* kQuick = "--shake-cycles 1 --push-rate 20 --quiet";
+
+/// Plans `mesh` (with `extra` options) into in/plan.json and returns its path.
+std::string PlanOf(const Scratch& scratch, const std::string& mesh, const std::string& extra) {
+  const std::string path = scratch.in("plan.json");
+  const Run run = RunGrasp(scratch, "plan --mesh " + Quote(grasp::testing::SourceFile(mesh)) +
+                                        " --samples 40 --top 2 --threads 1 --quiet --out " +
+                                        Quote(path) + " " + extra);
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  return path;
+}
+
+void CheckRejected(const Scratch& scratch, const std::string& args, const std::string& expected) {
+  const Run run = RunGrasp(scratch, "validate " + args + " --out " + Quote(scratch.out("v.json")));
+  INFO("args: " << args);
+  grasp::apps::testing::CheckErrorLine(run, "grasp validate: error: ", expected);
+  CHECK(scratch.OutFiles().empty());
+}
+
+}  // namespace
+
+TEST_CASE("grasp validate: the Panda holds the can; every documented field is written",
+          "[apps][validate]") {
+  Scratch scratch;
+  const std::string plan = PlanOf(scratch, "data/can.obj", "");
+  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
+                                        " --out " + Quote(scratch.out("v.json")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const json doc = json::parse(ReadFile(scratch.out("v.json")));
+  REQUIRE(doc["validations"].size() == 1);
+  const json& v = doc["validations"][0];
+  for (const char* key : {"rank", "hold_success", "breaking_force", "predicted_force",
+                          "force_ratio", "max_penetration", "sim_seconds", "wall_seconds"}) {
+    CHECK(v.contains(key));
+  }
+  for (const char* key : {"min_radius", "epsilon", "volume"}) CHECK(doc["spearman"].contains(key));
+  CHECK(doc.contains("hold_success_rate"));
+  CHECK(doc["objects"][0]["collision"] == "convex_hull");
+  CHECK(v["status"] == "ok");
+  CHECK(v["hold_success"] == true);
+  CHECK(v["max_penetration"].get<double>() < 0.001);
+  CHECK(v["predicted_force"].get<double>() > 0.0);
+}
+
+TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 threads",
+          "[apps][validate]") {
+  Scratch scratch;
+  const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm");
+  json runs[2];
+  for (int t = 1; t <= 2; ++t) {
+    const std::string out = scratch.out("v" + std::to_string(t) + ".json");
+    const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --shake-cycles 0 " +
+                                          "--push-rate 40 --quiet --threads " +
+                                          std::to_string(t) + " --out " + Quote(out));
+    INFO("stderr: " << run.err);
+    REQUIRE(run.code == 0);
+    runs[t - 1] = json::parse(ReadFile(out));
+  }
+  REQUIRE(runs[0]["validations"].size() == runs[1]["validations"].size());
+  for (std::size_t i = 0; i < runs[0]["validations"].size(); ++i) {
+    for (const char* key : {"hold_success", "hold_distance", "breaking_force", "max_penetration",
+                            "sim_seconds"}) {
+      CHECK(runs[0]["validations"][i][key] == runs[1]["validations"][i][key]);
+    }
+  }
+}
+
+TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[apps][validate]") {
+  Scratch scratch;
+  CheckRejected(scratch, "--plan " + Quote(scratch.in("missing.json")), "missing.json");
+  CheckRejected(scratch, "", "give either --plan or --db");
+  const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --density -5", "--density");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --density abc", "--density");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --object-parts " +
+                             Quote(scratch.in("nothing.obj")),
+                "no such file");
+  // a flat part is no convex piece
+  const std::string flat =
+      scratch.Write("flat.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --object-parts " + Quote(flat), "flat");
+  // a plan without grasps
+  json doc = json::parse(ReadFile(plan));
+  doc["grasps"] = json::array();
+  const std::string empty = scratch.Write("empty.json", doc.dump());
+  CheckRejected(scratch, "--plan " + Quote(empty), "no grasps");
+}
