@@ -24,6 +24,8 @@ namespace {
 constexpr double kGravity = 9.81;     ///< m/s^2, along -z of the world (O)
 constexpr double kHoldRest = 0.2;     ///< s, still after the shake before the hold is judged
 constexpr double kConvexSlack = 0.99; ///< volume / hull volume below this: not convex
+/// Parts' hull volume / object volume outside [kPartsSlack, 1 / kPartsSlack]: a warning.
+constexpr double kPartsSlack = 0.5;
 constexpr double kDeg = M_PI / 180.0;
 
 // MuJoCo's errors become exceptions (never its printf and exit), its warnings are counted in
@@ -394,6 +396,7 @@ ValidateResult Validate(const ValidateRequest& request) {
     }
   } else {
     result.collision = "parts";
+    double parts_volume = 0.0;
     for (std::size_t k = 0; k < object.parts.size(); ++k) {
       const std::optional<geometry::ConvexHull3> hull =
           geometry::ComputeConvexHull(object.parts[k].vertices);
@@ -407,6 +410,15 @@ ValidateResult Validate(const ValidateRequest& request) {
         points.row(i) = object.parts[k].vertices.row(hull->vertex_indices[i]);
       }
       scene.parts.push_back(points);
+      parts_volume += hull->volume;
+    }
+    // pieces of another object, or in other units, would make a different object
+    const double ratio = parts_volume / scene.inertia.volume;
+    if (ratio < kPartsSlack || ratio > 1.0 / kPartsSlack) {
+      result.warnings.push_back("the object parts' hulls hold " +
+                                FormatNumber(std::round(1000 * ratio) / 10) +
+                                " % of the object's volume: are they pieces of this object, in "
+                                "its units?");
     }
   }
 

@@ -48,8 +48,9 @@ struct ValidateParams {
                  .Unit("kg")
                  .Placeholder("KG"),
              &mass);
-    a->Visit(FieldInfo("mu", "Friction coefficient between the object and the gripper (default: "
-                             "the plan's mu)")
+    a->Visit(FieldInfo("mu",
+                       "Friction coefficient between the object and the gripper; when not "
+                       "given, the plan's mu (the plan default is 0.3)")
                  .In(Range::Between(0.0, 10.0))
                  .Placeholder("X"),
              &mu);
