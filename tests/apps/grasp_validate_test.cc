@@ -87,6 +87,31 @@ TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 thr
   }
 }
 
+TEST_CASE("grasp validate: every completed object of a database", "[apps][validate]") {
+  Scratch scratch;
+  std::filesystem::create_directories(scratch.in("objects"));
+  std::filesystem::copy_file(grasp::testing::SourceFile("data/can.obj"),
+                             scratch.in("objects/can.obj"));
+  const std::string db = Quote(scratch.out("grasps.db"));
+  const Run build = RunGrasp(scratch, "db build --quiet --meshes " + Quote(scratch.in("objects")) +
+                                          " --db " + db + " --samples 40 --top 2");
+  INFO("stderr: " << build.err);
+  REQUIRE(build.code == 0);
+  const std::string out = scratch.out("v.json");
+  const Run run = RunGrasp(scratch, "validate --db " + db + " --object can --top 1 " +
+                                        std::string(kQuick) + " --out " + Quote(out));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const json doc = json::parse(ReadFile(out));
+  REQUIRE(doc["objects"].size() == 1);
+  CHECK(doc["objects"][0]["name"] == "can");
+  CHECK(doc["validations"].size() == 1);
+  CHECK(doc["validations"][0]["hold_success"] == true);
+  // an object the database does not hold
+  const Run missing = RunGrasp(scratch, "validate --db " + db + " --object nothing --quiet");
+  grasp::apps::testing::CheckErrorLine(missing, "grasp validate: error: ", "no completed object");
+}
+
 TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[apps][validate]") {
   Scratch scratch;
   CheckRejected(scratch, "--plan " + Quote(scratch.in("missing.json")), "missing.json");

@@ -108,6 +108,23 @@ TEST_CASE("Validate: with almost no friction the box slips out under gravity",
   CHECK(*v.breaking_force < 0.5);
 }
 
+TEST_CASE("Validate: without friction (not force closure) the box slips under the smallest push",
+          "[validate][physics]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  ValidateParams p = QuickParams();
+  p.mu = 0.0;
+  p.shake_cycles = 0;
+  SimGrasp grasp = TopGrasp();
+  grasp.min_radius = 0.0;
+  const GraspValidation v = RunOne(object, grasp, p).validations.at(0);
+  CHECK(!v.hold_success);
+  REQUIRE(v.breaking_force);
+  // the ramp's first steps: 2 mm of travel for a 10 g box under a 20 N/s ramp takes 18 ms
+  CHECK(*v.breaking_force < 0.5);
+  CHECK(!v.force_ratio);  // no positive prediction to divide by
+}
+
 TEST_CASE("Validate: the same request gives the same numbers, for any thread count",
           "[validate][physics]") {
   SimObject object;
