@@ -7,6 +7,7 @@ add_library(grasp_io
   document_reader.cc
   eval_json.cc
   file_names.cc
+  gripper_check.cc
   gripper_yaml.cc
   html.cc
   input_file.cc

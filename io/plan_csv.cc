@@ -7,6 +7,7 @@
 
 #include "io/csv.h"
 #include "io/database_records.h"
+#include "io/json.h"
 
 namespace grasp::io {
 namespace {
@@ -20,7 +21,34 @@ std::string CsvNumber(double value) {
   return out.str();
 }
 
+/// The grasp's joints from its JSON: "name=value;..." ("" without joints).
+std::string JointsField(const database::GraspRecord& g) {
+  if (g.grasp_json.find("\"joints\"") == std::string::npos) return "";
+  const Json json = Json::parse(g.grasp_json, nullptr, false);
+  if (!json.is_object() || !json.contains("joints") || !json["joints"].is_object()) return "";
+  std::string text;
+  for (const auto& [name, value] : json["joints"].items()) {
+    text += (text.empty() ? "" : ";") + name + "=" +
+            CsvNumber(value.is_number() ? value.get<double>() : std::nan(""));
+  }
+  return text;
+}
+
+/// Whether any grasp has joints (a URDF gripper's): the CSV then has a joints column.
+bool AnyJoints(const std::vector<database::GraspRecord>& grasps) {
+  return std::any_of(grasps.begin(), grasps.end(),
+                     [](const database::GraspRecord& g) { return !JointsField(g).empty(); });
+}
+
 }  // namespace
+
+std::string PlanCsvHeader(bool with_joints) {
+  return PlanCsvHeader() + (with_joints ? ",joints" : "");
+}
+
+std::string GraspCsvRow(const database::GraspRecord& grasp, bool with_joints) {
+  return GraspCsvRow(grasp) + (with_joints ? "," + CsvField(JointsField(grasp)) : "");
+}
 
 std::string PlanCsvHeader() {
   std::string header = "rank,score";
@@ -57,15 +85,23 @@ std::string GraspCsvRow(const database::GraspRecord& g) {
   return out.str();
 }
 
-std::string PlanToCsv(const planner::PlanResult& plan) {
-  std::string out = PlanCsvHeader() + "\n";
-  for (const planner::PlannedGrasp& g : plan.grasps) out += GraspCsvRow(GraspRecordOf(g)) + "\n";
+std::string PlanToCsv(const planner::PlanResult& plan, const planner::Gripper* gripper) {
+  std::vector<database::GraspRecord> records;
+  for (const planner::PlannedGrasp& g : plan.grasps) records.push_back(GraspRecordOf(g, gripper));
+  const bool joints = AnyJoints(records);
+  std::string out = PlanCsvHeader(joints) + "\n";
+  for (const database::GraspRecord& r : records) out += GraspCsvRow(r, joints) + "\n";
   return out;
 }
 
 std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool with_object,
                        bool with_outcome) {
-  const std::string header = PlanCsvHeader();
+  bool joints = false;
+  for (const database::StoredResult& r : results) {
+    if (r.result.status == database::ResultStatus::kDone)
+      joints = joints || AnyJoints(r.result.grasps);
+  }
+  const std::string header = PlanCsvHeader(joints);
   std::string out =
       (with_object ? "object,run," : "") + header + (with_outcome ? ",outcome,reason" : "") + "\n";
   for (const database::StoredResult& r : results) {
@@ -79,7 +115,7 @@ std::string ResultsCsv(const std::vector<database::StoredResult>& results, bool 
       continue;
     }
     for (const database::GraspRecord& g : r.result.grasps) {
-      out += prefix + GraspCsvRow(g) + (with_outcome ? ",done," : "") + "\n";
+      out += prefix + GraspCsvRow(g, joints) + (with_outcome ? ",done," : "") + "\n";
     }
   }
   return out;

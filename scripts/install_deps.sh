@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libqhull-dev libfcl-dev libccd-dev libassimp-dev
   libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev libmujoco-dev
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev
+  clang libclang-rt-14-dev libomp-14-dev
   chromium chromium-driver python3
 )
 sudo=""

@@ -20,7 +20,7 @@ TEST_CASE("random: a draw's engine depends only on the seed and its index") {
   CHECK(firsts.size() == 300);  // no two streams start alike
 }
 
-TEST_CASE("random: Uniform01 lies in [0, 1) with the right mean and variance") {
+TEST_CASE("random: Uniform01 lies in 0 <= u < 1 with the right mean and variance") {
   std::mt19937_64 rng = DrawEngine(3, 0);
   constexpr int kCount = 200000;
   double sum = 0.0, sum2 = 0.0;
