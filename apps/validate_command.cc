@@ -129,6 +129,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     s.rank = g.rank;
     s.X_OG = g.candidate.X_OG;
     s.opening = g.candidate.opening;
+    s.p_GTips = g.candidate.p_GTips;
     s.min_radius = g.metrics.min_radius_exact;
     s.epsilon = g.metrics.epsilon;
     s.volume = g.metrics.volume;
@@ -163,7 +164,6 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   out["mass"] = io::Number(result.mass);
   out["gripper"] = gripper.name();
   out["grip_force"] = io::Number(result.grip_force);
-  out["squeeze"] = io::Number(0.5 * result.grip_force);
   out["params"] = io::ParamsToJson(params);
   Json validations = Json::array();
   for (std::size_t i = 0; i < result.validations.size(); ++i) {
@@ -181,6 +181,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["slip_angle"] = io::Number(v.slip_angle);
     j["predicted_force"] = io::Number(v.predicted_force);
     j["force_ratio"] = Optional(v.force_ratio);
+    j["squeeze"] = io::Number(v.squeeze);
     j["max_penetration"] = io::Number(v.max_penetration);
     j["settle_contacts"] = v.settle_contacts;
     j["sim_seconds"] = io::Number(v.sim_seconds);

@@ -69,7 +69,34 @@ void Finger(std::ostringstream& out, const SceneInput& in, int side, const char*
   out << "      </body>\n";
 }
 
+/// A hand's fingertip: a sphere on a slide joint along its closing path, from the start
+/// position to the closed end; fixed when it starts there.
+void Fingertip(std::ostringstream& out, const SceneInput& in, int i) {
+  const planner::FingerParams& finger = in.gripper.hand.fingers[i];
+  const Eigen::Vector3d start = in.p_GTips[i];
+  const Eigen::Vector3d path = finger.p_GClosed - finger.p_GOpen;
+  const Eigen::Vector3d axis = path.normalized();
+  const std::string name = kFingerPrefix + std::to_string(i);
+  out << "      <body name=\"" << name << "\" pos=\"" << Vec(start) << "\">\n";
+  if (FingerMoves(finger, start)) {
+    const double back = (finger.p_GOpen - start).dot(axis);
+    const double ahead = (finger.p_GClosed - start).dot(axis);
+    out << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"" << Vec(axis)
+        << "\" limited=\"true\" range=\"" << Num(std::min(back, 0.0)) << " "
+        << Num(std::max(ahead, 0.0)) << "\" damping=\""
+        << Num(in.squeeze / in.params.finger_speed) << "\"/>\n";
+  }
+  out << "        <inertial pos=\"0 0 0\" mass=\"" << Num(kFingerMass)
+      << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
+      << "        <geom class=\"pad\" type=\"sphere\" size=\"" << Num(in.gripper.hand.tip_radius)
+      << "\"/>\n      </body>\n";
+}
+
 }  // namespace
+
+bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip) {
+  return (finger.p_GClosed - p_GTip).norm() > 1e-9;
+}
 
 RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double density,
                                  double mass) {
@@ -157,27 +184,45 @@ std::string BuildSceneMjcf(const SceneInput& in) {
   out << "    <body name=\"" << kTargetBody << "\" mocap=\"true\" " << pose << "/>\n"
       << "    <body name=\"" << kPalmBody << "\" " << pose << ">\n"
       << "      <freejoint name=\"palm\"/>\n";
+  const bool hand = in.gripper.kind == planner::GripperKind::kMultiFinger;
   const double tip_z = 0.5 * jaw.pad_height;
-  const double palm_z = tip_z - jaw.finger_length - 0.5 * jaw.palm_size.z();
+  const double palm_z =
+      hand ? -in.gripper.hand.palm_offset : tip_z - jaw.finger_length - 0.5 * jaw.palm_size.z();
   out << "      <inertial pos=\"0 0 " << Num(palm_z) << "\" mass=\"" << Num(kPalmMass)
       << "\" diaginertia=\"0.01 0.01 0.01\"/>\n";
-  Box(out, jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z), "hand");
-  Finger(out, in, +1, kLeftBody);
-  Finger(out, in, -1, kRightBody);
+  Box(out, hand ? in.gripper.hand.palm_size : jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z),
+      "hand");
+  std::vector<std::string> moving;
+  if (hand) {
+    // fingertips only: the planner's link capsules stretch with the finger, a rigid body cannot
+    for (std::size_t i = 0; i < in.gripper.hand.fingers.size(); ++i) {
+      Fingertip(out, in, static_cast<int>(i));
+      if (FingerMoves(in.gripper.hand.fingers[i], in.p_GTips[i])) {
+        moving.push_back(kFingerPrefix + std::to_string(i));
+      }
+    }
+  } else {
+    Finger(out, in, +1, kLeftBody);
+    Finger(out, in, -1, kRightBody);
+    moving = {kLeftBody, kRightBody};
+  }
   out << "    </body>\n  </worldbody>\n";
 
-  // the weld holding the palm at the target; the fingers coupled symmetric about the palm (as
-  // the Panda's are), so that a push along y_G shifts the squeeze from one pad to the other
-  // while the total normal force stays 2 x squeeze; the finger motors
-  out << "  <equality>\n    <weld body1=\"" << kPalmBody << "\" body2=\"" << kTargetBody
-      << "\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n"
-      << "    <joint joint1=\"" << kLeftBody << "\" joint2=\"" << kRightBody
-      << "\" polycoef=\"0 1 0 0 0\" solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"/>\n"
-      << "  </equality>\n"
-      << "  <actuator>\n"
-      << "    <motor name=\"" << kLeftBody << "\" joint=\"" << kLeftBody << "\"/>\n"
-      << "    <motor name=\"" << kRightBody << "\" joint=\"" << kRightBody << "\"/>\n"
-      << "  </actuator>\n</mujoco>\n";
+  // the weld holding the palm at the target; the moving fingers coupled (one closing
+  // parameter, as the Panda's two fingers are), so that a push shifts the squeeze between them
+  // while their sum stays constant; a motor per finger
+  const std::string stiff = "solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"";
+  out << "  <equality>\n    <weld body1=\"" << kPalmBody << "\" body2=\"" << kTargetBody << "\" "
+      << stiff << "/>\n";
+  for (std::size_t i = 1; i < moving.size(); ++i) {
+    out << "    <joint joint1=\"" << moving[0] << "\" joint2=\"" << moving[i]
+        << "\" polycoef=\"0 1 0 0 0\" " << stiff << "/>\n";
+  }
+  out << "  </equality>\n  <actuator>\n";
+  for (const std::string& joint : moving) {
+    out << "    <motor name=\"" << joint << "\" joint=\"" << joint << "\"/>\n";
+  }
+  out << "  </actuator>\n</mujoco>\n";
   return out.str();
 }
 

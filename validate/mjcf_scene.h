@@ -43,7 +43,10 @@ struct SceneInput {
   RigidInertia inertia;
   planner::Gripper gripper;  ///< a box parallel jaw
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
-  double opening = 0.0;  ///< m, initial distance between the pad faces
+  double opening = 0.0;  ///< m, parallel jaw: initial distance between the pad faces
+  /// Hand: fingertip centres in G the fingers start from (one per finger); a finger starting
+  /// at its closed end is fixed there (it touched nothing when planned).
+  std::vector<Eigen::Vector3d> p_GTips;
   double squeeze = 0.0;  ///< N, each finger's closing force (sets the joint damping)
   ValidateParams params;
 };
@@ -54,9 +57,15 @@ inline constexpr const char* kPalmBody = "palm";
 inline constexpr const char* kLeftBody = "left_finger";
 inline constexpr const char* kRightBody = "right_finger";
 inline constexpr const char* kTargetBody = "target";
+/// Hand fingertip body i is "finger" + i (its joint and motor too).
+inline constexpr const char* kFingerPrefix = "finger";
+
+/// True when a hand finger starting at `p_GTip` can move (it is not at its closed end).
+bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip);
 
 /// The MJCF document. World = O; gravity is off (the trials switch it on).
-/// @pre the gripper is a parallel jaw without collision meshes.
+/// @pre the gripper is a box parallel jaw (no collision meshes, not a URDF), or a built-in
+///      hand with p_GTips.size() == its fingers.
 std::string BuildSceneMjcf(const SceneInput& input);
 
 }  // namespace grasp::validate

@@ -49,7 +49,8 @@ void InstallMujocoHandlers() {
 struct Sim {
   mjModel* m = nullptr;
   mjData* d = nullptr;
-  int object = -1, palm = -1, left = -1, right = -1, target = -1;
+  int object = -1, palm = -1, target = -1;
+  std::vector<int> fingers;  ///< finger bodies: left and right, or the fingertips
   ~Sim() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
@@ -83,9 +84,10 @@ void LoadScene(const std::string& xml, Sim* sim) {
   sim->d = mj_makeData(sim->m);
   sim->object = mj_name2id(sim->m, mjOBJ_BODY, kObjectBody);
   sim->palm = mj_name2id(sim->m, mjOBJ_BODY, kPalmBody);
-  sim->left = mj_name2id(sim->m, mjOBJ_BODY, kLeftBody);
-  sim->right = mj_name2id(sim->m, mjOBJ_BODY, kRightBody);
   sim->target = mj_name2id(sim->m, mjOBJ_BODY, kTargetBody);
+  for (int b = 0; b < sim->m->nbody; ++b) {
+    if (sim->m->body_parentid[b] == sim->palm && b != sim->palm) sim->fingers.push_back(b);
+  }
 }
 
 Eigen::Isometry3d BodyPose(const mjData* d, int body) {
@@ -118,10 +120,12 @@ Motion MotionInHand(const Sim& s, const Eigen::Isometry3d& X_GO_ref, const Eigen
 /// Object-gripper contacts: deepest penetration (m) and the count per finger.
 struct ContactSummary {
   double penetration = 0.0;
-  int left = 0, right = 0, total = 0;
+  int total = 0;
+  std::vector<int> per_finger;  ///< in Sim::fingers order
 };
 ContactSummary Contacts(const Sim& s) {
   ContactSummary c;
+  c.per_finger.assign(s.fingers.size(), 0);
   for (int i = 0; i < s.d->ncon; ++i) {
     const mjContact& contact = s.d->contact[i];
     const int b1 = s.m->geom_bodyid[contact.geom1];
@@ -130,15 +134,17 @@ ContactSummary Contacts(const Sim& s) {
     const int other = b1 == s.object ? b2 : b1;
     c.penetration = std::max(c.penetration, -contact.dist);
     ++c.total;
-    if (other == s.left) ++c.left;
-    if (other == s.right) ++c.right;
+    for (std::size_t f = 0; f < s.fingers.size(); ++f) {
+      if (other == s.fingers[f]) ++c.per_finger[f];
+    }
   }
   return c;
 }
 
 /// Holds the hand up against gravity (the arm's job): forces on the palm and the fingers.
 void CompensateHand(const Sim& s) {
-  for (int body : {s.palm, s.left, s.right}) {
+  s.d->xfrc_applied[6 * s.palm + 2] = -s.m->body_mass[s.palm] * s.m->opt.gravity[2];
+  for (int body : s.fingers) {
     s.d->xfrc_applied[6 * body + 2] = -s.m->body_mass[body] * s.m->opt.gravity[2];
   }
 }
@@ -194,10 +200,9 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   GraspValidation v;
   v.rank = grasp.rank;
   v.predicted_force = grasp.has_worst ? grasp.min_radius * grip_force : 0.0;
+  v.squeeze = scene.squeeze;
   Sim s;
   LoadScene(BuildSceneMjcf(scene), &s);
-  const int left_act = mj_name2id(s.m, mjOBJ_ACTUATOR, kLeftBody);
-  const int right_act = mj_name2id(s.m, mjOBJ_ACTUATOR, kRightBody);
   const Eigen::Vector3d p_OCm = scene.inertia.p_OCm;
   double sim_time = 0.0;
   auto finish = [&](SimStatus status, const std::string& message) {
@@ -211,16 +216,21 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
 
   // trial 1: close with the squeeze and settle, no gravity
   mj_forward(s.m, s.d);
-  s.d->ctrl[left_act] = -scene.squeeze;
-  s.d->ctrl[right_act] = -scene.squeeze;
+  // jaw joints open along +-y_G, hand joints close along their paths
+  const bool hand = scene.gripper.kind == planner::GripperKind::kMultiFinger;
+  for (int a = 0; a < s.m->nu; ++a) s.d->ctrl[a] = hand ? scene.squeeze : -scene.squeeze;
   const int settle_steps = static_cast<int>(std::ceil(p.settle_time / p.timestep));
   for (int i = 0; i < settle_steps; ++i) Step(s, &v.max_penetration);
   sim_time += settle_steps * p.timestep;
   if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
   const ContactSummary settled = Contacts(s);
   v.settle_contacts = settled.total;
-  if (settled.left == 0 || settled.right == 0) {
-    return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
+  // every finger that closed must touch (a jaw: both)
+  for (std::size_t f = 0; f < s.fingers.size(); ++f) {
+    const bool closes = !hand || FingerMoves(scene.gripper.hand.fingers[f], scene.p_GTips[f]);
+    if (closes && settled.per_finger[f] == 0) {
+      return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
+    }
   }
   const Eigen::Isometry3d X_GO_settled = ObjectInHand(s);
   const Eigen::Isometry3d X_WG_settled = BodyPose(s.d, s.palm);
@@ -260,7 +270,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   s.m->opt.gravity[2] = 0.0;
   mj_copyData(s.d, s.m, settled_data);
   SetTarget(s, X_WG_settled);
-  for (int body : {s.palm, s.left, s.right}) s.d->xfrc_applied[6 * body + 2] = 0.0;
+  s.d->xfrc_applied[6 * s.palm + 2] = 0.0;
+  for (int body : s.fingers) s.d->xfrc_applied[6 * body + 2] = 0.0;
   const double limit = p.max_push * grip_force;
   const Eigen::Vector3d u = grasp.worst_direction.normalized();
   const double t0 = s.d->time;
@@ -355,14 +366,25 @@ std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
 ValidateResult Validate(const ValidateRequest& request) {
   ValidateValidateParams(request.params);
   if (request.object == nullptr) throw std::invalid_argument("validate: no object");
-  const planner::Gripper& gripper = request.gripper;
-  if (gripper.kind != planner::GripperKind::kParallelJaw || !gripper.jaw.meshes.empty()) {
+  planner::Gripper gripper = request.gripper;
+  if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
+  if (gripper.kinematic || !gripper.jaw.meshes.empty()) {
     throw std::invalid_argument("gripper '" + gripper.name() +
-                                "': only box parallel-jaw grippers can be simulated yet");
+                                "': URDF and mesh grippers cannot be simulated yet (box jaws "
+                                "and the built-in hands can)");
+  }
+  const bool hand = gripper.kind == planner::GripperKind::kMultiFinger;
+  for (const SimGrasp& g : request.grasps) {
+    if (hand && !g.p_GTips.empty() && g.p_GTips.size() != gripper.hand.fingers.size()) {
+      throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": " +
+                                  std::to_string(g.p_GTips.size()) + " fingertips for a hand of " +
+                                  std::to_string(gripper.hand.fingers.size()) + " fingers");
+    }
   }
   if (!(gripper.grip_force > 0.0)) {
     throw std::invalid_argument("gripper '" + gripper.name() +
-                                "' has no grip_force: give it one to simulate its squeeze");
+                                "' has no grip_force: give --grip-force N (the total grip "
+                                "normal force) to simulate its squeeze");
   }
   InstallMujocoHandlers();
   ValidateResult result;
@@ -372,7 +394,7 @@ ValidateResult Validate(const ValidateRequest& request) {
   SceneInput scene;
   scene.gripper = gripper;
   scene.params = request.params;
-  scene.squeeze = 0.5 * gripper.grip_force;
+
   const SimObject& object = *request.object;
   scene.inertia = ComputeRigidInertia(object.mesh, request.params.density, request.params.mass);
   result.mass = scene.inertia.mass;
@@ -436,6 +458,17 @@ ValidateResult Validate(const ValidateRequest& request) {
       grasp_scene.X_OG = g.X_OG;
       grasp_scene.opening = g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening)
                                             : gripper.jaw.max_opening;
+      // the grip force split evenly over the fingers that close
+      int closing = 2;
+      if (hand) {
+        closing = 0;
+        for (std::size_t f = 0; f < gripper.hand.fingers.size(); ++f) {
+          grasp_scene.p_GTips.push_back(g.p_GTips.empty() ? gripper.hand.fingers[f].p_GOpen
+                                                          : g.p_GTips[f]);
+          closing += FingerMoves(gripper.hand.fingers[f], grasp_scene.p_GTips[f]) ? 1 : 0;
+        }
+      }
+      grasp_scene.squeeze = gripper.grip_force / std::max(closing, 1);
       result.validations[i] = SimulateGrasp(grasp_scene, g, gripper.grip_force);
     } catch (const std::exception& e) {
       errors[i] = e.what();

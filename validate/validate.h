@@ -32,6 +32,9 @@ struct SimGrasp {
   int rank = 0;
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();  ///< gripper frame G in O
   double opening = 0.0;  ///< m, the jaw opening the fingers close from (0: the maximum)
+  /// Hands: fingertip centres in G the fingers start from (the plan's `fingertips`: touching
+  /// ones backed off by the clearance, the others closed); empty = every finger open.
+  std::vector<Eigen::Vector3d> p_GTips;
   /// S along the worst direction in grip-force units (min_radius_exact).
   double min_radius = 0.0;
   Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< u, unit, in O
@@ -68,6 +71,7 @@ struct GraspValidation {
   double predicted_force = 0.0;  ///< N, S along the pushed direction x grip force
   /// breaking / predicted; nullopt without a breaking force or a positive prediction.
   std::optional<double> force_ratio;
+  double squeeze = 0.0;  ///< N, each closing finger's force (grip force / closing fingers)
   double max_penetration = 0.0;  ///< m, deepest object-gripper penetration in any trial
   int settle_contacts = 0;       ///< object-gripper contact points after settling
   double sim_seconds = 0.0;      ///< simulated time, all trials
@@ -77,7 +81,8 @@ struct GraspValidation {
 /// A validation run.
 struct ValidateRequest {
   const SimObject* object = nullptr;  ///< not owned
-  planner::Gripper gripper;           ///< a box parallel-jaw built-in, with a grip force
+  /// A box parallel jaw or a built-in hand (not a URDF gripper), with a grip force.
+  planner::Gripper gripper;
   std::vector<SimGrasp> grasps;
   ValidateParams params;
   /// Called from one thread with (grasps done, grasps in all); may be empty.
@@ -89,7 +94,7 @@ struct ValidateResult {
   std::vector<GraspValidation> validations;  ///< in the request's order
   std::string collision;  ///< "convex_hull" or "parts": the object's collision geometry
   double mass = 0.0;      ///< kg, object mass simulated
-  double grip_force = 0.0;  ///< N, total normal force (each finger squeezes half of it)
+  double grip_force = 0.0;  ///< N, total normal force (split evenly over the closing fingers)
   /// Spearman rank correlation of each score with the breaking force over the grasps with one
   /// (nullopt for fewer than 3 such grasps or a constant score).
   std::optional<double> spearman_min_radius;
@@ -103,7 +108,8 @@ struct ValidateResult {
 /// "Physics validation") and runs the three trials. Deterministic: the same request gives the
 /// same numbers for any thread count. Never prints.
 /// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper that
-///         is not a box parallel jaw or has no grip force, an object with no volume, or a part
+///         is a URDF or mesh gripper or has no grip force, a hand grasp whose fingertips do not
+///         match the hand's fingers, an object with no volume, or a part
 ///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
 ///         line, "MuJoCo: ...").
 ValidateResult Validate(const ValidateRequest& request);

@@ -12,6 +12,8 @@ namespace grasp::validate {
 struct ValidateParams {
   double density = 500.0;  ///< kg/m^3, object mass = volume x density (unless mass > 0)
   double mass = 0.0;       ///< kg; > 0 overrides density
+  /// N, total grip normal force; 0 = the gripper's grip_force (the built-in hands have none).
+  double grip_force = 0.0;
   double mu = 0.3;         ///< Coulomb friction between object and pads (the plan's mu by default)
   int pad_grid = 3;  ///< a pad is pad_grid x pad_grid small boxes tiling it
   double pad_depth = 0.001;  ///< m, thickness of the pad boxes in front of the finger
@@ -48,6 +50,13 @@ struct ValidateParams {
                  .Unit("kg")
                  .Placeholder("KG"),
              &mass);
+    a->Visit(FieldInfo("grip_force",
+                       "Total grip normal force the gripper applies (a jaw's two fingers each "
+                       "squeeze half of it); 0 = the gripper's grip_force")
+                 .In(Range::Between(0.0, 10000.0))
+                 .Unit("N")
+                 .Placeholder("N"),
+             &grip_force);
     a->Visit(FieldInfo("mu",
                        "Friction coefficient between the object and the gripper; when not "
                        "given, the plan's mu (the plan default is 0.3)")

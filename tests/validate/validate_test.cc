@@ -202,7 +202,11 @@ TEST_CASE("Validate: bad parameters and grippers are rejected with the field nam
   ValidateRequest request;
   request.object = &object;
   request.gripper = grasp::planner::MakeHand(3);
-  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("box parallel-jaw"));
+  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("--grip-force"));
+  request.gripper = grasp::planner::MakeGenericJaw();
+  request.gripper.grip_force = 10.0;
+  request.gripper.jaw.meshes.emplace_back();
+  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("cannot be simulated"));
 }
 
 TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[validate]") {
@@ -212,4 +216,48 @@ TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[val
   CHECK(!SpearmanCorrelation({1, 2}, {1, 2}));
   CHECK(!SpearmanCorrelation({1, 1, 1}, {1, 2, 3}));
   CHECK(*SpearmanCorrelation({1, 2, 2, 3}, {1, 2, 3, 4}) == Approx(0.9486832981).epsilon(1e-9));
+}
+
+TEST_CASE("Validate: a planned three-finger grasp of the can holds", "[validate][physics][hand]") {
+  grasp::io::ObjectLoadParams load;
+  load.meters = true;
+  grasp::io::LoadedObject can =
+      grasp::io::LoadObject(grasp::testing::SourceFile("data/can.obj"), load);
+  SimObject object;
+  object.mesh = can.model.mesh;
+  const grasp::planner::PlannerModel model(std::move(can.model), grasp::planner::MakeHand(3));
+  grasp::planner::PlanRequest plan_request;
+  plan_request.params.samples = 100;
+  plan_request.params.top = 4;
+  plan_request.params.threads = 1;
+  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
+  REQUIRE(!plan.grasps.empty());
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = grasp::planner::MakeHand(3);
+  request.params = QuickParams();
+  request.params.grip_force = 20.0;
+  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
+    SimGrasp s;
+    s.rank = g.rank;
+    s.X_OG = g.candidate.X_OG;
+    s.p_GTips = g.candidate.p_GTips;
+    s.min_radius = g.metrics.min_radius_exact;
+    s.worst_direction = g.metrics.worst_direction;
+    s.has_worst = g.metrics.worst_vertex >= 0;
+    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
+    request.grasps.push_back(s);
+  }
+  const ValidateResult result = grasp::validate::Validate(request);
+  int held = 0;
+  for (const GraspValidation& v : result.validations) {
+    INFO("rank " << v.rank << " " << grasp::validate::ToString(v.status) << ": hold "
+                 << v.hold_distance << " m, breaking " << v.breaking_force.value_or(-1)
+                 << " N, predicted " << v.predicted_force << " N");
+    CHECK(v.max_penetration < 0.001);
+    CHECK(v.squeeze == Approx(20.0 / 3).epsilon(1e-12));
+    if (v.status == grasp::validate::SimStatus::kOk) CHECK(v.settle_contacts >= 3);
+    held += v.hold_success ? 1 : 0;
+  }
+  CHECK(held >= 1);
 }

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Fidelity table of `grasp validate` on YCB objects (benchmarks/README.md, "Physics validation").
+
+For each object: plan with the Panda, simulate the top grasps with the object's CoACD pieces as
+its collision geometry, and report the median (and quartiles) of measured / predicted breaking
+force, the Spearman correlations of min_radius and epsilon with the breaking force, the hold
+success rate of the top 5 and the wall time per grasp.
+
+Usage: python3 benchmarks/validate_table.py GRASP_BINARY YCB_DIR [OBJECT ...] [--top N]
+"""
+import glob
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+
+def quartiles(values):
+    if len(values) < 2:
+        return (values[0], values[0], values[0]) if values else (None, None, None)
+    q = statistics.quantiles(values, n=4, method="inclusive")
+    return q[0], statistics.median(values), q[2]
+
+
+def fmt(x, digits=2):
+    return "-" if x is None else f"{x:.{digits}f}"
+
+
+def main():
+    args = [a for a in sys.argv[1:]]
+    top = 10
+    if "--top" in args:
+        i = args.index("--top")
+        top = int(args[i + 1])
+        del args[i:i + 2]
+    binary, ycb = args[0], args[1]
+    objects = args[2:] or sorted(d for d in os.listdir(ycb) if os.path.isdir(os.path.join(ycb, d)))
+    print("| object | grasps | held (top 5) | ratio median [q1, q3] | slips by rotation | "
+          "spearman min_radius | spearman epsilon | s per grasp |")
+    print("|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in objects:
+            mesh = os.path.join(ycb, name, "textured.obj")
+            parts = sorted(glob.glob(os.path.join(ycb, name, "textured_coacd_*.stl")))
+            plan = os.path.join(tmp, name + "_plan.json")
+            out = os.path.join(tmp, name + "_validate.json")
+            subprocess.run([binary, "plan", "--mesh", mesh, "--gripper", "panda", "--samples",
+                            "300", "--top", str(top), "--quiet", "--out", plan], check=True)
+            subprocess.run([binary, "validate", "--plan", plan, "--quiet", "--out", out,
+                            "--object-parts", *parts], check=True)
+            doc = json.load(open(out))
+            v = doc["validations"]
+            ratios = [g["force_ratio"] for g in v if g["force_ratio"] is not None]
+            q1, med, q3 = quartiles(ratios)
+            rotation = sum(1 for g in v if g["breaking_force"] is not None
+                           and g["slip_angle"] > 3.0 and g["slip_distance"] <= 0.002)
+            held5 = sum(1 for g in v[:5] if g["hold_success"])
+            wall = statistics.mean(g["wall_seconds"] for g in v) if v else None
+            sp = doc["spearman"]
+            print(f"| {name} | {len(v)} | {held5}/{min(5, len(v))} | {fmt(med)} [{fmt(q1)}, {fmt(q3)}] | "
+                  f"{rotation}/{len(ratios)} | {fmt(sp['min_radius'])} | {fmt(sp['epsilon'])} | "
+                  f"{fmt(wall, 1)} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
