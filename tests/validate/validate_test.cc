@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "evaluator/evaluate.h"
 #include "io/object_loader.h"
 #include "planner/plan.h"
 #include "planner/planner_model.h"
@@ -260,4 +261,78 @@ TEST_CASE("Validate: a planned three-finger grasp of the can holds", "[validate]
     held += v.hold_success ? 1 : 0;
   }
   CHECK(held >= 1);
+}
+
+namespace {
+
+/// The paper's box (in cm) held from above by four point-like fingertips (hand4) at the centres
+/// of its side faces, (+-1, 0, 0) cm and (0, +-1, 0) cm, as in the paper's Fig. 5a.
+struct FourContactBox {
+  SimObject object;
+  grasp::evaluator::EvalResult eval;
+  SimGrasp grasp;
+  grasp::planner::Gripper hand = grasp::planner::MakeHand(4);
+
+  FourContactBox() {
+    grasp::io::LoadedObject box = PaperBox();
+    object.mesh = box.model.mesh;
+    // x_G = x_O, y_G = -y_O, z_G = -z_O: fingertips i at angle 90 i degrees about z_G from x_G
+    grasp.X_OG.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+    const double reach = 0.01 + hand.hand.tip_radius + 0.002;  // face, tip radius, clearance
+    std::vector<grasp::evaluator::Contact> contacts;
+    for (const grasp::planner::FingerParams& finger : hand.hand.fingers) {
+      const Eigen::Vector3d u_G = finger.p_GOpen.normalized();
+      grasp.p_GTips.push_back(reach * u_G);
+      grasp::evaluator::Contact c;
+      c.p_OC = grasp.X_OG.linear() * (0.01 * u_G);
+      c.n_C = -(grasp.X_OG.linear() * u_G);
+      contacts.push_back(c);
+    }
+    grasp::evaluator::EvalWorkspace workspace;
+    grasp::evaluator::EvalRequest request;
+    request.contacts = contacts;
+    eval = grasp::evaluator::Evaluate(box.model, workspace, request);
+    grasp.min_radius = eval.min_radius_exact;
+    grasp.worst_direction = eval.worst_direction;
+    grasp.p_OWorst = object.mesh.vertices.row(eval.worst_vertex).transpose();
+    grasp.has_worst = true;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Validate: four point-like fingertips on the paper's box break at S x grip force",
+          "[validate][physics][hand][paper]") {
+  FourContactBox box;
+  REQUIRE(box.eval.force_closure);
+  ValidateRequest request;
+  request.object = &box.object;
+  request.gripper = box.hand;
+  request.params = QuickParams();
+  request.params.shake_cycles = 0;
+  request.params.grip_force = 20.0;
+  request.params.push_rate = 5.0;
+  // a rotational slip judged at 0.5 degrees: at the default 3 degrees the fingertips must
+  // already spread as the box turns (a second-order effect the evaluator's fixed contacts do
+  // not have), which adds 29 % here; at 1 degree 10 %, at 0.5 degrees 6 %, at 0.25 degrees 4 %
+  request.params.slip_angle = 0.5;
+  // the weakest direction at the worst vertex, and a load along -z at the centre (the README's
+  // convention: the limit is mu = 0.3 grip forces, every friction edge pointing up)
+  SimGrasp down = box.grasp;
+  down.rank = 1;
+  down.worst_direction = -Eigen::Vector3d::UnitZ();
+  down.p_OWorst = Eigen::Vector3d::Zero();
+  down.min_radius = 0.3;
+  request.grasps = {box.grasp, down};
+  const ValidateResult result = grasp::validate::Validate(request);
+  for (const GraspValidation& v : result.validations) {
+    INFO("rank " << v.rank << " " << grasp::validate::ToString(v.status) << ": breaking "
+                 << v.breaking_force.value_or(-1) << " N, predicted " << v.predicted_force
+                 << " N, slip " << v.slip_distance << " m " << v.slip_angle << " deg");
+    CHECK(v.status == grasp::validate::SimStatus::kOk);
+    CHECK(v.settle_contacts == 4);
+    CHECK(v.hold_success);
+    REQUIRE(v.force_ratio);
+    CHECK(*v.force_ratio == Approx(1.0).epsilon(kForceTol));
+  }
 }
