@@ -48,6 +48,9 @@ def main():
             out = os.path.join(tmp, name + "_validate.json")
             subprocess.run([binary, "plan", "--mesh", mesh, "--gripper", "panda", "--samples",
                             "300", "--top", str(top), "--quiet", "--out", plan], check=True)
+            if not json.load(open(plan))["grasps"]:
+                print(f"| {name} | 0 (the plan found none) | | | | | | |", flush=True)
+                continue
             subprocess.run([binary, "validate", "--plan", plan, "--quiet", "--out", out,
                             "--object-parts", *parts], check=True)
             doc = json.load(open(out))
