@@ -45,8 +45,8 @@ void Finger(std::ostringstream& out, const SceneInput& in, int side, const char*
       << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"0 " << side
       << " 0\" limited=\"true\" range=\"" << Num(close) << " " << Num(open) << "\" damping=\""
       << Num(damping) << "\"/>\n"
-      << "        <inertial pos=\"0 " << Num(side * 0.5 * jaw.finger_thickness)
-      << " 0\" mass=\"" << Num(kFingerMass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
+      << "        <inertial pos=\"0 " << Num(side * 0.5 * jaw.finger_thickness) << " 0\" mass=\""
+      << Num(kFingerMass) << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
   // pads: pad_grid^2 boxes tiling the pad face, the face at the body origin (each touches
   // the object in at most one point, so a flat face is touched in several)
   const int n = p.pad_grid;
@@ -83,8 +83,8 @@ void Fingertip(std::ostringstream& out, const SceneInput& in, int i) {
     const double ahead = (finger.p_GClosed - start).dot(axis);
     out << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"" << Vec(axis)
         << "\" limited=\"true\" range=\"" << Num(std::min(back, 0.0)) << " "
-        << Num(std::max(ahead, 0.0)) << "\" damping=\""
-        << Num(in.squeeze / in.params.finger_speed) << "\"/>\n";
+        << Num(std::max(ahead, 0.0)) << "\" damping=\"" << Num(in.squeeze / in.params.finger_speed)
+        << "\"/>\n";
   }
   out << "        <inertial pos=\"0 0 0\" mass=\"" << Num(kFingerMass)
       << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
@@ -98,8 +98,7 @@ bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_G
   return (finger.p_GClosed - p_GTip).norm() > 1e-9;
 }
 
-RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double density,
-                                 double mass) {
+RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double density, double mass) {
   // signed tetrahedra from the origin: volume, first and second moments
   double volume = 0.0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
@@ -113,8 +112,8 @@ RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double dens
     volume += v;
     first += v * (a + b + c) / 4.0;
     const Eigen::Vector3d s = a + b + c;
-    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                          s * s.transpose());
+    second +=
+        v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
   }
   if (!(volume > 0.0)) {
     throw std::invalid_argument("the object encloses no volume (" + Num(volume) +
@@ -179,8 +178,8 @@ std::string BuildSceneMjcf(const SceneInput& in) {
   out << "    </body>\n";
 
   // the hand: a mocap target and the palm welded to it, both at X_OG
-  const std::string pose = "pos=\"" + Vec(in.X_OG.translation()) + "\" quat=\"" +
-                           Quat(in.X_OG.linear()) + "\"";
+  const std::string pose =
+      "pos=\"" + Vec(in.X_OG.translation()) + "\" quat=\"" + Quat(in.X_OG.linear()) + "\"";
   out << "    <body name=\"" << kTargetBody << "\" mocap=\"true\" " << pose << "/>\n"
       << "    <body name=\"" << kPalmBody << "\" " << pose << ">\n"
       << "      <freejoint name=\"palm\"/>\n";

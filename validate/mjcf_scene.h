@@ -18,10 +18,10 @@ namespace grasp::validate {
 
 /// Mass, centroid and inertia of a solid of uniform density.
 struct RigidInertia {
-  double volume = 0.0;  ///< m^3
-  double mass = 0.0;    ///< kg
-  Eigen::Vector3d p_OCm = Eigen::Vector3d::Zero();      ///< centre of mass, in O
-  Eigen::Matrix3d I_Cm = Eigen::Matrix3d::Zero();       ///< kg m^2, about p_OCm, axes of O
+  double volume = 0.0;                              ///< m^3
+  double mass = 0.0;                                ///< kg
+  Eigen::Vector3d p_OCm = Eigen::Vector3d::Zero();  ///< centre of mass, in O
+  Eigen::Matrix3d I_Cm = Eigen::Matrix3d::Zero();   ///< kg m^2, about p_OCm, axes of O
 };
 
 /// The inertia of the closed, outward-oriented `mesh` (divergence theorem over its signed

@@ -21,9 +21,9 @@
 namespace grasp::validate {
 namespace {
 
-constexpr double kGravity = 9.81;     ///< m/s^2, along -z of the world (O)
-constexpr double kHoldRest = 0.2;     ///< s, still after the shake before the hold is judged
-constexpr double kConvexSlack = 0.99; ///< volume / hull volume below this: not convex
+constexpr double kGravity = 9.81;      ///< m/s^2, along -z of the world (O)
+constexpr double kHoldRest = 0.2;      ///< s, still after the shake before the hold is judged
+constexpr double kConvexSlack = 0.99;  ///< volume / hull volume below this: not convex
 /// Parts' hull volume / object volume outside [kPartsSlack, 1 / kPartsSlack]: a warning.
 constexpr double kPartsSlack = 0.5;
 constexpr double kDeg = M_PI / 180.0;
@@ -92,8 +92,8 @@ void LoadScene(const std::string& xml, Sim* sim) {
 
 Eigen::Isometry3d BodyPose(const mjData* d, int body) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1],
-                                    d->xpos[3 * body + 2]);
+  X.translation() =
+      Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
   X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
   return X;
 }
@@ -400,7 +400,8 @@ ValidateResult Validate(const ValidateRequest& request) {
   result.mass = scene.inertia.mass;
   if (object.parts.empty()) {
     result.collision = "convex_hull";
-    const std::optional<geometry::ConvexHull3> hull = geometry::ComputeConvexHull(object.mesh.vertices);
+    const std::optional<geometry::ConvexHull3> hull =
+        geometry::ComputeConvexHull(object.mesh.vertices);
     if (!hull || !(hull->volume > 0.0)) {
       throw std::invalid_argument("the object's convex hull is flat: it cannot be simulated");
     }
@@ -411,8 +412,8 @@ ValidateResult Validate(const ValidateRequest& request) {
     scene.parts.push_back(points);
     if (scene.inertia.volume < kConvexSlack * hull->volume) {
       result.warnings.push_back(
-          "the object is not convex (" + FormatNumber(std::round(1000 * scene.inertia.volume /
-                                                                 hull->volume) / 10) +
+          "the object is not convex (" +
+          FormatNumber(std::round(1000 * scene.inertia.volume / hull->volume) / 10) +
           " % of its convex hull): MuJoCo collides it as its hull; give --object-parts for a "
           "convex decomposition");
     }
@@ -456,8 +457,8 @@ ValidateResult Validate(const ValidateRequest& request) {
       SceneInput grasp_scene = scene;
       const SimGrasp& g = request.grasps[i];
       grasp_scene.X_OG = g.X_OG;
-      grasp_scene.opening = g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening)
-                                            : gripper.jaw.max_opening;
+      grasp_scene.opening =
+          g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening) : gripper.jaw.max_opening;
       // the grip force split evenly over the fingers that close
       int closing = 2;
       if (hand) {

@@ -38,17 +38,17 @@ struct SimGrasp {
   /// S along the worst direction in grip-force units (min_radius_exact).
   double min_radius = 0.0;
   Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< u, unit, in O
-  Eigen::Vector3d p_OWorst = Eigen::Vector3d::Zero();  ///< the worst vertex, in O
-  bool has_worst = false;                               ///< direction and vertex are known
-  double epsilon = 0.0;                                 ///< scores, for the rank correlations
+  Eigen::Vector3d p_OWorst = Eigen::Vector3d::Zero();         ///< the worst vertex, in O
+  bool has_worst = false;                                     ///< direction and vertex are known
+  double epsilon = 0.0;                                       ///< scores, for the rank correlations
   double volume = 0.0;
 };
 
 /// What can go wrong with one grasp's simulation. Not errors: a result.
 enum class SimStatus {
-  kOk,          ///< all three trials ran
-  kNoGrasp,     ///< after settling, a finger does not touch the object
-  kUnstable,    ///< MuJoCo reported an unstable simulation (bad accelerations)
+  kOk,            ///< all three trials ran
+  kNoGrasp,       ///< after settling, a finger does not touch the object
+  kUnstable,      ///< MuJoCo reported an unstable simulation (bad accelerations)
   kNoPrediction,  ///< the grasp has no worst direction: the disturbance trial was skipped
 };
 /// "ok", "no_grasp", "unstable", "no_prediction".
@@ -71,7 +71,7 @@ struct GraspValidation {
   double predicted_force = 0.0;  ///< N, S along the pushed direction x grip force
   /// breaking / predicted; nullopt without a breaking force or a positive prediction.
   std::optional<double> force_ratio;
-  double squeeze = 0.0;  ///< N, each closing finger's force (grip force / closing fingers)
+  double squeeze = 0.0;          ///< N, each closing finger's force (grip force / closing fingers)
   double max_penetration = 0.0;  ///< m, deepest object-gripper penetration in any trial
   int settle_contacts = 0;       ///< object-gripper contact points after settling
   double sim_seconds = 0.0;      ///< simulated time, all trials
@@ -92,15 +92,15 @@ struct ValidateRequest {
 /// What a run produces.
 struct ValidateResult {
   std::vector<GraspValidation> validations;  ///< in the request's order
-  std::string collision;  ///< "convex_hull" or "parts": the object's collision geometry
-  double mass = 0.0;      ///< kg, object mass simulated
+  std::string collision;    ///< "convex_hull" or "parts": the object's collision geometry
+  double mass = 0.0;        ///< kg, object mass simulated
   double grip_force = 0.0;  ///< N, total normal force (split evenly over the closing fingers)
   /// Spearman rank correlation of each score with the breaking force over the grasps with one
   /// (nullopt for fewer than 3 such grasps or a constant score).
   std::optional<double> spearman_min_radius;
   std::optional<double> spearman_epsilon;
   std::optional<double> spearman_volume;
-  double hold_success_rate = 0.0;  ///< fraction of grasps held
+  double hold_success_rate = 0.0;     ///< fraction of grasps held
   std::vector<std::string> warnings;  ///< e.g. a non-convex object collided as its hull
 };
 

@@ -14,28 +14,28 @@ struct ValidateParams {
   double mass = 0.0;       ///< kg; > 0 overrides density
   /// N, total grip normal force; 0 = the gripper's grip_force (the built-in hands have none).
   double grip_force = 0.0;
-  double mu = 0.3;         ///< Coulomb friction between object and pads (the plan's mu by default)
+  double mu = 0.3;   ///< Coulomb friction between object and pads (the plan's mu by default)
   int pad_grid = 3;  ///< a pad is pad_grid x pad_grid small boxes tiling it
-  double pad_depth = 0.001;  ///< m, thickness of the pad boxes in front of the finger
-  double timestep = 0.0005;      ///< s, MuJoCo integration step
-  double contact_time = 0.004;   ///< s, contact solref time constant (stiffness)
-  double finger_speed = 0.05;    ///< m/s, closing speed (joint damping = squeeze / speed)
-  double settle_time = 1.0;      ///< s, close and settle without gravity
-  double lift_height = 0.10;     ///< m, hold: lift along +z of the world (the object frame O)
-  double lift_time = 0.5;        ///< s
-  double shake_amplitude = 0.02; ///< m, hold: linear shake amplitude along x, y and z
-  double shake_angle = 10.0;     ///< deg, hold: angular shake about x_G, y_G, z_G
-  double shake_frequency = 2.0;  ///< Hz, hold: every shake oscillation
-  int shake_cycles = 2;          ///< oscillations per axis (3 linear then 3 angular axes)
-  double hold_distance = 0.02;   ///< m, hold succeeds when the object moved less than this ...
-  double hold_angle = 15.0;      ///< deg, ... and turned less than this in the hand
-  double push_rate = 10.0;       ///< N/s, disturbance force ramp from 0
+  double pad_depth = 0.001;       ///< m, thickness of the pad boxes in front of the finger
+  double timestep = 0.0005;       ///< s, MuJoCo integration step
+  double contact_time = 0.004;    ///< s, contact solref time constant (stiffness)
+  double finger_speed = 0.05;     ///< m/s, closing speed (joint damping = squeeze / speed)
+  double settle_time = 1.0;       ///< s, close and settle without gravity
+  double lift_height = 0.10;      ///< m, hold: lift along +z of the world (the object frame O)
+  double lift_time = 0.5;         ///< s
+  double shake_amplitude = 0.02;  ///< m, hold: linear shake amplitude along x, y and z
+  double shake_angle = 10.0;      ///< deg, hold: angular shake about x_G, y_G, z_G
+  double shake_frequency = 2.0;   ///< Hz, hold: every shake oscillation
+  int shake_cycles = 2;           ///< oscillations per axis (3 linear then 3 angular axes)
+  double hold_distance = 0.02;    ///< m, hold succeeds when the object moved less than this ...
+  double hold_angle = 15.0;       ///< deg, ... and turned less than this in the hand
+  double push_rate = 10.0;        ///< N/s, disturbance force ramp from 0
   /// The push stops (no slip) at this many grip forces (S <= sqrt(1 + mu^2) predicts slip far
   /// below it).
   double max_push = 3.0;
-  double slip_distance = 0.002;             ///< m, slip: the object moved more than this ...
+  double slip_distance = 0.002;  ///< m, slip: the object moved more than this ...
   double slip_angle = 3.0;       ///< deg, ... or turned more than this in the hand
-  int threads = 0;                          ///< OpenMP threads; 0 = every core
+  int threads = 0;               ///< OpenMP threads; 0 = every core
 
   /// The fields, in the order of the `params` block (common/param_field.h).
   template <typename Archive>

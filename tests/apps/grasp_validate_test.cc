@@ -72,16 +72,16 @@ TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 thr
   for (int t = 1; t <= 2; ++t) {
     const std::string out = scratch.out("v" + std::to_string(t) + ".json");
     const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --shake-cycles 0 " +
-                                          "--push-rate 40 --quiet --threads " +
-                                          std::to_string(t) + " --out " + Quote(out));
+                                          "--push-rate 40 --quiet --threads " + std::to_string(t) +
+                                          " --out " + Quote(out));
     INFO("stderr: " << run.err);
     REQUIRE(run.code == 0);
     runs[t - 1] = json::parse(ReadFile(out));
   }
   REQUIRE(runs[0]["validations"].size() == runs[1]["validations"].size());
   for (std::size_t i = 0; i < runs[0]["validations"].size(); ++i) {
-    for (const char* key : {"hold_success", "hold_distance", "breaking_force", "max_penetration",
-                            "sim_seconds"}) {
+    for (const char* key :
+         {"hold_success", "hold_distance", "breaking_force", "max_penetration", "sim_seconds"}) {
       CHECK(runs[0]["validations"][i][key] == runs[1]["validations"][i][key]);
     }
   }
@@ -119,8 +119,8 @@ TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[
   const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --density -5", "--density");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --density abc", "--density");
-  CheckRejected(scratch, "--plan " + Quote(plan) + " --object-parts " +
-                             Quote(scratch.in("nothing.obj")),
+  CheckRejected(scratch,
+                "--plan " + Quote(plan) + " --object-parts " + Quote(scratch.in("nothing.obj")),
                 "no such file");
   // a flat part is no convex piece
   const std::string flat =

@@ -4,7 +4,6 @@
 
 #include <catch2/catch.hpp>
 
-
 namespace {
 
 constexpr double kTol = 1e-12;
@@ -14,14 +13,14 @@ grasp::geometry::TriangleMesh Box(double a, double b, double c, const Eigen::Vec
   grasp::geometry::TriangleMesh mesh;
   mesh.vertices.resize(8, 3);
   for (int i = 0; i < 8; ++i) {
-    mesh.vertices.row(i) = centre.transpose() +
-                           Eigen::RowVector3d((i & 1 ? 0.5 : -0.5) * a, (i & 2 ? 0.5 : -0.5) * b,
-                                              (i & 4 ? 0.5 : -0.5) * c);
+    mesh.vertices.row(i) =
+        centre.transpose() + Eigen::RowVector3d((i & 1 ? 0.5 : -0.5) * a, (i & 2 ? 0.5 : -0.5) * b,
+                                                (i & 4 ? 0.5 : -0.5) * c);
   }
   // outward, counter-clockwise seen from outside
   mesh.triangles.resize(12, 3);
-  mesh.triangles << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4,
-      2, 2, 4, 6, 1, 3, 5, 3, 7, 5;
+  mesh.triangles << 0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4, 2, 6, 3, 3, 6, 7, 0, 4, 2,
+      2, 4, 6, 1, 3, 5, 3, 7, 5;
   return mesh;
 }
 
@@ -31,7 +30,8 @@ TEST_CASE("ComputeRigidInertia: a box's mass, centre and inertia are the textboo
           "[validate][inertia]") {
   const double a = 0.02, b = 0.03, c = 0.05, rho = 500.0;
   const Eigen::Vector3d centre(0.1, -0.2, 0.3);
-  const grasp::validate::RigidInertia r = grasp::validate::ComputeRigidInertia(Box(a, b, c, centre), rho);
+  const grasp::validate::RigidInertia r =
+      grasp::validate::ComputeRigidInertia(Box(a, b, c, centre), rho);
   const double m = rho * a * b * c;
   CHECK(r.volume == Approx(a * b * c).epsilon(1e-12));
   CHECK(r.mass == Approx(m).epsilon(1e-12));
@@ -57,7 +57,8 @@ TEST_CASE("BuildSceneMjcf: pads are grids of small boxes, the palm is welded to 
           "[validate][mjcf]") {
   grasp::validate::SceneInput in;
   in.parts.push_back(Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero()).vertices);
-  in.inertia = grasp::validate::ComputeRigidInertia(Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero()), 500);
+  in.inertia =
+      grasp::validate::ComputeRigidInertia(Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero()), 500);
   in.gripper = grasp::planner::MakePandaHand();
   in.opening = 0.04;
   in.squeeze = 35.0;
@@ -75,4 +76,32 @@ TEST_CASE("BuildSceneMjcf: pads are grids of small boxes, the palm is welded to 
   CHECK(count("<motor ") == 2);
   CHECK(count("type=\"mesh\"") == 1);
   CHECK(xml.find("gravity=\"0 0 0\"") != std::string::npos);
+}
+
+TEST_CASE(
+    "BuildSceneMjcf: a hand's fingertips are spheres on coupled slide joints; a finger "
+    "starting closed is fixed",
+    "[validate][mjcf]") {
+  const grasp::geometry::TriangleMesh box = Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero());
+  grasp::validate::SceneInput in;
+  in.parts.push_back(box.vertices);
+  in.inertia = grasp::validate::ComputeRigidInertia(box, 500);
+  in.gripper = grasp::planner::MakeHand(4);
+  in.squeeze = 5.0;
+  for (const grasp::planner::FingerParams& finger : in.gripper.hand.fingers) {
+    in.p_GTips.push_back(0.5 * (finger.p_GOpen + finger.p_GClosed));
+  }
+  in.p_GTips[3] = in.gripper.hand.fingers[3].p_GClosed;
+  const std::string xml = grasp::validate::BuildSceneMjcf(in);
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (std::size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("class=\"pad\" type=\"sphere\"") == 4);
+  CHECK(count("type=\"slide\"") == 3);
+  CHECK(count("<joint joint1=") == 2);
+  CHECK(count("<motor ") == 3);
+  CHECK(!grasp::validate::FingerMoves(in.gripper.hand.fingers[3], in.p_GTips[3]));
+  CHECK(grasp::validate::FingerMoves(in.gripper.hand.fingers[0], in.p_GTips[0]));
 }

@@ -190,8 +190,7 @@ TEST_CASE("Validate: planned Panda grasps of the box hold", "[validate][physics]
   CHECK(result.hold_success_rate == 1.0);
 }
 
-TEST_CASE("Validate: bad parameters and grippers are rejected with the field named",
-          "[validate]") {
+TEST_CASE("Validate: bad parameters and grippers are rejected with the field named", "[validate]") {
   SimObject object;
   object.mesh = PaperBox().model.mesh;
   ValidateParams p;
