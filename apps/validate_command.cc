@@ -176,6 +176,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["hold_success"] = v.hold_success;
     j["hold_distance"] = io::Number(v.hold_distance);
     j["hold_angle"] = io::Number(v.hold_angle);
+    j["hand_lag"] = io::Number(v.hand_lag);
     j["breaking_force"] = Optional(v.breaking_force);
     j["slip_distance"] = io::Number(v.slip_distance);
     j["slip_angle"] = io::Number(v.slip_angle);

@@ -255,6 +255,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
       const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
       v.hold_distance = std::max(v.hold_distance, motion.distance);
       v.hold_angle = std::max(v.hold_angle, motion.angle);
+      v.hand_lag =
+          std::max(v.hand_lag, (BodyPose(s.d, s.palm).translation() - X_WG.translation()).norm());
       if (motion.distance >= p.hold_distance || motion.angle >= p.hold_angle || Unstable(s)) {
         v.hold_success = false;
         break;

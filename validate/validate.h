@@ -62,6 +62,9 @@ struct GraspValidation {
   bool hold_success = false;   ///< the object stayed in the hand through lift and shake
   double hold_distance = 0.0;  ///< m, largest centroid displacement in the hand during hold
   double hold_angle = 0.0;     ///< deg, largest rotation in the hand during hold
+  /// m, largest distance between the palm and the mocap target it is welded to during hold
+  /// (how closely the hand followed the lift and shake).
+  double hand_lag = 0.0;
   /// N: the push at slip; nullopt when the object did not slip up to max_push grip forces.
   std::optional<double> breaking_force;
   /// The object's motion in the hand when the push stopped (at slip, or at the push limit):
