@@ -87,6 +87,11 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
 
   // the plan's settings: gripper, units, friction
   const io::PlanSetup setup = io::PlanSetupFromJson(doc.Get("params").json(), where + ": params");
+  if (setup.params.sampler == planner::SamplerKind::kContactSet) {
+    throw InputError(where +
+                     ": planned with the contact_set sampler: its grasps are contact "
+                     "sets without a gripper pose, nothing to simulate");
+  }
   const planner::Gripper gripper =
       io::ParseGripperYaml(doc.Get("gripper").Get("yaml").String(), where + ": gripper.yaml", "");
   validate::ValidateParams params;
@@ -266,6 +271,18 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
                        (o.object.empty() ? std::string() : " named '" + o.object + "'") +
                        (o.run ? " in run " + std::to_string(o.run) : std::string()));
     }
+  }
+  // the output overwrites none of the inputs (the meshes, the parts)
+  if (!o.out.empty()) {
+    std::vector<std::pair<std::string, std::string>> inputs;
+    for (const std::string& part : part_files) inputs.push_back({part, "--object-parts"});
+    for (const auto& [plan, where] : plans) {
+      if (plan.contains("object") && plan["object"].contains("mesh") &&
+          plan["object"]["mesh"].contains("path") && plan["object"]["mesh"]["path"].is_string()) {
+        inputs.push_back({plan["object"]["mesh"]["path"].get<std::string>(), where + "'s mesh"});
+      }
+    }
+    io::CheckNotAnInput(o.out, "--out", inputs);
   }
   if (!part_files.empty() && plans.size() > 1) {
     throw InputError("--object-parts belongs to one object: select it with --object NAME");

@@ -126,6 +126,17 @@ TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[
   const std::string flat =
       scratch.Write("flat.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --object-parts " + Quote(flat), "flat");
+  // a contact-set plan has no gripper poses
+  const Run contact_set =
+      RunGrasp(scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/box_2x2x5.obj")) +
+                            " --sampler contact_set --samples 40 --top 1 --quiet --out " +
+                            Quote(scratch.in("contact_set.json")));
+  REQUIRE(contact_set.code == 0);
+  CheckRejected(scratch, "--plan " + Quote(scratch.in("contact_set.json")), "contact_set");
+  // the output is not an input
+  const Run self =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + " --quiet --out " + Quote(plan));
+  grasp::apps::testing::CheckErrorLine(self, "grasp validate: error: ", "is also an input");
   // a plan without grasps
   json doc = json::parse(ReadFile(plan));
   doc["grasps"] = json::array();
