@@ -190,6 +190,8 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["squeeze"] = io::Number(v.squeeze);
     j["max_penetration"] = io::Number(v.max_penetration);
     j["settle_contacts"] = v.settle_contacts;
+    j["settle_distance"] = io::Number(v.settle_distance);
+    j["settle_angle"] = io::Number(v.settle_angle);
     j["sim_seconds"] = io::Number(v.sim_seconds);
     j["wall_seconds"] = io::Number(v.wall_seconds);
     j["min_radius"] = io::Number(g.min_radius);

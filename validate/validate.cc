@@ -225,6 +225,9 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
   const ContactSummary settled = Contacts(s);
   v.settle_contacts = settled.total;
+  const Motion settle_motion = MotionInHand(s, scene.X_OG.inverse(), p_OCm);
+  v.settle_distance = settle_motion.distance;
+  v.settle_angle = settle_motion.angle;
   // every finger that closed must touch (a jaw: both)
   for (std::size_t f = 0; f < s.fingers.size(); ++f) {
     const bool closes = !hand || FingerMoves(scene.gripper.hand.fingers[f], scene.p_GTips[f]);

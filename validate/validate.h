@@ -77,8 +77,13 @@ struct GraspValidation {
   double squeeze = 0.0;          ///< N, each closing finger's force (grip force / closing fingers)
   double max_penetration = 0.0;  ///< m, deepest object-gripper penetration in any trial
   int settle_contacts = 0;       ///< object-gripper contact points after settling
-  double sim_seconds = 0.0;      ///< simulated time, all trials
-  double wall_seconds = 0.0;     ///< wall-clock time of this grasp
+  /// How far the object moved in the hand while the fingers closed and settled, from the
+  /// planned X_OG: centroid displacement (m) and rotation (deg). Large values mean the simulated
+  /// grasp is not the planned one.
+  double settle_distance = 0.0;
+  double settle_angle = 0.0;
+  double sim_seconds = 0.0;   ///< simulated time, all trials
+  double wall_seconds = 0.0;  ///< wall-clock time of this grasp
 };
 
 /// A validation run.

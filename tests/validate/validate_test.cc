@@ -84,7 +84,9 @@ TEST_CASE("Validate: the Panda holds the box across its faces; the breaking forc
   CHECK(result.warnings.empty());
   CHECK(result.mass == Approx(0.01).epsilon(1e-9));
   CHECK(v.hold_success);
-  CHECK(v.hand_lag < 0.005);          // the hand really went through the lift and shake
+  CHECK(v.hand_lag < 0.005);         // the hand really went through the lift and shake
+  CHECK(v.settle_distance < 0.001);  // the symmetric grasp settles where it was planned
+  CHECK(v.settle_angle < 0.5);
   CHECK(v.settle_contacts >= 2 * 4);  // several points per flat pad
   CHECK(v.max_penetration < 0.001);
   // two pads squeezing with 35 N each: friction resists mu x 70 N along the pads
