@@ -129,12 +129,14 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   const int count = static_cast<int>(grasps.Size());
   const int n = o.top > 0 ? std::min(o.top, count) : count;
   for (int i = 0; i < n; ++i) {
-    const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i);
+    const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i, &gripper);
     validate::SimGrasp s;
     s.rank = g.rank;
     s.X_OG = g.candidate.X_OG;
     s.opening = g.candidate.opening;
     s.p_GTips = g.candidate.p_GTips;
+    s.q = g.candidate.q;
+    s.q_open = g.candidate.q_open;
     s.min_radius = g.metrics.min_radius_exact;
     s.epsilon = g.metrics.epsilon;
     s.volume = g.metrics.volume;

@@ -2,7 +2,11 @@
 
 #include <cstdio>
 #include <sstream>
+
 #include <stdexcept>
+#include "planner/forward_kinematics.h"
+#include "planner/kinematic_gripper.h"
+#include "planner/tree_collision.h"
 
 namespace grasp::validate {
 namespace {
@@ -92,6 +96,116 @@ void Fingertip(std::ostringstream& out, const SceneInput& in, int i) {
       << "\"/>\n      </body>\n";
 }
 
+/// A posed collision shape as a geom of class `cls`; meshes become assets "m<index>" (their
+/// points in G, MuJoCo takes the hull).
+void ShapeGeom(std::ostringstream& out, std::ostringstream& assets, int* mesh_count,
+               const planner::CollisionShape& shape, const char* cls) {
+  const std::string pose =
+      "pos=\"" + Vec(shape.X_GS.translation()) + "\" quat=\"" + Quat(shape.X_GS.linear()) + "\"";
+  switch (shape.kind) {
+    case planner::ShapeKind::kBox:
+      out << "        <geom class=\"" << cls << "\" type=\"box\" size=\"" << Vec(0.5 * shape.size)
+          << "\" " << pose << "/>\n";
+      break;
+    case planner::ShapeKind::kSphere:
+      out << "        <geom class=\"" << cls << "\" type=\"sphere\" size=\"" << Num(shape.size.x())
+          << "\" " << pose << "/>\n";
+      break;
+    case planner::ShapeKind::kCapsule:
+    case planner::ShapeKind::kCylinder:
+      out << "        <geom class=\"" << cls << "\" type=\""
+          << (shape.kind == planner::ShapeKind::kCapsule ? "capsule" : "cylinder") << "\" size=\""
+          << Num(shape.size.x()) << " " << Num(0.5 * shape.size.y()) << "\" " << pose << "/>\n";
+      break;
+    case planner::ShapeKind::kMesh: {
+      if (shape.mesh == nullptr) break;
+      const Points3& v = shape.mesh->mesh().vertices;
+      assets << "    <mesh name=\"m" << *mesh_count << "\" vertex=\"";
+      for (int i = 0; i < v.rows(); ++i) {
+        assets << (i ? " " : "") << Vec(shape.X_GS * Eigen::Vector3d(v.row(i).transpose()));
+      }
+      assets << "\"/>\n";
+      out << "        <geom class=\"" << cls << "\" type=\"mesh\" mesh=\"m" << *mesh_count
+          << "\"/>\n";
+      ++*mesh_count;
+      break;
+    }
+  }
+}
+
+/// m, a URDF jaw's fingers start this far (plus the pad grid) outside their touch.
+constexpr double kBackOff = 0.002;
+
+/// A URDF jaw at the grasp configuration: the links that do not move on the palm, the moving
+/// ones on the left or right finger body (by the side of y_G they are on), each finger on a
+/// slide joint along y_G, with a grid of pad boxes in front of its pad face. Returns the
+/// finger bodies' XML; the palm's geoms go to `palm`.
+void UrdfJaw(const SceneInput& in, std::ostringstream& palm, std::ostringstream& fingers,
+             std::ostringstream& assets) {
+  const planner::KinematicGripper& k = *in.gripper.kinematic;
+  const planner::KinematicTree& tree = k.tree();
+  const std::vector<Eigen::Isometry3d> X_RL = planner::ComputeLinkPoses(tree, in.q);
+  const std::vector<Eigen::Isometry3d> X_RL_open = planner::ComputeLinkPoses(tree, in.q_open);
+  std::vector<planner::CollisionShape> shapes;
+  planner::PoseCollisionShapes(k.collision, X_RL, k.X_GR, &shapes);
+  // which side each link rides on: 0 palm, +1 left, -1 right
+  std::vector<int> side(tree.num_links(), 0);
+  for (int l = 0; l < tree.num_links(); ++l) {
+    const Eigen::Isometry3d delta = X_RL[l].inverse() * X_RL_open[l];
+    const bool moves =
+        delta.translation().norm() > 1e-9 || Eigen::AngleAxisd(delta.linear()).angle() > 1e-9;
+    if (moves) side[l] = (k.X_GR * X_RL[l]).translation().y() >= 0.0 ? 1 : -1;
+  }
+  for (int p = 0; p < 2; ++p) {
+    if (k.pads[p].link >= 0) side[k.pads[p].link] = p == 0 ? 1 : -1;
+  }
+  int meshes = 0;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (side[k.collision.shapes[i].link] == 0) ShapeGeom(palm, assets, &meshes, shapes[i], "hand");
+  }
+  const ValidateParams& p = in.params;
+  const double damping = in.squeeze / p.finger_speed;
+  for (int f = 0; f < 2; ++f) {
+    const int s = f == 0 ? 1 : -1;
+    const char* name = f == 0 ? kLeftBody : kRightBody;
+    // the fingers close along y_G from the grasp configuration (where the links touch) backed
+    // off by the pad grid and 2 mm; the linkage itself is not simulated
+    fingers << "      <body name=\"" << name << "\" pos=\"0 " << Num(s * (p.pad_depth + kBackOff))
+            << " 0\">\n"
+            << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"0 " << s
+            << " 0\" limited=\"true\" range=\"" << Num(-0.5 * k.max_span) << " 0.01\" damping=\""
+            << Num(damping) << "\"/>\n"
+            << "        <inertial pos=\"0 " << Num(s * 0.02) << " 0\" mass=\"" << Num(kFingerMass)
+            << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (side[k.collision.shapes[i].link] == s) {
+        ShapeGeom(fingers, assets, &meshes, shapes[i], "hand");
+      }
+    }
+    // the pad grid on the pad face, standing pad_depth out of it towards the other pad
+    const planner::PadFace& pad = k.pads[f];
+    if (pad.link >= 0) {
+      const Eigen::Isometry3d X_GF = k.X_GR * X_RL[pad.link] * pad.X_LF;
+      const int n = p.pad_grid;
+      const Eigen::Vector3d cell(2.0 * pad.half_size.x() / n, p.pad_depth,
+                                 2.0 * pad.half_size.y() / n);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          planner::CollisionShape box;
+          box.kind = planner::ShapeKind::kBox;
+          box.size = cell;
+          box.X_GS = X_GF;
+          box.X_GS.translate(Eigen::Vector3d(-pad.half_size.x() + (i + 0.5) * cell.x(),
+                                             0.5 * p.pad_depth,
+                                             -pad.half_size.y() + (j + 0.5) * cell.z()));
+          ShapeGeom(fingers, assets, &meshes, box, "pad");
+        }
+      }
+    }
+    fingers << "      </body>\n";
+  }
+}
+
 }  // namespace
 
 bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip) {
@@ -162,6 +276,10 @@ std::string BuildSceneMjcf(const SceneInput& in) {
     }
     out << "\"/>\n";
   }
+  // a URDF jaw's link meshes join the assets
+  std::ostringstream urdf_palm, urdf_fingers;
+  const bool urdf = in.gripper.kinematic != nullptr;
+  if (urdf) UrdfJaw(in, urdf_palm, urdf_fingers, out);
   out << "  </asset>\n  <worldbody>\n";
 
   // the object: a free body whose frame is O
@@ -189,10 +307,15 @@ std::string BuildSceneMjcf(const SceneInput& in) {
       hand ? -in.gripper.hand.palm_offset : tip_z - jaw.finger_length - 0.5 * jaw.palm_size.z();
   out << "      <inertial pos=\"0 0 " << Num(palm_z) << "\" mass=\"" << Num(kPalmMass)
       << "\" diaginertia=\"0.01 0.01 0.01\"/>\n";
-  Box(out, hand ? in.gripper.hand.palm_size : jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z),
-      "hand");
+  if (!urdf) {
+    Box(out, hand ? in.gripper.hand.palm_size : jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z),
+        "hand");
+  }
   std::vector<std::string> moving;
-  if (hand) {
+  if (urdf) {
+    out << urdf_palm.str() << urdf_fingers.str();
+    moving = {kLeftBody, kRightBody};
+  } else if (hand) {
     // fingertips only: the planner's link capsules stretch with the finger, a rigid body cannot
     for (std::size_t i = 0; i < in.gripper.hand.fingers.size(); ++i) {
       Fingertip(out, in, static_cast<int>(i));

@@ -47,6 +47,10 @@ struct SceneInput {
   /// Hand: fingertip centres in G the fingers start from (one per finger); a finger starting
   /// at its closed end is fixed there (it touched nothing when planned).
   std::vector<Eigen::Vector3d> p_GTips;
+  /// URDF jaw: the full joint vector at the grasp (pads backed off by the clearance) and at
+  /// the open end; the links that move between them ride on the left or right slide joint.
+  Eigen::VectorXd q;
+  Eigen::VectorXd q_open;
   double squeeze = 0.0;  ///< N, each finger's closing force (sets the joint damping)
   ValidateParams params;
 };
@@ -64,8 +68,8 @@ inline constexpr const char* kFingerPrefix = "finger";
 bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip);
 
 /// The MJCF document. World = O; gravity is off (the trials switch it on).
-/// @pre the gripper is a box parallel jaw (no collision meshes, not a URDF), or a built-in
-///      hand with p_GTips.size() == its fingers.
+/// @pre the gripper is a box parallel jaw (no collision meshes), a URDF parallel jaw with q and
+///      q_open of the tree's joint count, or a built-in hand with p_GTips.size() == its fingers.
 std::string BuildSceneMjcf(const SceneInput& input);
 
 }  // namespace grasp::validate

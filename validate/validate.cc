@@ -16,6 +16,7 @@
 #include "evaluator/object_model.h"
 #include "geometry/convex_hull.h"
 #include "geometry/mass_properties.h"
+#include "planner/kinematic_gripper.h"
 #include "validate/mjcf_scene.h"
 
 namespace grasp::validate {
@@ -373,12 +374,19 @@ ValidateResult Validate(const ValidateRequest& request) {
   if (request.object == nullptr) throw std::invalid_argument("validate: no object");
   planner::Gripper gripper = request.gripper;
   if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
-  if (gripper.kinematic || !gripper.jaw.meshes.empty()) {
-    throw std::invalid_argument("gripper '" + gripper.name() +
-                                "': URDF and mesh grippers cannot be simulated yet (box jaws "
-                                "and the built-in hands can)");
-  }
   const bool hand = gripper.kind == planner::GripperKind::kMultiFinger;
+  if ((gripper.kinematic && hand) || (!gripper.kinematic && !gripper.jaw.meshes.empty())) {
+    throw std::invalid_argument("gripper '" + gripper.name() +
+                                "': URDF hands and mesh jaws cannot be simulated yet (box jaws, "
+                                "URDF jaws and the built-in hands can)");
+  }
+  for (const SimGrasp& g : request.grasps) {
+    const int joints = gripper.kinematic ? gripper.kinematic->tree().num_joints() : 0;
+    if (gripper.kinematic && (g.q.size() != joints || g.q_open.size() != joints)) {
+      throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": the URDF jaw needs its " +
+                                  std::to_string(joints) + " joint values at the grasp and open");
+    }
+  }
   for (const SimGrasp& g : request.grasps) {
     if (hand && !g.p_GTips.empty() && g.p_GTips.size() != gripper.hand.fingers.size()) {
       throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": " +
@@ -462,6 +470,8 @@ ValidateResult Validate(const ValidateRequest& request) {
       SceneInput grasp_scene = scene;
       const SimGrasp& g = request.grasps[i];
       grasp_scene.X_OG = g.X_OG;
+      grasp_scene.q = g.q;
+      grasp_scene.q_open = g.q_open;
       grasp_scene.opening =
           g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening) : gripper.jaw.max_opening;
       // the grip force split evenly over the fingers that close

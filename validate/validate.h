@@ -35,6 +35,10 @@ struct SimGrasp {
   /// Hands: fingertip centres in G the fingers start from (the plan's `fingertips`: touching
   /// ones backed off by the clearance, the others closed); empty = every finger open.
   std::vector<Eigen::Vector3d> p_GTips;
+  /// URDF jaws: the full joint vectors at the grasp and at the open end (the plan's `joints`
+  /// and `open_joints`).
+  Eigen::VectorXd q;
+  Eigen::VectorXd q_open;
   /// S along the worst direction in grip-force units (min_radius_exact).
   double min_radius = 0.0;
   Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< u, unit, in O
@@ -89,7 +93,8 @@ struct GraspValidation {
 /// A validation run.
 struct ValidateRequest {
   const SimObject* object = nullptr;  ///< not owned
-  /// A box parallel jaw or a built-in hand (not a URDF gripper), with a grip force.
+  /// A box or URDF parallel jaw or a built-in hand (not a URDF hand, not a mesh jaw), with a
+  /// grip force.
   planner::Gripper gripper;
   std::vector<SimGrasp> grasps;
   ValidateParams params;
@@ -116,7 +121,8 @@ struct ValidateResult {
 /// "Physics validation") and runs the three trials. Deterministic: the same request gives the
 /// same numbers for any thread count. Never prints.
 /// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper that
-///         is a URDF or mesh gripper or has no grip force, a hand grasp whose fingertips do not
+///         is a URDF hand or a mesh jaw or has no grip force, a URDF jaw grasp without its
+///         joint vectors, a hand grasp whose fingertips do not
 ///         match the hand's fingers, an object with no volume, or a part
 ///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
 ///         line, "MuJoCo: ...").

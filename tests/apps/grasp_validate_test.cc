@@ -64,6 +64,28 @@ TEST_CASE("grasp validate: the Panda holds the can; every documented field is wr
   CHECK(v["predicted_force"].get<double>() > 0.0);
 }
 
+TEST_CASE("grasp validate: URDF jaws (Robotiq 2F-85, Franka hand) hold the can",
+          "[apps][validate][urdf]") {
+  GRASP_REQUIRE_SHARED(robotiq, "grippers/robotiq_2f85/robotiq_2f85.urdf");
+  for (const char* config :
+       {"configs/grippers/robotiq_2f85.yaml", "configs/grippers/franka_hand_urdf.yaml"}) {
+    Scratch scratch;
+    const std::string plan =
+        PlanOf(scratch, "data/can.obj", "--gripper " + Quote(grasp::testing::SourceFile(config)));
+    const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
+                                          " --out " + Quote(scratch.out("v.json")));
+    INFO(config << ": " << run.err);
+    REQUIRE(run.code == 0);
+    const json v = json::parse(ReadFile(scratch.out("v.json")))["validations"][0];
+    INFO(v.dump());
+    CHECK(v["status"] == "ok");
+    CHECK(v["hold_success"] == true);
+    CHECK(v["settle_contacts"].get<int>() >= 4);
+    CHECK(v["max_penetration"].get<double>() < 0.001);
+    CHECK(v["breaking_force"].is_number());
+  }
+}
+
 TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 threads",
           "[apps][validate]") {
   Scratch scratch;
