@@ -16,6 +16,7 @@
 #include "apps/help_formatter.h"
 #include "apps/plan_command.h"
 #include "apps/report_command.h"
+#include "apps/validate_command.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -71,6 +72,8 @@ int main(int argc, char** argv) {
   }
   grasp::apps::ReportCommandOptions report_options;
   CLI::App* report = grasp::apps::AddReportCommand(app, &report_options);
+  grasp::apps::ValidateCommandOptions validate_options;
+  CLI::App* validate = grasp::apps::AddValidateCommand(app, &validate_options);
   grasp::apps::GripperCommandOptions gripper_options;
   const auto [gripper_check, gripper_show] = grasp::apps::AddGripperCommands(app, &gripper_options);
 
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
   }
   if (bench->parsed()) return grasp::apps::RunBench(bench_options);
   if (report->parsed()) return grasp::apps::RunReport(report_options);
+  if (validate->parsed()) return grasp::apps::RunValidate(validate_options);
   if (gripper_check->parsed()) return grasp::apps::RunGripperCheck(gripper_options);
   if (gripper_show->parsed()) return grasp::apps::RunGripperShow(gripper_options);
   return 2;
