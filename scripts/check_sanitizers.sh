@@ -32,7 +32,7 @@ for suite in "${suites[@]}"; do
   echo "check_sanitizers: $suite"
   "$build/tests/$suite" --reporter compact > "$build/$suite.log" 2>&1 ||
     { tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed"; exit 1; }
-  tail -1 "$build/$suite.log"
+  grep -E "^(All tests passed|Passed|test cases)" "$build/$suite.log" | tail -1
 done
 
 # the fuzz targets, each on its seed corpus (copied: libFuzzer adds what it finds)
