@@ -339,12 +339,15 @@ class Contacts:
     """A grasp's contacts: ``positions``, ``normals`` (inward) and ``tangents``, (K, 3) each,
     in O."""
 
-    __slots__ = ("positions", "normals", "tangents")
+    __slots__ = ("positions", "normals", "tangents", "links")
 
     def __init__(self, contacts):
         self.positions = _rows([c["position"] for c in contacts], 3)
         self.normals = _rows([c["normal"] for c in contacts], 3)
         self.tangents = _rows([c["tangent"] for c in contacts], 3)
+        # the link each contact belongs to (URDF grippers), else None
+        self.links = [c["link"] for c in contacts] if all("link" in c for c in contacts) and \
+            contacts else None
 
     def __len__(self):
         return len(self.positions)
@@ -355,7 +358,10 @@ class PlannedGrasp:
     frame G in O), ``position`` (3,), ``quaternion_wxyz`` (4,) with w >= 0, width (m between
     the contacts across the jaw), opening (the jaw's opening, None for hands), approach (z_G
     in O), draw (the sampler draw), fingertips ((T, 3) in G, hands), contacts (Contacts, as
-    ``grasp eval --contacts`` reads them) and metrics (an EvalResult without surface)."""
+    ``grasp eval --contacts`` reads them) and metrics (an EvalResult without surface). URDF
+    grippers also have ``joints`` and ``open_joints`` (dicts: every non-fixed joint's value by
+    its URDF name, at the grasp and before closing), ``root_pose`` (4, 4) X_O of the root link
+    and ``pregrasp_pose`` (4, 4) X_OG at the standoff; these are None for the other grippers."""
 
     def __init__(self, fields):
         self._fields = fields
@@ -372,6 +378,11 @@ class PlannedGrasp:
         self.fingertips = _rows(fields["fingertips"], 3)
         self.contacts = Contacts(fields["contacts"])
         self.metrics = EvalResult(fields["metrics"])
+        self.joints = dict(fields["joints"]) if "joints" in fields else None
+        self.open_joints = dict(fields["open_joints"]) if "open_joints" in fields else None
+        self.root_pose = _rows(fields["root_pose"], 4) if "root_pose" in fields else None
+        self.pregrasp_pose = (_rows(fields["pregrasp_pose"], 4)
+                              if "pregrasp_pose" in fields else None)
 
     def as_dict(self):
         """The grasp exactly as ``grasp plan`` writes it (JSON values)."""

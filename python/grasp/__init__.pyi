@@ -98,6 +98,7 @@ class Contacts:
     positions: npt.NDArray[np.float64]
     normals: npt.NDArray[np.float64]
     tangents: npt.NDArray[np.float64]
+    links: Optional[List[str]]
     def __len__(self) -> int: ...
 
 class PlannedGrasp:
@@ -113,6 +114,10 @@ class PlannedGrasp:
     fingertips: npt.NDArray[np.float64]
     contacts: Contacts
     metrics: EvalResult
+    joints: Optional[Dict[str, float]]
+    open_joints: Optional[Dict[str, float]]
+    root_pose: Optional[npt.NDArray[np.float64]]
+    pregrasp_pose: Optional[npt.NDArray[np.float64]]
     def as_dict(self) -> Dict[str, Any]: ...
 
 class Plan:

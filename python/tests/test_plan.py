@@ -98,3 +98,29 @@ def test_cli_scene_out(tmp_path):
     start = lines.index("end_header") + 1
     colours = {tuple(l.split()[3:]) for l in lines[start:start + count]}
     assert len(colours) == kept + 1
+
+
+def test_urdf_gripper_joints_match_cli(tmp_path):
+    from conftest import SHARED, SOURCE_DIR
+    if not (SHARED / "grippers/franka_hand/franka_hand.urdf").exists() and \
+            not (SHARED / "grippers/franka_hand").exists():
+        pytest.skip(f"SKIPPED: {SHARED}/grippers/franka_hand is absent")
+    config = SOURCE_DIR / "configs/grippers/franka_hand_urdf.yaml"
+    out = tmp_path / "urdf.json"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--gripper", config, "--samples", "40",
+            "--top", "3", "--seed", "3", "--quiet", "--out", out)
+    doc = json.loads(out.read_text())
+    planned = grasp.plan(DATA / "can.obj", grasp.Gripper.load(str(config)), samples=40, top=3,
+                         seed=3)
+    assert len(planned) == len(doc["grasps"]) > 0
+    assert [g.as_dict() for g in planned] == doc["grasps"]
+    for g, d in zip(planned, doc["grasps"]):
+        assert g.joints == d["joints"] and g.open_joints == d["open_joints"]
+        assert set(g.joints) >= {"panda_finger_joint1", "panda_finger_joint2"}
+        np.testing.assert_array_equal(g.root_pose, np.array(d["root_pose"]))
+        np.testing.assert_array_equal(g.pregrasp_pose, np.array(d["pregrasp_pose"]))
+        assert g.root_pose.shape == g.pregrasp_pose.shape == (4, 4)
+        assert g.contacts.links == [c["link"] for c in d["contacts"]]
+    # the box grippers have none of these
+    box = grasp.plan(DATA / "can.obj", "panda", samples=20, top=1, seed=3)[0]
+    assert box.joints is None and box.root_pose is None and box.contacts.links is None
