@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "io/database_records.h"
@@ -67,6 +69,26 @@ class Writer {
     Check(status, path);
   }
 
+  /// A 1-D dataset of variable-length UTF-8 strings.
+  void Strings(const std::string& path, const std::vector<std::string>& values) {
+    const hid_t type = Check(H5Tcopy(H5T_C_S1), path);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    std::vector<const char*> texts;
+    for (const std::string& v : values) texts.push_back(v.c_str());
+    const hsize_t dims[1] = {values.size()};
+    const hid_t space = H5Screate_simple(1, dims, nullptr);
+    const hid_t set = H5Dcreate2(file_, path.c_str(), type, space, lcpl_, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t status = set;
+    if (set >= 0 && !texts.empty()) {
+      status = H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data());
+    }
+    if (set >= 0) H5Dclose(set);
+    H5Sclose(space);
+    H5Tclose(type);
+    Check(status, path);
+  }
+
   /// The file's bytes.
   std::string Image() {
     Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
@@ -116,6 +138,22 @@ void AppendMatrix(const Eigen::Isometry3d& X, std::vector<double>* out) {
   }
 }
 
+/// A 4 x 4 pose written as rows (the plan JSON's `root_pose`).
+Eigen::Isometry3d PoseOfRows(const Json& rows, const std::string& where) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (!rows.is_array() || rows.size() != 4) throw InputError(where + ": root_pose is not 4 x 4");
+  for (int i = 0; i < 3; ++i) {
+    if (!rows[i].is_array() || rows[i].size() != 4) {
+      throw InputError(where + ": root_pose is not 4 x 4");
+    }
+    for (int j = 0; j < 4; ++j) {
+      if (!rows[i][j].is_number()) throw InputError(where + ": root_pose holds a non-number");
+      X.matrix()(i, j) = rows[i][j].get<double>();
+    }
+  }
+  return X;
+}
+
 }  // namespace
 
 double AcronymTcpOffset(const std::string& gripper_name) {
@@ -134,11 +172,29 @@ Eigen::Isometry3d AcronymRootFrame(double tcp_offset) {
 
 std::string AcronymFile(const database::StoredResult& stored) {
   const std::string where = "object '" + stored.object.name + "'";
-  const double tcp_offset = AcronymTcpOffset(stored.gripper.name);
-  const Eigen::Isometry3d X_GH = AcronymRootFrame(tcp_offset);
-
   const std::vector<planner::PlannedGrasp> grasps = StoredGrasps(stored);
   const std::size_t n = grasps.size();
+
+  // URDF grippers carry the pose of the URDF's root link (root_pose) and their joints
+  std::vector<Json> stored_grasps;
+  for (const database::GraspRecord& record : stored.result.grasps) {
+    try {
+      stored_grasps.push_back(Json::parse(record.grasp_json));
+    } catch (const Json::exception&) {
+      throw InputError(where + ": a stored grasp's JSON is malformed");
+    }
+  }
+  const bool urdf = n > 0 && std::all_of(stored_grasps.begin(), stored_grasps.end(),
+                                         [](const Json& g) { return g.contains("root_pose"); });
+  std::vector<Eigen::Isometry3d> X_ORoot;
+  for (std::size_t i = 0; urdf && i < n; ++i) {
+    X_ORoot.push_back(PoseOfRows(stored_grasps[i]["root_pose"], where));
+  }
+  // H's origin is the root link's distance behind the TCP along z_G (URDF), else by name
+  const double tcp_offset =
+      urdf ? -(grasps[0].candidate.X_OG.inverse() * X_ORoot[0]).translation().z()
+           : AcronymTcpOffset(stored.gripper.name);
+  const Eigen::Isometry3d X_GH = AcronymRootFrame(tcp_offset);
   std::size_t k = 0;
   for (const planner::PlannedGrasp& g : grasps) k = std::max(k, g.candidate.contacts.size());
 
@@ -168,6 +224,31 @@ std::string AcronymFile(const database::StoredResult& stored) {
         tangents[(i * k + c) * 3 + d] = contact.t_C[d];
       }
     }
+  }
+  // URDF grippers: the root link's poses, the joints by name
+  if (urdf) {
+    std::vector<double> root_transforms;
+    for (const Eigen::Isometry3d& X : X_ORoot) AppendMatrix(X, &root_transforms);
+    file.Doubles("grasps/root_transforms", {n, 4, 4}, root_transforms);
+    std::vector<std::string> names;
+    const Json first_joints = stored_grasps[0].value("joints", Json::object());
+    for (const auto& [name, value] : first_joints.items()) names.push_back(name);
+    std::vector<double> joints(n * names.size(), kNaN), open_joints(n * names.size(), kNaN);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < names.size(); ++j) {
+        const Json q = stored_grasps[i].value("joints", Json::object());
+        const Json q_open = stored_grasps[i].value("open_joints", Json::object());
+        if (q.contains(names[j]) && q[names[j]].is_number()) {
+          joints[i * names.size() + j] = q[names[j]].get<double>();
+        }
+        if (q_open.contains(names[j]) && q_open[names[j]].is_number()) {
+          open_joints[i * names.size() + j] = q_open[names[j]].get<double>();
+        }
+      }
+    }
+    file.Doubles("grasps/joints", {n, names.size()}, joints);
+    file.Doubles("grasps/open_joints", {n, names.size()}, open_joints);
+    file.Strings("gripper/joint_names", names);
   }
   file.Doubles("grasps/transforms", {n, 4, 4}, transforms);
   file.Doubles("grasps/tcp_transforms", {n, 4, 4}, tcp_transforms);

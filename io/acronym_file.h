@@ -8,8 +8,10 @@
 /// Frames: ACRONYM stores the pose of the gripper's root frame H in the object frame O. For the
 /// Panda, H is the hand frame: fingers along x_H, approach along +z_H, the TCP kPandaTcpOffset
 /// ahead of the origin along z_H. Here H has x_H = y_G (the closing direction), y_H = -x_G,
-/// z_H = z_G, and its origin tcp_offset behind the TCP (G's origin) along z_G: kPandaTcpOffset
-/// for the gripper named "panda", 0 for every other gripper (H is then G turned about z_G).
+/// z_H = z_G, and its origin tcp_offset behind the TCP (G's origin) along z_G: for a URDF
+/// gripper the root link's distance behind G along z_G (0.1034 m for the Franka hand's
+/// panda_hand, so its H is ACRONYM's), else kPandaTcpOffset for the gripper named "panda" and 0
+/// for the others (H is then G turned about z_G).
 
 #include <string>
 
@@ -33,6 +35,9 @@ Eigen::Isometry3d AcronymRootFrame(double tcp_offset);
 /// - `grasps/transforms` (N, 4, 4) float64 X_OH; `grasps/tcp_transforms` (N, 4, 4) X_OG;
 ///   `grasps/widths`, `grasps/openings` (NaN for hands), `grasps/scores` (N) float64;
 ///   `grasps/ranks`, `grasps/draws`, `grasps/num_contacts` (N) int64;
+/// - URDF grippers: `grasps/root_transforms` (N, 4, 4) the URDF root link in O,
+///   `grasps/joints` and `grasps/open_joints` (N, J) float64 in the order of
+///   `gripper/joint_names` (J strings);
 /// - `grasps/qualities/disturbance/{min_radius_exact, min_radius, volume, epsilon,
 ///   gws_volume}` (N) float64 (+inf where S is open) and `.../force_closure` (N) int8;
 /// - `grasps/contacts/{positions, normals, tangents}` (N, K, 3) float64 in O, K the most

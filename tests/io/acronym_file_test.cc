@@ -122,5 +122,89 @@ TEST_CASE("AcronymFile: transforms, contacts, scores, object and gripper read ba
   H5Fclose(file);
 }
 
+/// The strings of a 1-D dataset.
+std::vector<std::string> ReadStrings(hid_t file, const std::string& path) {
+  const hid_t set = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+  REQUIRE(set >= 0);
+  const hid_t type = H5Dget_type(set);
+  const hid_t space = H5Dget_space(set);
+  std::vector<char*> texts(H5Sget_simple_extent_npoints(space), nullptr);
+  REQUIRE(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, texts.data()) >= 0);
+  std::vector<std::string> values;
+  for (char* t : texts) {
+    values.emplace_back(t);
+    H5free_memory(t);
+  }
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Dclose(set);
+  return values;
+}
+
+TEST_CASE("AcronymFile: a URDF gripper's root link, joints and TCP offset", "[io][acronym]") {
+  database::StoredResult stored;
+  stored.object.name = "can";
+  stored.object.path = "/data/can.obj";
+  stored.gripper.name = "franka_hand";
+  stored.gripper.type = "parallel_jaw";
+  stored.gripper.yaml = "name: franka_hand\n";
+  stored.result.plan_json = R"({"params": {"units": "m"}})";
+  // the root link 0.1034 behind G along z_G, turned about z_G (as panda_hand is)
+  Eigen::Isometry3d X_GRoot(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  X_GRoot.translation() = Eigen::Vector3d(0, 0, -0.1034);
+  std::vector<Eigen::Isometry3d> X_ORoot;
+  for (int k = 0; k < 2; ++k) {
+    planner::PlannedGrasp grasp;
+    grasp.rank = k;
+    grasp.candidate.X_OG = Eigen::AngleAxisd(0.4 + k, Eigen::Vector3d(3, 1, 2).normalized());
+    grasp.candidate.X_OG.translation() = Eigen::Vector3d(0.02 * k, 0.01, -0.03);
+    grasp.candidate.width = 0.05;
+    grasp.candidate.contacts.push_back({Eigen::Vector3d(0, 0.025, 0), {0, -1, 0}, {1, 0, 0}});
+    grasp.candidate.contacts.push_back({Eigen::Vector3d(0, -0.025, 0), {0, 1, 0}, {1, 0, 0}});
+    grasp.metrics.status = evaluator::EvalStatus::kOk;
+    database::GraspRecord record = GraspRecordOf(grasp);
+    Json json = Json::parse(record.grasp_json);
+    X_ORoot.push_back(grasp.candidate.X_OG * X_GRoot);
+    Json rows = Json::array();
+    for (int i = 0; i < 4; ++i) {
+      rows.push_back(Json::array());
+      for (int j = 0; j < 4; ++j) rows[i].push_back(X_ORoot.back().matrix()(i, j));
+    }
+    json["root_pose"] = rows;
+    json["joints"] = {{"finger_1", 0.025 + k * 0.001}, {"finger_2", 0.025 + k * 0.001}};
+    json["open_joints"] = {{"finger_1", 0.04}, {"finger_2", 0.04}};
+    record.grasp_json = json.dump();
+    stored.result.grasps.push_back(record);
+  }
+  testing::ScratchDir dir;
+  const std::string path = dir.Write("can.h5", AcronymFile(stored));
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  std::vector<hsize_t> dims;
+  // the offset is the root's distance behind G: H is then ACRONYM's Panda hand frame
+  const std::vector<double> offset = ReadDoubles(file, "gripper/tcp_offset", &dims);
+  REQUIRE(offset.size() == 1);
+  CHECK(std::abs(offset[0] - 0.1034) < 1e-12);
+  const std::vector<double> transforms = ReadDoubles(file, "grasps/transforms", &dims);
+  const std::vector<double> roots = ReadDoubles(file, "grasps/root_transforms", &dims);
+  REQUIRE(dims == std::vector<hsize_t>{2, 4, 4});
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Matrix4d X_OH =
+        (StoredGrasps(stored)[k].candidate.X_OG * AcronymRootFrame(kPandaTcpOffset)).matrix();
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        CHECK(std::abs(transforms[16 * k + 4 * i + j] - X_OH(i, j)) < 1e-12);
+        CHECK(roots[16 * k + 4 * i + j] == X_ORoot[k].matrix()(i, j));
+      }
+    }
+  }
+  CHECK(ReadStrings(file, "gripper/joint_names") == std::vector<std::string>{"finger_1", "finger_2"});
+  CHECK(ReadDoubles(file, "grasps/joints", &dims) ==
+        std::vector<double>{0.025, 0.025, 0.025 + 0.001, 0.025 + 0.001});
+  REQUIRE(dims == std::vector<hsize_t>{2, 2});
+  CHECK(ReadDoubles(file, "grasps/open_joints", &dims) == std::vector<double>{0.04, 0.04, 0.04, 0.04});
+  H5Fclose(file);
+}
+
 }  // namespace
 }  // namespace grasp::io
