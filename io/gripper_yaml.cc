@@ -28,11 +28,11 @@ namespace fs = std::filesystem;
 constexpr double kDefaultSpan = 0.2;
 
 const std::vector<std::string> kJawKeys = {
-    "name",          "type",      "max_opening", "pad_width", "pad_height", "finger_thickness",
+    "name",          "type",      "max_opening", "pad_width",  "pad_height", "finger_thickness",
     "finger_length", "palm_size", "meshes",      "grip_force", "units"};
-const std::vector<std::string> kHandKeys = {"name",      "type",        "tip_radius", "link_radius",
-                                            "palm_size", "palm_offset", "fingers",    "grip_force",
-                                            "units"};
+const std::vector<std::string> kHandKeys = {"name",        "type",       "tip_radius",
+                                            "link_radius", "palm_size",  "palm_offset",
+                                            "fingers",     "grip_force", "units"};
 const std::vector<std::string> kMeshKeys = {"part", "file", "scale", "xyz", "rpy"};
 const std::vector<std::string> kFingerKeys = {"open", "closed", "base"};
 const std::vector<std::string> kGeneratedKeys = {"count", "span"};
@@ -127,7 +127,7 @@ Eigen::Vector3d RpyFromRotation(const Eigen::Matrix3d& R) {
 }
 
 planner::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_dir,
-                             double m_per_unit) {
+                              double m_per_unit) {
   CheckMap(map, kMeshKeys, "a map with part and file");
   planner::GripperMesh part;
 
@@ -501,7 +501,7 @@ std::string GripperToYaml(const planner::Gripper& gripper) {
   }
   // sizes outside 1 mm .. 1 m are read back only with a units key (meters: the values as they are)
   const double size = gripper.kind == planner::GripperKind::kParallelJaw ? gripper.jaw.max_opening
-                                                                        : OpenSpan(gripper.hand);
+                                                                         : OpenSpan(gripper.hand);
   if (!(size >= kMinPlainSize && size <= kMaxPlainSize)) out << "units: m\n";
   if (gripper.kind == planner::GripperKind::kParallelJaw) {
     // jaw sizes, then the collision meshes

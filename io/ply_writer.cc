@@ -27,6 +27,36 @@ struct ColoredVertex {
   int r, g, b;
 };
 
+/// Appends `mesh` moved by X_OS, in one colour.
+void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS, const int* color,
+                std::vector<ColoredVertex>* vertices, std::vector<Eigen::Vector3i>* faces) {
+  const int base = static_cast<int>(vertices->size());
+  for (int i = 0; i < mesh.num_vertices(); ++i) {
+    vertices->push_back(
+        {X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0], color[1], color[2]});
+  }
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    faces->push_back(mesh.triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
+  }
+}
+
+/// The rest of a coloured triangle mesh PLY after its comments: elements, header end, body.
+void WriteColoredBody(std::ostream& out, const std::vector<ColoredVertex>& vertices,
+                      const std::vector<Eigen::Vector3i>& faces) {
+  out << "element vertex " << vertices.size() << "\n";
+  out << "property float x\nproperty float y\nproperty float z\n";
+  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out << "element face " << faces.size() << "\n";
+  out << "property list uchar int vertex_indices\nend_header\n";
+  for (const ColoredVertex& v : vertices) {
+    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
+        << v.g << " " << v.b << "\n";
+  }
+  for (const Eigen::Vector3i& t : faces) {
+    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
+  }
+}
+
 /// Appends a closed arrow from `tail` to `tip` (shaft cylinder, head cone), outward triangles.
 void AppendArrow(const Eigen::Vector3d& tail, const Eigen::Vector3d& tip,
                  std::vector<ColoredVertex>* vertices, std::vector<Eigen::Vector3i>* faces) {
@@ -123,10 +153,8 @@ void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
   std::vector<ColoredVertex> vertices;
   std::vector<Eigen::Vector3i> faces;
   // the object
-  for (int i = 0; i < mesh.num_vertices(); ++i) {
-    vertices.push_back({mesh.vertices.row(i).transpose(), 200, 200, 200});
-  }
-  for (int f = 0; f < mesh.num_triangles(); ++f) faces.push_back(mesh.triangles.row(f).transpose());
+  constexpr int kGrey[3] = {200, 200, 200};
+  AppendMesh(mesh, Eigen::Isometry3d::Identity(), kGrey, &vertices, &faces);
   // one arrow per contact, ending at the contact point along the inward normal
   for (const evaluator::Contact& contact : contacts) {
     const Eigen::Vector3d n = contact.n_C.normalized();
@@ -136,18 +164,7 @@ void WriteScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
   out << "ply\nformat ascii 1.0\n";
   out << "comment object mesh (grey) and " << contacts.size()
       << " contacts (red arrows along the inward normal, tip at the contact point)\n";
-  out << "element vertex " << vertices.size() << "\n";
-  out << "property float x\nproperty float y\nproperty float z\n";
-  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out << "element face " << faces.size() << "\n";
-  out << "property list uchar int vertex_indices\nend_header\n";
-  for (const ColoredVertex& v : vertices) {
-    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
-        << v.g << " " << v.b << "\n";
-  }
-  for (const Eigen::Vector3i& t : faces) {
-    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
-  }
+  WriteColoredBody(out, vertices, faces);
 }
 
 void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& parts,
@@ -156,16 +173,8 @@ void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& p
   std::vector<Eigen::Vector3i> faces;
   for (const planner::DrawnPart& part : parts) {
     if (!part.mesh) continue;
-    const int base = static_cast<int>(vertices.size());
-    const int r = part.contact ? 238 : 96, g = part.contact ? 150 : 108,
-              b = part.contact ? 60 : 136;
-    for (int i = 0; i < part.mesh->num_vertices(); ++i) {
-      vertices.push_back(
-          {part.X_GP * Eigen::Vector3d(part.mesh->vertices.row(i).transpose()), r, g, b});
-    }
-    for (int f = 0; f < part.mesh->num_triangles(); ++f) {
-      faces.push_back(part.mesh->triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
-    }
+    const int orange[3] = {238, 150, 60}, grey_blue[3] = {96, 108, 136};
+    AppendMesh(*part.mesh, part.X_GP, part.contact ? orange : grey_blue, &vertices, &faces);
   }
   std::string line = comment;
   for (char& c : line) {
@@ -174,18 +183,7 @@ void WriteGripperPly(std::ostream& out, const std::vector<planner::DrawnPart>& p
   out << "ply\nformat ascii 1.0\n";
   out << "comment " << line << "\n";
   out << "comment gripper frame G, meters; contact parts orange, the others grey-blue\n";
-  out << "element vertex " << vertices.size() << "\n";
-  out << "property float x\nproperty float y\nproperty float z\n";
-  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out << "element face " << faces.size() << "\n";
-  out << "property list uchar int vertex_indices\nend_header\n";
-  for (const ColoredVertex& v : vertices) {
-    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
-        << v.g << " " << v.b << "\n";
-  }
-  for (const Eigen::Vector3i& t : faces) {
-    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
-  }
+  WriteColoredBody(out, vertices, faces);
 }
 
 namespace {
@@ -194,19 +192,6 @@ namespace {
 constexpr int kRankColors[10][3] = {
     {31, 119, 180}, {255, 127, 14},  {44, 160, 44},   {214, 39, 40},  {148, 103, 189},
     {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
-
-/// Appends `mesh` moved by X_OS, in one colour.
-void AppendMesh(const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_OS, const int* color,
-                std::vector<ColoredVertex>* vertices, std::vector<Eigen::Vector3i>* faces) {
-  const int base = static_cast<int>(vertices->size());
-  for (int i = 0; i < mesh.num_vertices(); ++i) {
-    vertices->push_back(
-        {X_OS * Eigen::Vector3d(mesh.vertices.row(i).transpose()), color[0], color[1], color[2]});
-  }
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    faces->push_back(mesh.triangles.row(f).transpose() + Eigen::Vector3i::Constant(base));
-  }
-}
 
 }  // namespace
 
@@ -223,25 +208,15 @@ void WritePlanScenePly(std::ostream& out, const geometry::TriangleMesh& mesh,
   for (const planner::PlannedGrasp& grasp : grasps) {
     const int* color = kRankColors[grasp.rank % 10];
     for (const planner::DrawnPart& part : drawer.Draw(grasp.candidate)) {
-      if (part.mesh) AppendMesh(*part.mesh, grasp.candidate.X_OG * part.X_GP, color, &vertices, &faces);
+      if (part.mesh)
+        AppendMesh(*part.mesh, grasp.candidate.X_OG * part.X_GP, color, &vertices, &faces);
     }
   }
 
   out << "ply\nformat ascii 1.0\n";
   out << "comment object mesh (grey) and " << grasps.size()
       << " grippers at their grasps, one colour per rank\n";
-  out << "element vertex " << vertices.size() << "\n";
-  out << "property float x\nproperty float y\nproperty float z\n";
-  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out << "element face " << faces.size() << "\n";
-  out << "property list uchar int vertex_indices\nend_header\n";
-  for (const ColoredVertex& v : vertices) {
-    out << Float(v.p.x()) << " " << Float(v.p.y()) << " " << Float(v.p.z()) << " " << v.r << " "
-        << v.g << " " << v.b << "\n";
-  }
-  for (const Eigen::Vector3i& t : faces) {
-    out << "3 " << t(0) << " " << t(1) << " " << t(2) << "\n";
-  }
+  WriteColoredBody(out, vertices, faces);
 }
 
 double DefaultArrowLength(const geometry::TriangleMesh& mesh) {

@@ -23,37 +23,6 @@
 namespace grasp::evaluator {
 namespace {
 
-/// A rotation drawn from rng.
-Eigen::Matrix3d StressRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> gauss;
-  return Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng))
-      .normalized()
-      .toRotationMatrix();
-}
-
-/// Pad contacts as the planner makes them (structured_hull_test.cc, PadContacts).
-std::vector<Contact> StressPadContacts(int left, int right, double tilt, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::Matrix3d R_OG = StressRotation(rng);
-  const Eigen::Vector3d p_OG(0.01 * unit(rng), 0.01 * unit(rng), 0.01 * unit(rng));
-  const double width = 0.03 + 0.02 * unit(rng);
-  std::vector<Contact> contacts;
-  for (int pad = 0; pad < 2; ++pad) {
-    const double side = pad == 0 ? -1.0 : 1.0;
-    for (int i = 0; i < (pad == 0 ? left : right); ++i) {
-      const Eigen::Vector3d p_G(0.01 * unit(rng), side * width / 2, 0.01 * unit(rng));
-      Eigen::Vector3d n_G(0.0, -side, 0.0);
-      n_G += tilt * Eigen::Vector3d(unit(rng), 0.0, unit(rng));
-      Contact c;
-      c.p_OC = R_OG * p_G + p_OG;
-      c.n_C = R_OG * n_G.normalized();
-      c.t_C = R_OG.col(0);
-      contacts.push_back(c);
-    }
-  }
-  return contacts;
-}
-
 /// x moved by `steps` ulps.
 double Ulps(double x, int steps) {
   for (int i = 0; i < std::abs(steps); ++i) {
@@ -73,7 +42,7 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
     const int left = 1 + static_cast<int>(rng() % 3), right = 1 + static_cast<int>(rng() % 3);
     const double tilt = rng() % 3 == 0 ? 0.25 : 0.0;
     const int edges = rng() % 3 ? 8 : 3 + static_cast<int>(rng() % 10);
-    const std::vector<Contact> base = StressPadContacts(left, right, tilt, rng);
+    const std::vector<Contact> base = testing::PadContacts(left, right, tilt, rng);
     for (int variant = 0; variant < 6; ++variant) {
       std::vector<Contact> contacts = base;
       double scale = 1.0;
@@ -99,7 +68,8 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
           break;
         case 5:  // positions a few ulps off
           for (Contact& c : contacts) {
-            for (int d = 0; d < 3; ++d) c.p_OC(d) = Ulps(c.p_OC(d), static_cast<int>(rng() % 9) - 4);
+            for (int d = 0; d < 3; ++d)
+              c.p_OC(d) = Ulps(c.p_OC(d), static_cast<int>(rng() % 9) - 4);
           }
           break;
       }
@@ -129,7 +99,8 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
     }
   }
   std::cout << compared << " compared, " << walked << " walked, " << failed << " differ\n";
-  for (const auto& [why, count] : fallbacks) std::cout << "  fallback " << count << ": " << why << "\n";
+  for (const auto& [why, count] : fallbacks)
+    std::cout << "  fallback " << count << ": " << why << "\n";
   CHECK(failed == 0);
 }
 

@@ -19,6 +19,8 @@ namespace grasp::evaluator {
 namespace {
 
 using testing::CompareHulls;
+using testing::PadContacts;
+using testing::RandomRotation;
 
 /// Volumes of the two paths agree to this, relative (the walk's own volume against Qhull's
 /// 'FA').
@@ -72,41 +74,6 @@ std::vector<Contact> RandomBallContacts(int count, std::mt19937_64& rng) {
     const Eigen::Vector3d p(gauss(rng), gauss(rng), gauss(rng));
     const Eigen::Vector3d tilt(gauss(rng), gauss(rng), gauss(rng));
     contacts.push_back({p, (-p.normalized() + 0.5 * tilt).normalized()});
-  }
-  return contacts;
-}
-
-/// A rotation drawn from rng.
-Eigen::Matrix3d RandomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> gauss;
-  return Eigen::Quaterniond(gauss(rng), gauss(rng), gauss(rng), gauss(rng))
-      .normalized()
-      .toRotationMatrix();
-}
-
-/// A parallel-jaw grasp as the planner makes it (planner/antipodal_sampler.h): pads at
-/// y_G = -+width/2 pushing along +-y_G, `left` and `right` point contacts at random places of
-/// each 20 x 20 mm pad face, first tangent x_G. On a flat face (`tilt` 0) a pad's contacts
-/// share its normal; `tilt` > 0 turns each normal by up to that many radians (a curved
-/// surface). Units: metres, the gripper frame G placed at random near the origin.
-std::vector<Contact> PadContacts(int left, int right, double tilt, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Eigen::Matrix3d R_OG = RandomRotation(rng);
-  const Eigen::Vector3d p_OG(0.01 * unit(rng), 0.01 * unit(rng), 0.01 * unit(rng));
-  const double width = 0.03 + 0.02 * unit(rng);
-  std::vector<Contact> contacts;
-  for (int pad = 0; pad < 2; ++pad) {
-    const double side = pad == 0 ? -1.0 : 1.0;
-    for (int i = 0; i < (pad == 0 ? left : right); ++i) {
-      const Eigen::Vector3d p_G(0.01 * unit(rng), side * width / 2, 0.01 * unit(rng));
-      Eigen::Vector3d n_G(0.0, -side, 0.0);
-      n_G += tilt * Eigen::Vector3d(unit(rng), 0.0, unit(rng));
-      Contact c;
-      c.p_OC = R_OG * p_G + p_OG;
-      c.n_C = R_OG * n_G.normalized();
-      c.t_C = R_OG.col(0);
-      contacts.push_back(c);
-    }
   }
   return contacts;
 }

@@ -198,11 +198,13 @@ TEST_CASE("AcronymFile: a URDF gripper's root link, joints and TCP offset", "[io
       }
     }
   }
-  CHECK(ReadStrings(file, "gripper/joint_names") == std::vector<std::string>{"finger_1", "finger_2"});
+  CHECK(ReadStrings(file, "gripper/joint_names") ==
+        std::vector<std::string>{"finger_1", "finger_2"});
   CHECK(ReadDoubles(file, "grasps/joints", &dims) ==
         std::vector<double>{0.025, 0.025, 0.025 + 0.001, 0.025 + 0.001});
   REQUIRE(dims == std::vector<hsize_t>{2, 2});
-  CHECK(ReadDoubles(file, "grasps/open_joints", &dims) == std::vector<double>{0.04, 0.04, 0.04, 0.04});
+  CHECK(ReadDoubles(file, "grasps/open_joints", &dims) ==
+        std::vector<double>{0.04, 0.04, 0.04, 0.04});
   H5Fclose(file);
 }
 

@@ -651,8 +651,8 @@ TEST_CASE("gripper YAML units: millimetres and centimetres give the meter grippe
   CHECK_ALL_CLOSE(jaw_mm.jaw.palm_size, jaw_m.jaw.palm_size, kTol);
 
   const planner::Gripper hand_m = ParseGripperYaml(
-      "name: h\ntype: multi_finger\ntip_radius: 0.01\nfingers: {count: 4, span: 0.15}\n",
-      "m.yaml", "");
+      "name: h\ntype: multi_finger\ntip_radius: 0.01\nfingers: {count: 4, span: 0.15}\n", "m.yaml",
+      "");
   const planner::Gripper hand_cm = ParseGripperYaml(
       "name: h\ntype: multi_finger\nunits: cm\ntip_radius: 1\nfingers: {count: 4, span: 15}\n",
       "cm.yaml", "");
@@ -701,7 +701,8 @@ TEST_CASE("gripper YAML units: sizes outside 1 mm .. 1 m need a units key") {
   // the shipped box grippers are within 1 mm .. 1 m without units
   for (const char* name : {"generic", "panda", "hand3", "hand4", "hand5"}) {
     INFO(name);
-    CHECK_NOTHROW(LoadGripper(grasp::testing::SourceFile(std::string("configs/grippers/") + name + ".yaml")));
+    CHECK_NOTHROW(
+        LoadGripper(grasp::testing::SourceFile(std::string("configs/grippers/") + name + ".yaml")));
   }
 }
 
