@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -223,6 +224,9 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   std::atomic<bool> found{false};
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
   auto last_progress = Clock::now();
+  // guards stats and `all` within this plan (not OpenMP's named criticals: those are one lock
+  // for every plan of the process, and db build runs plans on several threads at once)
+  std::mutex merge_mutex;
 
   // the search: propose, collide, rank
 #pragma omp parallel num_threads(threads)
@@ -260,7 +264,7 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
         if (outcome.force_closure) {
           ++local.force_closure;
           if (!found.exchange(true)) {
-#pragma omp critical(grasp_plan_first)
+            const std::lock_guard<std::mutex> lock(merge_mutex);
             stats.first_force_closure_seconds = SecondsSince(start);
           }
         }
@@ -280,8 +284,8 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
         request.progress(count, params.samples);
       }
     }
-#pragma omp critical(grasp_plan_merge)
     {
+      const std::lock_guard<std::mutex> lock(merge_mutex);
       stats.candidates += local.candidates;
       stats.collision_free += local.collision_free;
       stats.force_closure += local.force_closure;

@@ -211,7 +211,8 @@ TEST_CASE("plan: planned grasps keep their scores under a rigid motion of object
 namespace grasp::planner {
 namespace {
 
-TEST_CASE("plan: every YCB object gets a ranked list with a parallel jaw and with a hand") {
+TEST_CASE("plan: every YCB object gets a ranked list with a parallel jaw and with a hand",
+          "[slow]") {
   GRASP_REQUIRE_SHARED(root, "meshes/ycb");
   std::vector<std::string> objects;
   for (const auto& entry : std::filesystem::directory_iterator(root)) {
