@@ -36,7 +36,7 @@ run eval_batch "$grasp" eval --mesh data/can.obj --contacts "$work/p.json" --thr
 run db_build "$grasp" db build --meshes "$work/meshes" --db "$work/t.sqlite" --gripper panda \
   --samples 80 --top 3 --jobs 2 --threads 2
 run bench "$grasp" bench --objects "$work/meshes" --config configs/bench/panda.yaml --threads 2
-run planner_tests "$build/tests/planner_tests" "~[slow]"
+run planner_tests "$build/tests/planner_tests" "~[slow]~[.]"
 races=$(cat "$work"/*.log | grep -c "WARNING: ThreadSanitizer" || true)
 if [ "$races" -gt 0 ]; then
   grep -h -A30 "WARNING: ThreadSanitizer" "$work"/*.log | head -80

@@ -30,8 +30,9 @@ export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 for suite in "${suites[@]}"; do
   echo "check_sanitizers: $suite"
-  # ~[slow]: the whole-YCB plan stays in the Release suite (minutes under ASan)
-  "$build/tests/$suite" "~[slow]" --reporter compact > "$build/$suite.log" 2>&1 ||
+  # ~[slow]: the whole-YCB plan stays in the Release suite (minutes under ASan); ~[.]: a test
+  # spec would otherwise also run the hidden stress tests
+  "$build/tests/$suite" "~[slow]~[.]" --reporter compact > "$build/$suite.log" 2>&1 ||
     { tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed"; exit 1; }
   grep -E "^(All tests passed|Passed|test cases)" "$build/$suite.log" | tail -1
 done
