@@ -58,7 +58,7 @@ for t in "${targets[@]}"; do
   seed "$t" tests/fuzz/regressions/"$t"/* 2>/dev/null
   echo "check_sanitizers: fuzzing $t for $seconds s"
   log=$build/fuzz_$t.log
-  if ! "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -max_total_time="$seconds" -timeout=20 \
+  if ! "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -seed=1 -max_total_time="$seconds" -timeout=20 \
       -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -close_fd_mask=3 \
       -artifact_prefix="$build/fuzz_$t-" > "$log" 2>&1; then
     tail -40 "$log"
