@@ -351,6 +351,36 @@ ObjectCollider::SphereDistance ObjectCollider::DistanceToSphere(const Eigen::Vec
   answer.triangle = nearest.triangle;
   return answer;
 }
+/// FCL's distance query of a box, capsule, cylinder or mesh shape at X_OS against the object
+/// (spheres are answered without FCL: `result` is left as it is).
+static void DistanceQuery(const fcl::BVHModel<fcl::OBBRSSd>& object, const CollisionShape& shape,
+                   const Eigen::Isometry3d& X_OS, const fcl::DistanceRequestd& request,
+                   fcl::DistanceResultd* result) {
+  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::distance(&object, X_OO, &box, X_OS, request, *result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &capsule, X_OS, request, *result);
+      break;
+    }
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::distance(&object, X_OO, &cylinder, X_OS, request, *result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, *result);
+      break;
+    case ShapeKind::kSphere:
+      break;
+  }
+}
+
 
 ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionShape& shape,
                                                               const Eigen::Isometry3d& X_OG) const {
@@ -375,33 +405,11 @@ ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionSha
   // FCL leaves the distance of intersecting geometry undefined: a boolean query first
   if (FirstCollision({shape}, X_OG) >= 0) return answer;
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
-  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
   fcl::DistanceRequestd request(true);
   request.gjk_solver_type = kDistanceSolver;
   request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
-  switch (shape.kind) {
-    case ShapeKind::kBox: {
-      const fcl::Boxd box(shape.size);
-      fcl::distance(&object, X_OO, &box, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kCapsule: {
-      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
-      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kCylinder: {
-      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
-      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kMesh:
-      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
-      break;
-    case ShapeKind::kSphere:
-      break;  // above
-  }
+  DistanceQuery(object, shape, X_OS, request, &result);
   if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return answer;
   answer.distance = result.min_distance;
   answer.p_ON = result.nearest_points[0];
@@ -422,7 +430,6 @@ double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
   // FCL leaves the distance of intersecting primitives undefined: a boolean query first
   if (shape.kind != ShapeKind::kMesh && FirstCollision({shape}, X_OG) >= 0) return 0.0;
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
-  const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
   // prune a pair of volumes at distance c when c (1 + rel_err) >= the best so far (the
   // absolute test, c >= best - abs_err, always passes)
   fcl::DistanceRequestd request(false, false, relative_error,
@@ -430,28 +437,7 @@ double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
   request.gjk_solver_type = kDistanceSolver;
   request.distance_tolerance = kDistanceTolerance;
   fcl::DistanceResultd result;
-  switch (shape.kind) {
-    case ShapeKind::kBox: {
-      const fcl::Boxd box(shape.size);
-      fcl::distance(&object, X_OO, &box, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kCapsule: {
-      const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
-      fcl::distance(&object, X_OO, &capsule, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kCylinder: {
-      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
-      fcl::distance(&object, X_OO, &cylinder, X_OS, request, result);
-      break;
-    }
-    case ShapeKind::kMesh:
-      fcl::distance(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
-      break;
-    case ShapeKind::kSphere:
-      break;  // above
-  }
+  DistanceQuery(object, shape, X_OS, request, &result);
   if (!(result.min_distance > 0.0) || !std::isfinite(result.min_distance)) return 0.0;
   // GJK (primitives against triangles) stops within its tolerance of the distance
   const double gjk = shape.kind == ShapeKind::kMesh ? 0.0 : kGjkMargin;
