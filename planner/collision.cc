@@ -354,8 +354,8 @@ ObjectCollider::SphereDistance ObjectCollider::DistanceToSphere(const Eigen::Vec
 /// FCL's distance query of a box, capsule, cylinder or mesh shape at X_OS against the object
 /// (spheres are answered without FCL: `result` is left as it is).
 static void DistanceQuery(const fcl::BVHModel<fcl::OBBRSSd>& object, const CollisionShape& shape,
-                   const Eigen::Isometry3d& X_OS, const fcl::DistanceRequestd& request,
-                   fcl::DistanceResultd* result) {
+                          const Eigen::Isometry3d& X_OS, const fcl::DistanceRequestd& request,
+                          fcl::DistanceResultd* result) {
   const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
   switch (shape.kind) {
     case ShapeKind::kBox: {
@@ -380,7 +380,6 @@ static void DistanceQuery(const fcl::BVHModel<fcl::OBBRSSd>& object, const Colli
       break;
   }
 }
-
 
 ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionShape& shape,
                                                               const Eigen::Isometry3d& X_OG) const {
