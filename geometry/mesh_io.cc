@@ -88,11 +88,12 @@ std::string Lower(std::string text) {
   return text;
 }
 
-/// Compares the element counts that an OFF or PLY header declares with the file size. assimp
-/// allocates (and zeroes) the declared count before reading, so a corrupt count would exhaust
-/// the memory instead of failing. Every element takes at least one byte. Returns the problem,
-/// or "" when the counts fit or the file is neither OFF nor PLY.
-std::string CheckDeclaredCounts(const std::string& path, std::uintmax_t file_size) {
+/// Checks an OFF or PLY header before assimp reads it. assimp allocates (and zeroes) the
+/// declared element counts before reading, so a corrupt count would exhaust the memory instead
+/// of failing: every element takes at least one byte. assimp's PLY reader (5.2) also never
+/// returns from a header without its end_header line (found by fuzz_mesh_ply). Returns the
+/// problem, or "" when the header is sound or the file is neither OFF nor PLY.
+std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
   std::ifstream in(path, std::ios::binary);
   std::string head(64 * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -108,7 +109,7 @@ std::string CheckDeclaredCounts(const std::string& path, std::uintmax_t file_siz
       std::istringstream words(line);
       std::string keyword, name, count;
       words >> keyword;
-      if (keyword == "end_header") break;
+      if (keyword == "end_header") return "";
       if (keyword != "element" || !(words >> name >> count)) continue;
       const auto value = ParseCount(count);
       if (value) total = *value > file_size ? file_size + 1 : total + *value;
@@ -117,7 +118,8 @@ std::string CheckDeclaredCounts(const std::string& path, std::uintmax_t file_siz
                std::to_string(file_size) + "-byte file can hold";
       }
     }
-    return "";
+    return head.size() < file_size ? "PLY header has no end_header line in its first 64 KiB"
+                                    : "PLY header has no end_header line";
   }
 
   // off: an optional [ST][C][N][4][n]OFF keyword, an optional dimension, then the counts
@@ -332,7 +334,7 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   }
   const std::uintmax_t file_size = fs::file_size(path, ec);
   if (ec) throw MeshError(path + ": cannot read: " + ec.message());
-  if (const std::string problem = CheckDeclaredCounts(path, file_size); !problem.empty()) {
+  if (const std::string problem = CheckHeader(path, file_size); !problem.empty()) {
     throw MeshError(path + ": cannot read: " + problem);
   }
 

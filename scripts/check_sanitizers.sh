@@ -1,17 +1,16 @@
 #!/usr/bin/env bash
 # Builds the project with clang under AddressSanitizer and UndefinedBehaviorSanitizer (and
 # GRASP_ASSERT on), runs the unit suites in it, then runs every libFuzzer target for a bounded
-# time on its seed corpus. Part of the README's test command (and so of CI) with the fuzzing off
-# by default: fuzz_mesh_ply still finds a PLY that takes over 20 s (tests/fuzz/findings/); set
-# GRASP_FUZZ_SECONDS=30 to fuzz. A finding fails the run.
+# time on its seed corpus. Part of the README's test command (and so of CI). A finding fails the
+# run.
 #
 # Usage: bash scripts/check_sanitizers.sh [BUILD_DIR]     (default build-sanitize)
-#   GRASP_FUZZ_SECONDS=0    seconds per fuzz target (0, the default, skips fuzzing)
+#   GRASP_FUZZ_SECONDS=30   seconds per fuzz target (the default; 0 skips fuzzing)
 #   GRASP_FUZZ_STATS=FILE   append each target's executions and coverage to FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-sanitize}
-seconds=${GRASP_FUZZ_SECONDS:-0}
+seconds=${GRASP_FUZZ_SECONDS:-30}
 shared=${GRASP_SHARED_DIR:-$PWD/../shared}
 
 # the build: every library, the unit suites and the fuzz targets

@@ -25,6 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
+using Catch::Matchers::EndsWith;
 using Catch::Matchers::StartsWith;
 
 constexpr double kTol = 1e-12;
@@ -219,6 +220,26 @@ TEST_CASE("a header count larger than the file is refused before allocating", "[
   // a header-less OFF is recognised by its extension
   const std::string bare = dir.Write("bare.off", "3000000000 1 0\n0 0 0\n");
   CHECK_THAT(LoadQuietly(bare).error, Contains("declares 3000000000 vertices"));
+}
+
+TEST_CASE("a PLY header without end_header is refused before assimp", "[mesh_io]") {
+  // assimp 5.2's PLY reader never returns from such a header (fuzz_mesh_ply found it)
+  TempDir dir;
+  const std::string open = dir.Write("open.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                     "property float y\nproperty float z\n0 0 0\n1 0 0\n0 1 0\n");
+  CHECK(LoadQuietly(open).error == open + ": cannot read: PLY header has no end_header line");
+  // the same header with its end line reaches assimp (and is refused there: no faces)
+  const std::string closed = dir.Write("closed.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float z\nend_header\n"
+                                       "0 0 0\n1 0 0\n0 1 0\n");
+  CHECK_THAT(LoadQuietly(closed).error, !Contains("end_header"));
+  // an end_header beyond the first 64 KiB is not looked for
+  std::string comments = "ply\nformat ascii 1.0\n";
+  while (comments.size() < 70 * 1024) comments += "comment padding padding padding padding\n";
+  const std::string late = dir.Write("late.ply", comments + "end_header\n");
+  CHECK_THAT(LoadQuietly(late).error, EndsWith("no end_header line in its first 64 KiB"));
 }
 
 TEST_CASE("missing files and directories are refused before assimp", "[mesh_io]") {
