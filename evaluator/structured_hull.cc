@@ -22,6 +22,12 @@ constexpr int kMinPoints = kDim + 1;
 constexpr double kOnTolerance = 1e-10;
 /// A direction is new to a point set when some point's residual exceeds this (same scale).
 constexpr double kRankTolerance = 1e-9;
+/// A facet's hyperplane is certified only when every coordinate column of its frame keeps more
+/// than this (same scale) after the previous ones are removed: rounding of the points (about
+/// 1e-16 of the scale) then moves its normal by about 1e-10, below the 1e-9 at which it is
+/// compared with Qhull's. The stress run found facets of 6 points in a nearly 4-D position whose
+/// normals the walk and Qhull computed 1.7e-8 apart.
+constexpr double kConditionTolerance = 1e-6;
 /// Contact polygons: planarity and distinct vertices, relative to the polygon's size.
 constexpr double kPolygonTolerance = 1e-9;
 /// Contact polygons: the smallest |sin| of a turning angle (strict convexity).
@@ -141,6 +147,7 @@ struct Context {
   Mask all;
   double tol = 0.0;       ///< on-hyperplane tolerance
   double rank_tol = 0.0;  ///< new-direction tolerance
+  double condition_tol = 0.0;  ///< a facet frame's smallest residual column (kConditionTolerance)
   double normal_gap = 0.0;
   bool volume = false;
 };
@@ -240,8 +247,10 @@ const Vec6 kGeneric[] = {
 constexpr int kNumGeneric = sizeof(kGeneric) / sizeof(kGeneric[0]);
 
 /// Greedily adds orthonormal directions spanned by the members of m (relative to member o) to
-/// basis[0 .. *count), the largest residual first, while one exceeds rank_tol.
-void AddDirections(const Context& ctx, const Mask& m, int o, Vec6* basis, int* count) {
+/// basis[0 .. *count), the largest residual first, while one exceeds rank_tol; the smallest
+/// residual added goes to *min_residual when given.
+void AddDirections(const Context& ctx, const Mask& m, int o, Vec6* basis, int* count,
+                   double* min_residual = nullptr) {
   Vec6 residual[kMaxPoints];
   int n = 0;
   ForEach(m, [&](int p) {
@@ -255,6 +264,7 @@ void AddDirections(const Context& ctx, const Mask& m, int o, Vec6* basis, int* c
       if (length > best) best = length, pick = i;
     }
     if (pick < 0) return;
+    if (min_residual != nullptr) *min_residual = std::min(*min_residual, std::sqrt(best));
     const Vec6 q = Orthogonalize(residual[pick], basis, *count).normalized();
     basis[(*count)++] = q;
     for (int i = 0; i < n; ++i) residual[i] -= q.dot(residual[i]) * q;
@@ -268,6 +278,7 @@ struct Frame {
   Vec6 normal;
   Vec6 dual[kDim - 1];   ///< dual[r] . (w - origin) = coordinate r of w
   double det = 0.0;      ///< volume of the coordinate parallelotope
+  double min_residual = 0.0;  ///< the smallest diagonal of R (the frame's conditioning)
   int origin = 0;        ///< the base feature's first point
   int sigma_row[kDim];   ///< per feature; -1 for the base feature (1 minus the others)
   int z_row[kDim];       ///< per feature; -1 for a vertex
@@ -361,7 +372,11 @@ bool BuildFrame(const Context& ctx, const FaceFeatures& feats, const Constraints
     frame->dual[i] = row * (1.0 / r[i][i]);
   }
   frame->det = 1.0;
-  for (int i = 0; i < coordinates; ++i) frame->det *= r[i][i];
+  frame->min_residual = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < coordinates; ++i) {
+    frame->det *= r[i][i];
+    frame->min_residual = std::min(frame->min_residual, r[i][i]);
+  }
   frame->base_sigma_grad = Vec6::Zero();
   for (int i = 1; i < feats.count; ++i) frame->base_sigma_grad -= frame->dual[frame->sigma_row[i]];
   return true;
@@ -940,14 +955,21 @@ class Walker {
       if (!BuildFrame(ctx_, feats, c_, guide, &frame)) {
         return Fail("a facet's features are dependent");
       }
+      if (frame.min_residual <= ctx_.condition_tol) {
+        return Fail("a facet's hyperplane is ill-conditioned");
+      }
       a = frame.normal;
     } else {
       if (top_) ++stats_->dependent;
       Vec6 basis[kDim];
       int count = c_.count;
       std::copy(c_.v, c_.v + c_.count, basis);
-      AddDirections(ctx_, on, on.First(), basis, &count);
+      double min_residual = std::numeric_limits<double>::infinity();
+      AddDirections(ctx_, on, on.First(), basis, &count, &min_residual);
       if (count != kDim - 1) return Fail("a facet does not span its hyperplane");
+      if (min_residual <= ctx_.condition_tol) {
+        return Fail("a facet's hyperplane is ill-conditioned");
+      }
       a = Orthogonalize(guide, basis, count);
       if (!(a.norm() > 0.5)) return Fail("a facet's normal moved");
       a.normalize();
@@ -1503,6 +1525,7 @@ StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
     const double scale = std::max(1.0, points.cwiseAbs().maxCoeff());
     ctx.tol = kOnTolerance * scale;
     ctx.rank_tol = kRankTolerance * scale;
+    ctx.condition_tol = kConditionTolerance * scale;
     ctx.normal_gap = kMergeMargin * params.merge_tolerance;
     ctx.volume = params.compute_volume;
     // the contact polygons: given or detected block size

@@ -73,8 +73,10 @@ struct StructuredHull {
 /// within 1e-10 times the largest |coordinate| (at least 1); rows that close in every
 /// coordinate count once (a frictionless contact's m rows, a contact given twice). Every facet
 /// is certified: all points on or below it, the points on it those the walk derived from the
-/// features, every ridge crossed from both sides, and adjacent normals apart by at least
-/// 1.5 * merge_tolerance; otherwise kUncertified. Thread-safe (scratch kept per thread). Never
+/// features, its hyperplane well conditioned (every direction its points span kept by more than
+/// 1e-6 of the scale, so that rounding moves its normal by about 1e-10), every ridge crossed
+/// from both sides, and adjacent normals apart by at least 1.5 * merge_tolerance; otherwise
+/// kUncertified. Thread-safe (scratch kept per thread). Never
 /// prints; never throws.
 StructuredHull ComputeStructuredHull(const Eigen::Ref<const Wrenches>& points,
                                      const StructuredHullParams& params = {});

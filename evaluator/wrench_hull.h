@@ -24,9 +24,10 @@ enum class WrenchHullMethod {
   /// The structured walk when it applies: at most 128 wrenches whose rows are blocks of contact
   /// polygons (edges_per_contact, or detected when 0; a block of m equal rows, a frictionless
   /// contact, also counts). Its result is kept when certified (structured_hull.h: every
-  /// hyperplane supports the wrenches, every ridge crossed from both sides, no two adjacent
-  /// facets within 1.5 merge tolerances, which Qhull's path might merge); otherwise, and when it
-  /// does not apply, the Qhull path. The default; the planner and evaluator use it.
+  /// hyperplane supports the wrenches and is well conditioned, every ridge crossed from both
+  /// sides, no two adjacent facets within 1.5 merge tolerances, which Qhull's path might merge);
+  /// otherwise, and when it does not apply, the Qhull path. The default; the planner and
+  /// evaluator use it.
   kAuto,
   /// The structured walk only (every wrench on its own when no polygons are found: plain gift
   /// wrapping); kFailed when it cannot certify its result or there are more than 128 wrenches.

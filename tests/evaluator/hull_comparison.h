@@ -13,6 +13,7 @@
 #include <random>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 
 #include "evaluator/contact.h"
 #include "evaluator/wrench_hull.h"
@@ -22,10 +23,40 @@ namespace grasp::testing {
 /// Normals and offsets of two hulls agree to this (the plane-for-plane criterion).
 constexpr double kHullPlaneTol = 1e-9;
 
+/// Whether hyperplanes k and j of `hull` share a ridge by definition: the points of
+/// `scaled_points` (in the hull's scaled coordinates) on both, within the structured walk's
+/// tolerance (1e-10 times the largest |coordinate|, at least 1), span a 4-D affine set.
+inline bool SharesRidge(const evaluator::WrenchHull& hull, int k, int j,
+                        const Wrenches& scaled_points) {
+  const double tol = 1e-10 * std::max(1.0, scaled_points.cwiseAbs().maxCoeff());
+  std::vector<int> on;
+  for (int i = 0; i < scaled_points.rows(); ++i) {
+    if (std::abs(scaled_points.row(i).dot(hull.normals.row(k)) - hull.offsets(k)) <= tol &&
+        std::abs(scaled_points.row(i).dot(hull.normals.row(j)) - hull.offsets(j)) <= tol) {
+      on.push_back(i);
+    }
+  }
+  if (on.size() < 5) return false;
+  Eigen::MatrixXd spans(on.size() - 1, 6);
+  for (size_t i = 1; i < on.size(); ++i) {
+    spans.row(i - 1) = scaled_points.row(on[i]) - scaled_points.row(on[0]);
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(spans);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  int rank = 0;
+  for (int i = 0; i < sigma.size(); ++i) rank += sigma(i) > 1e-9 * std::max(1.0, sigma(0));
+  return rank >= 4;
+}
+
 /// "" when the hulls have the same hyperplanes (the same count, each normal and offset of one
 /// within kHullPlaneTol of exactly one of the other) and the same dual graph under that
-/// matching; else the first difference.
-inline std::string CompareHulls(const evaluator::WrenchHull& a, const evaluator::WrenchHull& b) {
+/// matching; else the first difference. With `scaled_points` (the hulled points in scaled
+/// coordinates), b's neighbours that a lacks are accepted when they share no ridge by
+/// definition (SharesRidge): Qhull's path lists such pairs of nearly degenerate facets (the
+/// stress run found them sharing only a 3-face), the walk does not. A neighbour only a has
+/// is always a difference.
+inline std::string CompareHulls(const evaluator::WrenchHull& a, const evaluator::WrenchHull& b,
+                                const Wrenches* scaled_points = nullptr) {
   std::ostringstream out;
   const int h = a.num_hyperplanes();
   if (b.num_hyperplanes() != h) {
@@ -69,9 +100,21 @@ inline std::string CompareHulls(const evaluator::WrenchHull& a, const evaluator:
     std::vector<int> mapped;
     for (int j : a.neighbors[k]) mapped.push_back(match[j]);
     std::sort(mapped.begin(), mapped.end());
-    if (mapped != b.neighbors[match[k]]) {
+    std::vector<int> expected = b.neighbors[match[k]];
+    if (scaled_points != nullptr) {
+      // b's extra neighbours that are not ridges do not count
+      std::vector<int> kept;
+      for (int j : expected) {
+        if (std::binary_search(mapped.begin(), mapped.end(), j) ||
+            SharesRidge(b, match[k], j, *scaled_points)) {
+          kept.push_back(j);
+        }
+      }
+      expected = std::move(kept);
+    }
+    if (mapped != expected) {
       out << "plane " << k << ": neighbours differ (" << a.neighbors[k].size() << " vs "
-          << b.neighbors[match[k]].size() << ")";
+          << expected.size() << ")";
       return out.str();
     }
   }

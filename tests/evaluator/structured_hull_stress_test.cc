@@ -2,7 +2,7 @@
 // name: evaluator_tests "[.stress]", GRASP_STRESS_TRIALS=N for more trials). It perturbs
 // planner-style pad grasps the ways that moved results before: normals a few ulps off, another
 // normalisation, the scene scaled, the contacts permuted; every certified walk must equal Qhull's
-// hyperplanes and dual graph.
+// hyperplanes and dual graph (less Qhull's neighbours that share no ridge: hull_comparison.h).
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +37,7 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
   const int trials = env ? std::atoi(env) : 2000;
   std::mt19937_64 rng(20261219);
   std::map<std::string, int> fallbacks;
-  int compared = 0, walked = 0, failed = 0;
+  int compared = 0, walked = 0, failed = 0, tolerated = 0;
   for (int trial = 0; trial < trials; ++trial) {
     const int left = 1 + static_cast<int>(rng() % 3), right = 1 + static_cast<int>(rng() % 3);
     const double tilt = rng() % 3 == 0 ? 0.25 : 0.0;
@@ -90,7 +90,11 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
         continue;
       }
       ++walked;
-      const std::string diff = testing::CompareHulls(walk, qhull);
+      // Qhull's neighbours of nearly degenerate facets that share no ridge do not count
+      Wrenches scaled = w;
+      scaled.rightCols(3) *= params.torque_scale;
+      const std::string diff = testing::CompareHulls(walk, qhull, &scaled);
+      if (testing::CompareHulls(walk, qhull) != diff) ++tolerated;
       if (!diff.empty()) {
         ++failed;
         std::cout << "trial " << trial << " variant " << variant << ": " << left << " + " << right
@@ -98,7 +102,8 @@ TEST_CASE("structured hull stress: perturbed pad grasps", "[.stress]") {
       }
     }
   }
-  std::cout << compared << " compared, " << walked << " walked, " << failed << " differ\n";
+  std::cout << compared << " compared, " << walked << " walked, " << failed << " differ, "
+            << tolerated << " with Qhull neighbours that share no ridge\n";
   for (const auto& [why, count] : fallbacks)
     std::cout << "  fallback " << count << ": " << why << "\n";
   CHECK(failed == 0);
