@@ -102,6 +102,7 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   planner::PlanRequest request;
   request.params = settings.params;
   request.directions = &settings.directions;
+  request.prune = !o.no_prune;
   if (!o.quiet && isatty(STDERR_FILENO)) request.progress = PrintProgress;
   const planner::PlanResult plan = planner::Plan(model, request);
   if (plan.grasps.empty()) {
@@ -171,6 +172,10 @@ CLI::App* AddPlanCommand(CLI::App& app, PlanCommandOptions* o) {
                    "or Blender.")
       ->type_name("FILE.ply");
   plan->add_flag("--quiet", o->quiet, "No progress bar, warnings or summary.");
+  plan->add_flag("--no-prune", o->no_prune,
+                 "Evaluate every collision-free candidate. By default a candidate whose cheap "
+                 "bound on the score (min_radius, epsilon) cannot enter the current top K skips "
+                 "the hull; the kept grasps are the same either way, only stats differ.");
   plan->footer(
       "The output is written to a temporary file and renamed into place only when the run "
       "succeeded.\n"

@@ -16,7 +16,8 @@ struct PlanCommandOptions {
   std::string config;     ///< planning config YAML ("" = none)
   std::string scene_out;  ///< the object and the grippers at their grasps, PLY ("" = none)
   bool quiet = false;
-  CliParams plan;  ///< io::PlanSetup's fields
+  bool no_prune = false;  ///< evaluate every collision-free candidate (benchmarks)
+  CliParams plan;         ///< io::PlanSetup's fields
 };
 
 /// Adds the `plan` subcommand to `app`, storing values in `options`.

@@ -138,6 +138,8 @@ BenchReport RunBench(const std::vector<BenchConfig>& configs,
           request.params = c.settings.params;
           request.params.seed += static_cast<std::uint64_t>(r);
           request.directions = &c.settings.directions;
+          // every candidate evaluated: the force-closure rate is one of the bench's results
+          request.prune = false;
           const planner::PlanResult plan = planner::Plan(model, request);
           entry.runs.push_back(ComputeRunStats(plan, request.params));
         }

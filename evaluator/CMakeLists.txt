@@ -5,6 +5,7 @@ add_library(grasp_evaluator
   exact_scores.cc
   force_closure.cc
   object_model.cc
+  score_bound.cc
   structured_hull.cc
   surface.cc
   wrench_hull.cc

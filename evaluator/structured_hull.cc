@@ -145,8 +145,8 @@ struct Context {
   std::vector<int> group_of;
   std::vector<Group> groups;
   Mask all;
-  double tol = 0.0;       ///< on-hyperplane tolerance
-  double rank_tol = 0.0;  ///< new-direction tolerance
+  double tol = 0.0;            ///< on-hyperplane tolerance
+  double rank_tol = 0.0;       ///< new-direction tolerance
   double condition_tol = 0.0;  ///< a facet frame's smallest residual column (kConditionTolerance)
   double normal_gap = 0.0;
   bool volume = false;
@@ -276,13 +276,13 @@ void AddDirections(const Context& ctx, const Mask& m, int o, Vec6* basis, int* c
 /// rows giving each coordinate of a point.
 struct Frame {
   Vec6 normal;
-  Vec6 dual[kDim - 1];   ///< dual[r] . (w - origin) = coordinate r of w
-  double det = 0.0;      ///< volume of the coordinate parallelotope
+  Vec6 dual[kDim - 1];        ///< dual[r] . (w - origin) = coordinate r of w
+  double det = 0.0;           ///< volume of the coordinate parallelotope
   double min_residual = 0.0;  ///< the smallest diagonal of R (the frame's conditioning)
-  int origin = 0;        ///< the base feature's first point
-  int sigma_row[kDim];   ///< per feature; -1 for the base feature (1 minus the others)
-  int z_row[kDim];       ///< per feature; -1 for a vertex
-  Vec6 base_sigma_grad;  ///< gradient of the base feature's weight
+  int origin = 0;             ///< the base feature's first point
+  int sigma_row[kDim];        ///< per feature; -1 for the base feature (1 minus the others)
+  int z_row[kDim];            ///< per feature; -1 for a vertex
+  Vec6 base_sigma_grad;       ///< gradient of the base feature's weight
 };
 
 /// The frame of a join facet (features affinely independent) of a face whose normals are

@@ -119,7 +119,7 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
       }
     }
     return head.size() < file_size ? "PLY header has no end_header line in its first 64 KiB"
-                                    : "PLY header has no end_header line";
+                                   : "PLY header has no end_header line";
   }
 
   // off: an optional [ST][C][N][4][n]OFF keyword, an optional dimension, then the counts

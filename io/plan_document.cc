@@ -120,6 +120,7 @@ Json PlanStatsToJson(const planner::PlanStats& s) {
   out["force_closure"] = s.force_closure;
   out["scored"] = s.scored;
   out["duplicates"] = s.duplicates;
+  out["pruned"] = s.pruned;
   out["seconds"] = s.seconds;
   out["search_seconds"] = s.search_seconds;
   out["final_seconds"] = s.final_seconds;

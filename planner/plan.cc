@@ -6,11 +6,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
 
 #include "evaluator/force_closure.h"
+#include "evaluator/score_bound.h"
 #include "planner/antipodal_sampler.h"
 #include "planner/contact_set_sampler.h"
 #include "planner/grasp_collision.h"
@@ -42,7 +44,7 @@ bool Better(const Scored& a, const Scored& b) {
 
 /// Per-thread counters of the search.
 struct ThreadStats {
-  long candidates = 0, collision_free = 0, force_closure = 0, scored = 0;
+  long candidates = 0, collision_free = 0, force_closure = 0, scored = 0, pruned = 0;
   RejectionCounts rejections{};
   double sampling = 0.0, collision = 0.0;
   std::vector<Scored> scored_candidates;
@@ -86,8 +88,84 @@ std::vector<GraspCandidate> Propose(const PlannerModel& model, const PlanParams&
   return candidates;
 }
 
+/// The pruning bar: the worst score of `top` scored candidates pairwise at least twice
+/// duplicate_distance apart (-inf until there are that many). Sound because PoseDistance is a
+/// metric: a grasp within duplicate_distance of two of them would put them closer than twice
+/// that, so the greedy selection keeps, for each of them, itself or a better grasp, all
+/// distinct: `top` grasps better than any candidate scoring below the bar, which is therefore
+/// never kept. Replacements only raise the bar.
+class PruningBar {
+ public:
+  explicit PruningBar(const PlanParams& params) : params_(params) {}
+
+  /// The bar (read without the lock).
+  double value() const { return bar_.load(std::memory_order_relaxed); }
+
+  /// Offers a scored candidate (thread-safe).
+  void Offer(double score, const Eigen::Isometry3d& X_OG) {
+    if (params_.top <= 0 || !(score > value())) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    // members closer than the separation conflict with the new one
+    const double separation = 2.0 * params_.duplicate_distance * (1.0 + 1e-9) + 1e-12;
+    int conflict = -1, conflicts = 0;
+    for (int i = 0; i < static_cast<int>(members_.size()); ++i) {
+      if (PoseDistance(members_[i].X_OG, X_OG, params_.distance) < separation) {
+        conflict = i;
+        ++conflicts;
+      }
+    }
+    if (conflicts > 1) return;
+    if (conflicts == 1) {
+      // a better one in place of the one it conflicts with
+      if (!(score > members_[conflict].score)) return;
+      members_[conflict] = Member{score, X_OG};
+    } else if (static_cast<int>(members_.size()) < params_.top) {
+      members_.push_back(Member{score, X_OG});
+    } else {
+      // in place of the worst
+      auto worst =
+          std::min_element(members_.begin(), members_.end(),
+                           [](const Member& a, const Member& b) { return a.score < b.score; });
+      if (!(score > worst->score)) return;
+      *worst = Member{score, X_OG};
+    }
+    if (static_cast<int>(members_.size()) == params_.top) {
+      double bar = members_[0].score;
+      for (const Member& m : members_) bar = std::min(bar, m.score);
+      bar_.store(bar, std::memory_order_relaxed);
+    }
+  }
+
+ private:
+  struct Member {
+    double score;
+    Eigen::Isometry3d X_OG;
+  };
+  const PlanParams& params_;
+  std::mutex mutex_;
+  std::vector<Member> members_;
+  std::atomic<double> bar_{-std::numeric_limits<double>::infinity()};
+};
+
+/// An upper bound on the score of a candidate with these primitive wrenches (inf when the
+/// score has none: volume).
+double ScoreUpperBound(ScoreKind score, const evaluator::RadiusProbes& probes,
+                       const Wrenches& wrenches, const evaluator::EvalParams& eval,
+                       double torque_scale) {
+  switch (score) {
+    case ScoreKind::kMinRadius:
+      return evaluator::MinRadiusUpperBound(probes, wrenches, eval.total_offset_wrench());
+    case ScoreKind::kEpsilon:
+      return evaluator::EpsilonUpperBound(wrenches, torque_scale);
+    case ScoreKind::kVolume:
+      break;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 /// What ranking one collision-free candidate gave: its score, or why it was turned down.
 struct RankOutcome {
+  bool pruned = false;  ///< its score bound was below the bar: not evaluated
   bool force_closure = false;
   std::optional<Rejection> rejection;
   double score = 0.0;
@@ -95,14 +173,26 @@ struct RankOutcome {
 
 /// Step 3: a cheap necessary force-closure test on the candidate's wrenches, then the
 /// evaluator on the same wrenches with only what the score needs.
+/// A candidate whose score bound (with a relative margin for rounding) is below `bar` is pruned
+/// before the force-closure test.
 RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::DisturbanceSet& set,
                  evaluator::EvalWorkspace& workspace, const GraspCandidate& candidate,
                  const evaluator::EvalParams& rank_params, ScoreKind score,
-                 const geometry::DirectionSet* directions) {
+                 const geometry::DirectionSet* directions, const evaluator::RadiusProbes* probes,
+                 double bar) {
   RankOutcome outcome;
   const auto start = Clock::now();
   const Wrenches wrenches =
       evaluator::ComputePrimitiveWrenches(candidate.contacts, rank_params.friction, object.p_OR);
+  if (probes != nullptr && bar > 0.0) {
+    const double torque_scale = object.r_max > 0.0 ? 1.0 / object.r_max : 1.0;
+    const double bound = ScoreUpperBound(score, *probes, wrenches, rank_params, torque_scale);
+    if (bound * (1.0 + 1e-9) < bar) {
+      workspace.timings.hull += SecondsSince(start);
+      outcome.pruned = true;
+      return outcome;
+    }
+  }
   const bool maybe = evaluator::MayBeForceClosure(wrenches);
   workspace.timings.hull += SecondsSince(start);
   if (!maybe) {
@@ -216,6 +306,12 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   rank_params.compute_volume = params.score == ScoreKind::kVolume;
   rank_params.compute_surface = params.score == ScoreKind::kVolume && !set.unrestricted;
   rank_params.compute_gws_volume = false;
+  // pruning: the score's bound, and the bar it must reach
+  const bool prune = request.prune && params.score != ScoreKind::kVolume;
+  const evaluator::RadiusProbes probes = prune && params.score == ScoreKind::kMinRadius
+                                             ? evaluator::BuildRadiusProbes(set)
+                                             : evaluator::RadiusProbes{};
+  PruningBar bar(params);
 
   PlanResult result;
   PlanStats& stats = result.stats;
@@ -260,7 +356,12 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
         ++local.collision_free;
 
         const RankOutcome outcome =
-            Rank(object, set, workspace, candidate, rank_params, params.score, directions);
+            Rank(object, set, workspace, candidate, rank_params, params.score, directions,
+                 prune ? &probes : nullptr, bar.value());
+        if (outcome.pruned) {
+          ++local.pruned;
+          continue;
+        }
         if (outcome.force_closure) {
           ++local.force_closure;
           if (!found.exchange(true)) {
@@ -273,6 +374,7 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
           continue;
         }
         ++local.scored;
+        if (prune) bar.Offer(outcome.score, candidate.X_OG);
         local.scored_candidates.push_back(Scored{outcome.score, std::move(candidate)});
       }
 
@@ -290,6 +392,7 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
       stats.collision_free += local.collision_free;
       stats.force_closure += local.force_closure;
       stats.scored += local.scored;
+      stats.pruned += local.pruned;
       for (int i = 0; i < kNumRejections; ++i) stats.rejections[i] += local.rejections[i];
       stats.sampling_seconds += local.sampling;
       stats.collision_seconds += local.collision;

@@ -30,6 +30,12 @@ struct PlanRequest {
   /// When set and it becomes true, the run stops within a candidate (or one final evaluation)
   /// and returns a result marked cancelled. May be set from a signal handler.
   const std::atomic<bool>* cancel = nullptr;
+  /// Skip the hull of a candidate whose cheap upper bound on the score (min_radius and
+  /// epsilon: evaluator/score_bound.h) is below the worst of `top` scored candidates that are
+  /// pairwise at least twice duplicate_distance apart: such a candidate cannot be kept, so the
+  /// kept grasps, their order and metrics are those of the unpruned search for any thread
+  /// count. Only the counters of the search differ (PlanStats::pruned).
+  bool prune = true;
 };
 
 /// A kept grasp.
@@ -49,6 +55,9 @@ struct PlanStats {
   long force_closure = 0;   ///< collision-free candidates in force closure
   long scored = 0;          ///< force closure and resisting the offset wrench
   long duplicates = 0;      ///< scored candidates merged into a better one
+  /// Collision-free candidates whose score bound could not enter the top K: not evaluated,
+  /// so not counted as force closure or scored (the number depends on the thread count).
+  long pruned = 0;
   RejectionCounts rejections{};
   double seconds = 0.0;                       ///< the whole run
   double search_seconds = 0.0;                ///< sampling, collision and ranking evaluations

@@ -101,11 +101,12 @@ TEST_CASE("grasp bench: one result per config and object, as grasp plan plans th
       CHECK(r["stats"][key].contains("std"));
     }
 
-    // grasp plan with the same config gives the same counts and scores
+    // grasp plan with the same config (and, as the bench, no pruning) gives the same counts
+    // and scores
     const std::string plan_out = scratch.root("plan.json");
-    const Run plan =
-        RunGrasp(scratch, "plan --mesh " + Quote(r["mesh"].get<std::string>()) + " --config " +
-                              Quote(configs[i / 2]) + " --quiet --out " + Quote(plan_out));
+    const Run plan = RunGrasp(scratch, "plan --mesh " + Quote(r["mesh"].get<std::string>()) +
+                                           " --config " + Quote(configs[i / 2]) +
+                                           " --no-prune --quiet --out " + Quote(plan_out));
     REQUIRE(plan.code == 0);
     const json p = json::parse(ReadFile(plan_out));
     CHECK(run0["seed"] == p["params"]["seed"]);

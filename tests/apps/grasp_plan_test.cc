@@ -127,7 +127,20 @@ TEST_CASE("grasp plan: the grasp list does not depend on the thread count", "[ap
   const json one = PlanCan(scratch, "one.json", "--threads 1 --seed 5");
   const json two = PlanCan(scratch, "two.json", "--threads 2 --seed 5");
   CHECK(one["grasps"] == two["grasps"]);
-  CHECK(one["stats"]["rejections"] == two["stats"]["rejections"]);
+  // pruning makes the evaluator's counters depend on timing; the sampler's do not
+  for (const auto& [reason, count] : one["stats"]["rejections"].items()) {
+    if (reason == "not_force_closure" || reason == "offset_not_resistible" ||
+        reason == "evaluation_failed") {
+      continue;
+    }
+    CHECK(two["stats"]["rejections"][reason] == count);
+  }
+  // without pruning every counter is the same too
+  const json full_one = PlanCan(scratch, "full_one.json", "--threads 1 --seed 5 --no-prune");
+  const json full_two = PlanCan(scratch, "full_two.json", "--threads 2 --seed 5 --no-prune");
+  CHECK(full_one["grasps"] == one["grasps"]);
+  CHECK(full_one["stats"]["rejections"] == full_two["stats"]["rejections"]);
+  CHECK(full_one["stats"]["pruned"] == 0);
 }
 
 TEST_CASE("grasp plan: CSV has one row per grasp with the JSON's scalars", "[apps][plan]") {

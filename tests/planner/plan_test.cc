@@ -19,8 +19,9 @@ namespace {
 using testing::MakePlannerModel;
 using testing::PoseFrom;
 
-/// Every field the planner writes, compared exactly.
-void CheckSamePlans(const PlanResult& a, const PlanResult& b) {
+/// Every field the planner writes, compared exactly; the search's counters too unless
+/// `search_counters` is false (pruning makes them depend on the threads' timing).
+void CheckSamePlans(const PlanResult& a, const PlanResult& b, bool search_counters = true) {
   REQUIRE(a.grasps.size() == b.grasps.size());
   for (std::size_t i = 0; i < a.grasps.size(); ++i) {
     const PlannedGrasp& x = a.grasps[i];
@@ -36,9 +37,14 @@ void CheckSamePlans(const PlanResult& a, const PlanResult& b) {
       CHECK(x.candidate.contacts[k].n_C == y.candidate.contacts[k].n_C);
     }
     CHECK(x.metrics.min_radius == y.metrics.min_radius);
+    CHECK(x.metrics.min_radius_exact == y.metrics.min_radius_exact);
+    CHECK(x.metrics.epsilon == y.metrics.epsilon);
     CHECK(x.metrics.volume == y.metrics.volume);
   }
+  CHECK(a.stats.duplicates == b.stats.duplicates);
   CHECK(a.stats.candidates == b.stats.candidates);
+  CHECK(a.stats.collision_free == b.stats.collision_free);
+  if (!search_counters) return;
   CHECK(a.stats.collision_free == b.stats.collision_free);
   CHECK(a.stats.force_closure == b.stats.force_closure);
   CHECK(a.stats.rejections == b.stats.rejections);
@@ -48,6 +54,7 @@ TEST_CASE("plan: the same seed gives the same grasps with 1 and 2 threads") {
   const auto model = MakePlannerModel(testing::SmallCylinder(), MakePandaHand());
   testing::PlanFixture fixture(*model, 120);
   fixture.request.params.seed = 99;
+  fixture.request.prune = false;  // the search's counters are compared too
   fixture.request.params.threads = 1;
   const PlanResult one = Plan(*model, fixture.request);
   fixture.request.params.threads = 2;
@@ -59,6 +66,40 @@ TEST_CASE("plan: the same seed gives the same grasps with 1 and 2 threads") {
   const PlanResult other = Plan(*model, fixture.request);
   REQUIRE(!other.grasps.empty());
   CHECK(other.grasps[0].candidate.X_OG.matrix() != one.grasps[0].candidate.X_OG.matrix());
+}
+
+TEST_CASE("plan: pruning keeps the grasps of the unpruned search for 1 and 2 threads") {
+  const auto model = MakePlannerModel(testing::SmallCylinder(), MakePandaHand());
+  for (const ScoreKind score : {ScoreKind::kMinRadius, ScoreKind::kEpsilon}) {
+    INFO("score " << static_cast<int>(score));
+    testing::PlanFixture fixture(*model, 400);
+    fixture.request.params.seed = 5;
+    fixture.request.params.top = 5;
+    fixture.request.params.score = score;
+    fixture.request.params.threads = 1;
+    fixture.request.prune = false;
+    const PlanResult reference = Plan(*model, fixture.request);
+    REQUIRE(reference.grasps.size() == 5);
+    CHECK(reference.stats.pruned == 0);
+    long pruned = 0;
+    for (const int threads : {1, 2}) {
+      INFO(threads << " threads");
+      fixture.request.params.threads = threads;
+      fixture.request.prune = true;
+      const PlanResult fast = Plan(*model, fixture.request);
+      CheckSamePlans(reference, fast, false);
+      // every collision-free candidate is pruned, rejected or scored
+      long rejected = 0;
+      for (const Rejection r : {Rejection::kNotForceClosure, Rejection::kOffsetNotResistible,
+                                Rejection::kEvaluationFailed}) {
+        rejected += fast.stats.rejections[static_cast<int>(r)];
+      }
+      CHECK(fast.stats.pruned + rejected + fast.stats.scored == fast.stats.collision_free);
+      pruned += fast.stats.pruned;
+    }
+    // the test means something only if candidates were pruned
+    CHECK(pruned > 0);
+  }
 }
 
 TEST_CASE("plan: grasps are ranked, distinct, force closure and collision-free") {
@@ -88,7 +129,7 @@ TEST_CASE("plan: grasps are ranked, distinct, force closure and collision-free")
     collisions += s.rejections[static_cast<int>(r)];
   }
   CHECK(s.candidates == s.collision_free + collisions);
-  CHECK(s.collision_free == s.force_closure +
+  CHECK(s.collision_free == s.pruned + s.force_closure +
                                 s.rejections[static_cast<int>(Rejection::kNotForceClosure)] +
                                 s.rejections[static_cast<int>(Rejection::kEvaluationFailed)]);
   CHECK(s.force_closure ==

@@ -1,0 +1,137 @@
+// Upper bounds on min_radius_exact and epsilon from the wrenches alone (score_bound.h) against
+// the evaluator's exact values: never below them, on random grasps of several objects with and
+// without vertex cones and an offset wrench.
+
+#include "evaluator/score_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "evaluator/evaluate.h"
+#include "evaluator/surface.h"
+#include "evaluator/wrench_hull.h"
+#include "evaluator_fixtures.h"
+#include "geometry/mesh_io.h"
+#include "geometry/shapes.h"
+#include "test_common.h"
+
+namespace grasp::evaluator {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Object {
+  const char* name;
+  ObjectModel model;
+};
+
+std::vector<Object> Objects() {
+  std::vector<Object> objects = {
+      {"paper box", testing::PaperBox()},
+      {"L", BuildObjectModel(geometry::MakeLShape(), "lshape")},
+      {"cylinder", BuildObjectModel(geometry::MakeCylinder(0.04, 0.1, 48), "cylinder")}};
+  return objects;
+}
+
+/// Random 3- to 6-contact grasps; each bound is compared with a full evaluation.
+TEST_CASE("the score bounds are never below the exact scores", "[score_bound]") {
+  std::mt19937_64 rng(20261222);
+  const geometry::DirectionSet directions = geometry::GeodesicDome(2);
+  int compared = 0, tight = 0;
+  for (const Object& object : Objects()) {
+    for (const double mu_d : {kInf, 1.5, 0.3}) {
+      for (const double gravity : {0.0, -0.1}) {
+        INFO(object.name << ", mu_d " << mu_d << ", gravity " << gravity);
+        EvalRequest request = testing::PaperRequest({}, directions);
+        request.params.disturbance.mu_d = mu_d;
+        request.params.offset_wrench(2) = gravity;
+        const DisturbanceSet set = BuildDisturbanceSet(object.model, request.params.disturbance);
+        const RadiusProbes probes = BuildRadiusProbes(set);
+        REQUIRE(probes.size() > 0);
+        EvalWorkspace workspace;
+        for (int trial = 0; trial < 60; ++trial) {
+          request.contacts =
+              testing::RandomContacts(object.model, 3 + static_cast<int>(rng() % 4), rng);
+          const EvalResult exact = Evaluate(object.model, set, workspace, request);
+          if (exact.status != EvalStatus::kOk || !exact.force_closure) continue;
+          const Wrenches wrenches = ComputePrimitiveWrenches(
+              request.contacts, request.params.friction, object.model.p_OR);
+          const double radius_bound =
+              MinRadiusUpperBound(probes, wrenches, request.params.total_offset_wrench());
+          const double epsilon_bound = EpsilonUpperBound(wrenches, exact.torque_scale);
+          CHECK(radius_bound >= exact.min_radius_exact * (1.0 - 1e-9));
+          CHECK(epsilon_bound >= exact.epsilon * (1.0 - 1e-9));
+          CHECK(std::isfinite(radius_bound));
+          ++compared;
+          tight += radius_bound <= 2.0 * exact.min_radius_exact;
+        }
+      }
+    }
+  }
+  // enough grasps were compared for the check to mean something
+  CHECK(compared > 200);
+  // the bound is useful, not merely valid: most force-closure grasps are within a factor 2
+  CHECK(tight > compared / 2);
+}
+
+/// The bound with every refinement off is the first one; each refinement can only lower it
+/// and each stays valid (the cutting planes are valid whether Wolfe converged or not).
+TEST_CASE("refining the radius bound lowers it and keeps it valid", "[score_bound]") {
+  std::mt19937_64 rng(7);
+  const ObjectModel model = testing::PaperBox();
+  const geometry::DirectionSet directions = geometry::GeodesicDome(2);
+  EvalRequest request = testing::PaperRequest({}, directions);
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const RadiusProbes probes = BuildRadiusProbes(set);
+  EvalWorkspace workspace;
+  int compared = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    request.contacts = testing::RandomContacts(model, 4, rng);
+    const EvalResult exact = Evaluate(model, set, workspace, request);
+    if (exact.status != EvalStatus::kOk || !exact.force_closure) continue;
+    const Wrenches wrenches =
+        ComputePrimitiveWrenches(request.contacts, request.params.friction, model.p_OR);
+    const Vector6d w_RO = request.params.total_offset_wrench();
+    double previous = kInf;
+    for (const RadiusBoundParams params : {RadiusBoundParams{0, 0}, RadiusBoundParams{1, 1},
+                                           RadiusBoundParams{3, 2}, RadiusBoundParams{78, 8}}) {
+      const double bound = MinRadiusUpperBound(probes, wrenches, w_RO, params);
+      CHECK(bound <= previous);
+      CHECK(bound >= exact.min_radius_exact * (1.0 - 1e-9));
+      previous = bound;
+    }
+    ++compared;
+  }
+  CHECK(compared > 20);
+}
+
+TEST_CASE("the probes keep eligible points only", "[score_bound]") {
+  const ObjectModel model = testing::PaperBox();
+  DisturbanceParams params;
+  params.mu_d = 0.3;
+  const DisturbanceSet set = BuildDisturbanceSet(model, params);
+  const RadiusProbes probes = BuildRadiusProbes(set, RadiusProbeParams{2});
+  REQUIRE(probes.size() > 0);
+  CHECK(probes.size() <= 26 * 2);
+  for (int r = 0; r < probes.size(); ++r) {
+    const Eigen::Vector3d u = -probes.rays.row(r).head<3>().transpose();
+    CHECK(u.norm() == Approx(1.0));
+    // some eligible point of the set gives the ray's torque part
+    bool found = false;
+    for (int i = 0; i < set.size() && !found; ++i) {
+      found =
+          set.Eligible(i, u) &&
+          (u.cross(set.p_RV.row(i).transpose()) - probes.rays.row(r).tail<3>().transpose()).norm() <
+              1e-12;
+    }
+    CHECK(found);
+  }
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
