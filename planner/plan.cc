@@ -173,8 +173,8 @@ struct RankOutcome {
 
 /// Step 3: a cheap necessary force-closure test on the candidate's wrenches, then the
 /// evaluator on the same wrenches with only what the score needs.
-/// A candidate whose score bound (with a relative margin for rounding) is below `bar` is pruned
-/// before the force-closure test.
+/// A candidate that passes the cheap force-closure test but whose score bound (with a relative
+/// margin for rounding) is below `bar` is pruned before the hull.
 RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::DisturbanceSet& set,
                  evaluator::EvalWorkspace& workspace, const GraspCandidate& candidate,
                  const evaluator::EvalParams& rank_params, ScoreKind score,
@@ -184,6 +184,12 @@ RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::Disturba
   const auto start = Clock::now();
   const Wrenches wrenches =
       evaluator::ComputePrimitiveWrenches(candidate.contacts, rank_params.friction, object.p_OR);
+  const bool maybe = evaluator::MayBeForceClosure(wrenches);
+  if (!maybe) {
+    workspace.timings.hull += SecondsSince(start);
+    outcome.rejection = Rejection::kNotForceClosure;
+    return outcome;
+  }
   if (probes != nullptr && bar > 0.0) {
     const double torque_scale = object.r_max > 0.0 ? 1.0 / object.r_max : 1.0;
     const double bound = ScoreUpperBound(score, *probes, wrenches, rank_params, torque_scale);
@@ -193,12 +199,7 @@ RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::Disturba
       return outcome;
     }
   }
-  const bool maybe = evaluator::MayBeForceClosure(wrenches);
   workspace.timings.hull += SecondsSince(start);
-  if (!maybe) {
-    outcome.rejection = Rejection::kNotForceClosure;
-    return outcome;
-  }
   evaluator::EvalRequest request;
   request.contacts = candidate.contacts;
   request.directions = directions;
