@@ -152,7 +152,8 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
 
   if (params.compute_surface) {
     result.surface =
-        ComputeSurface(planes, set, directions->directions, params.surface, workspace.surface);
+        ComputeSurface(planes, set, directions->directions, params.surface, workspace.surface,
+                       request.direction_cache);
     result.closed = result.surface.closed();
     result.min_radius = kInf;
     for (int d = 0; d < result.num_directions; ++d) {

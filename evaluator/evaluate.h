@@ -104,6 +104,10 @@ struct EvalRequest {
   /// The contacts' primitive wrenches about model.p_OR with params.friction
   /// (ComputePrimitiveWrenches), when the caller already has them; computed here when null.
   const Wrenches* wrenches = nullptr;
+  /// The direction cache of the object's disturbance set and `directions`
+  /// (BuildDirectionCache), when the caller evaluates many grasps of one object: the same
+  /// results, without scanning every point per direction. Null: scanned.
+  const DirectionCache* direction_cache = nullptr;
   EvalParams params;
 };
 

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
 
@@ -285,14 +286,46 @@ constexpr int kLargeSet = 64;
 /// Torque-arm buckets of large sets.
 constexpr int kArmBuckets = 32;
 
+/// The points of `set` eligible for u in the large-set visiting order: by torque-arm bucket
+/// (|u x p| / r_max in 32 equal steps), longest first, by row within a bucket. Appends them to
+/// *points and the end of each bucket (in that order, relative to the start) to ends[0 ..
+/// kArmBuckets). `bucket_of` is scratch.
+void OrderEligible(const DisturbanceSet& set, const Eigen::Vector3d& u, std::vector<int>* points,
+                   int* ends, std::vector<int>* bucket_of) {
+  int count[kArmBuckets] = {};
+  bucket_of->clear();
+  const size_t first = points->size();
+  for (int i = 0; i < set.size(); ++i) {
+    if (!set.Eligible(i, u)) continue;
+    const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
+    const int b = std::min(kArmBuckets - 1, static_cast<int>(w.norm() / set.r_max * kArmBuckets));
+    points->push_back(i);
+    bucket_of->push_back(b);
+    ++count[b];
+  }
+  // position j holds bucket kArmBuckets - 1 - j
+  int fill[kArmBuckets];
+  int end = 0;
+  for (int j = 0; j < kArmBuckets; ++j) {
+    fill[j] = end;
+    end += count[kArmBuckets - 1 - j];
+    ends[j] = end;
+  }
+  std::vector<int> ordered(points->size() - first);
+  for (size_t k = 0; k < ordered.size(); ++k) {
+    ordered[fill[kArmBuckets - 1 - (*bucket_of)[k]]++] = (*points)[first + k];
+  }
+  std::copy(ordered.begin(), ordered.end(), points->begin() + static_cast<std::ptrdiff_t>(first));
+}
+
 /// Fast form with cones: per eligible point, h_p(u) = max_k [u . c_k + t_k . (u x p)], a
 /// linear function of the polar vertices (a_k / beta_k), walked on the hyperplanes' dual graph
 /// (the polar polytope's edges) from the point's last maximiser. Large sets visit eligible
-/// points in buckets of decreasing arm |u x p| and stop once max_k (u . c_k + |t_k x u| arm)
-/// cannot beat the running maximum.
+/// points in buckets of decreasing arm |u x p| (OrderEligible, or `cache` when given) and stop
+/// once max_k (u . c_k + |t_k x u| arm) cannot beat the running maximum.
 void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
                       const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
-                      Surface* surface) {
+                      const DirectionCache* cache, Surface* surface) {
   const int num_planes = planes.size();
   const bool large = set.size() > kLargeSet && set.r_max > 0.0;
   // rows [c_k, t_k]: the objective of the walk is one 6-D dot product
@@ -309,21 +342,14 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
   double* uc = ws.uc.data();
   std::vector<double> t_across(num_planes);
 
-  std::vector<int> bucket_start(kArmBuckets + 1);
-  std::vector<int> bucket_of, bucket_fill(kArmBuckets);
-  std::vector<Eigen::Vector3d> arm_of;
+  int scan_ends[kArmBuckets];
+  std::vector<int> bucket_of;
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
-    if (large) {
-      // the bound's terms: u . c_k, and |t_k x u| since u x p is normal to u
-      for (int k = 0; k < num_planes; ++k) {
-        uc[k] = planes.c.row(k).dot(u);
-        t_across[k] = planes.t.row(k).transpose().cross(u).norm();
-      }
-    }
     double h = -kInf;
     int worst = -1;
-    auto visit = [&](int i, const Eigen::Vector3d& w) {
+    auto visit = [&](int i) {
+      const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
       const double value =
           WalkPointSupport(planes.neighbors, q, num_planes, u, w, &ws.point_warm[i]);
       if (worst < 0 || value > h) {
@@ -333,48 +359,36 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
     };
     if (!large) {
       for (int i = 0; i < set.size(); ++i) {
-        if (!set.Eligible(i, u)) continue;
-        const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
-        const double value =
-            WalkPointSupport(planes.neighbors, q, num_planes, u, w, &ws.point_warm[i]);
-        if (worst < 0 || value > h) {
-          h = value;
-          worst = i;
-        }
+        if (set.Eligible(i, u)) visit(i);
       }
     } else {
-      // eligible points by torque-arm bucket (a counting sort)
-      ws.points.clear();
-      bucket_of.clear();
-      arm_of.clear();
-      std::fill(bucket_start.begin(), bucket_start.end(), 0);
-      for (int i = 0; i < set.size(); ++i) {
-        if (!set.Eligible(i, u)) continue;
-        const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
-        const int b =
-            std::min(kArmBuckets - 1, static_cast<int>(w.norm() / set.r_max * kArmBuckets));
-        ws.points.push_back(i);
-        bucket_of.push_back(b);
-        arm_of.push_back(w);
-        ++bucket_start[b + 1];
+      // the bound's terms: u . c_k, and |t_k x u| since u x p is normal to u
+      for (int k = 0; k < num_planes; ++k) {
+        uc[k] = planes.c.row(k).dot(u);
+        t_across[k] = planes.t.row(k).transpose().cross(u).norm();
       }
-      for (int b = 0; b < kArmBuckets; ++b) bucket_start[b + 1] += bucket_start[b];
-      ws.order.resize(ws.points.size());
-      std::copy(bucket_start.begin(), bucket_start.end() - 1, bucket_fill.begin());
-      for (size_t j = 0; j < ws.points.size(); ++j)
-        ws.order[bucket_fill[bucket_of[j]]++] = static_cast<int>(j);
+      const int* order;
+      const int* ends;
+      if (cache != nullptr) {
+        order = cache->points.data() + cache->offsets[d];
+        ends = cache->bucket_ends.data() + static_cast<size_t>(d) * kArmBuckets;
+      } else {
+        ws.points.clear();
+        OrderEligible(set, u, &ws.points, scan_ends, &bucket_of);
+        order = ws.points.data();
+        ends = scan_ends;
+      }
       // longest arms first; stop when no point of the bucket can beat h
-      for (int b = kArmBuckets - 1; b >= 0; --b) {
-        if (bucket_start[b] == bucket_start[b + 1]) continue;
+      for (int j = 0; j < kArmBuckets; ++j) {
+        const int begin = j == 0 ? 0 : ends[j - 1];
+        if (begin == ends[j]) continue;
         if (worst >= 0) {
-          const double arm = (b + 1) * set.r_max / kArmBuckets;
+          const double arm = (kArmBuckets - j) * set.r_max / kArmBuckets;
           double bound = -kInf;
           for (int k = 0; k < num_planes; ++k) bound = std::max(bound, uc[k] + t_across[k] * arm);
           if (bound <= h) break;
         }
-        for (int j = bucket_start[b]; j < bucket_start[b + 1]; ++j) {
-          visit(ws.points[ws.order[j]], arm_of[ws.order[j]]);
-        }
+        for (int m = begin; m < ends[j]; ++m) visit(order[m]);
       }
     }
     surface->radius(d) = worst < 0 ? kInf : (h > 0.0 ? 1.0 / h : kInf);
@@ -417,9 +431,34 @@ double ComputeLambda(const Hyperplanes& planes, const Eigen::Vector3d& u,
   return best;
 }
 
+DirectionCache BuildDirectionCache(const DisturbanceSet& set,
+                                   const Eigen::Ref<const Points3>& directions, long max_entries) {
+  DirectionCache cache;
+  if (set.unrestricted || set.size() <= kLargeSet || !(set.r_max > 0.0)) return cache;
+  cache.directions = directions;
+  cache.num_points = set.size();
+  cache.offsets.assign(1, 0);
+  cache.bucket_ends.resize(static_cast<size_t>(directions.rows()) * kArmBuckets);
+  std::vector<int> bucket_of;
+  for (int d = 0; d < directions.rows(); ++d) {
+    OrderEligible(set, directions.row(d).transpose(), &cache.points,
+                  cache.bucket_ends.data() + static_cast<size_t>(d) * kArmBuckets, &bucket_of);
+    if (static_cast<long>(cache.points.size()) > max_entries) return DirectionCache{};
+    cache.offsets.push_back(static_cast<int>(cache.points.size()));
+  }
+  return cache;
+}
+
 Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
                        const Eigen::Ref<const Points3>& directions, const SurfaceParams& params,
-                       SurfaceWorkspace& workspace) {
+                       SurfaceWorkspace& workspace, const DirectionCache* cache) {
+  if (cache != nullptr && cache->empty()) cache = nullptr;
+  if (cache != nullptr &&
+      (cache->num_points != set.size() || cache->directions.rows() != directions.rows() ||
+       cache->directions != directions)) {
+    throw std::invalid_argument(
+        "ComputeSurface: the direction cache was built for other directions or another set");
+  }
   GRASP_ASSERT(set.size() > 0);
   GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
   Surface surface;
@@ -436,7 +475,7 @@ Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
       if (set.unrestricted) {
         SurfaceFastUnrestricted(planes, set, directions, workspace, &surface);
       } else {
-        SurfaceFastCones(planes, set, directions, workspace, &surface);
+        SurfaceFastCones(planes, set, directions, workspace, cache, &surface);
       }
       break;
   }

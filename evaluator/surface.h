@@ -79,11 +79,36 @@ struct SurfaceWorkspace {
   std::vector<int> points;      // fast: eligible points of a direction
 };
 
-/// Computes S(u) for every row of `directions` (unit vectors in O).
+/// What the fast algorithm with cones derives from the object alone, per direction: the
+/// disturbance points eligible for it in the order it visits them (torque-arm buckets |u x p|,
+/// longest first; by row within a bucket). Built once per object, disturbance set and
+/// direction set, it serves every grasp of that object with the same results (bit for bit) as
+/// the scan it replaces, which costs about as much as building it.
+struct DirectionCache {
+  Points3 directions;        ///< the directions it was built for (checked on use)
+  int num_points = 0;        ///< rows of the DisturbanceSet it was built for
+  std::vector<int> offsets;  ///< D + 1: direction d's points are points[offsets[d], offsets[d+1])
+  std::vector<int> points;   ///< eligible rows, in visiting order
+  std::vector<int> bucket_ends;  ///< D x kArmBuckets: end of each bucket within the direction's run
+  bool empty() const { return offsets.empty(); }
+};
+
+/// Builds the cache of `set` and `directions` for the fast algorithm. Empty (ComputeSurface
+/// then scans, as without it) when every point is eligible, the set is small (at most 64
+/// points: no buckets) or it would hold more than `max_entries` points in all (about 4 bytes
+/// each).
+DirectionCache BuildDirectionCache(const DisturbanceSet& set,
+                                   const Eigen::Ref<const Points3>& directions,
+                                   long max_entries = 64L << 20);
+
+/// Computes S(u) for every row of `directions` (unit vectors in O). `cache`, when given and not
+/// empty, must have been built for this set and these directions (BuildDirectionCache); it is
+/// used by the fast algorithm with cones only.
 /// @pre every beta(k) > 0 (the offset is resistible) and `set` is not empty.
+/// @throws std::invalid_argument if `cache` was built for other directions or another set.
 Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
                        const Eigen::Ref<const Points3>& directions, const SurfaceParams& params,
-                       SurfaceWorkspace& workspace);
+                       SurfaceWorkspace& workspace, const DirectionCache* cache = nullptr);
 
 /// lambda*(u, p) of paper eq. 11 for one direction and point, by the O(H) loop
 /// (+infinity if no hyperplane bounds the ray). The reference for the other algorithms.

@@ -91,8 +91,14 @@ EvalBatchResult EvaluateBatch(const LoadedObject& object, const geometry::Direct
   } catch (const std::invalid_argument& e) {
     throw InputError("--task-region '" + FormatText(params.disturbance.region) + "': " + e.what());
   }
-  // grasps in parallel, one workspace per thread; results keep the input order
+  // what S needs of the object alone, once for every grasp (the same results)
   const std::size_t count = grasps.size();
+  const evaluator::DirectionCache cache =
+      count > 1 && params.compute_surface &&
+              params.surface.algorithm == evaluator::SurfaceAlgorithm::kFast
+          ? evaluator::BuildDirectionCache(set, directions.directions)
+          : evaluator::DirectionCache{};
+  // grasps in parallel, one workspace per thread; results keep the input order
   out.results.resize(count);
   std::vector<std::exception_ptr> failures(count);
   const int threads = request.threads > 0 ? request.threads : omp_get_max_threads();
@@ -105,6 +111,7 @@ EvalBatchResult EvaluateBatch(const LoadedObject& object, const geometry::Direct
         evaluator::EvalRequest one;
         one.contacts = grasps[g].contacts;
         one.directions = &directions;
+        one.direction_cache = &cache;
         one.params = params;
         out.results[g] = evaluator::Evaluate(model, set, workspace, one);
       } catch (...) {

@@ -178,8 +178,8 @@ struct RankOutcome {
 RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::DisturbanceSet& set,
                  evaluator::EvalWorkspace& workspace, const GraspCandidate& candidate,
                  const evaluator::EvalParams& rank_params, ScoreKind score,
-                 const geometry::DirectionSet* directions, const evaluator::RadiusProbes* probes,
-                 double bar) {
+                 const geometry::DirectionSet* directions, const evaluator::DirectionCache* cache,
+                 const evaluator::RadiusProbes* probes, double bar) {
   RankOutcome outcome;
   const auto start = Clock::now();
   const Wrenches wrenches =
@@ -204,6 +204,7 @@ RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::Disturba
   request.contacts = candidate.contacts;
   request.directions = directions;
   request.wrenches = &wrenches;
+  request.direction_cache = cache;
   request.params = rank_params;
   const evaluator::EvalResult r = evaluator::Evaluate(object, set, workspace, request);
   if (r.status == evaluator::EvalStatus::kHullFailed) {
@@ -247,7 +248,8 @@ std::vector<PlannedGrasp> EvaluateKept(const evaluator::ObjectModel& object,
                                        const evaluator::DisturbanceSet& set,
                                        const std::vector<const Scored*>& kept,
                                        const PlanParams& params,
-                                       const geometry::DirectionSet* directions, int threads,
+                                       const geometry::DirectionSet* directions,
+                                       const evaluator::DirectionCache* cache, int threads,
                                        const std::atomic<bool>* cancel) {
   std::vector<PlannedGrasp> grasps(kept.size());
   evaluator::EvalParams full = params.eval;
@@ -265,6 +267,7 @@ std::vector<PlannedGrasp> EvaluateKept(const evaluator::ObjectModel& object,
       evaluator::EvalRequest request;
       request.contacts = grasp.candidate.contacts;
       request.directions = directions;
+      request.direction_cache = cache;
       request.params = full;
       grasp.metrics = evaluator::Evaluate(object, set, workspace, request);
     }
@@ -313,6 +316,13 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
                                              ? evaluator::BuildRadiusProbes(set)
                                              : evaluator::RadiusProbes{};
   PruningBar bar(params);
+  // what S needs of the object alone (the same results): for the search when the score needs
+  // S, else built for the kept grasps
+  const bool fast_surface = params.eval.surface.algorithm == evaluator::SurfaceAlgorithm::kFast;
+  evaluator::DirectionCache cache;
+  if (rank_params.compute_surface && fast_surface) {
+    cache = evaluator::BuildDirectionCache(set, directions->directions);
+  }
 
   PlanResult result;
   PlanStats& stats = result.stats;
@@ -357,7 +367,7 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
         ++local.collision_free;
 
         const RankOutcome outcome =
-            Rank(object, set, workspace, candidate, rank_params, params.score, directions,
+            Rank(object, set, workspace, candidate, rank_params, params.score, directions, &cache,
                  prune ? &probes : nullptr, bar.value());
         if (outcome.pruned) {
           ++local.pruned;
@@ -411,7 +421,11 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   const std::vector<const Scored*> kept = SelectDistinct(&all, params, &stats.duplicates);
   const auto final_start = Clock::now();
   if (!cancelled()) {
-    result.grasps = EvaluateKept(object, set, kept, params, directions, threads, request.cancel);
+    if (cache.empty() && kept.size() > 1 && fast_surface) {
+      cache = evaluator::BuildDirectionCache(set, directions->directions);
+    }
+    result.grasps =
+        EvaluateKept(object, set, kept, params, directions, &cache, threads, request.cancel);
   }
   stats.final_seconds = SecondsSince(final_start);
   stats.seconds = SecondsSince(start);

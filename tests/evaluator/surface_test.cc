@@ -38,8 +38,16 @@ int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
   const EvalResult fast = Evaluate(model, workspace, request);
   INFO("fast");
   CHECK_ALL_CLOSE(fast.surface.radius, naive.surface.radius, kAgreeTol);
-  // the reported worst point attains S(u)
+  // the same, bit for bit, with the object's direction cache
   const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const DirectionCache cache = BuildDirectionCache(set, request.directions->directions);
+  CHECK(cache.empty() == (set.unrestricted || set.size() <= 64));
+  request.direction_cache = &cache;
+  const EvalResult cached = Evaluate(model, set, workspace, request);
+  CHECK(cached.surface.radius == fast.surface.radius);
+  CHECK(cached.surface.worst_point == fast.surface.worst_point);
+  request.direction_cache = nullptr;
+  // the reported worst point attains S(u)
   const Points3& directions = request.directions->directions;
   for (int d = 0; d < directions.rows(); d += 7) {
     if (fast.surface.worst_point[d] < 0) continue;
@@ -103,6 +111,64 @@ TEST_CASE("naive, paper and fast agree on random grasps of several shapes", "[su
   }
   // most random grasps with 3 to 5 contacts on these shapes are force closure
   CHECK(evaluated >= 12);
+}
+
+TEST_CASE("the direction cache gives the scan's S bit for bit on a whole YCB object",
+          "[surface][shared]") {
+  GRASP_REQUIRE_SHARED(path, "meshes/ycb/006_mustard_bottle/textured.obj");
+  const ObjectModel model = BuildObjectModel(geometry::LoadMesh(path).mesh, path);
+  const geometry::DirectionSet grid = geometry::SphericalGrid(10.0);
+  std::mt19937_64 rng(12);
+  int evaluated = 0;
+  for (const double mu_d : {1.5, 0.3}) {
+    EvalRequest request = testing::PaperRequest({}, grid);
+    request.params.disturbance.mu_d = mu_d;
+    request.params.compute_exact = request.params.compute_volume = false;
+    request.params.friction.mu = 0.5;
+    const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+    const DirectionCache cache = BuildDirectionCache(set, grid.directions);
+    REQUIRE(!cache.empty());
+    REQUIRE(cache.offsets.size() == static_cast<size_t>(grid.size()) + 1);
+    EvalWorkspace workspace;
+    for (int trial = 0; trial < 30 && evaluated < 5 * (mu_d < 1.0 ? 2 : 1); ++trial) {
+      request.contacts = testing::RandomContacts(model, 4 + trial % 3, rng);
+      request.direction_cache = nullptr;
+      const EvalResult scanned = Evaluate(model, set, workspace, request);
+      if (scanned.status != EvalStatus::kOk) continue;
+      request.direction_cache = &cache;
+      const EvalResult cached = Evaluate(model, set, workspace, request);
+      CHECK(cached.surface.radius == scanned.surface.radius);
+      CHECK(cached.surface.worst_point == scanned.surface.worst_point);
+      ++evaluated;
+    }
+  }
+  CHECK(evaluated == 10);
+}
+
+TEST_CASE("a direction cache of other directions or another set is refused", "[surface]") {
+  const ObjectModel model = BuildObjectModel(geometry::MakeCylinder(1.0, 3.0, 40), "cylinder");
+  const geometry::DirectionSet dome = geometry::GeodesicDome(1);
+  const geometry::DirectionSet other = geometry::GeodesicDome(2);
+  std::mt19937_64 rng(3);
+  EvalRequest request = testing::PaperRequest({}, dome);
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const DirectionCache wrong = BuildDirectionCache(set, other.directions);
+  REQUIRE(!wrong.empty());
+  EvalWorkspace workspace;
+  for (int trial = 0; trial < 20; ++trial) {
+    request.contacts = testing::RandomContacts(model, 4, rng);
+    request.direction_cache = nullptr;
+    if (Evaluate(model, set, workspace, request).status != EvalStatus::kOk) continue;
+    request.direction_cache = &wrong;
+    CHECK_THROWS_WITH(Evaluate(model, set, workspace, request),
+                      Catch::Matchers::Contains("built for other directions"));
+    // every point eligible: no cache
+    DisturbanceParams all;
+    all.mu_d = std::numeric_limits<double>::infinity();
+    CHECK(BuildDirectionCache(BuildDisturbanceSet(model, all), dome.directions).empty());
+    return;
+  }
+  FAIL("no grasp of the cylinder was force closure");
 }
 
 TEST_CASE("S is bounded by sqrt(1 + mu^2) without an offset", "[surface]") {
