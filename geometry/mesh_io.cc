@@ -91,7 +91,8 @@ std::string Lower(std::string text) {
 /// Checks an OFF or PLY header before assimp reads it. assimp allocates (and zeroes) the
 /// declared element counts before reading, so a corrupt count would exhaust the memory instead
 /// of failing: every element takes at least one byte. assimp's PLY reader (5.2) also never
-/// returns from a header without its end_header line (found by fuzz_mesh_ply). Returns the
+/// returns from a header without its end_header line, and takes the leading digits of an
+/// element name for its count (both found by fuzz_mesh_ply). Returns the
 /// problem, or "" when the header is sound or the file is neither OFF nor PLY.
 std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
   std::ifstream in(path, std::ios::binary);
@@ -111,6 +112,12 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
       words >> keyword;
       if (keyword == "end_header") return "";
       if (keyword != "element" || !(words >> name >> count)) continue;
+      // assimp reads a name's leading digits as the count (fuzz_mesh_ply: 22 GB for
+      // "element 888...888vertex 8")
+      if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) {
+        return "PLY header: element name '" + name.substr(0, 24) +
+               (name.size() > 24 ? "..." : "") + "' does not start with a letter";
+      }
       const auto value = ParseCount(count);
       if (value) total = *value > file_size ? file_size + 1 : total + *value;
       if (total > file_size) {

@@ -242,6 +242,18 @@ TEST_CASE("a PLY header without end_header is refused before assimp", "[mesh_io]
   CHECK_THAT(LoadQuietly(late).error, EndsWith("no end_header line in its first 64 KiB"));
 }
 
+TEST_CASE("a PLY element name that starts with digits is refused before assimp", "[mesh_io]") {
+  // assimp 5.2 takes the digits for the element count and allocates for it
+  TempDir dir;
+  const std::string digits = dir.Write("digits.ply",
+                                       "ply\nformat ascii 1.0\nelement 88888888888vertex 3\n"
+                                       "property float x\nproperty float y\nproperty float z\n"
+                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n");
+  CHECK(LoadQuietly(digits).error ==
+        digits + ": cannot read: PLY header: element name '88888888888vertex' does not start "
+                 "with a letter");
+}
+
 TEST_CASE("missing files and directories are refused before assimp", "[mesh_io]") {
   TempDir dir;
   const std::string missing = dir.path() + "/mesh.obj";
