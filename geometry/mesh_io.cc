@@ -67,18 +67,29 @@ void CountInstances(const aiScene& scene, const aiNode& node, int depth, int* ve
   }
 }
 
-/// Parses a decimal count, saturating instead of wrapping; nullopt when `token` is not one.
+/// The count that `token`'s leading digits give, as assimp's readers take it (they stop at the
+/// first other character: fuzz_mesh_off's "999\xff99999"), saturating instead of wrapping;
+/// nullopt when it does not start with a digit.
 std::optional<std::uint64_t> ParseCount(const std::string& token) {
-  if (token.empty() || token.size() > 40) return std::nullopt;
+  if (token.empty() || token[0] < '0' || token[0] > '9') return std::nullopt;
   std::uint64_t value = 0;
   for (char c : token) {
-    if (c < '0' || c > '9') return std::nullopt;
+    if (c < '0' || c > '9') break;
     const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
     value = value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10
                 ? std::numeric_limits<std::uint64_t>::max()
                 : value * 10 + digit;
   }
   return value;
+}
+
+/// At most 24 characters of a header token for a message, other than printable ASCII as '?'.
+std::string Excerpt(const std::string& token) {
+  std::string out = token.substr(0, 24);
+  for (char& c : out) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return token.size() > 24 ? out + "..." : out;
 }
 
 /// Lower-case copy of `text`.
@@ -115,14 +126,13 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
       // assimp reads a name's leading digits as the count (fuzz_mesh_ply: 22 GB for
       // "element 888...888vertex 8")
       if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) {
-        return "PLY header: element name '" + name.substr(0, 24) +
-               (name.size() > 24 ? "..." : "") + "' does not start with a letter";
+        return "PLY header: element name '" + Excerpt(name) + "' does not start with a letter";
       }
       const auto value = ParseCount(count);
       if (value) total = *value > file_size ? file_size + 1 : total + *value;
       if (total > file_size) {
-        return "PLY header declares " + count + " " + name + " elements, more than a " +
-               std::to_string(file_size) + "-byte file can hold";
+        return "PLY header declares " + std::to_string(value.value_or(0)) + " " + Excerpt(name) +
+               " elements, more than a " + std::to_string(file_size) + "-byte file can hold";
       }
     }
     return head.size() < file_size ? "PLY header has no end_header line in its first 64 KiB"
@@ -146,10 +156,11 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
   if (at + 1 >= tokens.size()) return "";
   const auto vertices = ParseCount(tokens[at]);
   const auto faces = ParseCount(tokens[at + 1]);
-  if (!vertices || !faces) return "";
-  if (*vertices > file_size || *faces > file_size - *vertices) {
-    return "OFF header declares " + tokens[at] + " vertices and " + tokens[at + 1] +
-           " faces, more than a " + std::to_string(file_size) + "-byte file can hold";
+  if (!vertices) return "";
+  if (*vertices > file_size || (faces && *faces > file_size - *vertices)) {
+    return "OFF header declares " + std::to_string(*vertices) + " vertices and " +
+           (faces ? std::to_string(*faces) : "?") + " faces, more than a " +
+           std::to_string(file_size) + "-byte file can hold";
   }
   return "";
 }

@@ -217,6 +217,11 @@ TEST_CASE("a header count larger than the file is refused before allocating", "[
   CHECK_THAT(LoadQuietly(ply).error, Contains("declares 1000000000 vertex"));
   const std::string off = dir.Write("huge.off", "OFF\n3 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n");
   CHECK_THAT(LoadQuietly(off).error, Contains("declares 3 vertices and 4000000000 faces"));
+  // assimp reads a count's leading digits: so does the check (fuzz_mesh_off)
+  const std::string junk = dir.Write("junk.off",
+                                     "OFF\n999999999 999\xff"
+                                     "99999 0\n0.5 0\n");
+  CHECK_THAT(LoadQuietly(junk).error, Contains("declares 999999999 vertices"));
   // a header-less OFF is recognised by its extension
   const std::string bare = dir.Write("bare.off", "3000000000 1 0\n0 0 0\n");
   CHECK_THAT(LoadQuietly(bare).error, Contains("declares 3000000000 vertices"));
@@ -250,8 +255,9 @@ TEST_CASE("a PLY element name that starts with digits is refused before assimp",
                                        "property float x\nproperty float y\nproperty float z\n"
                                        "end_header\n0 0 0\n1 0 0\n0 1 0\n");
   CHECK(LoadQuietly(digits).error ==
-        digits + ": cannot read: PLY header: element name '88888888888vertex' does not start "
-                 "with a letter");
+        digits +
+            ": cannot read: PLY header: element name '88888888888vertex' does not start "
+            "with a letter");
 }
 
 TEST_CASE("missing files and directories are refused before assimp", "[mesh_io]") {
