@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -276,6 +277,142 @@ bool ImportWithAssimp(const std::string& path, const MeshLoadParams& params, Raw
   return true;
 }
 
+/// Reads an OFF file (Princeton's format: an optional [ST][C][N][4][n]OFF keyword, an
+/// optional dimension, the vertex, face and edge counts, one vertex per line, then one face per
+/// line as its corner count and indices; anything after those on a line, such as colours, is
+/// ignored; '#' starts a comment) into `raw`, polygons fanned into triangles. Our own reader:
+/// assimp 5.2's crashes on malformed face lists (fuzz_mesh_off). Returns false with `error` set
+/// for what it cannot read.
+bool ReadOff(const std::string& path, const MeshLoadParams& params, RawMesh* raw,
+             MeshLoadReport* report, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  int line_number = 0;
+  // the next line with a token, comments removed; false at the end of the file
+  auto next_line = [&](std::istringstream* words) {
+    while (std::getline(in, line)) {
+      ++line_number;
+      line = line.substr(0, line.find('#'));
+      if (line.find_first_not_of(" \t\r\f\v") == std::string::npos) continue;
+      words->clear();
+      words->str(line);
+      return true;
+    }
+    return false;
+  };
+  auto fail = [&](const std::string& what) {
+    *error = "OFF line " + std::to_string(line_number) + ": " + what;
+    return false;
+  };
+  std::istringstream words;
+  if (!next_line(&words)) return fail("no header");
+  std::string first;
+  words >> first;
+  bool homogeneous = false;
+  const bool keyword = first.size() >= 3 && first.compare(first.size() - 3, 3, "OFF") == 0;
+  if (keyword) {
+    const std::string prefix = first.substr(0, first.size() - 3);
+    if (prefix.find_first_not_of("STCN4n") != std::string::npos) {
+      return fail("unknown keyword '" + Excerpt(first) + "'");
+    }
+    homogeneous = prefix.find('4') != std::string::npos;
+    // the rest of the keyword's line: BINARY, the dimension (nOFF), the counts
+    std::string rest, token;
+    while (words >> token) rest += token + " ";
+    if (Lower(rest).rfind("binary", 0) == 0) return fail("binary OFF is not supported");
+    std::istringstream tail(rest);
+    if (prefix.find('n') != std::string::npos) {
+      long dimension = 0;
+      if (!(tail >> dimension)) {
+        if (!next_line(&words) || !(words >> dimension)) return fail("no dimension after nOFF");
+        rest.clear();
+        while (words >> token) rest += token + " ";
+        tail.clear();
+        tail.str(rest);
+      }
+      if (dimension != 3) return fail("dimension " + std::to_string(dimension) + ", not 3");
+    }
+    std::string counts, more;
+    while (tail >> token) counts += token + " ";
+    if (counts.empty()) {
+      if (!next_line(&words)) return fail("no vertex and face counts");
+    } else {
+      words.clear();
+      words.str(counts);
+    }
+  } else {
+    words.clear();
+    words.str(line);
+  }
+  long vertices = -1, faces = -1;
+  if (!(words >> vertices >> faces) || vertices < 0 || faces < 0 ||
+      vertices > std::numeric_limits<int>::max() || faces > std::numeric_limits<int>::max()) {
+    return fail("expected the vertex and face counts");
+  }
+  report->input_vertices = static_cast<int>(vertices);
+  report->input_faces = static_cast<int>(faces);
+  raw->positions.reserve(static_cast<std::size_t>(vertices));
+  for (long v = 0; v < vertices; ++v) {
+    if (!next_line(&words)) {
+      return fail("the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) +
+                  " vertices");
+    }
+    double x[4] = {0.0, 0.0, 0.0, 1.0};
+    const int needed = homogeneous ? 4 : 3;
+    for (int k = 0; k < needed; ++k) {
+      std::string token;
+      char* end = nullptr;
+      if (!(words >> token) || (x[k] = std::strtod(token.c_str(), &end), *end != '\0')) {
+        return fail("vertex " + std::to_string(v) + " needs " + std::to_string(needed) +
+                    " numbers");
+      }
+    }
+    raw->positions.emplace_back(x[0] / x[3], x[1] / x[3], x[2] / x[3]);
+  }
+  for (long f = 0; f < faces; ++f) {
+    if (!next_line(&words)) {
+      return fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faces) +
+                  " faces");
+    }
+    long corners = 0;
+    if (!(words >> corners)) return fail("face " + std::to_string(f) + " has no corner count");
+    if (corners < 1) {
+      return fail("face " + std::to_string(f) + " has " + std::to_string(corners) + " corners");
+    }
+    if (corners > params.max_polygon_vertices) {
+      *error = "face " + std::to_string(f) + " has " + std::to_string(corners) +
+               " corners (at most " + std::to_string(params.max_polygon_vertices) + " are read)";
+      return false;
+    }
+    std::vector<int> index(static_cast<std::size_t>(corners));
+    for (long k = 0; k < corners; ++k) {
+      long i = -1;
+      if (!(words >> i)) {
+        return fail("face " + std::to_string(f) + " lists fewer than its " +
+                    std::to_string(corners) + " corners");
+      }
+      if (i < 0 || i >= vertices) {
+        return fail("face " + std::to_string(f) + " has vertex index " + std::to_string(i) +
+                    ", out of range for " + std::to_string(vertices) + " vertices");
+      }
+      index[static_cast<std::size_t>(k)] = static_cast<int>(i);
+    }
+    if (corners == 1) {
+      ++raw->points;
+    } else if (corners == 2) {
+      ++raw->lines;
+    } else {
+      for (long k = 1; k + 1 < corners; ++k) {
+        raw->triangles.push_back(
+            {index[0], index[static_cast<std::size_t>(k)], index[static_cast<std::size_t>(k + 1)]});
+      }
+    }
+  }
+  // a file of vertices alone is a point cloud
+  if (faces == 0) raw->points = static_cast<int>(vertices);
+  return true;
+}
+
 /// Merges positions closer than `tolerance` (greedy, in input order, on a hash grid of cell
 /// size >= tolerance). Returns the representative index of every position, the representatives
 /// being the first position of each cluster.
@@ -360,8 +497,10 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params) {
   RawMesh raw;
   std::string error;
   bool imported = false;
+  const bool off = Lower(fs::path(path).extension().string()) == ".off";
   try {
-    imported = ImportWithAssimp(path, params, &raw, &report, &error);
+    imported = off ? ReadOff(path, params, &raw, &report, &error)
+                   : ImportWithAssimp(path, params, &raw, &report, &error);
   } catch (const std::bad_alloc&) {
     error = "out of memory";
   } catch (const std::exception& e) {

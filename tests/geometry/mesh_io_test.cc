@@ -260,6 +260,57 @@ TEST_CASE("a PLY element name that starts with digits is refused before assimp",
             "with a letter");
 }
 
+TEST_CASE("OFF files are read by our own reader, in their variants", "[mesh_io]") {
+  TempDir dir;
+  const std::string square = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n";
+  const std::string pyramid_faces = "4 0 3 2 1\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
+  struct Variant {
+    const char* name;
+    std::string text;
+  };
+  const std::vector<Variant> variants = {
+      {"plain.off", "OFF\n5 5 0\n" + square + pyramid_faces},
+      {"counts_on_keyword_line.off", "OFF 5 5 8\n" + square + pyramid_faces},
+      {"comments.off", "# a pyramid\nOFF\n# counts\n5 5 0\n" + square + pyramid_faces},
+      {"no_keyword.off", "5 5 0\n" + square + pyramid_faces},
+      {"colours.off",
+       "COFF\n5 5 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n1 1 0 1 0 0 1\n0 1 0 1 0 0 1\n"
+       "0 0 1 1 0 0 1\n4 0 3 2 1 255 0 0\n3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4 0 0 255\n"},
+      {"homogeneous.off",
+       "4OFF\n5 5 0\n0 0 0 2\n2 0 0 2\n2 2 0 2\n0 2 0 2\n0 0 2 2\n" + pyramid_faces},
+      {"dimension.off", "nOFF 3\n5 5 0\n" + square + pyramid_faces},
+  };
+  for (const Variant& v : variants) {
+    INFO(v.name);
+    const Attempt attempt = LoadQuietly(dir.Write(v.name, v.text));
+    REQUIRE(attempt.loaded);
+    CHECK(attempt.loaded->mesh.num_vertices() == 5);
+    CHECK(attempt.loaded->mesh.num_triangles() == 6);  // the square fanned into two
+    CHECK(attempt.loaded->report.input_faces == 5);
+    CHECK(AnalyzeTopology(attempt.loaded->mesh).boundary_edges == 0);
+  }
+  // what it refuses, in one line naming the place
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"OFF\n5 5 0\n" + square.substr(0, 12), "the file ends after 2 of 5 vertices"},
+      {"OFF\n5 1 0\n" + square + "3 0 1 5\n", "face 0 has vertex index 5, out of range"},
+      {"OFF\n5 1 0\n" + square + "4 0 1 2\n", "face 0 lists fewer than its 4 corners"},
+      {"OFF\n5 1 0\n" + square + "0\n", "face 0 has 0 corners"},
+      {"OFF\n5 1 0\n0 0 x\n", "OFF line 3: vertex 0 needs 3 numbers"},
+      {"OFF BINARY\n", "binary OFF is not supported"},
+      {"XOFF\n5 5 0\n", "unknown keyword 'XOFF'"},
+      {"nOFF 4\n5 5 0\n", "dimension 4, not 3"},
+      {"OFF\nfive five\n", "expected the vertex and face counts"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    INFO(bad[i].first);
+    const std::string path = dir.Write("bad" + std::to_string(i) + ".off", bad[i].first);
+    const Attempt attempt = LoadQuietly(path);
+    CHECK_FALSE(attempt.loaded);
+    CHECK_THAT(attempt.error, StartsWith(path + ": cannot read: ") && Contains(bad[i].second));
+    CHECK(attempt.error.find('\n') == std::string::npos);
+  }
+}
+
 TEST_CASE("missing files and directories are refused before assimp", "[mesh_io]") {
   TempDir dir;
   const std::string missing = dir.path() + "/mesh.obj";
