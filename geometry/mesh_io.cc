@@ -115,24 +115,65 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
   std::istringstream lines(head);
   std::string line;
 
-  // ply: "element <name> <count>" lines up to end_header
+  // ply: only the header lines of the format, up to end_header (assimp's reader goes astray on
+  // others); element counts against the file size
   if (extension == ".ply" || Lower(head.substr(0, 3)) == "ply") {
+    static const char* const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                         "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                         "int32", "uint32", "float32", "float64"};
+    const auto is_type = [](const std::string& t) {
+      return std::find(std::begin(kTypes), std::end(kTypes), t) != std::end(kTypes);
+    };
+    const auto is_name = [](const std::string& name) {
+      return !name.empty() &&
+             (std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_') &&
+             std::all_of(name.begin(), name.end(),
+                         [](unsigned char c) { return c > 0x20 && c < 0x7f; });
+    };
     std::uint64_t total = 0;
+    int number = 0;
+    bool element = false;
     while (std::getline(lines, line)) {
+      ++number;
       std::istringstream words(line);
-      std::string keyword, name, count;
-      words >> keyword;
+      std::vector<std::string> w;
+      for (std::string word; words >> word;) w.push_back(word);
+      const std::string where = "PLY header line " + std::to_string(number) + ": ";
+      const std::string keyword = w.empty() ? "" : w[0];
+      if (number == 1) {
+        if (keyword != "ply" || w.size() != 1) return where + "does not start with 'ply'";
+        continue;
+      }
       if (keyword == "end_header") return "";
-      if (keyword != "element" || !(words >> name >> count)) continue;
+      if (keyword == "comment" || keyword == "obj_info") continue;
+      if (keyword == "format") {
+        if (w.size() != 3 ||
+            (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian")) {
+          return where + "unknown format '" + Excerpt(line) + "'";
+        }
+        continue;
+      }
+      if (keyword == "property") {
+        const bool list = w.size() == 5 && w[1] == "list" && is_type(w[2]) && is_type(w[3]);
+        if (!element || !(list || (w.size() == 3 && is_type(w[1]))) || !is_name(w.back())) {
+          return where + "'" + Excerpt(line) + "' is not a property of an element";
+        }
+        continue;
+      }
+      if (keyword != "element") return where + "'" + Excerpt(line) + "' is not a header line";
+      element = true;
       // assimp reads a name's leading digits as the count (fuzz_mesh_ply: 22 GB for
       // "element 888...888vertex 8")
-      if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) {
-        return "PLY header: element name '" + Excerpt(name) + "' does not start with a letter";
+      if (w.size() >= 2 && !is_name(w[1])) {
+        return "PLY header: element name '" + Excerpt(w[1]) + "' does not start with a letter";
       }
-      const auto value = ParseCount(count);
-      if (value) total = *value > file_size ? file_size + 1 : total + *value;
+      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos) {
+        return where + "'" + Excerpt(line) + "' is not 'element NAME COUNT'";
+      }
+      const std::uint64_t value = ParseCount(w[2]).value_or(0);
+      total = value > file_size ? file_size + 1 : total + value;
       if (total > file_size) {
-        return "PLY header declares " + std::to_string(value.value_or(0)) + " " + Excerpt(name) +
+        return "PLY header declares " + std::to_string(value) + " " + Excerpt(w[1]) +
                " elements, more than a " + std::to_string(file_size) + "-byte file can hold";
       }
     }

@@ -233,7 +233,10 @@ TEST_CASE("a PLY header without end_header is refused before assimp", "[mesh_io]
   const std::string open = dir.Write("open.ply",
                                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
                                      "property float y\nproperty float z\n0 0 0\n1 0 0\n0 1 0\n");
-  CHECK(LoadQuietly(open).error == open + ": cannot read: PLY header has no end_header line");
+  CHECK(LoadQuietly(open).error ==
+        open + ": cannot read: PLY header line 7: '0 0 0' is not a header line");
+  const std::string cut = dir.Write("cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  CHECK(LoadQuietly(cut).error == cut + ": cannot read: PLY header has no end_header line");
   // the same header with its end line reaches assimp (and is refused there: no faces)
   const std::string closed = dir.Write("closed.ply",
                                        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
@@ -245,6 +248,33 @@ TEST_CASE("a PLY header without end_header is refused before assimp", "[mesh_io]
   while (comments.size() < 70 * 1024) comments += "comment padding padding padding padding\n";
   const std::string late = dir.Write("late.ply", comments + "end_header\n");
   CHECK_THAT(LoadQuietly(late).error, EndsWith("no end_header line in its first 64 KiB"));
+}
+
+TEST_CASE("a PLY header holds only the format's lines", "[mesh_io]") {
+  TempDir dir;
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string good =
+      "ply\nformat ascii 1.0\ncomment made by hand\nobj_info test\nelement vertex 3\n"
+      "property float x\nproperty float32 y\nproperty double z\nelement face 1\n"
+      "property list uchar int vertex_indices\n";
+  const Attempt read = LoadQuietly(dir.Write("good.ply", good + body));
+  REQUIRE(read.loaded);
+  CHECK(read.loaded->mesh.num_triangles() == 1);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"plx\n", "line 1: does not start with 'ply'"},
+      {"ply\nformat text 1.0\n", "line 2: unknown format"},
+      {"ply\nformat ascii 1.0\nproperty float x\n", "line 3: 'property float x' is not a property"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\n", "is not a property"},
+      {"ply\nformat ascii 1.0\nelement vertex 3x\n", "is not 'element NAME COUNT'"},
+      {"ply\nformat ascii 1.0\nelement vertex\n", "is not 'element NAME COUNT'"},
+      {"ply\nformat ascii 1.0\nvertex 3\n", "line 3: 'vertex 3' is not a header line"},
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    INFO(bad[i].first);
+    const std::string path = dir.Write("bad" + std::to_string(i) + ".ply", bad[i].first + body);
+    CHECK_THAT(LoadQuietly(path).error,
+               StartsWith(path + ": cannot read: PLY header") && Contains(bad[i].second));
+  }
 }
 
 TEST_CASE("a PLY element name that starts with digits is refused before assimp", "[mesh_io]") {
