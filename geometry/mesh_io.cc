@@ -139,6 +139,13 @@ std::string CheckHeader(const std::string& path, std::uintmax_t file_size) {
       std::vector<std::string> w;
       for (std::string word; words >> word;) w.push_back(word);
       const std::string where = "PLY header line " + std::to_string(number) + ": ";
+      // assimp's reader splits lines on '\n' alone and takes other control characters for text
+      // (a vertical tab after end_header made it read past the end forever: fuzz_mesh_ply)
+      if (std::any_of(line.begin(), line.end(), [](unsigned char c) {
+            return (c < 0x20 && c != '\t' && c != '\r') || c == 0x7f;
+          })) {
+        return where + "holds a control character";
+      }
       const std::string keyword = w.empty() ? "" : w[0];
       if (number == 1) {
         if (keyword != "ply" || w.size() != 1) return where + "does not start with 'ply'";

@@ -268,6 +268,8 @@ TEST_CASE("a PLY header holds only the format's lines", "[mesh_io]") {
       {"ply\nformat ascii 1.0\nelement vertex 3x\n", "is not 'element NAME COUNT'"},
       {"ply\nformat ascii 1.0\nelement vertex\n", "is not 'element NAME COUNT'"},
       {"ply\nformat ascii 1.0\nvertex 3\n", "line 3: 'vertex 3' is not a header line"},
+      {"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\v0 0 0\n",
+       "line 5: holds a control character"},
   };
   for (std::size_t i = 0; i < bad.size(); ++i) {
     INFO(bad[i].first);
