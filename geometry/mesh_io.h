@@ -56,8 +56,9 @@ struct LoadedMesh {
   MeshLoadReport report;
 };
 
-/// Loads OBJ, STL (ascii and binary), PLY, OFF (`.off`: read by our own reader, assimp's
-/// crashes on malformed face lists) and the other formats assimp reads, triangulates
+/// Loads OBJ, STL (ascii and binary), PLY and OFF (`.ply` and `.off`: read by our own readers,
+/// since assimp 5.2's crash, loop or allocate gigabytes on malformed files) and the other
+/// formats assimp reads, triangulates
 /// polygons, merges duplicate vertices by position, drops zero-area faces, lines and points,
 /// removes unused vertices and orients the triangles outward. Nothing is printed.
 /// @throws MeshError if the file is missing, not a regular file or unreadable, assimp fails, an

@@ -279,6 +279,72 @@ TEST_CASE("a PLY header holds only the format's lines", "[mesh_io]") {
   }
 }
 
+/// A tetrahedron as a binary PLY: float x y z and a uchar per vertex, a face list of uchar
+/// count and int indices, and an element no reader knows; `little` picks the byte order.
+std::string BinaryTetrahedron(bool little, const std::string& count_type = "uchar") {
+  std::string out = std::string("ply\nformat binary_") + (little ? "little" : "big") +
+                    "_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                    "property float z\nproperty uchar red\nelement face 4\nproperty list " +
+                    count_type +
+                    " int vertex_indices\nelement note 1\nproperty double t\n"
+                    "end_header\n";
+  auto put = [&](const void* p, int n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (int k = 0; k < n; ++k) out.push_back(static_cast<char>(b[little ? k : n - 1 - k]));
+  };
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& p : v) {
+    for (float c : p) put(&c, 4);
+    out.push_back(static_cast<char>(200));
+  }
+  const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& t : f) {
+    if (count_type == "uchar") {
+      out.push_back(3);
+    } else {
+      const std::int32_t three = 3;
+      put(&three, 4);
+    }
+    for (int i : t) put(&i, 4);
+  }
+  const double t = 1.5;
+  put(&t, 8);
+  return out;
+}
+
+TEST_CASE("PLY files are read by our own reader, ascii and binary", "[mesh_io]") {
+  TempDir dir;
+  for (const bool little : {true, false}) {
+    INFO((little ? "little" : "big") << " endian");
+    const Attempt attempt = LoadQuietly(dir.Write("tet.ply", BinaryTetrahedron(little)));
+    REQUIRE(attempt.loaded);
+    CHECK(attempt.loaded->mesh.num_vertices() == 4);
+    CHECK(attempt.loaded->mesh.num_triangles() == 4);
+    CHECK(AnalyzeTopology(attempt.loaded->mesh).boundary_edges == 0);
+    CHECK(attempt.loaded->mesh.vertices.colwise().maxCoeff().sum() == Approx(3.0));
+  }
+  // an int list count too
+  CHECK(LoadQuietly(dir.Write("int.ply", BinaryTetrahedron(true, "int"))).loaded);
+  // cut short, or a list longer than the file: one line, no allocation
+  const std::string whole = BinaryTetrahedron(true);
+  const std::string cut = dir.Write("cut.ply", whole.substr(0, whole.size() - 20));
+  CHECK_THAT(LoadQuietly(cut).error, StartsWith(cut + ": cannot read: PLY "));
+  std::string huge = BinaryTetrahedron(true, "int");
+  const std::size_t first_face = huge.find("end_header\n") + 11 + 4 * 13;
+  huge[first_face + 3] = 0x7f;  // the first face's count becomes about 2^31
+  const std::string long_list = dir.Write("long_list.ply", huge);
+  CHECK_THAT(LoadQuietly(long_list).error, Contains("corners (at most 1000 are read)"));
+  // ascii: an index out of range, a missing coordinate
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string range = dir.Write("range.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+  CHECK_THAT(LoadQuietly(range).error,
+             Contains("PLY face 0: vertex index 3 out of range for 3 vertices"));
+  const std::string few = dir.Write("few.ply", head + "0 0 0\n1 0 0\n0 1\n");
+  CHECK_THAT(LoadQuietly(few).error, EndsWith("PLY vertex 2: cannot read z"));
+}
+
 TEST_CASE("a PLY element name that starts with digits is refused before assimp", "[mesh_io]") {
   // assimp 5.2 takes the digits for the element count and allocates for it
   TempDir dir;
