@@ -399,6 +399,16 @@ bool ReadOff(const std::string& path, const MeshLoadParams& params, RawMesh* raw
       vertices > std::numeric_limits<int>::max() || faces > std::numeric_limits<int>::max()) {
     return fail("expected the vertex and face counts");
   }
+  // every vertex and face takes a line: more than the file holds is refused before allocating
+  in.clear();
+  const std::streamoff here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(here);
+  if (vertices > size || faces > size - vertices) {
+    return fail("declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                " faces, more than a " + std::to_string(size) + "-byte file can hold");
+  }
   report->input_vertices = static_cast<int>(vertices);
   report->input_faces = static_cast<int>(faces);
   raw->positions.reserve(static_cast<std::size_t>(vertices));
@@ -629,8 +639,9 @@ bool ReadPly(const std::string& path, const MeshLoadParams& params, RawMesh* raw
         }
         const bool corners = face && (p.name == "vertex_indices" || p.name == "vertex_index");
         if (corners && count > params.max_polygon_vertices) {
-          *error = "face " + std::to_string(e) + " has " +
-                   std::to_string(static_cast<long>(count)) + " corners (at most " +
+          std::ostringstream shown;
+          shown << count;
+          *error = "face " + std::to_string(e) + " has " + shown.str() + " corners (at most " +
                    std::to_string(params.max_polygon_vertices) + " are read)";
           return false;
         }
