@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
 # Builds the project with clang under AddressSanitizer and UndefinedBehaviorSanitizer (and
-# GRASP_ASSERT on), runs the unit suites in it, then runs every libFuzzer target for a bounded
-# time on its seed corpus. Part of the README's test command (and so of CI). A finding fails the
-# run.
+# GRASP_ASSERT on), runs the unit suites in it, then runs every libFuzzer target on its seed
+# corpus for a fixed number of inputs with a fixed seed, so that the same code gets the same
+# inputs on every machine (about 90 s in all). Part of the README's test command (and so of CI).
+# A finding fails the run.
 #
 # Usage: bash scripts/check_sanitizers.sh [BUILD_DIR]     (default build-sanitize)
-#   GRASP_FUZZ_SECONDS=30   seconds per fuzz target (the default; 0 skips fuzzing)
+#   GRASP_FUZZ_SECONDS=S    fuzz each target for S seconds instead (longer local runs; 0 skips
+#                           fuzzing)
 #   GRASP_FUZZ_STATS=FILE   append each target's executions and coverage to FILE
+#   GRASP_SKIP_SUITES=1     fuzz only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-sanitize}
-seconds=${GRASP_FUZZ_SECONDS:-30}
+seconds=${GRASP_FUZZ_SECONDS:-}
+# inputs per target in the default run: about 30 s for the slow mesh loaders under ASan on the
+# 2-core VM, a few seconds for the rest
+declare -A runs=([mesh_obj]=600 [mesh_stl]=3000 [mesh_ply]=20000 [mesh_off]=20000
+                 [contacts]=50000 [gripper_yaml]=20000 [urdf]=10000 [plan_config]=10000
+                 [plan_document]=20000)
 shared=${GRASP_SHARED_DIR:-$PWD/../shared}
 
 # the build: every library, the unit suites and the fuzz targets
@@ -29,6 +37,7 @@ cmake --build "$build" -j2 --target "${suites[@]}" "${fuzzers[@]}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+[ "${GRASP_SKIP_SUITES:-0}" = 1 ] && suites=()
 for suite in "${suites[@]}"; do
   echo "check_sanitizers: $suite"
   # ~[slow]: the whole-YCB plan stays in the Release suite (minutes under ASan); ~[.]: a test
@@ -39,7 +48,7 @@ for suite in "${suites[@]}"; do
 done
 
 # the fuzz targets, each on its seed corpus (copied: libFuzzer adds what it finds)
-[ "$seconds" -gt 0 ] || exit 0
+[ "${seconds:-1}" != 0 ] || exit 0
 corpus=$build/corpus
 rm -rf "$corpus"
 seed() {  # seed TARGET FILE...
@@ -57,9 +66,11 @@ seed plan_config configs/bench/*.yaml
 seed plan_document tests/fuzz/seeds/plan_document/*.json
 for t in "${targets[@]}"; do
   seed "$t" tests/fuzz/regressions/"$t"/* 2>/dev/null
-  echo "check_sanitizers: fuzzing $t for $seconds s"
+  if [ -n "$seconds" ]; then budget=(-max_total_time="$seconds"); what="$seconds s"
+  else budget=(-runs="${runs[$t]}"); what="${runs[$t]} inputs"; fi
+  echo "check_sanitizers: fuzzing $t ($what)"
   log=$build/fuzz_$t.log
-  if ! "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -seed=1 -max_total_time="$seconds" -timeout=20 \
+  if ! "$build/tests/fuzz/fuzz_$t" "$corpus/$t" -seed=1 "${budget[@]}" -timeout=20 \
       -rss_limit_mb=3072 -max_len=65536 -print_final_stats=1 -close_fd_mask=3 \
       -artifact_prefix="$build/fuzz_$t-" > "$log" 2>&1; then
     tail -40 "$log"
