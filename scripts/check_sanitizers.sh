@@ -2,7 +2,7 @@
 # Builds the project with clang under AddressSanitizer and UndefinedBehaviorSanitizer (and
 # GRASP_ASSERT on), runs the unit suites in it, then runs every libFuzzer target on its seed
 # corpus for a fixed number of inputs with a fixed seed, so that the same code gets the same
-# inputs on every machine (about 90 s in all). Part of the README's test command (and so of CI).
+# inputs on every machine (under 2 min in all). Part of the README's test command (and so of CI).
 # A finding fails the run.
 #
 # Usage: bash scripts/check_sanitizers.sh [BUILD_DIR]     (default build-sanitize)
