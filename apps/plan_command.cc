@@ -46,8 +46,11 @@ void PrintProgress(long done, long total) {
 std::string SummaryLine(const planner::PlanResult& plan, const planner::PlanParams& params) {
   std::ostringstream out;
   out << plan.grasps.size() << " grasps from " << plan.stats.candidates << " candidates ("
-      << plan.stats.collision_free << " collision-free, " << plan.stats.force_closure
-      << " force closure) in " << FormatNumber(std::round(plan.stats.seconds * 100) / 100) << " s";
+      << plan.stats.collision_free << " collision-free, ";
+  // pruned candidates skipped the force-closure test: their count depends on the threads
+  if (plan.stats.pruned > 0) out << plan.stats.pruned << " pruned, ";
+  out << plan.stats.force_closure << " force closure) in "
+      << FormatNumber(std::round(plan.stats.seconds * 100) / 100) << " s";
   if (!plan.grasps.empty()) {
     out << "; best " << planner::ToString(params.score) << " " << std::setprecision(4)
         << plan.grasps.front().score;
