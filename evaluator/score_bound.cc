@@ -119,6 +119,7 @@ double MinRadiusUpperBound(const RadiusProbes& probes, const Eigen::Ref<const Wr
     for (int step = 0; step < params.refine_steps && std::isfinite(t) && t > 0.0; ++step) {
       relative = points;
       relative.rowwise() -= (t * d).transpose();
+      if (!relative.allFinite()) break;  // the nearest-point query refuses non-finite points
       const NearestPointResult nearest = ComputeNearestPointToOrigin(relative);
       const Vector6d gap = -nearest.point;  // from P towards t d
       const double ad = gap.dot(d);
