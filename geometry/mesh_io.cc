@@ -382,7 +382,7 @@ bool ReadOff(const std::string& path, const MeshLoadParams& params, RawMesh* raw
       }
       if (dimension != 3) return fail("dimension " + std::to_string(dimension) + ", not 3");
     }
-    std::string counts, more;
+    std::string counts;
     while (tail >> token) counts += token + " ";
     if (counts.empty()) {
       if (!next_line(&words)) return fail("no vertex and face counts");
@@ -676,10 +676,8 @@ bool ReadPly(const std::string& path, const MeshLoadParams& params, RawMesh* raw
       if (vertex) raw->positions.push_back(position);
     }
   }
-  if (!have_faces || raw->triangles.empty()) {
-    // a file of vertices alone is a point cloud
-    if (!have_faces) raw->points = static_cast<int>(vertices);
-  }
+  // a file of vertices alone is a point cloud
+  if (!have_faces) raw->points = static_cast<int>(vertices);
   return true;
 }
 
