@@ -7,9 +7,12 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <thread>
 
 #include "database/sha256.h"
 
@@ -20,6 +23,9 @@ const char* ToString(ResultStatus status) {
 }
 
 namespace {
+
+/// How long a statement waits for another process holding the file, in milliseconds.
+constexpr int kBusyTimeoutMs = 10000;
 
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta(
@@ -192,6 +198,23 @@ void Exec(sqlite3* db, const char* sql) {
   }
 }
 
+/// Switches the file to WAL. The switch needs the file to itself, and SQLite reports a
+/// concurrent reader as busy without calling the busy handler, so retry for up to `timeout`.
+void EnableWal(sqlite3* db, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto pause = std::chrono::milliseconds(1);
+  while (true) {
+    const int rc = sqlite3_exec(db, "PRAGMA journal_mode = WAL", nullptr, nullptr, nullptr);
+    if (rc == SQLITE_OK) return;
+    if ((rc & 0xff) != SQLITE_BUSY && (rc & 0xff) != SQLITE_LOCKED) {
+      throw DatabaseError(sqlite3_errmsg(db));
+    }
+    if (std::chrono::steady_clock::now() >= deadline) throw DatabaseError(sqlite3_errmsg(db));
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(50));
+  }
+}
+
 /// A file path for an SQLite URI: '%', '?' and '#' percent-encoded.
 std::string UriPath(const std::string& path) {
   std::string out;
@@ -258,7 +281,7 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
       throw DatabaseError(where + "cannot open (" + sqlite3_errmsg(connection_->db) + ")");
     }
     sqlite3_extended_result_codes(connection_->db, 1);
-    sqlite3_busy_timeout(connection_->db, 10000);
+    sqlite3_busy_timeout(connection_->db, kBusyTimeoutMs);
   };
   open();
   if (mode == OpenMode::kReadOnly && !immutable) {
@@ -296,7 +319,7 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
     if (mode != OpenMode::kReadOnly) {
       // WAL: readers do not block the writer, and a killed writer loses only its open
       // transaction
-      Exec(db, "PRAGMA journal_mode = WAL");
+      EnableWal(db, std::chrono::milliseconds(kBusyTimeoutMs));
       Exec(db, "PRAGMA synchronous = NORMAL");
     }
     Exec(db, "PRAGMA foreign_keys = ON");

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include "database/database_test_common.h"
 
@@ -274,6 +276,32 @@ TEST_CASE("files that are not grasp databases are refused with their name") {
     CHECK_THROWS_WITH(GraspDatabase(temp.path(), OpenMode::kCreate),
                       Catch::Contains("is a directory"));
     fs::remove(temp.path());
+  }
+}
+
+TEST_CASE("connections opening one new database at once all get it") {
+  // switching a new file to WAL needs it to itself: a concurrent reader is no error
+  for (int round = 0; round < 10; ++round) {
+    TempDb temp;
+    constexpr int kConnections = 6;
+    std::vector<std::string> errors(kConnections);
+    std::atomic<int> ready{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kConnections; ++i) {
+      threads.emplace_back([&, i] {
+        ++ready;
+        while (ready < kConnections) {
+        }
+        try {
+          GraspDatabase db(temp.path(), OpenMode::kCreate);
+          db.EnsureGripper(MakeGripper());
+        } catch (const DatabaseError& e) {
+          errors[i] = e.what();
+        }
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    for (const std::string& error : errors) CHECK(error.empty());
   }
 }
 
