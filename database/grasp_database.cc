@@ -27,6 +27,21 @@ namespace {
 /// How long a statement waits for another process holding the file, in milliseconds.
 constexpr int kBusyTimeoutMs = 10000;
 
+/// The validations table: added to files made before it (the schema version stays 1).
+constexpr const char* kValidationsTable = R"sql(
+CREATE TABLE IF NOT EXISTS validations(
+  grasp_id INTEGER PRIMARY KEY REFERENCES grasps(id) ON DELETE CASCADE,
+  status TEXT NOT NULL,
+  hold_success INTEGER NOT NULL,
+  breaking_force REAL,
+  predicted_force REAL NOT NULL,
+  force_ratio REAL,
+  max_penetration REAL NOT NULL,
+  validation_json TEXT NOT NULL,
+  setup_json TEXT NOT NULL,
+  validated TEXT NOT NULL);
+)sql";
+
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta(
   key TEXT PRIMARY KEY,
@@ -102,6 +117,17 @@ CREATE TABLE IF NOT EXISTS claims(
   pid INTEGER NOT NULL,
   claimed TEXT NOT NULL,
   PRIMARY KEY(run_id, name, content_hash));
+CREATE TABLE IF NOT EXISTS validations(
+  grasp_id INTEGER PRIMARY KEY REFERENCES grasps(id) ON DELETE CASCADE,
+  status TEXT NOT NULL,
+  hold_success INTEGER NOT NULL,
+  breaking_force REAL,
+  predicted_force REAL NOT NULL,
+  force_ratio REAL,
+  max_penetration REAL NOT NULL,
+  validation_json TEXT NOT NULL,
+  setup_json TEXT NOT NULL,
+  validated TEXT NOT NULL);
 CREATE INDEX objects_by_hash ON objects(content_hash);
 CREATE INDEX results_by_object ON results(object_id, status);
 CREATE INDEX grasps_by_score ON grasps(object_id, run_id, score DESC);
@@ -197,6 +223,25 @@ void Exec(sqlite3* db, const char* sql) {
     throw DatabaseError(message);
   }
 }
+
+/// Whether the file has this table (files from before a table was added may not).
+bool HasTable(sqlite3* db, const char* name) {
+  Statement find(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  find.Bind(1, std::string(name));
+  return find.Step();
+}
+
+/// Binds a validation to the columns ?2 to ?10 of an insert into `validations`.
+void BindValidation(Statement* insert, const ValidationRecord& v) {
+  insert->Bind(2, v.status).Bind(3, v.hold_success).Bind(4, v.breaking_force);
+  insert->Bind(5, v.predicted_force).Bind(6, v.force_ratio).Bind(7, v.max_penetration);
+  insert->Bind(8, v.validation_json).Bind(9, v.setup_json);
+}
+
+constexpr const char* kInsertValidation =
+    "INSERT OR REPLACE INTO validations(grasp_id, status, hold_success, breaking_force, "
+    "predicted_force, force_ratio, max_penetration, validation_json, setup_json, validated) "
+    "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))";
 
 /// Switches the file to WAL. The switch needs the file to itself, and SQLite reports a
 /// concurrent reader as busy without calling the busy handler, so retry for up to `timeout`.
@@ -353,6 +398,7 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
            "CREATE TABLE IF NOT EXISTS claims(run_id INTEGER NOT NULL, name TEXT NOT NULL, "
            "content_hash TEXT NOT NULL, host TEXT NOT NULL, pid INTEGER NOT NULL, claimed TEXT "
            "NOT NULL, PRIMARY KEY(run_id, name, content_hash))");
+      Exec(db, kValidationsTable);
     }
   } catch (const DatabaseError& e) {
     const std::string message = e.what();
@@ -488,6 +534,13 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
       int column = 21;
       g.scores.ForEach([&](const char*, const auto& value) { grasp.Bind(column++, value); });
       grasp.Run();
+      if (g.validation) {
+        // (a merge carries the validations of its sources)
+        Statement validation(db, kInsertValidation);
+        validation.Bind(1, static_cast<std::int64_t>(sqlite3_last_insert_rowid(db)));
+        BindValidation(&validation, *g.validation);
+        validation.Run();
+      }
     }
     // the object's claim, if any, ends with its result
     Statement release(db, "DELETE FROM claims WHERE run_id = ?1 AND name = ?2");
@@ -496,6 +549,39 @@ void GraspDatabase::WriteObject(std::int64_t run_id, const ObjectWrite& write) {
   } catch (const DatabaseError& e) {
     sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
     throw DatabaseError("database '" + path_ + "': writing '" + o.name + "': " + e.what());
+  }
+}
+
+void GraspDatabase::WriteValidations(
+    std::int64_t run_id, const std::string& object_name, const std::string& content_hash,
+    const std::vector<std::pair<int, ValidationRecord>>& by_rank) {
+  sqlite3* db = connection_->db;
+  Exec(db, "BEGIN IMMEDIATE");
+  try {
+    Statement find(db,
+                   "SELECT o.id FROM results r JOIN objects o ON o.id = r.object_id WHERE "
+                   "r.run_id = ?1 AND o.name = ?2 AND o.content_hash = ?3");
+    find.Bind(1, run_id).Bind(2, object_name).Bind(3, content_hash);
+    if (!find.Step()) {
+      throw DatabaseError("run " + std::to_string(run_id) + " has no result for this mesh");
+    }
+    const std::int64_t object_id = find.Int(0);
+    Statement grasp(db, "SELECT id FROM grasps WHERE run_id = ?1 AND object_id = ?2 AND rank = ?3");
+    Statement insert(db, kInsertValidation);
+    for (const auto& [rank, validation] : by_rank) {
+      grasp.Reset();
+      grasp.Bind(1, run_id).Bind(2, object_id).Bind(3, rank);
+      if (!grasp.Step()) throw DatabaseError("no grasp of rank " + std::to_string(rank));
+      insert.Reset();
+      insert.Bind(1, grasp.Int(0));
+      BindValidation(&insert, validation);
+      insert.Run();
+    }
+    Exec(db, "COMMIT");
+  } catch (const DatabaseError& e) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw DatabaseError("database '" + path_ + "': validations of '" + object_name +
+                        "': " + e.what());
   }
 }
 
@@ -560,13 +646,22 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
   results.Bind(1, filter.object).Bind(2, filter.run).Bind(3, filter.include_failed);
   std::string score_columns;
   GraspScores{}.ForEach(
-      [&](const char* name, const auto&) { score_columns += std::string(", ") + name; });
+      [&](const char* name, const auto&) { score_columns += std::string(", a.") + name; });
+  // each grasp's validation (NULLs in files from before the table)
+  const bool validations = HasTable(db, "validations");
+  std::string validation_columns;
+  for (const char* name : {"status", "hold_success", "breaking_force", "predicted_force",
+                           "force_ratio", "max_penetration", "validation_json", "setup_json",
+                           "validated"}) {
+    validation_columns += validations ? std::string(", v.") + name : std::string(", NULL");
+  }
   const std::string select =
-      "SELECT rank, score, x, y, z, qw, qx, qy, qz, width, num_contacts, contacts_json, "
-      "grasp_json, approach_x, approach_y, approach_z, draw" +
-      score_columns +
-      " FROM grasps WHERE run_id = ?1 AND object_id = ?2 AND (?3 IS NULL OR score >= ?3) "
-      "ORDER BY rank LIMIT ?4";
+      "SELECT a.rank, a.score, a.x, a.y, a.z, a.qw, a.qx, a.qy, a.qz, a.width, a.num_contacts, "
+      "a.contacts_json, a.grasp_json, a.approach_x, a.approach_y, a.approach_z, a.draw" +
+      score_columns + validation_columns + " FROM grasps a " +
+      (validations ? "LEFT JOIN validations v ON v.grasp_id = a.id " : "") +
+      "WHERE a.run_id = ?1 AND a.object_id = ?2 AND (?3 IS NULL OR a.score >= ?3) "
+      "ORDER BY a.rank LIMIT ?4";
   Statement grasps(db, select.c_str());
   std::vector<StoredResult> out;
   while (results.Step()) {
@@ -612,6 +707,19 @@ std::vector<StoredResult> GraspDatabase::ReadResults(const ResultFilter& filter)
       g.draw = static_cast<long>(grasps.Int(16));
       int column = 17;
       g.scores.ForEach([&](const char*, auto& value) { grasps.Read(column++, &value); });
+      if (!grasps.IsNull(column)) {
+        ValidationRecord v;
+        v.status = grasps.Text(column);
+        v.hold_success = grasps.Int(column + 1) != 0;
+        v.breaking_force = grasps.OptionalDouble(column + 2);
+        v.predicted_force = grasps.Double(column + 3);
+        v.force_ratio = grasps.OptionalDouble(column + 4);
+        v.max_penetration = grasps.Double(column + 5);
+        v.validation_json = grasps.Text(column + 6);
+        v.setup_json = grasps.Text(column + 7);
+        v.validated = grasps.Text(column + 8);
+        g.validation = std::move(v);
+      }
       s.result.grasps.push_back(std::move(g));
     }
     out.push_back(std::move(s));

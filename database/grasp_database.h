@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +55,20 @@ struct RunRecord {
   std::uint64_t seed = 0;
 };
 
+/// A grasp's simulation by `grasp validate` (README.md, "grasp validate" output). It belongs
+/// to the grasp: a new result for the object drops it with the grasps.
+struct ValidationRecord {
+  std::string status;        ///< "ok", "no_grasp", "unstable", "no_prediction"
+  bool hold_success = false;  ///< the object stayed in the hand through lift and shake
+  std::optional<double> breaking_force;  ///< N; nullopt: no slip up to the push limit
+  double predicted_force = 0.0;          ///< N
+  std::optional<double> force_ratio;     ///< breaking / predicted
+  double max_penetration = 0.0;          ///< m
+  std::string validation_json;  ///< the grasp's `validations[]` entry as `grasp validate` writes it
+  std::string setup_json;       ///< the object's simulation setup (mass, collision, params)
+  std::string validated;        ///< UTC time it was written (ISO 8601); set by the database
+};
+
 /// One ranked grasp of an object.
 struct GraspRecord {
   int rank = 0;                                             ///< 0 = best
@@ -67,6 +82,8 @@ struct GraspRecord {
   std::string contacts_json;  ///< [{position, normal, tangent}, ...]
   GraspScores scores;
   std::string grasp_json;  ///< the grasp exactly as `grasp plan` writes it
+  /// Its physics validation (`grasp validate --db`), if one is stored.
+  std::optional<ValidationRecord> validation;
 };
 
 /// How an object's planning ended.
@@ -163,6 +180,14 @@ class GraspDatabase {
   /// @throws DatabaseError if a statement fails.
   bool Claim(std::int64_t run_id, const std::string& name, const std::string& content_hash,
              bool retry_failed);
+
+  /// Stores the validations of a stored result's grasps (by rank), replacing earlier ones of
+  /// those grasps, in one transaction.
+  /// @throws DatabaseError if the run has no result for the object with this content, a rank
+  ///         is not among its grasps, or a statement fails (nothing is written then).
+  void WriteValidations(std::int64_t run_id, const std::string& object_name,
+                        const std::string& content_hash,
+                        const std::vector<std::pair<int, ValidationRecord>>& by_rank);
 
   /// Ends this process's claim on an object without a result (e.g. planning was interrupted).
   void Release(std::int64_t run_id, const std::string& name, const std::string& content_hash);

@@ -279,6 +279,116 @@ TEST_CASE("files that are not grasp databases are refused with their name") {
   }
 }
 
+ValidationRecord MakeValidation(int rank) {
+  ValidationRecord v;
+  v.status = "ok";
+  v.hold_success = rank % 2 == 0;
+  if (rank != 1) v.breaking_force = 10.0 + rank;  // rank 1 never slipped
+  v.predicted_force = 12.5;
+  if (v.breaking_force) v.force_ratio = *v.breaking_force / v.predicted_force;
+  v.max_penetration = 2e-4;
+  v.validation_json = "{\"rank\":" + std::to_string(rank) + "}";
+  v.setup_json = "{\"mass\":0.5}";
+  return v;
+}
+
+void CheckEqual(const ValidationRecord& a, const ValidationRecord& b) {
+  CHECK(a.status == b.status);
+  CHECK(a.hold_success == b.hold_success);
+  CHECK(a.breaking_force == b.breaking_force);
+  CHECK(a.predicted_force == b.predicted_force);
+  CHECK(a.force_ratio == b.force_ratio);
+  CHECK(a.max_penetration == b.max_penetration);
+  CHECK(a.validation_json == b.validation_json);
+  CHECK(a.setup_json == b.setup_json);
+}
+
+TEST_CASE("validations read back with their grasps and go with them") {
+  TempDb temp;
+  GraspDatabase db(temp.path(), OpenMode::kCreate);
+  const std::int64_t run = db.EnsureRun(MakeRun("aaaa"), db.EnsureGripper(MakeGripper()));
+  const ObjectWrite mug = MakeObject("mug", 3);
+  db.WriteObject(run, mug);
+  db.WriteValidations(run, "mug", mug.object.content_hash,
+                      {{0, MakeValidation(0)}, {1, MakeValidation(1)}});
+  std::vector<StoredResult> results = db.ReadResults({});
+  REQUIRE(results.size() == 1);
+  REQUIRE(results[0].result.grasps.size() == 3);
+  REQUIRE(results[0].result.grasps[0].validation);
+  REQUIRE(results[0].result.grasps[1].validation);
+  CHECK_FALSE(results[0].result.grasps[2].validation);
+  CheckEqual(*results[0].result.grasps[0].validation, MakeValidation(0));
+  CheckEqual(*results[0].result.grasps[1].validation, MakeValidation(1));
+  CHECK_FALSE(results[0].result.grasps[1].validation->breaking_force);
+  CHECK(results[0].result.grasps[0].validation->validated.size() == 20);  // 2026-12-22T13:40:00Z
+
+  // validating again replaces
+  ValidationRecord again = MakeValidation(0);
+  again.hold_success = false;
+  db.WriteValidations(run, "mug", mug.object.content_hash, {{0, again}});
+  results = db.ReadResults({});
+  CHECK_FALSE(results[0].result.grasps[0].validation->hold_success);
+
+  // a bad rank or another mesh writes nothing
+  CHECK_THROWS_AS(db.WriteValidations(run, "mug", mug.object.content_hash,
+                                      {{2, MakeValidation(2)}, {7, MakeValidation(7)}}),
+                  DatabaseError);
+  CHECK_THROWS_AS(
+      db.WriteValidations(run, "mug", std::string(64, 'z'), {{0, MakeValidation(0)}}),
+      DatabaseError);
+  CHECK_FALSE(db.ReadResults({})[0].result.grasps[2].validation);
+
+  // a new result of the object drops them with its grasps
+  db.WriteObject(run, mug);
+  for (const GraspRecord& g : db.ReadResults({})[0].result.grasps) CHECK_FALSE(g.validation);
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(temp.path().c_str(), &raw) == SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  sqlite3_prepare_v2(raw, "SELECT count(*) FROM validations", -1, &stmt, nullptr);
+  REQUIRE(sqlite3_step(stmt) == SQLITE_ROW);
+  CHECK(sqlite3_column_int(stmt, 0) == 0);
+  sqlite3_finalize(stmt);
+  sqlite3_close(raw);
+}
+
+TEST_CASE("a written grasp's validation is stored with it (merges carry them)") {
+  TempDb temp;
+  GraspDatabase db(temp.path(), OpenMode::kCreate);
+  const std::int64_t run = db.EnsureRun(MakeRun("aaaa"), db.EnsureGripper(MakeGripper()));
+  ObjectWrite box = MakeObject("box", 2);
+  box.result.grasps[1].validation = MakeValidation(1);
+  db.WriteObject(run, box);
+  const std::vector<StoredResult> results = db.ReadResults({});
+  REQUIRE(results[0].result.grasps.size() == 2);
+  CHECK_FALSE(results[0].result.grasps[0].validation);
+  REQUIRE(results[0].result.grasps[1].validation);
+  CheckEqual(*results[0].result.grasps[1].validation, MakeValidation(1));
+}
+
+TEST_CASE("a file made before the validations table reads, and gets it when written") {
+  TempDb temp;
+  {
+    GraspDatabase db(temp.path(), OpenMode::kCreate);
+    db.WriteObject(db.EnsureRun(MakeRun("aaaa"), db.EnsureGripper(MakeGripper())),
+                   MakeObject("box", 2));
+  }
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(temp.path().c_str(), &raw) == SQLITE_OK);
+  REQUIRE(sqlite3_exec(raw, "DROP TABLE validations", nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(raw);
+  {
+    GraspDatabase db(temp.path(), OpenMode::kReadOnly);
+    const std::vector<StoredResult> results = db.ReadResults({});
+    REQUIRE(results.size() == 1);
+    CHECK(results[0].result.grasps.size() == 2);
+    CHECK_FALSE(results[0].result.grasps[0].validation);
+  }
+  GraspDatabase db(temp.path(), OpenMode::kCreate);
+  db.WriteValidations(1, "box", MakeObject("box", 2).object.content_hash,
+                      {{0, MakeValidation(0)}});
+  CHECK(db.ReadResults({})[0].result.grasps[0].validation);
+}
+
 TEST_CASE("connections opening one new database at once all get it") {
   // switching a new file to WAL needs it to itself: a concurrent reader is no error
   for (int round = 0; round < 10; ++round) {
@@ -324,7 +434,8 @@ TEST_CASE("a new database is in WAL mode with the documented tables") {
   sqlite3_finalize(stmt);
   sqlite3_close(raw);
   CHECK(tables ==
-        std::vector<std::string>{"claims", "grasps", "grippers", "meta", "objects", "results", "runs"});
+        std::vector<std::string>{"claims", "grasps", "grippers", "meta", "objects", "results", "runs",
+                                 "validations"});
 }
 
 }  // namespace
