@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -213,6 +214,36 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   return out;
 }
 
+/// A plan read from a database: the result it belongs to.
+struct StoredSource {
+  std::int64_t run_id = 0;
+  std::string name;
+  std::string content_hash;
+};
+
+/// The database rows of an `objects[]` entry: each validation, and the setup they share.
+std::vector<std::pair<int, database::ValidationRecord>> ValidationRecords(const Json& entry) {
+  Json setup = entry;
+  setup.erase("validations");
+  setup.erase("spearman");
+  setup.erase("hold_success_rate");
+  const std::string setup_json = setup.dump();
+  std::vector<std::pair<int, database::ValidationRecord>> out;
+  for (const Json& v : entry["validations"]) {
+    database::ValidationRecord r;
+    r.status = v["status"].get<std::string>();
+    r.hold_success = v["hold_success"].get<bool>();
+    if (v["breaking_force"].is_number()) r.breaking_force = v["breaking_force"].get<double>();
+    r.predicted_force = v["predicted_force"].get<double>();
+    if (v["force_ratio"].is_number()) r.force_ratio = v["force_ratio"].get<double>();
+    r.max_penetration = v["max_penetration"].get<double>();
+    r.validation_json = v.dump();
+    r.setup_json = setup_json;
+    out.push_back({v["rank"].get<int>(), std::move(r)});
+  }
+  return out;
+}
+
 void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
   // options and outputs before any work
   if (o.plan.empty() == o.db.empty()) throw InputError("give either --plan or --db");
@@ -240,6 +271,7 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
 
   // the plans: one file, or the completed objects of one database run
   std::vector<std::pair<Json, std::string>> plans;
+  std::vector<StoredSource> sources;  // --db: where each plan is stored
   if (!o.plan.empty()) {
     Json plan = io::ReadPlanDocument(o.plan);
     // a relative mesh path not found from here may be relative to the plan's directory
@@ -268,6 +300,7 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
     for (const database::StoredResult& r : results) {
       if (r.result.status == database::ResultStatus::kDone) {
         plans.push_back({io::PlanDocumentOf(r), "object '" + r.object.name + "'"});
+        sources.push_back({r.run_id, r.object.name, r.object.content_hash});
       }
     }
     if (plans.empty()) {
@@ -292,11 +325,24 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
     throw InputError("--object-parts belongs to one object: select it with --object NAME");
   }
 
+  // --db: the validations go back into it, each object's as soon as it is simulated
+  std::unique_ptr<database::GraspDatabase> store;
+  if (!o.db.empty() && !o.no_store) {
+    store = std::make_unique<database::GraspDatabase>(o.db, database::OpenMode::kCreate);
+    store->CheckWritable();
+  }
+
   // simulate, then the document
   Json objects = Json::array();
   int grasps = 0, held = 0;
-  for (const auto& [plan, where] : plans) {
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const auto& [plan, where] = plans[i];
     objects.push_back(ValidatePlan(plan, where, o, part_files, warnings));
+    if (store) {
+      const StoredSource& source = sources[i];
+      store->WriteValidations(source.run_id, source.name, source.content_hash,
+                              ValidationRecords(objects.back()));
+    }
     for (const Json& v : objects.back()["validations"]) {
       ++grasps;
       held += v["hold_success"].get<bool>() ? 1 : 0;
@@ -316,7 +362,8 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
   if (!o.out.empty() && !o.quiet) {
     std::cout << grasps << " grasps of " << objects.size() << " object"
               << (objects.size() == 1 ? "" : "s") << " validated; " << held << " held\nwrote "
-              << o.out << std::endl;
+              << o.out << (store ? "; stored the validations in " + o.db : std::string())
+              << std::endl;
   }
 }
 
@@ -340,6 +387,10 @@ CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
   cmd->add_option("--top", o->top, "Validate the first N grasps of each object (0: all).")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--no-store", o->no_store,
+                "--db: do not store the validations in the database (by default each grasp's "
+                "simulation is stored with it, replacing an earlier one; 'grasp db export' and "
+                "'grasp report --db' show them).");
   cmd->add_option("--out", o->out,
                   "Write the results to FILE.json instead of standard output; standard output "
                   "then gets a summary.")

@@ -585,6 +585,19 @@ void GraspDatabase::WriteValidations(
   }
 }
 
+void GraspDatabase::CheckWritable() {
+  sqlite3* db = connection_->db;
+  try {
+    Exec(db, "BEGIN IMMEDIATE");
+    // (an empty write transaction does not touch the file: write for real, then roll back)
+    Exec(db, "DELETE FROM claims WHERE 0");
+    Exec(db, "ROLLBACK");
+  } catch (const DatabaseError& e) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw DatabaseError("database '" + path_ + "': cannot write: " + e.what());
+  }
+}
+
 bool GraspDatabase::Claim(std::int64_t run_id, const std::string& name,
                           const std::string& content_hash, bool retry_failed) {
   sqlite3* db = connection_->db;

@@ -189,6 +189,10 @@ class GraspDatabase {
                         const std::string& content_hash,
                         const std::vector<std::pair<int, ValidationRecord>>& by_rank);
 
+  /// Checks that this process may write the file (takes and drops the write lock).
+  /// @throws DatabaseError naming the file if it cannot.
+  void CheckWritable();
+
   /// Ends this process's claim on an object without a result (e.g. planning was interrupted).
   void Release(std::int64_t run_id, const std::string& name, const std::string& content_hash);
 

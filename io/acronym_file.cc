@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -19,6 +20,7 @@ namespace grasp::io {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Writes datasets into an HDF5 file held in memory (the core driver, no backing file).
 class Writer {
@@ -280,6 +282,29 @@ std::string AcronymFile(const database::StoredResult& stored) {
   file.Doubles(qualities + "epsilon", {n}, epsilon);
   file.Doubles(qualities + "gws_volume", {n}, gws_volume);
   file.Bytes(qualities + "force_closure", force_closure);
+
+  // the physics validations (grasp validate --db), where there are any
+  const bool validated =
+      std::any_of(stored.result.grasps.begin(), stored.result.grasps.end(),
+                  [](const database::GraspRecord& g) { return g.validation.has_value(); });
+  if (validated) {
+    const std::string mujoco = "grasps/qualities/mujoco/";
+    std::vector<std::int8_t> in_gripper;
+    std::vector<double> breaking, predicted, ratio;
+    for (const database::GraspRecord& record : stored.result.grasps) {
+      const std::optional<database::ValidationRecord>& v = record.validation;
+      in_gripper.push_back(v ? (v->hold_success ? 1 : 0) : -1);
+      // +inf: no slip up to the push limit; NaN: no push ran
+      const bool pushed = v && v->status == "ok";
+      breaking.push_back(!pushed ? kNaN : v->breaking_force ? *v->breaking_force : kInf);
+      predicted.push_back(v && v->status != "no_prediction" ? v->predicted_force : kNaN);
+      ratio.push_back(v && v->force_ratio ? *v->force_ratio : kNaN);
+    }
+    file.Bytes(mujoco + "object_in_gripper", in_gripper);
+    file.Doubles(mujoco + "breaking_force", {n}, breaking);
+    file.Doubles(mujoco + "predicted_force", {n}, predicted);
+    file.Doubles(mujoco + "force_ratio", {n}, ratio);
+  }
 
   file.String("object/file", stored.object.path);
   file.String("object/name", stored.object.name);

@@ -40,6 +40,10 @@ Eigen::Isometry3d AcronymRootFrame(double tcp_offset);
 ///   `gripper/joint_names` (J strings);
 /// - `grasps/qualities/disturbance/{min_radius_exact, min_radius, volume, epsilon,
 ///   gws_volume}` (N) float64 (+inf where S is open) and `.../force_closure` (N) int8;
+/// - where any grasp has a stored validation (`grasp validate --db`):
+///   `grasps/qualities/mujoco/object_in_gripper` (N) int8 (1 held through lift and shake, 0 not,
+///   -1 not simulated), `.../breaking_force` (N) float64 N (+inf: no slip up to the push limit,
+///   NaN: no push ran), `.../predicted_force` and `.../force_ratio` (N) float64 (NaN: none);
 /// - `grasps/contacts/{positions, normals, tangents}` (N, K, 3) float64 in O, K the most
 ///   contacts of a grasp, rows past a grasp's num_contacts NaN;
 /// - `object/file` (the mesh path), `object/name`, `object/scale` (meters per mesh unit),

@@ -30,12 +30,20 @@ database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp,
   return r;
 }
 
+Json ValidationJson(const database::ValidationRecord& validation) {
+  Json out = Json::parse(validation.validation_json);
+  out["validated"] = validation.validated;
+  out["setup"] = Json::parse(validation.setup_json);
+  return out;
+}
+
 Json PlanDocumentOf(const database::StoredResult& stored) {
   try {
     Json doc = Json::parse(stored.result.plan_json);
     Json grasps = Json::array();
     for (const database::GraspRecord& g : stored.result.grasps) {
       grasps.push_back(Json::parse(g.grasp_json));
+      if (g.validation) grasps.back()["validation"] = ValidationJson(*g.validation);
     }
     doc["grasps"] = grasps;
     return doc;

@@ -18,7 +18,13 @@ namespace grasp::io {
 database::GraspRecord GraspRecordOf(const planner::PlannedGrasp& grasp,
                                     const planner::Gripper* gripper = nullptr);
 
-/// A stored result as a `grasp plan` document (its grasps as selected by the filter).
+/// A stored validation as JSON: its `grasp validate` entry, with `validated` (UTC) and
+/// `setup` (the object's simulation setup).
+/// @throws Json::exception if the stored JSON is malformed.
+Json ValidationJson(const database::ValidationRecord& validation);
+
+/// A stored result as a `grasp plan` document (its grasps as selected by the filter); a grasp
+/// with a stored validation gets it as `validation` (ValidationJson).
 /// @throws InputError if the stored JSON is malformed.
 Json PlanDocumentOf(const database::StoredResult& stored);
 

@@ -328,6 +328,7 @@ io::Json StoredGraspJson(const database::GraspRecord& g) {
   out["num_contacts"] = g.num_contacts;
   out["scores"] = io::ScoresToJson(g.scores);
   out["grasp"] = io::Json::parse(g.grasp_json);
+  out["validation"] = g.validation ? io::ValidationJson(*g.validation) : io::Json(nullptr);
   return out;
 }
 

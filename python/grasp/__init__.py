@@ -462,8 +462,8 @@ class Database:
         """The stored results by object name and run: run, object {name, path, content_hash,
         num_vertices, num_faces, volume, bbox_min, bbox_max}, status, reason, seconds,
         finished and grasps (at most ``top`` per object, 0 = all, scoring at least
-        ``min_score``), each with its columns and ``grasp``, the grasp as ``grasp plan``
-        wrote it."""
+        ``min_score``), each with its columns, ``grasp``, the grasp as ``grasp plan`` wrote
+        it, and ``validation``, its simulation by ``grasp validate --db`` (None if none)."""
         return _grasp.db_results(self.path, object, run, int(top), min_score,
                                  bool(include_failed))
 
@@ -482,7 +482,10 @@ class Database:
         (str), run, rank, draw, num_contacts (int64), score, width (float64), position (N, 3),
         quaternion_wxyz (N, 4), approach (N, 3), pose (N, 4, 4) X_OG, and the score columns
         status (str), force_closure, closed, offset_resistible (bool), min_radius_exact,
-        min_radius, volume, epsilon, gws_volume (float64), num_hyperplanes (int64)."""
+        min_radius, volume, epsilon, gws_volume (float64), num_hyperplanes (int64), and the
+        validations as the ACRONYM export writes them: object_in_gripper (int8: 1 held, 0 not,
+        -1 not simulated) and breaking_force (float64 N: inf no slip up to the push limit, NaN
+        no push ran)."""
         rows = [(r, g) for r in self.results(object, run, top, min_score, False)
                 for g in r["grasps"]]
         out = {
@@ -508,6 +511,16 @@ class Database:
                 out[key] = np.array(values, dtype=np.int64)
             else:
                 out[key] = np.array([_number(v) for v in values], dtype=np.float64)
+        held, breaking = [], []
+        for _, g in rows:
+            v = g["validation"]
+            held.append(-1 if v is None else int(v["hold_success"]))
+            if v is None or v["status"] != "ok":
+                breaking.append(np.nan)
+            else:
+                breaking.append(np.inf if v["breaking_force"] is None else v["breaking_force"])
+        out["object_in_gripper"] = np.array(held, dtype=np.int8)
+        out["breaking_force"] = np.array(breaking, dtype=np.float64)
         return out
 
     def __repr__(self):

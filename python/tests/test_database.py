@@ -122,3 +122,34 @@ def test_ply_export(database, tmp_path):
         kept = len(db.grasps(object=name)["rank"])
         lines = (out / f"{name}.ply").read_text().splitlines()
         assert f"and {kept} grippers at their grasps" in lines[2]
+
+
+def test_validations(database, tmp_path):
+    # a copy, validated for the can's best grasp: the columns, the query and the export agree
+    path = tmp_path / "validated.sqlite"
+    shutil.copy(database, path)
+    run_cli("validate", "--db", path, "--object", "can", "--top", "1", "--shake-cycles", "1",
+            "--push-rate", "20", "--quiet", "--out", tmp_path / "v.json")
+    report = json.loads((tmp_path / "v.json").read_text())["validations"][0]
+    db = grasp.Database(path)
+    can = db.grasps(object="can")
+    assert can["object_in_gripper"].dtype == np.int8
+    assert list(can["object_in_gripper"]) == [int(report["hold_success"])] + [-1] * (
+        len(can["rank"]) - 1)
+    expected = np.inf if report["breaking_force"] is None else report["breaking_force"]
+    assert can["breaking_force"][0] == expected
+    assert np.isnan(can["breaking_force"][1:]).all()
+    stored = db.results(object="can")[0]["grasps"][0]["validation"]
+    assert stored["hold_success"] == report["hold_success"]
+    assert stored["setup"]["gripper"] == "panda"
+    assert db.results(object="bracket")[0]["grasps"][0]["validation"] is None
+    h5py = pytest.importorskip("h5py")
+    out = tmp_path / "acronym"
+    run_cli("db", "export", "--db", path, "--format", "acronym", "--out", out)
+    with h5py.File(out / "can.h5", "r") as f:
+        np.testing.assert_array_equal(f["grasps/qualities/mujoco/object_in_gripper"][()],
+                                      can["object_in_gripper"])
+        np.testing.assert_array_equal(f["grasps/qualities/mujoco/breaking_force"][()],
+                                      can["breaking_force"])
+    with h5py.File(out / "bracket.h5", "r") as f:
+        assert "mujoco" not in f["grasps/qualities"]

@@ -1,6 +1,8 @@
 // End-to-end tests of `grasp validate`: the real binary on plans of the shipped objects, and
 // bad inputs (one line, exit code 2, no output file).
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -120,15 +122,55 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
   INFO("stderr: " << build.err);
   REQUIRE(build.code == 0);
   const std::string out = scratch.out("v.json");
-  const Run run = RunGrasp(scratch, "validate --db " + db + " --object can --top 1 " +
-                                        std::string(kQuick) + " --out " + Quote(out));
+  const Run run = RunGrasp(scratch, "validate --db " + db +
+                                        " --object can --top 1 --shake-cycles 1 --push-rate 20 "
+                                        "--out " +
+                                        Quote(out));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
+  CHECK(run.out.find("stored the validations in") != std::string::npos);
   const json doc = json::parse(ReadFile(out));
   REQUIRE(doc["objects"].size() == 1);
   CHECK(doc["objects"][0]["name"] == "can");
   CHECK(doc["validations"].size() == 1);
   CHECK(doc["validations"][0]["hold_success"] == true);
+
+  // the database now holds the validation with its grasp (rank 0, not rank 1)
+  const Run query = RunGrasp(scratch, "db query --db " + db + " --object can");
+  REQUIRE(query.code == 0);
+  const json grasps = json::parse(query.out)[0]["grasps"];
+  REQUIRE(grasps.size() == 2);
+  REQUIRE(grasps[0].contains("validation"));
+  CHECK_FALSE(grasps[1].contains("validation"));
+  json stored = grasps[0]["validation"];
+  CHECK(stored["setup"]["mass"] == doc["objects"][0]["mass"]);
+  CHECK(stored["validated"].get<std::string>().size() == 20);
+  stored.erase("setup");
+  stored.erase("validated");
+  CHECK(stored == doc["validations"][0]);
+
+  // --no-store leaves the database as it was; validating again replaces
+  const Run again = RunGrasp(scratch, "validate --db " + db +
+                                          " --top 2 --no-store --shake-cycles 1 --push-rate 20 "
+                                          "--out " +
+                                          Quote(out));
+  REQUIRE(again.code == 0);
+  CHECK(again.out.find("2 grasps of 1 object validated") != std::string::npos);
+  CHECK(again.out.find("stored") == std::string::npos);
+  const Run requery = RunGrasp(scratch, "db query --db " + db + " --object can");
+  CHECK_FALSE(json::parse(requery.out)[0]["grasps"][1].contains("validation"));
+
+  // a database this process cannot write: refused before any simulation, unless --no-store
+  if (geteuid() != 0) {
+    std::filesystem::permissions(scratch.out("grasps.db"), std::filesystem::perms::owner_write,
+                                 std::filesystem::perm_options::remove);
+    const Run locked = RunGrasp(scratch, "validate --db " + db + " --top 1 " +
+                                             std::string(kQuick) + " --out " + Quote(out));
+    grasp::apps::testing::CheckErrorLine(locked, "grasp validate: error: ", "cannot write");
+    std::filesystem::permissions(scratch.out("grasps.db"), std::filesystem::perms::owner_write,
+                                 std::filesystem::perm_options::add);
+  }
+
   // an object the database does not hold
   const Run missing = RunGrasp(scratch, "validate --db " + db + " --object nothing --quiet");
   grasp::apps::testing::CheckErrorLine(missing, "grasp validate: error: ", "no completed object");

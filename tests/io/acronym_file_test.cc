@@ -114,11 +114,61 @@ TEST_CASE("AcronymFile: transforms, contacts, scores, object and gripper read ba
       ReadDoubles(file, "grasps/qualities/disturbance/volume", &dims);
   CHECK(std::isinf(volume[0]));
   CHECK(H5Lexists(file, "grasps/qualities/flex", H5P_DEFAULT) == 0);
+  CHECK(H5Lexists(file, "grasps/qualities/mujoco", H5P_DEFAULT) == 0);  // nothing simulated
   CHECK(ReadDoubles(file, "object/scale", &dims) == std::vector<double>{0.001});
   CHECK(ReadString(file, "object/file") == "/data/box.obj");
   CHECK(ReadString(file, "gripper/type") == "panda");
   CHECK(ReadString(file, "gripper/kind") == "parallel_jaw");
   CHECK(ReadDoubles(file, "gripper/tcp_offset", &dims) == std::vector<double>{kPandaTcpOffset});
+  H5Fclose(file);
+}
+
+TEST_CASE("AcronymFile: stored validations as grasps/qualities/mujoco", "[io][acronym]") {
+  database::StoredResult stored;
+  stored.object.name = "box";
+  stored.gripper.name = "panda";
+  stored.gripper.type = "parallel_jaw";
+  stored.result.plan_json = R"({"params": {"units": "m"}})";
+  for (int k = 0; k < 4; ++k) {
+    planner::PlannedGrasp grasp;
+    grasp.rank = k;
+    grasp.candidate.contacts.push_back({Eigen::Vector3d(0, 0, 1), {0, 0, -1}, {1, 0, 0}});
+    stored.result.grasps.push_back(GraspRecordOf(grasp));
+  }
+  // 0: held, slipped at 12 N; 1: dropped, never slipped; 2: not simulated; 3: no finger touched
+  database::ValidationRecord v;
+  v.status = "ok";
+  v.hold_success = true;
+  v.breaking_force = 12.0;
+  v.predicted_force = 10.0;
+  v.force_ratio = 1.2;
+  stored.result.grasps[0].validation = v;
+  v.hold_success = false;
+  v.breaking_force.reset();
+  v.force_ratio.reset();
+  stored.result.grasps[1].validation = v;
+  v.status = "no_grasp";
+  stored.result.grasps[3].validation = v;
+  testing::ScratchDir dir;
+  const std::string path = dir.Write("box.h5", AcronymFile(stored));
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  std::vector<hsize_t> dims;
+  const std::string mujoco = "grasps/qualities/mujoco/";
+  const std::vector<double> held = ReadDoubles(file, mujoco + "object_in_gripper", &dims);
+  CHECK(held == std::vector<double>{1, 0, -1, 0});
+  const std::vector<double> breaking = ReadDoubles(file, mujoco + "breaking_force", &dims);
+  REQUIRE(breaking.size() == 4);
+  CHECK(breaking[0] == 12.0);
+  CHECK(std::isinf(breaking[1]));
+  CHECK(std::isnan(breaking[2]));
+  CHECK(std::isnan(breaking[3]));
+  const std::vector<double> predicted = ReadDoubles(file, mujoco + "predicted_force", &dims);
+  CHECK(predicted[0] == 10.0);
+  CHECK(std::isnan(predicted[2]));
+  const std::vector<double> ratio = ReadDoubles(file, mujoco + "force_ratio", &dims);
+  CHECK(ratio[0] == 1.2);
+  CHECK(std::isnan(ratio[1]));
   H5Fclose(file);
 }
 
