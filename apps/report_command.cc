@@ -10,7 +10,10 @@
 #include "apps/command_runner.h"
 #include "database/grasp_database.h"
 #include "io/database_records.h"
+#include "io/document_reader.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
+#include "io/json.h"
 #include "io/plan_document.h"
 #include "report/pages.h"
 
@@ -22,11 +25,56 @@ constexpr const char* kCommand = "grasp report";
 using io::InputError;
 using io::Json;
 
+/// Attaches the validations of `validation` (a `grasp validate` document) to the plan's grasps
+/// by rank, each as `grasp db query` shows a stored one (with its object's `setup`).
+void AttachValidations(const std::string& path, Json* plan) {
+  const Json doc = io::ParseJson(io::ReadInputFile(path, "validation file"),
+                                 "validation file '" + path + "'");
+  const std::string where = "--validation '" + path + "'";
+  if (!doc.is_object() || !doc.contains("objects") || !doc["objects"].is_array()) {
+    throw InputError(where + ": not a 'grasp validate' document (no objects[])");
+  }
+  const std::string name = io::DocumentNode(*plan, "plan").Get("object").Get("name").String();
+  const Json* entry = nullptr;
+  for (const Json& object : doc["objects"]) {
+    if (object.is_object() && object.value("name", std::string()) == name) entry = &object;
+  }
+  if (!entry || !(*entry).contains("validations") || !(*entry)["validations"].is_array()) {
+    throw InputError(where + ": no validations of object '" + name + "'");
+  }
+  Json setup = *entry;
+  setup.erase("validations");
+  setup.erase("spearman");
+  setup.erase("hold_success_rate");
+  Json& grasps = (*plan)["grasps"];
+  for (const Json& v : (*entry)["validations"]) {
+    if (!v.is_object() || !v.contains("rank") || !v["rank"].is_number_integer()) {
+      throw InputError(where + ": a validation without an integer rank");
+    }
+    const int rank = v["rank"].get<int>();
+    bool found = false;
+    for (Json& g : grasps) {
+      if (g.is_object() && g.value("rank", -1) == rank) {
+        g["validation"] = v;
+        g["validation"]["setup"] = setup;
+        found = true;
+      }
+    }
+    if (!found) {
+      throw InputError(where + ": validates grasp rank " + std::to_string(rank) +
+                       ", which the plan does not have");
+    }
+  }
+}
+
 void Run(ReportCommandOptions& o) {
   if (o.out.empty()) throw InputError("--out: the directory name is empty");
   if (o.plan.empty() == o.db.empty()) throw InputError("give either --plan or --db");
   if (!o.plan.empty() && (o.run != 0 || !o.object.empty())) {
     throw InputError("--run and --object select from a --db");
+  }
+  if (!o.validation.empty() && o.plan.empty()) {
+    throw InputError("--validation belongs to a --plan (a database stores its validations)");
   }
   std::vector<Json> plans;
   std::vector<report::FailedObject> failures;
@@ -43,6 +91,7 @@ void Run(ReportCommandOptions& o) {
         plan["object"]["mesh"]["path"] = beside.string();
       }
     }
+    if (!o.validation.empty()) AttachValidations(o.validation, &plan);
     plans.push_back(plan);
   } else {
     // the objects of one run: a page per completed one, the failed ones in the index
@@ -98,6 +147,11 @@ CLI::App* AddReportCommand(CLI::App& app, ReportCommandOptions* o) {
       ->add_option("--db", o->db,
                    "A grasp database ('grasp db build'): a page per completed object of one run.")
       ->type_name("FILE");
+  report
+      ->add_option("--validation", o->validation,
+                   "With --plan: its 'grasp validate --plan' results, shown beside the "
+                   "grasps (a database's stored validations are shown without it).")
+      ->type_name("FILE.json");
   report->add_option("--run", o->run, "With --db: the run (needed when it holds several).")
       ->type_name("ID");
   report->add_option("--object", o->object, "With --db: only this object.")->type_name("NAME");

@@ -14,6 +14,7 @@ namespace grasp::apps {
 struct ReportCommandOptions {
   std::string plan;      ///< a `grasp plan` JSON document (or db)
   std::string db;        ///< a grasp database (or plan)
+  std::string validation;  ///< with plan: a `grasp validate` document of it ("" = none)
   std::int64_t run = 0;  ///< with db: the run (0 = the only one)
   std::string object;    ///< with db: only this object ("" = all)
   std::string out;       ///< output directory

@@ -108,6 +108,37 @@ class DrawingTable {
   std::vector<std::shared_ptr<const geometry::TriangleMesh>> meshes_;
 };
 
+/// A grasp's physics validation as the page draws it (its `validation`, as `grasp db query`
+/// or `grasp report --validation` attach it), or null when it has none.
+Json ValidationPoint(const Json& grasp, int rank) {
+  if (!grasp.is_object() || !grasp.contains("validation") || !grasp["validation"].is_object()) {
+    return nullptr;
+  }
+  const Json& v = grasp["validation"];
+  auto number = [&](const char* key) {
+    return v.contains(key) && v[key].is_number() ? Rounded(v[key].get<double>()) : Json(nullptr);
+  };
+  Json out;
+  out["rank"] = rank;
+  out["status"] = v.contains("status") && v["status"].is_string() ? v["status"] : Json("ok");
+  out["hold_success"] = v.contains("hold_success") && v["hold_success"].is_boolean() &&
+                        v["hold_success"].get<bool>();
+  out["breaking_force"] = number("breaking_force");  // null: no slip up to the push limit
+  out["predicted_force"] = number("predicted_force");
+  out["force_ratio"] = number("force_ratio");
+  // N, where the push stopped without slip: max_push grip forces
+  Json limit = nullptr;
+  if (v.contains("setup") && v["setup"].is_object()) {
+    const Json& setup = v["setup"];
+    const double grip = NumberOr(setup, "grip_force", 0.0);
+    const double max_push =
+        setup.contains("params") ? NumberOr(setup["params"], "max_push", 0.0) : 0.0;
+    if (grip > 0.0 && max_push > 0.0) limit = Rounded(grip * max_push);
+  }
+  out["push_limit"] = limit;
+  return out;
+}
+
 }  // namespace
 
 std::string ObjectDisplayName(const std::string& name, const std::string& mesh_path) {
@@ -337,6 +368,7 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
       contacts.push_back(Json::array({Point(contact.p_OC), Point(contact.n_C.normalized())}));
     }
     out["contacts"] = contacts;
+    out["validation"] = ValidationPoint(g, grasp.rank);
     shown.push_back(out);
   }
   data["grasps"] = shown;
@@ -345,6 +377,25 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   data["gripper_drawing"] = gripper.kinematic              ? "urdf"
                             : gripper_model.meshes.empty() ? "shapes"
                                                            : "meshes";
+
+  // every grasp's physics validation, for the measured-against-predicted plot
+  Json points = Json::array();
+  int held = 0;
+  for (std::size_t i = 0; i < grasps.Size(); ++i) {
+    Json point = ValidationPoint(grasps.At(i).json(), planned[i].rank);
+    if (point.is_null()) continue;
+    held += point["hold_success"].get<bool>() ? 1 : 0;
+    points.push_back(std::move(point));
+  }
+  if (points.empty()) {
+    data["validation"] = nullptr;
+  } else {
+    Json validation;
+    validation["points"] = points;
+    validation["validated"] = static_cast<int>(points.size());
+    validation["held"] = held;
+    data["validation"] = validation;
+  }
 
   // every grasp's scores, for the histograms
   Json histograms = Json::array();

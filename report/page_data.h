@@ -57,7 +57,11 @@ Json GripperOutline(const std::vector<planner::CollisionShape>& shapes,
 /// per grasp its `parts` [mesh, contact, X_OP as 3 rows of 4]), contacts and approach arrows, the
 /// best grasp's S (cross-sections in the xy, xz and yz planes and over the document's direction
 /// set) re-evaluated with the document's `params`, its worst-case disturbance, and the scores of
-/// every grasp. `file` is the page's file name.
+/// every grasp. Grasps that carry a `validation` (a stored one, as `grasp db query` shows it, or
+/// attached by `grasp report --validation`) give `validation` {points: [{rank, status,
+/// hold_success, breaking_force, predicted_force, force_ratio, push_limit}], validated, held}
+/// (null when none has one) and each shown grasp its point as `validation`.
+/// `file` is the page's file name.
 /// @throws io::InputError, one line naming the object and field, for a document without grasps
 ///         or a field it needs, a mesh that cannot be read, or a gripper that does not parse.
 Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params);

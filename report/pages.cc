@@ -1,5 +1,6 @@
 #include "report/pages.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <set>
@@ -71,18 +72,32 @@ std::string ObjectPageHtml(const Json& data) {
 
 std::string IndexPageHtml(const std::vector<Json>& pages,
                           const std::vector<FailedObject>& failures) {
+  // a column for the physics validations when any object has them
+  const bool validated = std::any_of(pages.begin(), pages.end(), [](const Json& page) {
+    return page.contains("validation") && page["validation"].is_object();
+  });
   std::string rows;
   for (const Json& page : pages) {
     const std::string file = page.value("file", std::string()) + ".html";
+    std::string held;
+    if (validated) {
+      const Json& v = page.contains("validation") ? page["validation"] : Json();
+      held = "<td>" +
+             (v.is_object() ? std::to_string(v.value("held", 0)) + " of " +
+                                  std::to_string(v.value("validated", 0))
+                            : std::string("not simulated")) +
+             "</td>";
+    }
     rows += "<tr><td>" + HtmlEscape(page.value("name", std::string())) + "</td><td>" +
             std::to_string(page.value("num_grasps", 0)) + "</td><td>" +
             HtmlEscape(page.value("score", std::string())) + " " +
-            HtmlEscape(page.value("best_score_text", std::string())) + "</td><td><a href=\"" +
-            HtmlEscape(file) + "\">" + HtmlEscape(file) + "</a></td></tr>\n";
+            HtmlEscape(page.value("best_score_text", std::string())) + "</td>" + held +
+            "<td><a href=\"" + HtmlEscape(file) + "\">" + HtmlEscape(file) + "</a></td></tr>\n";
   }
   for (const FailedObject& failure : failures) {
     rows += "<tr class=\"failed\"><td>" + HtmlEscape(failure.name) +
-            "</td><td>0</td><td>failed: " + HtmlEscape(failure.reason) + "</td><td></td></tr>\n";
+            "</td><td>0</td><td>failed: " + HtmlEscape(failure.reason) + "</td>" +
+            (validated ? "<td></td>" : "") + "<td></td></tr>\n";
   }
   std::string html;
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
@@ -90,9 +105,9 @@ std::string IndexPageHtml(const std::vector<Json>& pages,
   html += "<style>\n\n" + std::string(assets::kReportCss) + "</style>\n</head>\n<body>\n";
   html += "<h1>grasp report</h1>\n<table id=\"objects\" class=\"grasps\">\n";
   html +=
-      "<thead><tr><th>object</th><th>grasps</th><th>best score</th><th>page</th></tr>"
-      "</thead>\n<tbody>\n" +
-      rows + "</tbody>\n</table>\n";
+      "<thead><tr><th>object</th><th>grasps</th><th>best score</th>" +
+      std::string(validated ? "<th>held in simulation</th>" : "") +
+      "<th>page</th></tr></thead>\n<tbody>\n" + rows + "</tbody>\n</table>\n";
   html += "<script>\n\n" + std::string(assets::kIndexPageScript) + "</script>\n</body>\n</html>\n";
   return html;
 }
@@ -135,6 +150,10 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
     Json summary;
     for (const char* key : {"name", "file", "num_grasps", "score", "best_score_text"}) {
       summary[key] = data[key];
+    }
+    if (data["validation"].is_object()) {
+      summary["validation"]["held"] = data["validation"]["held"];
+      summary["validation"]["validated"] = data["validation"]["validated"];
     }
     pages.push_back(summary);
   }

@@ -37,7 +37,8 @@ std::vector<std::string> ReportFileNames(const std::vector<std::string>& object_
 std::string ObjectPageHtml(const Json& data);
 
 /// The index page: one row per object page (the data of ObjectPageData), then one per failed
-/// object (class "failed", its reason in place of the score).
+/// object (class "failed", its reason in place of the score). When any page has a
+/// `validation`, a column "held in simulation" ("K of N", or "not simulated").
 std::string IndexPageHtml(const std::vector<Json>& pages,
                           const std::vector<FailedObject>& failures = {});
 

@@ -194,6 +194,18 @@
     ['width (m)', function (g) { return fmt(g.width); }],
     ['position (m)', function (g) { return fmtVec(g.position); }],
     ['approach z_G', function (g) { return fmtVec(g.approach); }]];
+  if (data.validation) {
+    // the simulated grasps' labels
+    columns.push(
+        ['held', function (g) { return g.validation ? fmt(g.validation.hold_success) : 'n/a'; }],
+        ['breaking (N)', function (g) {
+          if (!g.validation) return 'n/a';
+          if (g.validation.status !== 'ok') return g.validation.status;
+          return g.validation.breaking_force === null ? 'no slip' : fmt(g.validation.breaking_force);
+        }],
+        ['predicted (N)', function (g) { return g.validation ? fmt(g.validation.predicted_force) : 'n/a'; }],
+        ['ratio', function (g) { return g.validation ? fmt(g.validation.force_ratio) : 'n/a'; }]);
+  }
   var table = document.getElementById('grasp-table');
   var head = document.createElement('tr');
   columns.forEach(function (c) {
@@ -404,6 +416,69 @@
     figure.appendChild(caption);
     holder.appendChild(figure);
   });
+
+  // ---- physics validation: measured breaking force against the prediction
+  if (data.validation) {
+    document.getElementById('validation-section').hidden = false;
+    var vpoints = data.validation.points;
+    var pw = 360, ph = 300, pl = 54, pr = 12, pt = 12, pb = 36;
+    var vsvg = svgEl('svg', {width: pw, height: ph, viewBox: '0 0 ' + pw + ' ' + ph});
+    var plot = document.getElementById('validation-plot');
+    plot.insertBefore(vsvg, plot.firstChild);
+    var vmax = 0, ratios = [];
+    vpoints.forEach(function (p) {
+      // (the push limit only where a push reached it)
+      [p.predicted_force, p.breaking_force === null ? p.push_limit : p.breaking_force].forEach(function (v) {
+        if (v !== null && isFinite(v)) vmax = Math.max(vmax, v);
+      });
+      if (p.force_ratio !== null) ratios.push(p.force_ratio);
+    });
+    if (!(vmax > 0)) vmax = 1;
+    vmax *= 1.08;
+    function px(v) { return pl + (pw - pl - pr) * v / vmax; }
+    function py(v) { return ph - pb - (ph - pb - pt) * v / vmax; }
+    svgEl('line', {x1: pl, y1: ph - pb, x2: pw - pr, y2: ph - pb, 'class': 'axis'}, vsvg);
+    svgEl('line', {x1: pl, y1: pt, x2: pl, y2: ph - pb, 'class': 'axis'}, vsvg);
+    svgEl('line', {x1: px(0), y1: py(0), x2: px(vmax), y2: py(vmax), 'class': 'identity'}, vsvg);
+    for (var tk = 0; tk <= 4; tk++) {
+      var tv = vmax * tk / 4;
+      svgText(vsvg, px(tv), ph - pb + 13, fmt(tv), tk === 4 ? 'end' : 'middle');
+      svgText(vsvg, pl - 4, py(tv) + 3, fmt(tv), 'end');
+    }
+    svgText(vsvg, (pl + pw - pr) / 2, ph - 4, 'predicted (N)');
+    svgText(vsvg, 11, (pt + ph - pb) / 2, 'measured (N)').setAttribute(
+        'transform', 'rotate(-90 11 ' + (pt + ph - pb) / 2 + ')');
+    var drawn = 0, slipped = 0, unslipped = 0;
+    vpoints.forEach(function (p) {
+      if (p.status !== 'ok' || p.predicted_force === null) return;
+      var cls = p.hold_success ? 'held' : 'dropped', mark;
+      if (p.breaking_force !== null) {
+        mark = svgEl('circle', {cx: px(p.predicted_force), cy: py(p.breaking_force), r: 4, 'class': cls}, vsvg);
+        slipped++;
+      } else {
+        var x = px(p.predicted_force), y = py(p.push_limit !== null ? p.push_limit : vmax / 1.08);
+        mark = svgEl('path', {d: 'M' + x + ' ' + (y - 5) + 'L' + (x - 4.5) + ' ' + (y + 3) + 'L' + (x + 4.5) + ' ' + (y + 3) + 'Z', 'class': cls}, vsvg);
+        unslipped++;
+      }
+      svgEl('title', {}, mark).textContent = '#' + p.rank + ': predicted ' + fmt(p.predicted_force) +
+          ' N, measured ' + (p.breaking_force === null ? 'no slip' : fmt(p.breaking_force) + ' N') +
+          (p.hold_success ? ', held' : ', dropped');
+      drawn++;
+    });
+    vsvg.dataset.points = drawn;
+    vsvg.dataset.slipped = slipped;
+    vsvg.dataset.unslipped = unslipped;
+    vsvg.classList.add('validation');
+    ratios.sort(function (a, b) { return a - b; });
+    var median = ratios.length ? (ratios.length % 2 ? ratios[(ratios.length - 1) / 2] :
+        (ratios[ratios.length / 2 - 1] + ratios[ratios.length / 2]) / 2) : null;
+    document.getElementById('validation-note').textContent =
+        data.validation.validated + ' of the ' + data.num_grasps + ' grasps simulated; ' +
+        data.validation.held + ' held through the lift and shake; ' + slipped +
+        ' slipped under the push' + (unslipped ? ', ' + unslipped + ' did not up to the push limit' : '') +
+        (median !== null ? '; median measured / predicted ' + fmt(median) : '') +
+        ' (the push is at the evaluator\'s worst vertex along its worst direction).';
+  }
 
   choose(0);
   document.body.dataset.ready = '1';

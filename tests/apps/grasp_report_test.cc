@@ -239,11 +239,82 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   REQUIRE(histograms.size() == 3);
   for (const json& histogram : histograms) CHECK(IntOf(histogram, "bars") > 0);
   CHECK(IntOf(ElementById(page, "grasp-table"), "rows") == grasps);
+  CHECK(ElementsOf(page, "validation").empty());  // nothing simulated
   // dragging the rotatable views redrew them, without console errors (checked above)
   CHECK(page["dragged"] == json::array({"view-3d", "surface-3d"}));
   CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
   CHECK(IntOf(ElementById(page, "surface-3d"), "draws") > 1);
   CHECK(IntOf(ElementById(page, "view-front"), "draws") == 1);
+}
+
+TEST_CASE("grasp report --validation: a plan's simulated grasps beside the prediction",
+          "[apps][report][validate]") {
+  Scratch scratch;
+  const std::string plan = Plan(scratch, "can.json", grasp::testing::SourceFile("data/can.obj"),
+                                "--samples 40 --top 3 --threads 1");
+  const std::string validation = scratch.in("v.json");
+  const Run validate =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) +
+                            " --top 2 --shake-cycles 1 --push-rate 20 --quiet --out " +
+                            Quote(validation));
+  INFO("stderr: " << validate.err);
+  REQUIRE(validate.code == 0);
+  const json validations = json::parse(ReadFile(validation))["validations"];
+  REQUIRE(validations.size() == 2);
+  // bad input: a database, another object, a rank the plan lacks
+  const std::string out = " --out " + Quote(scratch.out("bad"));
+  CheckRejected(scratch, "--db " + Quote(scratch.in("x.db")) + " --validation " +
+                             Quote(validation) + out,
+                "--validation belongs to a --plan");
+  json other = json::parse(ReadFile(validation));
+  other["objects"][0]["name"] = "mug";
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --validation " +
+                             Quote(scratch.Write("other.json", other.dump())) + out,
+                "no validations of object 'can'");
+  json rank = json::parse(ReadFile(validation));
+  rank["objects"][0]["validations"][0]["rank"] = 17;
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --validation " +
+                             Quote(scratch.Write("rank.json", rank.dump())) + out,
+                "grasp rank 17, which the plan does not have");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --validation " +
+                             Quote(scratch.Write("plain.json", "{}")) + out,
+                "not a 'grasp validate' document");
+
+  const Run run = RunGrasp(scratch, "report --quiet --plan " + Quote(plan) + " --validation " +
+                                        Quote(validation) + " --out " +
+                                        Quote(scratch.out("report")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  int held = 0;
+  for (const json& v : validations) held += v["hold_success"].get<bool>() ? 1 : 0;
+  const std::string index = ReadFile(scratch.out("report/index.html"));
+  CHECK(index.find("<th>held in simulation</th>") != std::string::npos);
+  CHECK(index.find("<td>" + std::to_string(held) + " of 2</td>") != std::string::npos);
+
+  // drawn: one mark per simulated grasp with a push
+  if (!BrowserInstalled()) {
+    std::cout << "SKIPPED (the drawing): needs " << kChromium << " and " << kChromedriver
+              << std::endl;
+    return;
+  }
+  const std::string page_path = scratch.out("report/can.html");
+  const BrowserRun browser = CheckInBrowser(scratch, {page_path});
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 0);
+  REQUIRE(browser.pages.count(page_path) == 1);
+  const json& page = browser.pages.at(page_path);
+  INFO(page.dump());
+  const std::vector<json> plots = ElementsOf(page, "validation");
+  REQUIRE(plots.size() == 1);
+  int pushed = 0, slipped = 0;
+  for (const json& v : validations) {
+    if (v["status"] == "ok") {
+      ++pushed;
+      slipped += v["breaking_force"].is_number() ? 1 : 0;
+    }
+  }
+  CHECK(IntOf(plots[0], "points") == pushed);
+  CHECK(IntOf(plots[0], "slipped") == slipped);
 }
 
 TEST_CASE("grasp report: the browser check reports a page whose script throws",

@@ -149,6 +149,14 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
   stored.erase("validated");
   CHECK(stored == doc["validations"][0]);
 
+  // the database's report shows it
+  const Run report = RunGrasp(scratch, "report --quiet --db " + db + " --out " +
+                                           Quote(scratch.out("report")));
+  REQUIRE(report.code == 0);
+  const std::string held = doc["validations"][0]["hold_success"] == true ? "1" : "0";
+  CHECK(ReadFile(scratch.out("report/index.html")).find("<td>" + held + " of 1</td>") !=
+        std::string::npos);
+
   // --no-store leaves the database as it was; validating again replaces
   const Run again = RunGrasp(scratch, "validate --db " + db +
                                           " --top 2 --no-store --shake-cycles 1 --push-rate 20 "

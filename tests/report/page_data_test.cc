@@ -338,3 +338,62 @@ TEST_CASE("report: a URDF gripper's parts at the grasp's joints; built-ins' shap
 
 }  // namespace
 }  // namespace grasp::report
+
+namespace grasp::report {
+namespace {
+
+TEST_CASE("report: validated grasps give the measured-against-predicted points") {
+  const planner::Gripper panda = planner::MakePandaHand();
+  Json plan = BoxPlan("box", panda);
+  // three grasps: the first slipped at 9 N, the second did not slip, the third not simulated
+  plan["grasps"].push_back(plan["grasps"][0]);
+  plan["grasps"].push_back(plan["grasps"][0]);
+  for (int i = 0; i < 3; ++i) plan["grasps"][i]["rank"] = i;
+  Json setup;
+  setup["grip_force"] = 70.0;
+  setup["params"]["max_push"] = 3.0;
+  Json slipped;
+  slipped["status"] = "ok";
+  slipped["hold_success"] = true;
+  slipped["breaking_force"] = 9.0;
+  slipped["predicted_force"] = 12.0;
+  slipped["force_ratio"] = 0.75;
+  slipped["setup"] = setup;
+  Json unslipped = slipped;
+  unslipped["hold_success"] = false;
+  unslipped["breaking_force"] = nullptr;
+  unslipped["force_ratio"] = nullptr;
+  plan["grasps"][0]["validation"] = slipped;
+  plan["grasps"][1]["validation"] = unslipped;
+
+  const Json data = ObjectPageData(plan, "box", {});
+  REQUIRE(data["validation"].is_object());
+  CHECK(data["validation"]["validated"] == 2);
+  CHECK(data["validation"]["held"] == 1);
+  const Json& points = data["validation"]["points"];
+  REQUIRE(points.size() == 2);
+  CHECK(points[0]["rank"] == 0);
+  CHECK(points[0]["breaking_force"] == 9.0);
+  CHECK(points[0]["predicted_force"] == 12.0);
+  CHECK(points[0]["force_ratio"] == 0.75);
+  CHECK(points[0]["push_limit"] == 210.0);  // 3 grip forces of 70 N
+  CHECK(points[1]["rank"] == 1);
+  CHECK(points[1]["breaking_force"].is_null());
+  CHECK(points[1]["hold_success"] == false);
+  // the shown grasps carry theirs
+  REQUIRE(data["grasps"].size() == 3);
+  CHECK(data["grasps"][0]["validation"] == points[0]);
+  CHECK(data["grasps"][2]["validation"].is_null());
+
+  // without validations: none, and the index has no simulation column
+  const Json plain = ObjectPageData(BoxPlan("box", panda), "box", {});
+  CHECK(plain["validation"].is_null());
+  CHECK(IndexPageHtml({plain}).find("held in simulation") == std::string::npos);
+  const std::string index = IndexPageHtml({data, plain});
+  CHECK(index.find("<th>held in simulation</th>") != std::string::npos);
+  CHECK(index.find("<td>1 of 2</td>") != std::string::npos);
+  CHECK(index.find("<td>not simulated</td>") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace grasp::report
