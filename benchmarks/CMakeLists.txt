@@ -2,6 +2,7 @@
 add_executable(grasp_benchmarks
   evaluator_benchmark.cc
   hull_benchmark.cc
+  mesh_size_benchmark.cc
   planner_benchmark.cc
   qhull_benchmark.cc
 )

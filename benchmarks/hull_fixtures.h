@@ -16,6 +16,7 @@
 #include "fixtures.h"
 #include "geometry/mesh_io.h"
 #include "planner/antipodal_sampler.h"
+#include "planner/grasp_collision.h"
 #include "planner/gripper.h"
 #include "planner/plan.h"
 #include "planner/planner_model.h"

@@ -123,6 +123,8 @@ DisturbanceSet BuildDisturbanceSet(const ObjectModel& model, const DisturbancePa
     set.hull.resize(num_points);
     std::iota(set.hull.begin(), set.hull.end(), 0);
   }
+  set.tree = BuildPointTree(set.p_RV, set.unrestricted ? set.hull : set.by_distance);
+  if (!set.unrestricted) AddConeBounds(set.cone_axes, set.cone_offsets, set.by_distance, &set.tree);
   return set;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "evaluator/object_model.h"
+#include "evaluator/point_tree.h"
 
 namespace grasp::evaluator {
 
@@ -49,6 +50,9 @@ struct DisturbanceSet {
   std::vector<int> hull;
   std::vector<std::vector<int>> hull_neighbors;
   Triangles hull_triangles;  ///< outward hull triangles as rows of p_RV (empty when degenerate)
+  /// A ball tree over the points the exact minimum visits, its items positions in that list:
+  /// `hull` when unrestricted, else `by_distance` (empty: the minimum scans them).
+  PointTree tree;
   int size() const { return static_cast<int>(p_RV.rows()); }
   /// True when direction u may push at point i.
   bool Eligible(int i, const Eigen::Vector3d& u) const {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -46,110 +47,236 @@ std::vector<int> ConvexHull2d(const std::vector<Eigen::Vector2d>& xy) {
 
 }  // namespace
 
-ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const DisturbanceSet& set) {
-  GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
-  const int num_planes = planes.size();
-  ExactMinRadius result;
-  double best = 0.0;  // largest max_u u . g found so far
-  Eigen::Vector3d best_g = Eigen::Vector3d::Zero();
-  int best_axis = -1;
+namespace {
 
-  // |g_k(p)| <= |c_k| + |t_k| |p| skips hyperplanes that cannot beat the best so far
-  std::vector<double> c_norm(num_planes), t_norm(num_planes);
-  for (int k = 0; k < num_planes; ++k) {
-    c_norm[k] = planes.c.row(k).norm();
-    t_norm[k] = planes.t.row(k).norm();
+/// Relative slack on the pruning bounds: they hold up to rounding.
+constexpr double kSlack = 1.0 + 1e-12;
+
+/// The exact minimum's search (math note 3.1): the largest max over u of u . g_k(p) over the
+/// visited points, planes and cone axes. The points are visited in a fixed order (`order`:
+/// the hull when unrestricted, else by decreasing |p|); ties go to the earliest (position,
+/// plane, axis), so every visiting strategy gives the same result.
+class ExactMinSearch {
+ public:
+  ExactMinSearch(const Hyperplanes& planes, const DisturbanceSet& set,
+                 const std::vector<int>& order)
+      : planes_(planes), set_(set), order_(order) {
+    const int num_planes = planes.size();
+    c_norm_.resize(num_planes);
+    t_norm_.resize(num_planes);
+    for (int k = 0; k < num_planes; ++k) {
+      c_norm_[k] = planes.c.row(k).norm();
+      t_norm_[k] = planes.t.row(k).norm();
+    }
+    cos_alpha_ = std::cos(set.half_angle);
+    sin_alpha_ = std::sin(set.half_angle);
   }
 
-  if (set.unrestricted) {
-    // max over hull points and hyperplanes of |g_k(p)|
-    for (int row : set.hull) {
-      const Eigen::Vector3d p = set.p_RV.row(row).transpose();
-      const double distance = p.norm();
-      for (int k = 0; k < num_planes; ++k) {
-        if (c_norm[k] + t_norm[k] * distance <= best) continue;
-        const Eigen::Vector3d g =
-            planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
-        const double norm2 = g.squaredNorm();
-        if (norm2 > best * best) {
-          best = std::sqrt(norm2);
-          best_g = g;
-          result.point = row;
+  /// Every point in order, skipping planes (and, with cones, the remaining points) that
+  /// cannot beat the best so far.
+  void ScanInOrder() {
+    const int num_planes = planes_.size();
+    std::vector<int> all(num_planes);
+    std::iota(all.begin(), all.end(), 0);
+    // with cones: the bound over the remaining points at distances rounded up to kBoundSteps
+    // levels of r_max
+    constexpr int kBoundSteps = 64;
+    const double r_scale = set_.r_max > 0.0 ? set_.r_max : 1.0;
+    int bound_level = -1;
+    double bound = kInf;
+    for (int position = 0; position < static_cast<int>(order_.size()); ++position) {
+      const int row = order_[position];
+      if (!set_.unrestricted) {
+        const double distance = set_.p_RV.row(row).norm();
+        const int level =
+            std::min(kBoundSteps, static_cast<int>(distance / r_scale * kBoundSteps) + 1);
+        if (level != bound_level) {
+          const double level_distance = level * r_scale / kBoundSteps;
+          bound = 0.0;
+          for (int k = 0; k < num_planes; ++k) {
+            bound = std::max(bound, c_norm_[k] + t_norm_[k] * level_distance);
+          }
+          bound_level = level;
         }
+        if (bound * kSlack < best_.value) break;
       }
+      VisitPoint(position, row, all);
     }
-    result.radius = best > 0.0 ? 1.0 / best : kInf;
-    if (best > 0.0) result.direction = best_g / best;
+  }
+
+  /// Branch and bound over the set's tree: a node is skipped for every plane whose bound
+  /// over the node's ball, |c_k + q x t_k| + rho |t_k|, cannot reach the best so far.
+  void SearchTree() {
+    const PointTree& tree = set_.tree;
+    lists_.assign(2, {});
+    lists_[0].resize(planes_.size());
+    std::iota(lists_[0].begin(), lists_[0].end(), 0);
+    Visit(tree, 0, 0);
+  }
+
+  ExactMinRadius Result() const {
+    ExactMinRadius result;
+    if (best_.value <= 0.0) {
+      result.radius = kInf;
+      return result;
+    }
+    result.radius = 1.0 / best_.value;
+    result.point = order_[best_.position];
+    if (best_.axis < 0) {
+      result.direction = best_.g / best_.value;
+      return result;
+    }
+    const Eigen::Vector3d e = set_.cone_axes.row(best_.axis).transpose();
+    const double along = best_.g.dot(e);
+    const Eigen::Vector3d perpendicular = best_.g - along * e;
+    const double across = perpendicular.norm();
+    if (across * cos_alpha_ >= along * sin_alpha_ && across > 0.0) {
+      // the worst direction lies on the cone boundary, turned from e towards g
+      result.direction = cos_alpha_ * e + sin_alpha_ * perpendicular / across;
+    } else {
+      result.direction = best_.g.normalized();
+    }
     return result;
   }
 
-  // with cones: points in decreasing |p|, pruned by the same bound
-  // the set's own order when it has one (BuildDisturbanceSet), else sorted here
-  std::vector<int> sorted;
-  if (static_cast<int>(set.by_distance.size()) != set.size()) {
-    std::vector<std::pair<double, int>> order(set.size());
-    for (int i = 0; i < set.size(); ++i) order[i] = {-set.p_RV.row(i).norm(), i};
-    std::sort(order.begin(), order.end());
-    for (const auto& [negative_distance, i] : order) sorted.push_back(i);
-  }
-  const std::vector<int>& by_distance = sorted.empty() ? set.by_distance : sorted;
-  const double cos_alpha = std::cos(set.half_angle);
-  const double sin_alpha = std::sin(set.half_angle);
-  // the bound is evaluated at distances rounded up to kBoundSteps levels of r_max
-  constexpr int kBoundSteps = 64;
-  const double r_scale = set.r_max > 0.0 ? set.r_max : 1.0;
-  int bound_level = -1;
-  double bound = kInf;
-  for (const int i : by_distance) {
-    const double distance = set.p_RV.row(i).norm();
-    const int level = std::min(kBoundSteps, static_cast<int>(distance / r_scale * kBoundSteps) + 1);
-    if (level != bound_level) {
-      const double level_distance = level * r_scale / kBoundSteps;
-      bound = 0.0;
-      for (int k = 0; k < num_planes; ++k)
-        bound = std::max(bound, c_norm[k] + t_norm[k] * level_distance);
-      bound_level = level;
+ private:
+  struct Best {
+    double value = 0.0;
+    int position = std::numeric_limits<int>::max();
+    int k = 0;
+    int axis = -1;
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  };
+
+  void Offer(double value, int position, int k, int axis, const Eigen::Vector3d& g) {
+    if (!(value > 0.0)) return;
+    if (value < best_.value) return;
+    if (value == best_.value && std::tie(position, k, axis) >= std::tie(best_.position, best_.k,
+                                                                         best_.axis)) {
+      return;
     }
-    if (bound <= best) break;
-    const Eigen::Vector3d p = set.p_RV.row(i).transpose();
-    for (int k = 0; k < num_planes; ++k) {
-      if (c_norm[k] + t_norm[k] * distance <= best) continue;  // |g_k(p)| cannot beat it
-      const Eigen::Vector3d g = planes.c.row(k).transpose() + p.cross(planes.t.row(k).transpose());
+    best_ = {value, position, k, axis, g};
+  }
+
+  template <typename Planes>
+  void VisitPoint(int position, int row, const Planes& ks) {
+    const Eigen::Vector3d p = set_.p_RV.row(row).transpose();
+    const double distance = p.norm();
+    for (const int k : ks) {
+      if ((c_norm_[k] + t_norm_[k] * distance) * kSlack < best_.value) continue;
+      const Eigen::Vector3d g = planes_.c.row(k).transpose() + p.cross(planes_.t.row(k).transpose());
       const double norm2 = g.squaredNorm();
-      if (norm2 <= best * best) continue;  // no cone gives more than |g|
-      for (int a = set.cone_offsets[i]; a < set.cone_offsets[i + 1]; ++a) {
-        const Eigen::Vector3d e = set.cone_axes.row(a).transpose();
+      const double norm = std::sqrt(norm2);
+      if (set_.unrestricted) {
+        Offer(norm, position, k, -1, g);
+        continue;
+      }
+      if (norm * kSlack < best_.value) continue;  // no cone gives more than |g|
+      for (int a = set_.cone_offsets[row]; a < set_.cone_offsets[row + 1]; ++a) {
+        const Eigen::Vector3d e = set_.cone_axes.row(a).transpose();
         // max over u in the cone of u . g: |g| inside, the nearest boundary ray outside
         const double along = g.dot(e);
         const double across = std::sqrt(std::max(0.0, norm2 - along * along));
-        const double value = across * cos_alpha >= along * sin_alpha
-                                 ? along * cos_alpha + across * sin_alpha
-                                 : std::sqrt(norm2);
-        if (value > best) {
-          best = value;
-          best_g = g;
-          best_axis = a;
-          result.point = i;
-        }
+        const double value = across * cos_alpha_ >= along * sin_alpha_
+                                 ? along * cos_alpha_ + across * sin_alpha_
+                                 : norm;
+        Offer(value, position, k, a, g);
       }
     }
   }
-  if (best <= 0.0) {
-    result.radius = kInf;
-    return result;
+
+  /// The node's planes that may still beat the best, from the parent's list at `depth`.
+  void Visit(const PointTree& tree, int index, int depth) {
+    const PointTree::Node& node = tree.nodes[index];
+    if (static_cast<int>(lists_.size()) < depth + 2) lists_.resize(depth + 2);
+    const std::vector<int>& parent = lists_[depth];
+    std::vector<int>& mine = lists_[depth + 1];
+    mine.clear();
+    const double q_norm = node.center.norm();
+    // with cones: every axis of the node lies within `spread` of `axis`
+    const bool cones = !set_.unrestricted && tree.cone_spread.size() == tree.nodes.size() &&
+                       tree.cone_spread[index] < M_PI;
+    const Eigen::Vector3d axis = cones ? tree.cone_axis[index] : Eigen::Vector3d::Zero();
+    const double spread = cones ? tree.cone_spread[index] : M_PI;
+    int lead = -1;
+    double lead_bound = -1.0;
+    for (const int k : parent) {
+      const Eigen::Vector3d g =
+          planes_.c.row(k).transpose() + node.center.cross(planes_.t.row(k).transpose());
+      const double g_norm = g.norm();
+      const double reach = node.radius * t_norm_[k];  // |g(p) - g(q)| over the node
+      const double slack = 1e-12 * (c_norm_[k] + t_norm_[k] * (q_norm + node.radius));
+      double bound = g_norm + reach;
+      if (bound + slack < best_.value) continue;
+      if (cones && g_norm > reach) {
+        // u . g over u within alpha of an axis within spread of `axis`, g within
+        // asin(reach / |g(q)|) of g(q)
+        const double angle = std::acos(std::clamp(g.dot(axis) / g_norm, -1.0, 1.0));
+        const double excess =
+            angle - set_.half_angle - spread - std::asin(reach / g_norm) - 1e-9;
+        if (excess > 0.0) bound *= std::cos(std::min(excess, 0.5 * M_PI));
+      }
+      bound += slack;
+      if (bound < best_.value) continue;
+      mine.push_back(k);
+      if (bound > lead_bound) {
+        lead_bound = bound;
+        lead = k;
+      }
+    }
+    if (mine.empty()) return;
+    if (node.left < 0) {
+      for (int i = node.begin; i < node.end; ++i) {
+        const int position = tree.items[i];
+        VisitPoint(position, order_[position], mine);
+      }
+      return;
+    }
+    // first the child where the most promising plane is larger
+    auto along_lead = [&](int child) {
+      return (planes_.c.row(lead).transpose() +
+              tree.nodes[child].center.cross(planes_.t.row(lead).transpose()))
+          .squaredNorm();
+    };
+    int first = node.left, second = node.right;
+    if (along_lead(second) > along_lead(first)) std::swap(first, second);
+    Visit(tree, first, depth + 1);
+    Visit(tree, second, depth + 1);
   }
-  result.radius = 1.0 / best;
-  const Eigen::Vector3d e = set.cone_axes.row(best_axis).transpose();
-  const double along = best_g.dot(e);
-  const Eigen::Vector3d perpendicular = best_g - along * e;
-  const double across = perpendicular.norm();
-  if (across * cos_alpha >= along * sin_alpha && across > 0.0) {
-    // the worst direction lies on the cone boundary, turned from e towards g
-    result.direction = cos_alpha * e + sin_alpha * perpendicular / across;
+
+  const Hyperplanes& planes_;
+  const DisturbanceSet& set_;
+  const std::vector<int>& order_;
+  std::vector<double> c_norm_, t_norm_;
+  double cos_alpha_ = 1.0, sin_alpha_ = 0.0;
+  Best best_;
+  std::vector<std::vector<int>> lists_;  // the planes left per depth of the tree search
+};
+
+}  // namespace
+
+ExactMinRadius ComputeExactMinRadius(const Hyperplanes& planes, const DisturbanceSet& set,
+                                     ExactMinStrategy strategy) {
+  GRASP_ASSERT(planes.size() == 0 || planes.beta.minCoeff() > 0.0);
+  // the visiting order: the hull points, or every point by decreasing |p| (sorted here when
+  // the set has no order of its own)
+  const std::vector<int>* order = set.unrestricted ? &set.hull : &set.by_distance;
+  std::vector<int> sorted;
+  if (!set.unrestricted && static_cast<int>(set.by_distance.size()) != set.size()) {
+    std::vector<std::pair<double, int>> by_distance(set.size());
+    for (int i = 0; i < set.size(); ++i) by_distance[i] = {-set.p_RV.row(i).norm(), i};
+    std::sort(by_distance.begin(), by_distance.end());
+    for (const auto& [negative_distance, i] : by_distance) sorted.push_back(i);
+    order = &sorted;
+  }
+  ExactMinSearch search(planes, set, *order);
+  if (strategy == ExactMinStrategy::kTree && sorted.empty() && !set.tree.empty() &&
+      set.tree.items.size() == order->size()) {
+    search.SearchTree();
   } else {
-    result.direction = best_g.normalized();
+    search.ScanInOrder();
   }
-  return result;
+  return search.Result();
 }
 
 /// The hull's edges with their two faces, and the faces' normals, for silhouettes.

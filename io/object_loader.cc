@@ -1,8 +1,10 @@
 #include "io/object_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <tuple>
 #include <sstream>
 
 #include "common/format.h"
@@ -22,24 +24,82 @@ constexpr double kImpossibleWidth = 10.0;
 
 /// The narrowest width of the mesh across the faces of its convex hull (its AABB's smallest
 /// extent when the hull is flat).
-double NarrowestWidth(const evaluator::ObjectModel& model) {
+double NarrowestWidthOf(const evaluator::ObjectModel& model) {
   const Points3& v = model.mesh.vertices;
-  if (model.hull_triangles.rows() == 0) {
+  const Triangles& hull = model.hull_triangles;
+  const int num_hull = static_cast<int>(model.hull_vertices.size());
+  if (hull.rows() == 0 || num_hull == 0 ||
+      static_cast<int>(model.hull_neighbors.size()) != num_hull) {
     return (v.colwise().maxCoeff() - v.colwise().minCoeff()).minCoeff();
   }
+  // The narrowest width of a convex polytope is across one of its facets: the facet's normal
+  // times the farthest hull vertex. That vertex is found by climbing the hull's edges (a
+  // linear function's local maximum on a polytope is global), starting from the previous
+  // facet's, with the facets visited breadth first over shared edges so that it moves little.
+  std::vector<int> position(v.rows(), -1);
+  for (int i = 0; i < num_hull; ++i) position[model.hull_vertices[i]] = i;
+  const int num_faces = static_cast<int>(hull.rows());
+  std::vector<std::tuple<int, int, int>> edges;  // min vertex, max vertex, face
+  edges.reserve(3 * num_faces);
+  for (int f = 0; f < num_faces; ++f) {
+    for (int e = 0; e < 3; ++e) {
+      const int a = hull(f, e), b = hull(f, (e + 1) % 3);
+      edges.emplace_back(std::min(a, b), std::max(a, b), f);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::vector<int>> adjacent(num_faces);
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
+    if (std::get<0>(edges[i]) == std::get<0>(edges[i + 1]) &&
+        std::get<1>(edges[i]) == std::get<1>(edges[i + 1])) {
+      adjacent[std::get<2>(edges[i])].push_back(std::get<2>(edges[i + 1]));
+      adjacent[std::get<2>(edges[i + 1])].push_back(std::get<2>(edges[i]));
+    }
+  }
   double narrowest = std::numeric_limits<double>::infinity();
-  for (Eigen::Index f = 0; f < model.hull_triangles.rows(); ++f) {
-    const Eigen::Vector3d a = v.row(model.hull_triangles(f, 0)).transpose();
-    const Eigen::Vector3d n = (v.row(model.hull_triangles(f, 1)).transpose() - a)
-                                  .cross(v.row(model.hull_triangles(f, 2)).transpose() - a);
-    if (!(n.norm() > 0.0)) continue;
-    const Eigen::VectorXd heights = v * (n / n.norm());
-    narrowest = std::min(narrowest, heights.maxCoeff() - heights.minCoeff());
+  std::vector<char> seen(num_faces, 0);
+  std::vector<int> queue;
+  queue.reserve(num_faces);
+  int at = 0;  // position in hull_vertices of the current farthest vertex
+  for (int start = 0; start < num_faces; ++start) {
+    if (seen[start]) continue;
+    seen[start] = 1;
+    queue.assign(1, start);
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      const int f = queue[next];
+      for (int g : adjacent[f]) {
+        if (!seen[g]) {
+          seen[g] = 1;
+          queue.push_back(g);
+        }
+      }
+      const Eigen::Vector3d a = v.row(hull(f, 0)).transpose();
+      Eigen::Vector3d n =
+          (v.row(hull(f, 1)).transpose() - a).cross(v.row(hull(f, 2)).transpose() - a);
+      if (!(n.norm() > 0.0) || position[hull(f, 0)] < 0) continue;
+      n = -n.normalized();  // inward: the farthest vertex maximises n . v
+      const double base = n.dot(a);
+      double height = n.dot(v.row(model.hull_vertices[at]).transpose());
+      for (bool climbed = true; climbed;) {
+        climbed = false;
+        for (int j : model.hull_neighbors[at]) {
+          const double h = n.dot(v.row(model.hull_vertices[j]).transpose());
+          if (h > height) {
+            height = h;
+            at = j;
+            climbed = true;
+          }
+        }
+      }
+      narrowest = std::min(narrowest, height - base);
+    }
   }
   return narrowest;
 }
 
 }  // namespace
+
+double NarrowestWidth(const evaluator::ObjectModel& model) { return NarrowestWidthOf(model); }
 
 const char* ToString(LengthUnit unit) {
   switch (unit) {

@@ -80,4 +80,8 @@ Json MeshToJson(const LoadedObject& object);
 ///         is it in millimetres? Give --units mm (or --units m to plan it as it is)".
 void CheckObjectUnits(const LoadedObject& object, const planner::Gripper& gripper);
 
+/// The object's narrowest width: the least distance between two parallel planes that enclose
+/// its convex hull (across a hull facet); the bounding box's least extent for a flat mesh.
+double NarrowestWidth(const evaluator::ObjectModel& model);
+
 }  // namespace grasp::io

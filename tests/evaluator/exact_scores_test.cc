@@ -2,7 +2,10 @@
 
 #include "evaluator/exact_scores.h"
 
+#include <random>
+
 #include "evaluator/evaluate.h"
+#include "evaluator/wrench_hull.h"
 #include "evaluator_fixtures.h"
 #include "geometry/mesh_io.h"
 #include "geometry/sphere_directions.h"
@@ -158,6 +161,64 @@ TEST_CASE("a dense dome agrees with the exact minimum on a scanned YCB object", 
     CHECK(result.min_radius <= result.min_radius_exact * 1.01);
   }
   CHECK(compared == 2);
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
+
+namespace grasp::evaluator {
+namespace {
+
+TEST_CASE("the exact minimum's tree search equals the scan bit for bit", "[exact]") {
+  // objects: the cases', a sphere every vertex of which is on its hull, a scanned YCB object
+  std::vector<std::pair<std::string, ObjectModel>> objects;
+  objects.emplace_back("box", testing::PaperBox());
+  objects.emplace_back("L", BuildObjectModel(geometry::MakeLShape(), "lshape"));
+  objects.emplace_back("cylinder", BuildObjectModel(geometry::MakeCylinder(0.03, 0.1, 48), "cyl"));
+  {
+    const geometry::DirectionSet dome = geometry::GeodesicDome(5);
+    geometry::TriangleMesh sphere;
+    sphere.vertices = 0.035 * dome.directions;
+    sphere.triangles = dome.triangles;
+    objects.emplace_back("sphere", BuildObjectModel(sphere, "sphere"));
+  }
+  if (const auto path = grasp::testing::SharedFile("meshes/ycb/006_mustard_bottle/textured.obj")) {
+    objects.emplace_back("mustard", BuildObjectModel(geometry::LoadMesh(*path).mesh, "mustard"));
+  } else {
+    WARN("SKIPPED (the YCB object): ../shared/meshes/ycb is missing");
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> count(2, 6);
+  int compared = 0;
+  for (const auto& [name, model] : objects) {
+    for (const double mu_d : {1.5, 0.3, kInf}) {
+      DisturbanceParams disturbance;
+      disturbance.mu_d = mu_d;
+      DisturbanceSet set = BuildDisturbanceSet(model, disturbance);
+      REQUIRE_FALSE(set.tree.empty());
+      int found = 0;
+      for (int attempt = 0; attempt < 400 && found < 12; ++attempt) {
+        const std::vector<Contact> contacts = testing::RandomContacts(model, count(rng), rng);
+        FrictionParams friction;
+        friction.mu = 0.5;
+        const WrenchHull hull =
+            ComputeWrenchHull(ComputePrimitiveWrenches(contacts, friction, model.p_OR), {});
+        if (hull.status != WrenchHullStatus::kOk) continue;
+        const Hyperplanes planes = ShiftHyperplanes(hull, Vector6d::Zero());
+        if (planes.size() == 0 || planes.beta.minCoeff() <= 0.0) continue;
+        ++found;
+        INFO(name << ", mu_d " << mu_d << ", grasp " << found);
+        const ExactMinRadius tree = ComputeExactMinRadius(planes, set, ExactMinStrategy::kTree);
+        const ExactMinRadius scan = ComputeExactMinRadius(planes, set, ExactMinStrategy::kScan);
+        CHECK(tree.radius == scan.radius);
+        CHECK(tree.point == scan.point);
+        CHECK(tree.direction == scan.direction);
+        ++compared;
+      }
+      CHECK(found > 0);
+    }
+  }
+  CHECK(compared >= 100);
 }
 
 }  // namespace

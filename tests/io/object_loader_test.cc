@@ -1,10 +1,14 @@
 #include "io/object_loader.h"
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "geometry/shapes.h"
 #include "io/io_test_common.h"
@@ -126,6 +130,54 @@ TEST_CASE("CheckObjectUnits names the likely unit of a mesh too large for the gr
   CHECK_NOTHROW(CheckObjectUnits(LoadObject(mm, given), panda));
   const std::string m = WriteBox(dir, "box_m.obj", Eigen::Vector3d(0.05, 0.06, 0.1));
   CHECK_NOTHROW(CheckObjectUnits(LoadObject(m), panda));
+}
+
+/// The narrowest width by brute force: every hull facet against every vertex.
+double NarrowestWidthNaive(const evaluator::ObjectModel& model) {
+  const Points3& v = model.mesh.vertices;
+  double narrowest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index f = 0; f < model.hull_triangles.rows(); ++f) {
+    const Eigen::Vector3d a = v.row(model.hull_triangles(f, 0)).transpose();
+    const Eigen::Vector3d n = (v.row(model.hull_triangles(f, 1)).transpose() - a)
+                                  .cross(v.row(model.hull_triangles(f, 2)).transpose() - a);
+    if (!(n.norm() > 0.0)) continue;
+    const Eigen::VectorXd heights = v * (n / n.norm());
+    narrowest = std::min(narrowest, heights.maxCoeff() - heights.minCoeff());
+  }
+  return narrowest;
+}
+
+TEST_CASE("NarrowestWidth: the hull walk equals the brute force") {
+  std::vector<std::pair<std::string, evaluator::ObjectModel>> models;
+  models.emplace_back("box", evaluator::BuildObjectModel(
+                                 geometry::MakeBox(Eigen::Vector3d(0.05, 0.06, 0.1)), "box"));
+  models.emplace_back("plate", evaluator::BuildObjectModel(
+                                   geometry::MakeBox(Eigen::Vector3d(0.3, 0.2, 0.001)), "plate"));
+  models.emplace_back("can", LoadObject(grasp::testing::SourceFile("data/can.obj")).model);
+  models.emplace_back("bracket", LoadObject(grasp::testing::SourceFile("data/bracket.obj")).model);
+  // a turned box: the width is not along an axis
+  geometry::TriangleMesh turned = geometry::MakeBox(Eigen::Vector3d(0.04, 0.07, 0.12));
+  turned.vertices = (turned.vertices * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())
+                                           .toRotationMatrix()
+                                           .transpose())
+                        .eval();
+  models.emplace_back("turned box", evaluator::BuildObjectModel(turned, "turned"));
+  for (const char* name : {"006_mustard_bottle", "011_banana", "037_scissors"}) {
+    const std::string relative = "meshes/ycb/" + std::string(name) + "/textured.obj";
+    const std::optional<std::string> path = grasp::testing::SharedFile(relative);
+    if (!path) {
+      WARN("SKIPPED: ../shared/" << relative << " is missing");
+      continue;
+    }
+    models.emplace_back(name, LoadObject(*path).model);
+  }
+  for (const auto& [name, model] : models) {
+    INFO(name);
+    const double naive = NarrowestWidthNaive(model);
+    CHECK(NarrowestWidth(model) == Approx(naive).epsilon(1e-12));
+  }
+  CHECK(NarrowestWidth(models[0].second) == Approx(0.05).epsilon(1e-12));
+  CHECK(NarrowestWidth(models[1].second) == Approx(0.001).epsilon(1e-9));
 }
 
 TEST_CASE("LoadObject warns about reoriented triangles") {
