@@ -45,35 +45,152 @@ Eigen::Matrix<double, 20, 6> EpsilonDirections() {
 
 }  // namespace
 
-RadiusProbes BuildRadiusProbes(const DisturbanceSet& set, const RadiusProbeParams& params) {
-  const int keep = std::max(1, params.points_per_direction);
-  std::vector<Vector6d> rays;
+namespace {
+
+/// Appends the rays d = [-u ; u x p] of the `keep` points eligible for u with the largest
+/// torque arms |u x p|; returns how many.
+int AppendRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int keep,
+               std::vector<Vector6d>* rays) {
   std::vector<std::pair<double, int>> arms;
-  for (const Eigen::Vector3d& u : ProbeDirections()) {
-    arms.clear();
-    // the arm |u x p| is convex in p: with every point eligible its largest values are at hull
-    // vertices
-    const bool hull_only = set.unrestricted && !set.hull.empty();
-    const int count = hull_only ? static_cast<int>(set.hull.size()) : set.size();
-    for (int k = 0; k < count; ++k) {
-      const int i = hull_only ? set.hull[k] : k;
-      if (!set.Eligible(i, u)) continue;
-      arms.emplace_back(-u.cross(set.p_RV.row(i).transpose()).norm(), i);
-    }
-    const int kept = std::min(keep, static_cast<int>(arms.size()));
-    std::partial_sort(arms.begin(), arms.begin() + kept, arms.end());
-    for (int k = 0; k < kept; ++k) {
-      Vector6d d;
-      d.head<3>() = -u;
-      d.tail<3>() = u.cross(set.p_RV.row(arms[k].second).transpose());
-      rays.push_back(d);
+  // the arm |u x p| is convex in p: with every point eligible its largest values are at hull
+  // vertices
+  const bool hull_only = set.unrestricted && !set.hull.empty();
+  const int count = hull_only ? static_cast<int>(set.hull.size()) : set.size();
+  for (int k = 0; k < count; ++k) {
+    const int i = hull_only ? set.hull[k] : k;
+    if (!set.Eligible(i, u)) continue;
+    arms.emplace_back(-u.cross(set.p_RV.row(i).transpose()).norm(), i);
+  }
+  const int kept = std::min(keep, static_cast<int>(arms.size()));
+  std::partial_sort(arms.begin(), arms.begin() + kept, arms.end());
+  for (int k = 0; k < kept; ++k) {
+    Vector6d d;
+    d.head<3>() = -u;
+    d.tail<3>() = u.cross(set.p_RV.row(arms[k].second).transpose());
+    rays->push_back(d);
+  }
+  return kept;
+}
+
+/// Appends rays d = [-u ; u x p] for the points eligible for u that are farthest along
+/// `around` directions v perpendicular to u (the worst point of hyperplane k maximises
+/// p . (t_k x u), a direction perpendicular to u), each point once; returns how many.
+int AppendExtremeRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int around,
+                      std::vector<Vector6d>* rays) {
+  const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  std::vector<int> best(around, -1);
+  std::vector<double> reach(around, -kInf);
+  const bool hull_only = set.unrestricted && !set.hull.empty();
+  const int count = hull_only ? static_cast<int>(set.hull.size()) : set.size();
+  for (int k = 0; k < count; ++k) {
+    const int i = hull_only ? set.hull[k] : k;
+    if (!set.Eligible(i, u)) continue;
+    const Eigen::Vector3d p = set.p_RV.row(i).transpose();
+    const double x = p.dot(e1), y = p.dot(e2);
+    for (int j = 0; j < around; ++j) {
+      const double angle = 2.0 * M_PI * j / around;
+      const double along = std::cos(angle) * x + std::sin(angle) * y;
+      if (along > reach[j]) {
+        reach[j] = along;
+        best[j] = i;
+      }
     }
   }
+  std::sort(best.begin(), best.end());
+  best.erase(std::unique(best.begin(), best.end()), best.end());
+  int added = 0;
+  for (const int i : best) {
+    if (i < 0) continue;
+    Vector6d d;
+    d.head<3>() = -u;
+    d.tail<3>() = u.cross(set.p_RV.row(i).transpose());
+    rays->push_back(d);
+    ++added;
+  }
+  return added;
+}
+
+RadiusProbes ProbesOf(const std::vector<Vector6d>& rays, const DisturbanceSet& set) {
   RadiusProbes probes;
   probes.rays.resize(static_cast<Eigen::Index>(rays.size()), 6);
   for (size_t r = 0; r < rays.size(); ++r) probes.rays.row(static_cast<Eigen::Index>(r)) = rays[r];
   probes.torque_scale = set.r_max > 0.0 ? 1.0 / set.r_max : 1.0;
   return probes;
+}
+
+/// P + w_RO in the probes' coordinates [f ; torque_scale tau], and per ray the first bound
+/// on t: a . (t d) <= h(a) for a = d and a = M^-1 d (M the second moment of the points).
+Eigen::VectorXd FirstBounds(const RadiusProbes& probes, const Eigen::Ref<const Wrenches>& wrenches,
+                            const Vector6d& w_RO, Wrenches* points) {
+  const double s = probes.torque_scale;
+  *points = wrenches;
+  points->rowwise() += w_RO.transpose();
+  points->rightCols<3>() *= s;
+  // the rays' exit normals if P + w_RO were the ellipsoid of its second moment: M^-1 d
+  Eigen::Matrix<double, 6, 6> moment = points->transpose() * *points;
+  moment.diagonal().array() += 1e-12 * moment.trace();
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(moment);
+  const bool shaped = llt.info() == Eigen::Success;
+  Eigen::VectorXd bounds(probes.size());
+  for (int r = 0; r < probes.size(); ++r) {
+    Vector6d d = probes.rays.row(r).transpose();
+    d.tail<3>() *= s;
+    double t = kInf;
+    for (int k = 0; k < (shaped ? 2 : 1); ++k) {
+      const Vector6d a = k == 0 ? d : Vector6d(llt.solve(d));
+      const double ad = a.dot(d);
+      if (ad > 0.0) t = std::min(t, (*points * a).maxCoeff() / ad);
+    }
+    bounds(r) = t;
+  }
+  return bounds;
+}
+
+/// A bound t on the ray t d (d in the points' coordinates) lowered by `steps` cuts: the plane
+/// through the nearest point of P to t d, normal to the gap, cuts the ray closer (a valid
+/// plane whether or not Wolfe's iteration converged).
+double RefineRay(const Wrenches& points, const Vector6d& d, double t, int steps) {
+  Wrenches relative(points.rows(), 6);
+  for (int step = 0; step < steps && std::isfinite(t) && t > 0.0; ++step) {
+    relative = points;
+    relative.rowwise() -= (t * d).transpose();
+    if (!relative.allFinite()) break;  // the nearest-point query refuses non-finite points
+    const NearestPointResult nearest = ComputeNearestPointToOrigin(relative);
+    const Vector6d gap = -nearest.point;  // from P towards t d
+    const double ad = gap.dot(d);
+    const double margin = (relative * nearest.point).minCoeff();  // every point: >= margin
+    if (!(margin > 0.0) || !(ad > 0.0)) break;  // t d is (nearly) in P: t is tight
+    t -= margin / ad;
+  }
+  return t;
+}
+
+}  // namespace
+
+RadiusProbes BuildRadiusProbes(const DisturbanceSet& set, const RadiusProbeParams& params) {
+  const int keep = std::max(1, params.points_per_direction);
+  std::vector<Vector6d> rays;
+  for (const Eigen::Vector3d& u : ProbeDirections()) AppendRays(set, u, keep, &rays);
+  return ProbesOf(rays, set);
+}
+
+VolumeProbes BuildVolumeProbes(const DisturbanceSet& set, const geometry::DirectionSet& directions,
+                               const RadiusProbeParams& params) {
+  VolumeProbes out;
+  if (set.unrestricted) return out;  // ranked by the exact volume: no bound here
+  const int around = std::max(1, params.points_around);
+  std::vector<Vector6d> rays;
+  out.direction_rays.assign(1, 0);
+  out.weights = directions.weights;
+  out.closed = true;
+  for (Eigen::Index d = 0; d < directions.directions.rows(); ++d) {
+    const int kept =
+        AppendExtremeRays(set, directions.directions.row(d).transpose(), around, &rays);
+    if (kept == 0) out.closed = false;  // S is open along it: every volume is 0
+    out.direction_rays.push_back(static_cast<int>(rays.size()));
+  }
+  out.probes = ProbesOf(rays, set);
+  return out;
 }
 
 double MinRadiusUpperBound(const RadiusProbes& probes, const Eigen::Ref<const Wrenches>& wrenches,
@@ -83,53 +200,63 @@ double MinRadiusUpperBound(const RadiusProbes& probes, const Eigen::Ref<const Wr
   // P + w_RO in coordinates [f ; torque_scale tau] (any linear map keeps the bound valid; this
   // one balances the nearest-point metric)
   const double s = probes.torque_scale;
-  Wrenches points = wrenches;
-  points.rowwise() += w_RO.transpose();
-  points.rightCols<3>() *= s;
-  // the rays' exit normals if P + w_RO were the ellipsoid of its second moment: M^-1 d
-  Eigen::Matrix<double, 6, 6> moment = points.transpose() * points;
-  moment.diagonal().array() += 1e-12 * moment.trace();
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(moment);
-  const bool shaped = llt.info() == Eigen::Success;
+  Wrenches points;
+  const Eigen::VectorXd first = FirstBounds(probes, wrenches, w_RO, &points);
   std::vector<std::pair<double, int>> bounds;
   bounds.reserve(probes.size());
-  for (int r = 0; r < probes.size(); ++r) {
-    Vector6d d = probes.rays.row(r).transpose();
-    d.tail<3>() *= s;
-    double t = kInf;
-    // a . (t d) <= h(a) for a = d and a = M^-1 d
-    for (int k = 0; k < (shaped ? 2 : 1); ++k) {
-      const Vector6d a = k == 0 ? d : Vector6d(llt.solve(d));
-      const double ad = a.dot(d);
-      if (ad > 0.0) t = std::min(t, (points * a).maxCoeff() / ad);
-    }
-    bounds.emplace_back(t, r);
-  }
+  for (int r = 0; r < probes.size(); ++r) bounds.emplace_back(first(r), r);
   double bound = kInf;
   for (const auto& b : bounds) bound = std::min(bound, b.first);
   const int refined = std::clamp(params.refined_probes, 0, static_cast<int>(bounds.size()));
   std::partial_sort(bounds.begin(), bounds.begin() + refined, bounds.end());
-  // the smallest few moved onto P: the plane through the nearest point of P to t d, normal to
-  // the gap, cuts the ray closer (a valid plane whether or not Wolfe's iteration converged)
-  Wrenches relative(n, 6);
+  // the smallest few moved onto P
   for (int k = 0; k < refined; ++k) {
     Vector6d d = probes.rays.row(bounds[k].second).transpose();
     d.tail<3>() *= s;
-    double t = bounds[k].first;
-    for (int step = 0; step < params.refine_steps && std::isfinite(t) && t > 0.0; ++step) {
-      relative = points;
-      relative.rowwise() -= (t * d).transpose();
-      if (!relative.allFinite()) break;  // the nearest-point query refuses non-finite points
-      const NearestPointResult nearest = ComputeNearestPointToOrigin(relative);
-      const Vector6d gap = -nearest.point;  // from P towards t d
-      const double ad = gap.dot(d);
-      const double margin = (relative * nearest.point).minCoeff();  // every point: >= margin
-      if (!(margin > 0.0) || !(ad > 0.0)) break;  // t d is (nearly) in P: t is tight
-      t -= margin / ad;
-    }
-    bound = std::min(bound, t);
+    bound = std::min(bound, RefineRay(points, d, bounds[k].first, params.refine_steps));
   }
   return std::max(bound, 0.0);
+}
+
+double VolumeUpperBound(const VolumeProbes& volume, const Eigen::Ref<const Wrenches>& wrenches,
+                        const Vector6d& w_RO, const RadiusBoundParams& params) {
+  if (volume.direction_rays.size() < 2) return kInf;
+  if (!volume.closed || wrenches.rows() == 0) return 0.0;
+  Wrenches points;
+  const Eigen::VectorXd first = FirstBounds(volume.probes, wrenches, w_RO, &points);
+  const int num_directions = static_cast<int>(volume.direction_rays.size()) - 1;
+  // per direction the smallest bound of its rays, and that ray
+  std::vector<double> t(num_directions, kInf);
+  std::vector<int> ray(num_directions, -1);
+  for (int d = 0; d < num_directions; ++d) {
+    for (int r = volume.direction_rays[d]; r < volume.direction_rays[d + 1]; ++r) {
+      if (first(r) < t[d]) {
+        t[d] = first(r);
+        ray[d] = r;
+      }
+    }
+  }
+  // the directions that contribute most, refined
+  std::vector<std::pair<double, int>> contributions(num_directions);
+  for (int d = 0; d < num_directions; ++d) {
+    const double td = std::max(t[d], 0.0);
+    contributions[d] = {-volume.weights(d) * td * td * td, d};
+  }
+  const int refined = std::clamp(params.refined_probes, 0, num_directions);
+  std::partial_sort(contributions.begin(), contributions.begin() + refined, contributions.end());
+  for (int k = 0; k < refined; ++k) {
+    const int d = contributions[k].second;
+    if (ray[d] < 0) continue;
+    Vector6d direction = volume.probes.rays.row(ray[d]).transpose();
+    direction.tail<3>() *= volume.probes.torque_scale;
+    t[d] = RefineRay(points, direction, t[d], params.refine_steps);
+  }
+  double sum = 0.0;
+  for (int d = 0; d < num_directions; ++d) {
+    const double td = std::max(t[d], 0.0);
+    sum += volume.weights(d) * td * td * td;
+  }
+  return sum / 3.0;
 }
 
 double EpsilonUpperBound(const Eigen::Ref<const Wrenches>& wrenches, double torque_scale) {

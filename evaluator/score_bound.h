@@ -6,9 +6,12 @@
 /// Both bounds use that P = conv{w_i} lies in every half-space a . w <= h_P(a), where
 /// h_P(a) = max_i a . w_i costs one pass over the wrenches.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "evaluator/disturbance.h"
+#include "geometry/sphere_directions.h"
 #include "geometry/types.h"
 
 namespace grasp::evaluator {
@@ -19,6 +22,9 @@ namespace grasp::evaluator {
 struct RadiusProbeParams {
   /// Eligible points kept per direction: those with the largest torque arms |u x p| (>= 1).
   int points_per_direction = 3;
+  /// Volume probes: the eligible points farthest along this many directions perpendicular
+  /// to u (>= 1).
+  int points_around = 8;
 };
 
 /// Probe rays of one object and disturbance set: pairs (u, p) with p eligible for u, stored
@@ -48,6 +54,30 @@ RadiusProbes BuildRadiusProbes(const DisturbanceSet& set, const RadiusProbeParam
 /// there are no probes; never below the evaluator's min_radius_exact, rounding aside.
 double MinRadiusUpperBound(const RadiusProbes& probes, const Eigen::Ref<const Wrenches>& wrenches,
                            const Vector6d& w_RO, const RadiusBoundParams& params = {});
+
+/// Probe rays for a volume bound: per direction u of the set that ranks the volume, its
+/// eligible points farthest along RadiusProbeParams::points_around directions perpendicular
+/// to u.
+struct VolumeProbes {
+  RadiusProbes probes;
+  /// Direction d's rays are probes.rays rows direction_rays[d] .. direction_rays[d + 1] - 1;
+  /// empty when there is no bound (an unrestricted set: its volume is the exact one).
+  std::vector<int> direction_rays;
+  Eigen::VectorXd weights;  ///< the directions' quadrature weights
+  bool closed = false;      ///< every direction has an eligible point (else every volume is 0)
+};
+
+/// The volume probes of `set` over `directions` (none when the set is unrestricted).
+VolumeProbes BuildVolumeProbes(const DisturbanceSet& set, const geometry::DirectionSet& directions,
+                               const RadiusProbeParams& params = {});
+
+/// An upper bound on the quadrature volume (1/3) sum_u w_u S(u)^3 over the probes' directions
+/// (the volume the evaluator ranks when cones restrict): S(u) <= lambda(u, p) <= h(a) / (a . d)
+/// for a probe (u, p), a = d and a = M^-1 d as in MinRadiusUpperBound. 0 when S is open along
+/// a direction of the set (the evaluator's volume is then 0); infinite without probes. The
+/// `refined_probes` directions contributing most are refined by nearest-point cuts.
+double VolumeUpperBound(const VolumeProbes& volume, const Eigen::Ref<const Wrenches>& wrenches,
+                        const Vector6d& w_RO, const RadiusBoundParams& params = {});
 
 /// An upper bound on epsilon (the radius of the largest ball about the origin inside P, in
 /// coordinates [f ; torque_scale * tau]): epsilon <= h_P(a) for every unit a; here the minimum

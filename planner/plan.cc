@@ -147,18 +147,23 @@ class PruningBar {
   std::atomic<double> bar_{-std::numeric_limits<double>::infinity()};
 };
 
+/// What the score bounds need of the object, built once per plan.
+struct BoundProbes {
+  evaluator::RadiusProbes radius;  ///< min_radius
+  evaluator::VolumeProbes volume;  ///< volume (none for an unrestricted set: not bounded)
+};
+
 /// An upper bound on the score of a candidate with these primitive wrenches (inf when the
-/// score has none: volume).
-double ScoreUpperBound(ScoreKind score, const evaluator::RadiusProbes& probes,
-                       const Wrenches& wrenches, const evaluator::EvalParams& eval,
-                       double torque_scale) {
+/// score has none: the exact volume of an unrestricted set).
+double ScoreUpperBound(ScoreKind score, const BoundProbes& probes, const Wrenches& wrenches,
+                       const evaluator::EvalParams& eval, double torque_scale) {
   switch (score) {
     case ScoreKind::kMinRadius:
-      return evaluator::MinRadiusUpperBound(probes, wrenches, eval.total_offset_wrench());
+      return evaluator::MinRadiusUpperBound(probes.radius, wrenches, eval.total_offset_wrench());
     case ScoreKind::kEpsilon:
       return evaluator::EpsilonUpperBound(wrenches, torque_scale);
     case ScoreKind::kVolume:
-      break;
+      return evaluator::VolumeUpperBound(probes.volume, wrenches, eval.total_offset_wrench());
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -179,7 +184,7 @@ RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::Disturba
                  evaluator::EvalWorkspace& workspace, const GraspCandidate& candidate,
                  const evaluator::EvalParams& rank_params, ScoreKind score,
                  const geometry::DirectionSet* directions, const evaluator::DirectionCache* cache,
-                 const evaluator::RadiusProbes* probes, double bar) {
+                 const BoundProbes* probes, double bar) {
   RankOutcome outcome;
   const auto start = Clock::now();
   const Wrenches wrenches =
@@ -311,10 +316,14 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   rank_params.compute_surface = params.score == ScoreKind::kVolume && !set.unrestricted;
   rank_params.compute_gws_volume = false;
   // pruning: the score's bound, and the bar it must reach
-  const bool prune = request.prune && params.score != ScoreKind::kVolume;
-  const evaluator::RadiusProbes probes = prune && params.score == ScoreKind::kMinRadius
-                                             ? evaluator::BuildRadiusProbes(set)
-                                             : evaluator::RadiusProbes{};
+  const bool prune = request.prune;
+  BoundProbes probes;
+  if (prune && params.score == ScoreKind::kMinRadius) {
+    probes.radius = evaluator::BuildRadiusProbes(set);
+  }
+  if (prune && params.score == ScoreKind::kVolume) {
+    probes.volume = evaluator::BuildVolumeProbes(set, *directions);
+  }
   PruningBar bar(params);
   // what S needs of the object alone (the same results): for the search when the score needs
   // S, else built for the kept grasps

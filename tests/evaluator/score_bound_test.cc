@@ -42,7 +42,7 @@ std::vector<Object> Objects() {
 TEST_CASE("the score bounds are never below the exact scores", "[score_bound]") {
   std::mt19937_64 rng(20261222);
   const geometry::DirectionSet directions = geometry::GeodesicDome(2);
-  int compared = 0, tight = 0;
+  int compared = 0, tight = 0, volumes = 0, volume_tight = 0;
   for (const Object& object : Objects()) {
     for (const double mu_d : {kInf, 1.5, 0.3}) {
       for (const double gravity : {0.0, -0.1}) {
@@ -53,6 +53,9 @@ TEST_CASE("the score bounds are never below the exact scores", "[score_bound]") 
         const DisturbanceSet set = BuildDisturbanceSet(object.model, request.params.disturbance);
         const RadiusProbes probes = BuildRadiusProbes(set);
         REQUIRE(probes.size() > 0);
+        const VolumeProbes volume_probes = BuildVolumeProbes(set, directions);
+        // (the exact volume of an unrestricted set has no bound)
+        CHECK(volume_probes.direction_rays.empty() == set.unrestricted);
         EvalWorkspace workspace;
         for (int trial = 0; trial < 60; ++trial) {
           request.contacts =
@@ -67,6 +70,17 @@ TEST_CASE("the score bounds are never below the exact scores", "[score_bound]") 
           CHECK(radius_bound >= exact.min_radius_exact * (1.0 - 1e-9));
           CHECK(epsilon_bound >= exact.epsilon * (1.0 - 1e-9));
           CHECK(std::isfinite(radius_bound));
+          if (!set.unrestricted) {
+            // the evaluator's quadrature volume over the same directions (0 when S is open)
+            const double volume_bound = VolumeUpperBound(
+                volume_probes, wrenches, request.params.total_offset_wrench());
+            CHECK(volume_bound >= exact.volume * (1.0 - 1e-9));
+            CHECK(std::isfinite(volume_bound));
+            if (exact.volume > 0.0) {
+              ++volumes;
+              volume_tight += volume_bound <= 20.0 * exact.volume;
+            }
+          }
           ++compared;
           tight += radius_bound <= 2.0 * exact.min_radius_exact;
         }
@@ -77,6 +91,10 @@ TEST_CASE("the score bounds are never below the exact scores", "[score_bound]") 
   CHECK(compared > 200);
   // the bound is useful, not merely valid: most force-closure grasps are within a factor 2
   CHECK(tight > compared / 2);
+  // the volume bound on closed surfaces: most within a factor 20 (about 2.4 per direction,
+  // cubed: the bound of each direction is not refined as the radius bound's few are)
+  CHECK(volumes > 50);
+  CHECK(volume_tight > volumes / 2);
 }
 
 /// The bound with every refinement off is the first one; each refinement can only lower it

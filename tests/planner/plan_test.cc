@@ -70,7 +70,7 @@ TEST_CASE("plan: the same seed gives the same grasps with 1 and 2 threads") {
 
 TEST_CASE("plan: pruning keeps the grasps of the unpruned search for 1 and 2 threads") {
   const auto model = MakePlannerModel(testing::SmallCylinder(), MakePandaHand());
-  for (const ScoreKind score : {ScoreKind::kMinRadius, ScoreKind::kEpsilon}) {
+  for (const ScoreKind score : {ScoreKind::kMinRadius, ScoreKind::kEpsilon, ScoreKind::kVolume}) {
     INFO("score " << static_cast<int>(score));
     testing::PlanFixture fixture(*model, 400);
     fixture.request.params.seed = 5;
