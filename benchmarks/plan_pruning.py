@@ -7,6 +7,7 @@ checks that both give the same grasps.
 
 Usage: python3 benchmarks/plan_pruning.py [--grasp build/grasp] [--shared ../shared]
                                           [--repeats 3] [--draws 4000] [--gripper panda]
+                                          [--score min_radius]
 """
 import argparse
 import json
@@ -21,9 +22,9 @@ OBJECTS = ["003_cracker_box", "004_sugar_box", "005_tomato_soup_can", "006_musta
            "025_mug", "035_power_drill", "037_scissors", "048_hammer"]
 
 
-def plan(grasp, mesh, gripper, draws, prune, out):
+def plan(grasp, mesh, gripper, draws, prune, out, score):
     command = [grasp, "plan", "--mesh", mesh, "--gripper", gripper, "--samples", str(draws),
-               "--top", "20", "--threads", "2", "--quiet", "--out", out]
+               "--top", "20", "--threads", "2", "--score", score, "--quiet", "--out", out]
     if not prune:
         command.append("--no-prune")
     subprocess.run(command, check=True)
@@ -38,6 +39,7 @@ def main():
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--draws", type=int, default=4000)
     parser.add_argument("--gripper", default="panda")
+    parser.add_argument("--score", default="min_radius", help="min_radius, volume or epsilon")
     args = parser.parse_args()
     if not os.path.isdir(os.path.join(args.shared, "meshes", "ycb")):
         sys.exit("plan_pruning: %s/meshes/ycb not found" % args.shared)
@@ -53,7 +55,7 @@ def main():
                 order = [True, False] if (r + index) % 2 == 0 else [False, True]
                 for prune in order:
                     runs[prune].append(plan(args.grasp, mesh, args.gripper, args.draws, prune,
-                                            os.path.join(tmp, "p.json")))
+                                            os.path.join(tmp, "p.json"), args.score))
             same = all(a["grasps"] == runs[True][0]["grasps"] for a in runs[True] + runs[False])
 
             def median(prune, key):

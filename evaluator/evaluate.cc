@@ -150,6 +150,21 @@ EvalResult Evaluate(const ObjectModel& model, const DisturbanceSet& set, EvalWor
   const auto scores_start = Clock::now();
   workspace.timings.hull += std::chrono::duration<double>(scores_start - hull_start).count();
 
+  // the volume cannot reach the caller's cutoff: stop before the surface
+  if (request.volume_probes != nullptr && !request.volume_probes->empty() &&
+      params.compute_volume && params.compute_surface && !set.unrestricted &&
+      params.surface.algorithm == SurfaceAlgorithm::kFast && request.volume_cutoff > 0.0) {
+    const Surface probed = ComputeSurface(planes, set, directions->directions, params.surface,
+                                          workspace.surface, request.volume_probes);
+    const double bound =
+        probed.closed() ? ComputeQuadratureVolume(probed, directions->weights) : 0.0;
+    if (bound * (1.0 + 1e-9) < request.volume_cutoff) {
+      result.below_cutoff = true;
+      workspace.timings.scores += SecondsSince(scores_start);
+      return result;
+    }
+  }
+
   if (params.compute_surface) {
     result.surface =
         ComputeSurface(planes, set, directions->directions, params.surface, workspace.surface,

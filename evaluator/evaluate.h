@@ -108,6 +108,12 @@ struct EvalRequest {
   /// (BuildDirectionCache), when the caller evaluates many grasps of one object: the same
   /// results, without scanning every point per direction. Null: scanned.
   const DirectionCache* direction_cache = nullptr;
+  /// With compute_volume and compute_surface under cones: stop after the hull when the
+  /// quadrature volume of S over this cache's points (BuildProbeCache of the same set and
+  /// directions: an upper bound on the volume) is below `volume_cutoff` (EvalResult::
+  /// below_cutoff; the surface and volume are then not computed). Null: no cutoff.
+  const DirectionCache* volume_probes = nullptr;
+  double volume_cutoff = 0.0;
   EvalParams params;
 };
 
@@ -133,6 +139,9 @@ struct EvalResult {
   std::string message;             ///< detail for non-ok statuses
   bool force_closure = false;      ///< origin strictly inside P
   bool offset_resistible = false;  ///< -offset strictly inside P (paper section IV-A)
+  /// The volume's upper bound was below EvalRequest::volume_cutoff: S and the volume were not
+  /// computed (the surface is empty, the volume 0).
+  bool below_cutoff = false;
   int num_hyperplanes = 0;         ///< merged facets of P
   double epsilon = 0.0;            ///< min_k beta_k, torques scaled by torque_scale (L1 metric)
   double torque_scale = 0.0;       ///< 1 / r_max used for epsilon and the hull

@@ -79,7 +79,11 @@ int AppendExtremeRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int a
                       std::vector<Vector6d>* rays) {
   const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
   std::vector<int> best(around, -1);
-  std::vector<double> reach(around, -kInf);
+  std::vector<double> reach(around, -kInf), cosines(around), sines(around);
+  for (int j = 0; j < around; ++j) {
+    cosines[j] = std::cos(2.0 * M_PI * j / around);
+    sines[j] = std::sin(2.0 * M_PI * j / around);
+  }
   const bool hull_only = set.unrestricted && !set.hull.empty();
   const int count = hull_only ? static_cast<int>(set.hull.size()) : set.size();
   for (int k = 0; k < count; ++k) {
@@ -88,8 +92,7 @@ int AppendExtremeRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int a
     const Eigen::Vector3d p = set.p_RV.row(i).transpose();
     const double x = p.dot(e1), y = p.dot(e2);
     for (int j = 0; j < around; ++j) {
-      const double angle = 2.0 * M_PI * j / around;
-      const double along = std::cos(angle) * x + std::sin(angle) * y;
+      const double along = cosines[j] * x + sines[j] * y;
       if (along > reach[j]) {
         reach[j] = along;
         best[j] = i;

@@ -101,6 +101,14 @@ DirectionCache BuildDirectionCache(const DisturbanceSet& set,
                                    const Eigen::Ref<const Points3>& directions,
                                    long max_entries = 64L << 20);
 
+/// A cache like BuildDirectionCache's that holds, per direction u, only the points eligible
+/// for u that are farthest along `around` directions perpendicular to u (the worst point of
+/// hyperplane k maximises p . (t_k x u)). ComputeSurface with it gives S over those points
+/// alone: per direction an upper bound on S(u), for a cheap bound on the volume. Empty for the
+/// sets BuildDirectionCache leaves empty.
+DirectionCache BuildProbeCache(const DisturbanceSet& set,
+                               const Eigen::Ref<const Points3>& directions, int around = 8);
+
 /// Computes S(u) for every row of `directions` (unit vectors in O). `cache`, when given and not
 /// empty, must have been built for this set and these directions (BuildDirectionCache); it is
 /// used by the fast algorithm with cones only.

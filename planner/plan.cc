@@ -150,7 +150,9 @@ class PruningBar {
 /// What the score bounds need of the object, built once per plan.
 struct BoundProbes {
   evaluator::RadiusProbes radius;  ///< min_radius
-  evaluator::VolumeProbes volume;  ///< volume (none for an unrestricted set: not bounded)
+  evaluator::VolumeProbes volume;  ///< volume before the hull (none when unrestricted)
+  /// volume after the hull: S over a few points per direction (evaluator::BuildProbeCache)
+  evaluator::DirectionCache volume_cache;
 };
 
 /// An upper bound on the score of a candidate with these primitive wrenches (inf when the
@@ -211,7 +213,15 @@ RankOutcome Rank(const evaluator::ObjectModel& object, const evaluator::Disturba
   request.wrenches = &wrenches;
   request.direction_cache = cache;
   request.params = rank_params;
+  if (probes != nullptr && score == ScoreKind::kVolume && bar > 0.0) {
+    request.volume_probes = &probes->volume_cache;
+    request.volume_cutoff = bar;
+  }
   const evaluator::EvalResult r = evaluator::Evaluate(object, set, workspace, request);
+  if (r.below_cutoff) {
+    outcome.pruned = true;
+    return outcome;
+  }
   if (r.status == evaluator::EvalStatus::kHullFailed) {
     outcome.rejection = Rejection::kEvaluationFailed;
   } else if (!r.force_closure) {
@@ -321,8 +331,9 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   if (prune && params.score == ScoreKind::kMinRadius) {
     probes.radius = evaluator::BuildRadiusProbes(set);
   }
-  if (prune && params.score == ScoreKind::kVolume) {
+  if (prune && params.score == ScoreKind::kVolume && !set.unrestricted) {
     probes.volume = evaluator::BuildVolumeProbes(set, *directions);
+    probes.volume_cache = evaluator::BuildProbeCache(set, directions->directions);
   }
   PruningBar bar(params);
   // what S needs of the object alone (the same results): for the search when the score needs

@@ -30,8 +30,8 @@ struct PlanRequest {
   /// When set and it becomes true, the run stops within a candidate (or one final evaluation)
   /// and returns a result marked cancelled. May be set from a signal handler.
   const std::atomic<bool>* cancel = nullptr;
-  /// Skip the hull of a candidate whose cheap upper bound on the score (min_radius and
-  /// epsilon: evaluator/score_bound.h) is below the worst of `top` scored candidates that are
+  /// Skip the hull of a candidate whose cheap upper bound on the score (min_radius, epsilon,
+  /// and volume when cones restrict: evaluator/score_bound.h) is below the worst of `top` scored candidates that are
   /// pairwise at least twice duplicate_distance apart: such a candidate cannot be kept, so the
   /// kept grasps, their order and metrics are those of the unpruned search for any thread
   /// count. Only the counters of the search differ (PlanStats::pruned).

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "evaluator/evaluate.h"
+#include "evaluator/exact_scores.h"
 #include "evaluator/surface.h"
 #include "evaluator/wrench_hull.h"
 #include "evaluator_fixtures.h"
@@ -149,6 +150,63 @@ TEST_CASE("the probes keep eligible points only", "[score_bound]") {
     }
     CHECK(found);
   }
+}
+
+}  // namespace
+}  // namespace grasp::evaluator
+
+namespace grasp::evaluator {
+namespace {
+
+TEST_CASE("the probe surface bounds S from above; the volume cutoff drops only what it must",
+          "[score_bound]") {
+  std::mt19937_64 rng(7);
+  const geometry::DirectionSet directions = geometry::GeodesicDome(2);
+  const ObjectModel model = BuildObjectModel(geometry::MakeCylinder(0.04, 0.1, 48), "cylinder");
+  EvalRequest request = testing::PaperRequest({}, directions);
+  request.params.compute_volume = true;
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const DirectionCache probes = BuildProbeCache(set, directions.directions);
+  REQUIRE_FALSE(probes.empty());
+  EvalWorkspace workspace;
+  int compared = 0, dropped = 0, kept = 0, tight = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    request.contacts = testing::RandomContacts(model, 3 + static_cast<int>(rng() % 4), rng);
+    request.volume_probes = nullptr;
+    request.volume_cutoff = 0.0;
+    const EvalResult full = Evaluate(model, set, workspace, request);
+    if (full.status != EvalStatus::kOk || !full.closed) continue;
+    ++compared;
+    // S over the probes alone is never below S
+    WrenchHullParams hull_params;
+    hull_params.torque_scale = full.torque_scale;
+    const Hyperplanes planes = ShiftHyperplanes(
+        ComputeWrenchHull(ComputePrimitiveWrenches(request.contacts, request.params.friction,
+                                                   model.p_OR),
+                          hull_params),
+        request.params.total_offset_wrench());
+    const Surface probed = ComputeSurface(planes, set, directions.directions,
+                                          request.params.surface, workspace.surface, &probes);
+    for (int d = 0; d < directions.size(); ++d) {
+      CHECK(probed.radius(d) >= full.surface.radius(d));
+    }
+    // and useful: its volume is close to the volume
+    tight += ComputeQuadratureVolume(probed, directions.weights) <= 1.2 * full.volume;
+    // a cutoff at the volume keeps the grasp with the same result; far above it drops it
+    request.volume_probes = &probes;
+    request.volume_cutoff = full.volume;
+    const EvalResult at = Evaluate(model, set, workspace, request);
+    CHECK_FALSE(at.below_cutoff);
+    CHECK(at.volume == full.volume);
+    CHECK(at.min_radius == full.min_radius);
+    request.volume_cutoff = 1e6 * full.volume;
+    const EvalResult above = Evaluate(model, set, workspace, request);
+    CHECK(above.below_cutoff);
+    (above.below_cutoff ? dropped : kept) += 1;
+  }
+  CHECK(compared > 20);
+  CHECK(dropped == compared);
+  CHECK(tight > compared / 2);
 }
 
 }  // namespace
