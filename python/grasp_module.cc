@@ -261,7 +261,7 @@ LoadedGripper LoadGripper(const std::string& name_or_yaml) {
 
 /// (document, warnings): the `grasp plan` document of a run.
 py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& gripper,
-                     const Options& options) {
+                     const Options& options, bool prune) {
   io::PlanSetup setup;
   setup.gripper = gripper.source;
   setup.units = object.units;
@@ -285,6 +285,7 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
     request.params = settings.params;
     request.directions = &settings.directions;
     request.cancel = &cancel;
+    request.prune = prune;
     request.progress = [&](long, long) {
       py::gil_scoped_acquire acquire;
       if (PyErr_CheckSignals() != 0) {
@@ -447,7 +448,8 @@ PYBIND11_MODULE(_grasp, m) {
       .def_property_readonly("yaml",
                              [](const LoadedGripper& g) { return io::GripperToYaml(g.gripper); });
 
-  m.def("plan", &PlanGrasps, py::arg("mesh"), py::arg("gripper"), py::arg("options"));
+  m.def("plan", &PlanGrasps, py::arg("mesh"), py::arg("gripper"), py::arg("options"),
+        py::arg("prune") = true);
 
   m.def("builtin_grippers", &planner::BuiltinGripperNames);
 

@@ -21,17 +21,19 @@ declare -A runs=([mesh_obj]=600 [mesh_stl]=3000 [mesh_ply]=20000 [mesh_off]=2000
                  [plan_document]=20000)
 shared=${GRASP_SHARED_DIR:-$PWD/../shared}
 
-# the build: every library, the unit suites and the fuzz targets
+# the build: every library, the unit suites, the fuzz targets and the benchmarks (compiled
+# only, so that they keep building: the Release suite does not build them)
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DGRASP_SANITIZE=address,undefined -DGRASP_ENABLE_ASSERTS=ON -DGRASP_BUILD_FUZZERS=ON \
-  -DGRASP_BUILD_TESTS=ON -DGRASP_SHARED_DIR="$shared" > "$build.configure.log" ||
+  -DGRASP_BUILD_TESTS=ON -DGRASP_BUILD_BENCHMARKS=ON -DGRASP_SHARED_DIR="$shared" \
+  > "$build.configure.log" ||
   { cat "$build.configure.log"; exit 1; }
 suites=(common_tests geometry_tests database_tests evaluator_tests planner_tests io_tests
         report_tests bench_tests)
 targets=(mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config plan_document)
 fuzzers=()
 for t in "${targets[@]}"; do fuzzers+=("fuzz_$t"); done
-cmake --build "$build" -j2 --target "${suites[@]}" "${fuzzers[@]}"
+cmake --build "$build" -j2 --target "${suites[@]}" "${fuzzers[@]}" grasp_benchmarks
 
 # the unit suites: any sanitizer report ends the run with its stack trace
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1

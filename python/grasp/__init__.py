@@ -417,7 +417,7 @@ class Plan:
 
 
 def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed=0, threads=0,
-         **options):
+         prune=True, **options):
     """Plans grasps of a mesh as ``grasp plan`` does: samples candidates, rejects colliding
     gripper poses, scores the rest by disturbance-force rejection, keeps the best ``top``
     distinct ones. The same seed gives the same grasps as ``grasp plan --seed`` for any
@@ -426,8 +426,10 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
     ``mesh`` is a Mesh (lengths in meters; give ``units`` to Mesh.load otherwise) or a path,
     ``gripper`` a Gripper or what Gripper.load takes. Further keywords are ``grasp plan``'s
     options with '_' for '-' (``mu=0.5``, ``gravity=(0, 0, -0.1)``, ``sampler="antipodal"``,
-    ``table=(0, 0, 1, 0)``, ...). Runs with the GIL released. Returns a Plan. Raises
-    ValueError with the command's message (an unknown option lists the allowed ones).
+    ``table=(0, 0, 1, 0)``, ...). ``prune=False`` is ``grasp plan --no-prune``: every
+    collision-free candidate is evaluated (the same grasps; only the search's counters
+    differ). Runs with the GIL released. Returns a Plan. Raises ValueError with the command's
+    message (an unknown option lists the allowed ones).
     """
     if isinstance(mesh, (str, os.PathLike)):
         mesh = Mesh.load(mesh)
@@ -435,7 +437,8 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
         gripper = Gripper.load(gripper)
     document, messages = _grasp.plan(
         mesh._mesh, gripper._gripper,
-        _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options))
+        _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
+        bool(prune))
     _emit(messages)
     return Plan(document)
 

@@ -27,6 +27,21 @@ def test_same_seed_same_grasps_as_cli(tmp_path):
     assert planned.stats["candidates"] == doc["stats"]["candidates"]
 
 
+def test_prune_switch_as_cli(tmp_path):
+    # prune=False is --no-prune: nothing pruned, the same grasps as with pruning
+    out = tmp_path / "plan.json"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--gripper", "panda", "--samples", "300",
+            "--top", "3", "--seed", "2", "--threads", "1", "--no-prune", "--quiet", "--out", out)
+    doc = json.loads(out.read_text())
+    mesh = grasp.Mesh.load(DATA / "can.obj")
+    full = grasp.plan(mesh, "panda", samples=300, top=3, seed=2, threads=1, prune=False)
+    pruned = grasp.plan(mesh, "panda", samples=300, top=3, seed=2, threads=1)
+    assert full.stats["pruned"] == doc["stats"]["pruned"] == 0
+    assert full.stats["scored"] == doc["stats"]["scored"]
+    assert pruned.stats["pruned"] > 0
+    assert [g.as_dict() for g in full] == [g.as_dict() for g in pruned] == doc["grasps"]
+
+
 def test_grasp_fields():
     planned = grasp.plan(DATA / "can.obj", "panda", samples=40, top=3, seed=2)
     g = planned[0]
