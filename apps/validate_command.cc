@@ -3,14 +3,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "apps/command_runner.h"
 #include "database/grasp_database.h"
+#include "evaluator/evaluate.h"
 #include "geometry/mesh_io.h"
 #include "io/database_records.h"
 #include "io/document_reader.h"
@@ -22,6 +25,7 @@
 #include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/staged_outputs.h"
+#include "io/text_values.h"
 #include "validate/validate.h"
 
 #ifndef GRASP_VERSION
@@ -74,6 +78,45 @@ std::vector<std::string> PartFiles(const std::vector<std::string>& given) {
   return files;
 }
 
+/// Most further push directions a run takes: each is a simulated push per grasp.
+constexpr long long kMaxPushDirections = 200;
+
+/// The further pushes of a grasp: per direction u of `directions` whose S(u) is finite, u's
+/// worst vertex (the evaluator with the plan's parameters on that direction set); `vertices`
+/// gets their mesh vertex indices.
+std::vector<validate::SimPush> FurtherPushes(const evaluator::ObjectModel& model,
+                                             const evaluator::DisturbanceSet& set,
+                                             const evaluator::EvalParams& plan_eval,
+                                             const geometry::DirectionSet& directions,
+                                             const std::vector<evaluator::Contact>& contacts,
+                                             std::vector<int>* vertices) {
+  evaluator::EvalRequest request;
+  request.contacts = contacts;
+  request.directions = &directions;
+  request.params = plan_eval;
+  request.params.compute_surface = true;
+  request.params.compute_exact = false;
+  request.params.compute_volume = false;
+  request.params.compute_gws_volume = false;
+  evaluator::EvalWorkspace workspace;
+  const evaluator::EvalResult r = evaluator::Evaluate(model, set, workspace, request);
+  std::vector<validate::SimPush> pushes;
+  vertices->clear();
+  if (r.status != evaluator::EvalStatus::kOk) return pushes;
+  for (int d = 0; d < directions.size(); ++d) {
+    const int point = r.surface.worst_point[d];
+    const double radius = r.surface.radius(d);
+    if (point < 0 || !std::isfinite(radius)) continue;
+    validate::SimPush push;
+    push.direction = directions.directions.row(d).transpose();
+    push.p_O = set.p_RV.row(point).transpose() + model.p_OR;
+    push.radius = radius;
+    pushes.push_back(push);
+    vertices->push_back(set.mesh_vertex[point]);
+  }
+  return pushes;
+}
+
 /// Validates the grasps of one plan document; returns its `objects[]` entry.
 Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOptions& o,
                   const std::vector<std::string>& part_files, std::vector<std::string>* warnings) {
@@ -122,6 +165,17 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     sim_object.parts.push_back(std::move(part.mesh));
   }
 
+  // further pushes: the object as the evaluator sees it, with the plan's parameters
+  std::optional<geometry::DirectionSet> push_directions;
+  std::optional<evaluator::DisturbanceSet> push_set;
+  if (!o.directions.empty()) {
+    geometry::DirectionSpec spec;
+    io::ParseText(o.directions, "--directions", FieldInfo("directions", ""), &spec);
+    push_directions = geometry::BuildDirectionSet(spec);
+    push_set = evaluator::BuildDisturbanceSet(object.model, setup.params.eval.disturbance);
+  }
+  std::vector<std::vector<int>> push_vertices;
+
   // the grasps
   validate::ValidateRequest request;
   request.object = &sim_object;
@@ -147,6 +201,11 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     if (s.has_worst) {
       s.worst_direction = g.metrics.worst_direction.normalized();
       s.p_OWorst = sim_object.mesh.vertices.row(vertex).transpose();
+    }
+    push_vertices.emplace_back();
+    if (push_directions) {
+      s.pushes = FurtherPushes(object.model, *push_set, setup.params.eval, *push_directions,
+                               g.candidate.contacts, &push_vertices.back());
     }
     request.grasps.push_back(s);
   }
@@ -202,6 +261,21 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["volume"] = io::Number(g.volume);
     j["push_direction"] = g.has_worst ? io::Vector(g.worst_direction) : Json(nullptr);
     j["push_point"] = g.has_worst ? io::Vector(g.p_OWorst) : Json(nullptr);
+    Json pushes = Json::array();
+    for (std::size_t k = 0; k < v.pushes.size(); ++k) {
+      const validate::PushValidation& push = v.pushes[k];
+      Json pj;
+      pj["direction"] = io::Vector(push.direction);
+      pj["point"] = io::Vector(push.p_O);
+      pj["vertex"] = push_vertices[i][k];
+      pj["predicted_force"] = io::Number(push.predicted_force);
+      pj["breaking_force"] = Optional(push.breaking_force);
+      pj["force_ratio"] = Optional(push.force_ratio);
+      pj["slip_distance"] = io::Number(push.slip_distance);
+      pj["slip_angle"] = io::Number(push.slip_angle);
+      pushes.push_back(pj);
+    }
+    j["pushes"] = pushes;
     validations.push_back(j);
   }
   out["validations"] = validations;
@@ -265,6 +339,16 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
     io::CheckNotAnInput(o.out, "--out", inputs);
     if (fs::path(o.out).extension() != ".json") {
       throw InputError("--out '" + o.out + "': the name must end in .json");
+    }
+  }
+  if (!o.directions.empty()) {
+    geometry::DirectionSpec spec;
+    io::ParseText(o.directions, "--directions", FieldInfo("directions", ""), &spec);
+    const long long count = geometry::DirectionCount(spec);
+    if (count > kMaxPushDirections) {
+      throw InputError("--directions " + o.directions + ": " + std::to_string(count) +
+                       " directions, each a simulated push of every grasp; at most " +
+                       std::to_string(kMaxPushDirections) + " (e.g. grid:45 or geodesic:1)");
     }
   }
   const std::vector<std::string> part_files = PartFiles(o.object_parts);
@@ -384,6 +468,11 @@ CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
                   "Convex pieces of the object (files, or a folder of them, in the mesh's "
                   "units), e.g. a CoACD decomposition; default: the object's convex hull.")
       ->type_name("FILE...");
+  cmd->add_option("--directions", o->directions,
+                  "Further pushes of every grasp: along each direction of this set (grid:DEG or "
+                  "geodesic:LEVEL, at most 200 directions) at that direction's worst vertex, "
+                  "from the settled grasp; reported in pushes[]. Default: only the worst push.")
+      ->type_name("SPEC");
   cmd->add_option("--top", o->top, "Validate the first N grasps of each object (0: all).")
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);

@@ -194,6 +194,60 @@ bool HoldTarget(const ValidateParams& p, const Eigen::Isometry3d& X_WG0, double 
   return true;
 }
 
+/// What one disturbance push measured.
+struct PushOutcome {
+  std::optional<double> breaking_force;  ///< N; nullopt: no slip up to the limit
+  double slip_distance = 0.0;            ///< m, at slip or at the limit
+  double slip_angle = 0.0;               ///< deg
+  bool unstable = false;
+};
+
+/// Trial 3 from the settled state: no gravity, a push along u (in O, turned with the object)
+/// at the object point p_O, ramped from 0 at push_rate until the object moves more than the
+/// slip thresholds in the hand or the push exceeds `limit`.
+PushOutcome Push(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_settled,
+                 const Eigen::Isometry3d& X_GO_settled, const Eigen::Vector3d& p_OCm,
+                 const ValidateParams& p, const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O,
+                 double limit, double* sim_time, double* max_penetration) {
+  PushOutcome out;
+  s.m->opt.gravity[2] = 0.0;
+  mj_copyData(s.d, s.m, settled);
+  SetTarget(s, X_WG_settled);
+  s.d->xfrc_applied[6 * s.palm + 2] = 0.0;
+  for (int body : s.fingers) s.d->xfrc_applied[6 * body + 2] = 0.0;
+  const Eigen::Vector3d u = u_O.normalized();
+  const double t0 = s.d->time;
+  double push = 0.0;
+  while (push <= limit) {
+    // the push follows the object: at the point, along u turned with the object
+    const Eigen::Isometry3d X_WO = BodyPose(s.d, s.object);
+    const Eigen::Vector3d p_W = X_WO * p_O;
+    const Eigen::Vector3d f_W = push * (X_WO.linear() * u);
+    const Eigen::Vector3d com(s.d->xipos[3 * s.object], s.d->xipos[3 * s.object + 1],
+                              s.d->xipos[3 * s.object + 2]);
+    const Eigen::Vector3d torque = (p_W - com).cross(f_W);
+    for (int k = 0; k < 3; ++k) {
+      s.d->xfrc_applied[6 * s.object + k] = f_W[k];
+      s.d->xfrc_applied[6 * s.object + 3 + k] = torque[k];
+    }
+    Step(s, max_penetration);
+    *sim_time += p.timestep;
+    if (Unstable(s)) {
+      out.unstable = true;
+      return out;
+    }
+    const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
+    out.slip_distance = motion.distance;
+    out.slip_angle = motion.angle;
+    if (motion.distance > p.slip_distance || motion.angle > p.slip_angle) {
+      out.breaking_force = push;
+      break;
+    }
+    push = p.push_rate * (s.d->time - t0);
+  }
+  return out;
+}
+
 /// The three trials of one grasp.
 GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, double grip_force) {
   const auto start = std::chrono::steady_clock::now();
@@ -273,41 +327,34 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   if (!grasp.has_worst) {
     return finish(SimStatus::kNoPrediction, "the grasp has no worst direction and vertex");
   }
-  s.m->opt.gravity[2] = 0.0;
-  mj_copyData(s.d, s.m, settled_data);
-  SetTarget(s, X_WG_settled);
-  s.d->xfrc_applied[6 * s.palm + 2] = 0.0;
-  for (int body : s.fingers) s.d->xfrc_applied[6 * body + 2] = 0.0;
   const double limit = p.max_push * grip_force;
-  const Eigen::Vector3d u = grasp.worst_direction.normalized();
-  const double t0 = s.d->time;
-  double push = 0.0;
-  while (push <= limit) {
-    // the push follows the object: at the vertex, along u turned with the object
-    const Eigen::Isometry3d X_WO = BodyPose(s.d, s.object);
-    const Eigen::Vector3d p_W = X_WO * grasp.p_OWorst;
-    const Eigen::Vector3d f_W = push * (X_WO.linear() * u);
-    const Eigen::Vector3d com(s.d->xipos[3 * s.object], s.d->xipos[3 * s.object + 1],
-                              s.d->xipos[3 * s.object + 2]);
-    const Eigen::Vector3d torque = (p_W - com).cross(f_W);
-    for (int k = 0; k < 3; ++k) {
-      s.d->xfrc_applied[6 * s.object + k] = f_W[k];
-      s.d->xfrc_applied[6 * s.object + 3 + k] = torque[k];
-    }
-    Step(s, &v.max_penetration);
-    sim_time += p.timestep;
-    if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
-    const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
-    v.slip_distance = motion.distance;
-    v.slip_angle = motion.angle;
-    if (motion.distance > p.slip_distance || motion.angle > p.slip_angle) {
-      v.breaking_force = push;
-      break;
-    }
-    push = p.push_rate * (s.d->time - t0);
-  }
+  const PushOutcome worst = Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p,
+                                 grasp.worst_direction, grasp.p_OWorst, limit, &sim_time,
+                                 &v.max_penetration);
+  if (worst.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
+  v.breaking_force = worst.breaking_force;
+  v.slip_distance = worst.slip_distance;
+  v.slip_angle = worst.slip_angle;
   if (v.breaking_force && v.predicted_force > 0.0) {
     v.force_ratio = *v.breaking_force / v.predicted_force;
+  }
+  // the further pushes, each from the settled grasp
+  for (const SimPush& extra : grasp.pushes) {
+    PushValidation pv;
+    pv.direction = extra.direction.normalized();
+    pv.p_O = extra.p_O;
+    pv.predicted_force = extra.radius * grip_force;
+    const PushOutcome outcome = Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p,
+                                     extra.direction, extra.p_O, limit, &sim_time,
+                                     &v.max_penetration);
+    if (outcome.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
+    pv.breaking_force = outcome.breaking_force;
+    pv.slip_distance = outcome.slip_distance;
+    pv.slip_angle = outcome.slip_angle;
+    if (pv.breaking_force && pv.predicted_force > 0.0) {
+      pv.force_ratio = *pv.breaking_force / pv.predicted_force;
+    }
+    v.pushes.push_back(pv);
   }
   return finish(SimStatus::kOk, "");
 }

@@ -27,6 +27,13 @@ struct SimObject {
   std::vector<geometry::TriangleMesh> parts;
 };
 
+/// A further disturbance push of a grasp: along u at an object point, with its prediction.
+struct SimPush {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< u, in O
+  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();         ///< the pushed point, in O
+  double radius = 0.0;  ///< S(u) in grip-force units (the point is u's worst)
+};
+
 /// One grasp to validate: the gripper pose and the evaluator's prediction.
 struct SimGrasp {
   int rank = 0;
@@ -46,6 +53,8 @@ struct SimGrasp {
   bool has_worst = false;                                     ///< direction and vertex are known
   double epsilon = 0.0;                                       ///< scores, for the rank correlations
   double volume = 0.0;
+  /// Pushes beyond the worst one, each from the settled grasp (e.g. validate --directions).
+  std::vector<SimPush> pushes;
 };
 
 /// What can go wrong with one grasp's simulation. Not errors: a result.
@@ -57,6 +66,17 @@ enum class SimStatus {
 };
 /// "ok", "no_grasp", "unstable", "no_prediction".
 const char* ToString(SimStatus status);
+
+/// What a further push measured (README.md, "grasp validate" output, `pushes[]`).
+struct PushValidation {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< u, unit, in O
+  Eigen::Vector3d p_O = Eigen::Vector3d::Zero();         ///< the pushed point, in O
+  double predicted_force = 0.0;                          ///< N, S(u) x grip force
+  std::optional<double> breaking_force;  ///< N; nullopt: no slip up to max_push grip forces
+  std::optional<double> force_ratio;     ///< breaking / predicted
+  double slip_distance = 0.0;            ///< m, when the push stopped
+  double slip_angle = 0.0;               ///< deg
+};
 
 /// One grasp's validation (README.md, "grasp validate" output).
 struct GraspValidation {
@@ -86,6 +106,7 @@ struct GraspValidation {
   /// grasp is not the planned one.
   double settle_distance = 0.0;
   double settle_angle = 0.0;
+  std::vector<PushValidation> pushes;  ///< the grasp's further pushes, in its order
   double sim_seconds = 0.0;   ///< simulated time, all trials
   double wall_seconds = 0.0;  ///< wall-clock time of this grasp
 };

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -184,10 +185,68 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
   grasp::apps::testing::CheckErrorLine(missing, "grasp validate: error: ", "no completed object");
 }
 
+TEST_CASE("grasp validate --directions: a further push per direction at its worst vertex",
+          "[apps][validate]") {
+  Scratch scratch;
+  const std::string plan = PlanOf(scratch, "data/can.obj", "");
+  const std::string out = scratch.out("v.json");
+  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) +
+                                        " --top 1 --directions grid:90 " + kQuick + " --out " +
+                                        Quote(out));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const json v = json::parse(ReadFile(out))["validations"][0];
+  REQUIRE(v["status"] == "ok");
+  // the same directions and S as `grasp eval` of the grasp's contacts with the plan's mu
+  const json doc = json::parse(ReadFile(plan));
+  json contacts;
+  contacts["contacts"] = doc["grasps"][0]["contacts"];
+  const std::string contacts_file = scratch.Write("contacts.json", contacts.dump());
+  const Run eval = RunGrasp(scratch, "eval --mesh " +
+                                         Quote(grasp::testing::SourceFile("data/can.obj")) +
+                                         " --contacts " + Quote(contacts_file) +
+                                         " --directions grid:90 --json " +
+                                         Quote(scratch.out("e.json")));
+  REQUIRE(eval.code == 0);
+  const json surface = json::parse(ReadFile(scratch.out("e.json")))["surface"];
+  const double grip_force = doc["gripper"]["grip_force"].get<double>();
+  std::size_t finite = 0;
+  for (const json& r : surface["radius"]) finite += r.is_number() ? 1 : 0;
+  REQUIRE(finite > 0);
+  REQUIRE(v["pushes"].size() == finite);
+  for (const json& push : v["pushes"]) {
+    INFO(push.dump());
+    bool found = false;
+    for (std::size_t d = 0; d < surface["radius"].size(); ++d) {
+      const json& u = surface["directions"][d];
+      double distance = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        distance += std::abs(u[k].get<double>() - push["direction"][k].get<double>());
+      }
+      if (distance > 1e-9) continue;
+      found = true;
+      CHECK(push["predicted_force"].get<double>() ==
+            Approx(surface["radius"][d].get<double>() * grip_force).epsilon(1e-9));
+    }
+    CHECK(found);
+    CHECK(push["vertex"].get<int>() >= 0);
+    CHECK(push.contains("slip_distance"));
+    // a push that slipped has its ratio
+    CHECK(push["breaking_force"].is_number() == push["force_ratio"].is_number());
+  }
+  // without --directions: none
+  const Run plain = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
+                                          " --out " + Quote(out));
+  REQUIRE(plain.code == 0);
+  CHECK(json::parse(ReadFile(out))["validations"][0]["pushes"].empty());
+}
+
 TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[apps][validate]") {
   Scratch scratch;
   CheckRejected(scratch, "--plan " + Quote(scratch.in("missing.json")), "missing.json");
   CheckRejected(scratch, "", "give either --plan or --db");
+  CheckRejected(scratch, "--plan x.json --directions grid:5", "2522 directions");
+  CheckRejected(scratch, "--plan x.json --directions grid:7", "--directions 'grid:7'");
   const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --density -5", "--density");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --density abc", "--density");
