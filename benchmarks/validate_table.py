@@ -7,6 +7,7 @@ force, the Spearman correlations of min_radius and epsilon with the breaking for
 success rate of the top 5 and the wall time per grasp.
 
 Usage: python3 benchmarks/validate_table.py GRASP_BINARY YCB_DIR [OBJECT ...] [--top N]
+                                            [--samples N] [--gripper NAME_OR_YAML]
 """
 import glob
 import json
@@ -30,11 +31,13 @@ def fmt(x, digits=2):
 
 def main():
     args = [a for a in sys.argv[1:]]
-    top = 10
-    if "--top" in args:
-        i = args.index("--top")
-        top = int(args[i + 1])
-        del args[i:i + 2]
+    options = {"--top": "10", "--samples": "300", "--gripper": "panda"}
+    for key in list(options):
+        if key in args:
+            i = args.index(key)
+            options[key] = args[i + 1]
+            del args[i:i + 2]
+    top = int(options["--top"])
     binary, ycb = args[0], args[1]
     objects = args[2:] or sorted(d for d in os.listdir(ycb) if os.path.isdir(os.path.join(ycb, d)))
     print("| object | grasps | held (top 5) | ratio median [q1, q3] | slips by rotation | "
@@ -46,8 +49,9 @@ def main():
             parts = sorted(glob.glob(os.path.join(ycb, name, "textured_coacd_*.stl")))
             plan = os.path.join(tmp, name + "_plan.json")
             out = os.path.join(tmp, name + "_validate.json")
-            subprocess.run([binary, "plan", "--mesh", mesh, "--gripper", "panda", "--samples",
-                            "300", "--top", str(top), "--quiet", "--out", plan], check=True)
+            subprocess.run([binary, "plan", "--mesh", mesh, "--gripper", options["--gripper"],
+                            "--samples", options["--samples"], "--top", str(top), "--quiet",
+                            "--out", plan], check=True)
             if not json.load(open(plan))["grasps"]:
                 print(f"| {name} | 0 (the plan found none) | | | | | | |", flush=True)
                 continue

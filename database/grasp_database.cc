@@ -27,7 +27,8 @@ namespace {
 /// How long a statement waits for another process holding the file, in milliseconds.
 constexpr int kBusyTimeoutMs = 10000;
 
-/// The validations table: added to files made before it (the schema version stays 1).
+/// The validations table: part of every new file, and added to files made before it when they
+/// are opened for writing (the schema version stays 1).
 constexpr const char* kValidationsTable = R"sql(
 CREATE TABLE IF NOT EXISTS validations(
   grasp_id INTEGER PRIMARY KEY REFERENCES grasps(id) ON DELETE CASCADE,
@@ -117,17 +118,6 @@ CREATE TABLE IF NOT EXISTS claims(
   pid INTEGER NOT NULL,
   claimed TEXT NOT NULL,
   PRIMARY KEY(run_id, name, content_hash));
-CREATE TABLE IF NOT EXISTS validations(
-  grasp_id INTEGER PRIMARY KEY REFERENCES grasps(id) ON DELETE CASCADE,
-  status TEXT NOT NULL,
-  hold_success INTEGER NOT NULL,
-  breaking_force REAL,
-  predicted_force REAL NOT NULL,
-  force_ratio REAL,
-  max_penetration REAL NOT NULL,
-  validation_json TEXT NOT NULL,
-  setup_json TEXT NOT NULL,
-  validated TEXT NOT NULL);
 CREATE INDEX objects_by_hash ON objects(content_hash);
 CREATE INDEX results_by_object ON results(object_id, status);
 CREATE INDEX grasps_by_score ON grasps(object_id, run_id, score DESC);
@@ -379,6 +369,7 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
       }
       if (still_empty) {
         Exec(db, kSchema);
+        Exec(db, kValidationsTable);
         Statement meta(db,
                        "INSERT INTO meta(key, value) VALUES ('format', 'grasp-database'), "
                        "('schema_version', ?1)");

@@ -1,5 +1,7 @@
 #include "evaluator/disturbance.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -71,6 +73,35 @@ std::vector<int> SelectVertices(const ObjectModel& model, const TaskRegion& regi
 }
 
 }  // namespace
+
+std::vector<int> ExtremeEligiblePoints(const DisturbanceSet& set, const Eigen::Vector3d& u,
+                                       int around) {
+  around = std::max(1, around);
+  const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  std::vector<double> cosines(around), sines(around);
+  for (int j = 0; j < around; ++j) {
+    cosines[j] = std::cos(2.0 * M_PI * j / around);
+    sines[j] = std::sin(2.0 * M_PI * j / around);
+  }
+  std::vector<int> best(around, -1);
+  std::vector<double> reach(around, -std::numeric_limits<double>::infinity());
+  for (int i = 0; i < set.size(); ++i) {
+    if (!set.Eligible(i, u)) continue;
+    const Eigen::Vector3d p = set.p_RV.row(i).transpose();
+    const double x = p.dot(e1), y = p.dot(e2);
+    for (int j = 0; j < around; ++j) {
+      const double along = cosines[j] * x + sines[j] * y;
+      if (along > reach[j]) {
+        reach[j] = along;
+        best[j] = i;
+      }
+    }
+  }
+  best.erase(std::remove(best.begin(), best.end(), -1), best.end());
+  std::sort(best.begin(), best.end());
+  best.erase(std::unique(best.begin(), best.end()), best.end());
+  return best;
+}
 
 DisturbanceSet BuildDisturbanceSet(const ObjectModel& model, const DisturbanceParams& params) {
   if (std::isnan(params.mu_d) || params.mu_d < 0.0) {

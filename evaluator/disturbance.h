@@ -64,6 +64,12 @@ struct DisturbanceSet {
   }
 };
 
+/// The rows of `set` eligible for u that are farthest along `around` directions perpendicular
+/// to u, evenly spaced about it (>= 1; a hyperplane's worst point for u maximises p . v for a v
+/// perpendicular to u): ascending, each once; empty when no row is eligible.
+std::vector<int> ExtremeEligiblePoints(const DisturbanceSet& set, const Eigen::Vector3d& u,
+                                       int around);
+
 /// Collects the mesh vertices in the region with their cones.
 /// @throws std::invalid_argument if mu_d is negative or NaN, the region is malformed
 ///         (box corners out of order, negative radius, vertex index out of range) or holds no

@@ -77,40 +77,14 @@ int AppendRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int keep,
 /// p . (t_k x u), a direction perpendicular to u), each point once; returns how many.
 int AppendExtremeRays(const DisturbanceSet& set, const Eigen::Vector3d& u, int around,
                       std::vector<Vector6d>* rays) {
-  const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
-  std::vector<int> best(around, -1);
-  std::vector<double> reach(around, -kInf), cosines(around), sines(around);
-  for (int j = 0; j < around; ++j) {
-    cosines[j] = std::cos(2.0 * M_PI * j / around);
-    sines[j] = std::sin(2.0 * M_PI * j / around);
-  }
-  const bool hull_only = set.unrestricted && !set.hull.empty();
-  const int count = hull_only ? static_cast<int>(set.hull.size()) : set.size();
-  for (int k = 0; k < count; ++k) {
-    const int i = hull_only ? set.hull[k] : k;
-    if (!set.Eligible(i, u)) continue;
-    const Eigen::Vector3d p = set.p_RV.row(i).transpose();
-    const double x = p.dot(e1), y = p.dot(e2);
-    for (int j = 0; j < around; ++j) {
-      const double along = cosines[j] * x + sines[j] * y;
-      if (along > reach[j]) {
-        reach[j] = along;
-        best[j] = i;
-      }
-    }
-  }
-  std::sort(best.begin(), best.end());
-  best.erase(std::unique(best.begin(), best.end()), best.end());
-  int added = 0;
-  for (const int i : best) {
-    if (i < 0) continue;
+  const std::vector<int> points = ExtremeEligiblePoints(set, u, around);
+  for (const int i : points) {
     Vector6d d;
     d.head<3>() = -u;
     d.tail<3>() = u.cross(set.p_RV.row(i).transpose());
     rays->push_back(d);
-    ++added;
   }
-  return added;
+  return static_cast<int>(points.size());
 }
 
 RadiusProbes ProbesOf(const std::vector<Vector6d>& rays, const DisturbanceSet& set) {

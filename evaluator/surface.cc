@@ -459,34 +459,12 @@ DirectionCache BuildProbeCache(const DisturbanceSet& set,
   cache.num_points = set.size();
   cache.offsets.assign(1, 0);
   cache.bucket_ends.resize(static_cast<size_t>(directions.rows()) * kArmBuckets);
-  std::vector<int> best(around);
-  std::vector<double> reach(around), cosines(around), sines(around);
-  for (int j = 0; j < around; ++j) {
-    cosines[j] = std::cos(2.0 * M_PI * j / around);
-    sines[j] = std::sin(2.0 * M_PI * j / around);
-  }
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
-    const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
-    std::fill(best.begin(), best.end(), -1);
-    std::fill(reach.begin(), reach.end(), -kInf);
-    for (int i = 0; i < set.size(); ++i) {
-      if (!set.Eligible(i, u)) continue;
-      const Eigen::Vector3d p = set.p_RV.row(i).transpose();
-      const double x = p.dot(e1), y = p.dot(e2);
-      for (int j = 0; j < around; ++j) {
-        const double along = cosines[j] * x + sines[j] * y;
-        if (along > reach[j]) {
-          reach[j] = along;
-          best[j] = i;
-        }
-      }
-    }
-    std::sort(best.begin(), best.end());
+    const std::vector<int> best = ExtremeEligiblePoints(set, u, around);
     // in the fast algorithm's order: by arm bucket, longest first, by row within a bucket
     std::vector<std::pair<int, int>> by_bucket;  // (kArmBuckets - 1 - bucket, row)
     for (std::size_t j = 0; j < best.size(); ++j) {
-      if (best[j] < 0 || (j > 0 && best[j] == best[j - 1])) continue;
       const double arm = u.cross(set.p_RV.row(best[j]).transpose()).norm();
       const int b = std::min(kArmBuckets - 1, static_cast<int>(arm / set.r_max * kArmBuckets));
       by_bucket.emplace_back(kArmBuckets - 1 - b, best[j]);
