@@ -340,7 +340,9 @@ TEST_CASE("validations read back with their grasps and go with them") {
 
   // a new result of the object drops them with its grasps
   db.WriteObject(run, mug);
-  for (const GraspRecord& g : db.ReadResults({})[0].result.grasps) CHECK_FALSE(g.validation);
+  const std::vector<StoredResult> replanned = db.ReadResults({});
+  REQUIRE(replanned.size() == 1);
+  for (const GraspRecord& g : replanned[0].result.grasps) CHECK_FALSE(g.validation);
   sqlite3* raw = nullptr;
   REQUIRE(sqlite3_open(temp.path().c_str(), &raw) == SQLITE_OK);
   sqlite3_stmt* stmt = nullptr;
