@@ -197,6 +197,7 @@ bool HoldTarget(const ValidateParams& p, const Eigen::Isometry3d& X_WG0, double 
 /// What one disturbance push measured.
 struct PushOutcome {
   std::optional<double> breaking_force;  ///< N; nullopt: no slip up to the limit
+  std::optional<double> force_ratio;     ///< breaking / predicted (a positive prediction)
   double slip_distance = 0.0;            ///< m, at slip or at the limit
   double slip_angle = 0.0;               ///< deg
   bool unstable = false;
@@ -204,11 +205,11 @@ struct PushOutcome {
 
 /// Trial 3 from the settled state: no gravity, a push along u (in O, turned with the object)
 /// at the object point p_O, ramped from 0 at push_rate until the object moves more than the
-/// slip thresholds in the hand or the push exceeds `limit`.
+/// slip thresholds in the hand or the push exceeds `limit`; `predicted` (N) gives the ratio.
 PushOutcome Push(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_settled,
                  const Eigen::Isometry3d& X_GO_settled, const Eigen::Vector3d& p_OCm,
                  const ValidateParams& p, const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O,
-                 double limit, double* sim_time, double* max_penetration) {
+                 double limit, double predicted, double* sim_time, double* max_penetration) {
   PushOutcome out;
   s.m->opt.gravity[2] = 0.0;
   mj_copyData(s.d, s.m, settled);
@@ -245,6 +246,7 @@ PushOutcome Push(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_se
     }
     push = p.push_rate * (s.d->time - t0);
   }
+  if (out.breaking_force && predicted > 0.0) out.force_ratio = *out.breaking_force / predicted;
   return out;
 }
 
@@ -328,33 +330,24 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     return finish(SimStatus::kNoPrediction, "the grasp has no worst direction and vertex");
   }
   const double limit = p.max_push * grip_force;
-  const PushOutcome worst = Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p,
-                                 grasp.worst_direction, grasp.p_OWorst, limit, &sim_time,
-                                 &v.max_penetration);
+  auto push = [&](const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O, double predicted) {
+    return Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p, u_O, p_O, limit,
+                predicted, &sim_time, &v.max_penetration);
+  };
+  const PushOutcome worst = push(grasp.worst_direction, grasp.p_OWorst, v.predicted_force);
   if (worst.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
   v.breaking_force = worst.breaking_force;
+  v.force_ratio = worst.force_ratio;
   v.slip_distance = worst.slip_distance;
   v.slip_angle = worst.slip_angle;
-  if (v.breaking_force && v.predicted_force > 0.0) {
-    v.force_ratio = *v.breaking_force / v.predicted_force;
-  }
   // the further pushes, each from the settled grasp
   for (const SimPush& extra : grasp.pushes) {
-    PushValidation pv;
-    pv.direction = extra.direction.normalized();
-    pv.p_O = extra.p_O;
-    pv.predicted_force = extra.radius * grip_force;
-    const PushOutcome outcome = Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p,
-                                     extra.direction, extra.p_O, limit, &sim_time,
-                                     &v.max_penetration);
+    const double predicted = extra.radius * grip_force;
+    const PushOutcome outcome = push(extra.direction, extra.p_O, predicted);
     if (outcome.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
-    pv.breaking_force = outcome.breaking_force;
-    pv.slip_distance = outcome.slip_distance;
-    pv.slip_angle = outcome.slip_angle;
-    if (pv.breaking_force && pv.predicted_force > 0.0) {
-      pv.force_ratio = *pv.breaking_force / pv.predicted_force;
-    }
-    v.pushes.push_back(pv);
+    v.pushes.push_back({extra.direction.normalized(), extra.p_O, predicted,
+                        outcome.breaking_force, outcome.force_ratio, outcome.slip_distance,
+                        outcome.slip_angle});
   }
   return finish(SimStatus::kOk, "");
 }

@@ -1,9 +1,11 @@
 // End-to-end tests of `grasp validate`: the real binary on plans of the shipped objects, and
 // bad inputs (one line, exit code 2, no output file).
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -169,15 +171,41 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
   const Run requery = RunGrasp(scratch, "db query --db " + db + " --object can");
   CHECK_FALSE(json::parse(requery.out)[0]["grasps"][1].contains("validation"));
 
-  // a database this process cannot write: refused before any simulation, unless --no-store
-  if (geteuid() != 0) {
+  // a database this process cannot write: refused before any simulation, with one line
+  // naming it (root writes everywhere: run as nobody)
+  std::string runner;
+  if (geteuid() == 0) {
+    if (std::system("command -v setpriv > /dev/null") != 0) {
+      WARN("SKIPPED (the unwritable database): setpriv is missing");
+    } else {
+      runner = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    }
+  } else {
     std::filesystem::permissions(scratch.out("grasps.db"), std::filesystem::perms::owner_write,
                                  std::filesystem::perm_options::remove);
-    const Run locked = RunGrasp(scratch, "validate --db " + db + " --top 1 " +
-                                             std::string(kQuick) + " --out " + Quote(out));
-    grasp::apps::testing::CheckErrorLine(locked, "grasp validate: error: ", "cannot write");
-    std::filesystem::permissions(scratch.out("grasps.db"), std::filesystem::perms::owner_write,
+  }
+  if (geteuid() != 0 || !runner.empty()) {
+    std::filesystem::permissions(scratch.root(""),
+                                 std::filesystem::perms::others_exec |
+                                     std::filesystem::perms::others_read,
                                  std::filesystem::perm_options::add);
+    Run locked;
+    const std::string out_file = scratch.root("locked_stdout.txt");
+    const std::string err_file = scratch.root("locked_stderr.txt");
+    const int status = std::system((runner + Quote(GRASP_BINARY) + " validate --db " + db +
+                                    " --top 1 " + kQuick + " > " + Quote(out_file) + " 2> " +
+                                    Quote(err_file) + " < /dev/null")
+                                       .c_str());
+    locked.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    locked.out = ReadFile(out_file);
+    locked.err = ReadFile(err_file);
+    grasp::apps::testing::CheckErrorLine(locked, "grasp validate: error: ", "cannot write");
+    CHECK(locked.err.find("grasps.db") != std::string::npos);
+    CHECK(locked.out.empty());  // no validation was printed
+    if (geteuid() != 0) {
+      std::filesystem::permissions(scratch.out("grasps.db"), std::filesystem::perms::owner_write,
+                                   std::filesystem::perm_options::add);
+    }
   }
 
   // an object the database does not hold
