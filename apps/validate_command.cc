@@ -192,6 +192,8 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     s.p_GTips = g.candidate.p_GTips;
     s.q = g.candidate.q;
     s.q_open = g.candidate.q_open;
+    s.contacts = g.candidate.contacts;
+    s.contact_links = g.candidate.contact_links;
     s.min_radius = g.metrics.min_radius_exact;
     s.epsilon = g.metrics.epsilon;
     s.volume = g.metrics.volume;
@@ -252,6 +254,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     j["squeeze"] = io::Number(v.squeeze);
     j["max_penetration"] = io::Number(v.max_penetration);
     j["settle_contacts"] = v.settle_contacts;
+    j["settle_normal_force"] = io::Number(v.settle_normal_force);
     j["settle_distance"] = io::Number(v.settle_distance);
     j["settle_angle"] = io::Number(v.settle_angle);
     j["sim_seconds"] = io::Number(v.sim_seconds);

@@ -1,9 +1,11 @@
 #include "validate/mjcf_scene.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <sstream>
-
 #include <stdexcept>
+
 #include "planner/forward_kinematics.h"
 #include "planner/kinematic_gripper.h"
 #include "planner/tree_collision.h"
@@ -133,80 +135,307 @@ void ShapeGeom(std::ostringstream& out, std::ostringstream& assets, int* mesh_co
   }
 }
 
-/// m, a URDF jaw's fingers start this far (plus the pad grid) outside their touch.
+/// m, a URDF gripper's closing fingers start this far (plus a jaw's pad grid) outside their
+/// touch.
 constexpr double kBackOff = 0.002;
+/// Step in s of the central differences of the contact speeds.
+constexpr double kSpeedStep = 1e-6;
 
-/// A URDF jaw at the grasp configuration: the links that do not move on the palm, the moving
-/// ones on the left or right finger body (by the side of y_G they are on), each finger on a
-/// slide joint along y_G, with a grid of pad boxes in front of its pad face. Returns the
-/// finger bodies' XML; the palm's geoms go to `palm`.
-void UrdfJaw(const SceneInput& in, std::ostringstream& palm, std::ostringstream& fingers,
-             std::ostringstream& assets) {
+/// "link" + the link's index: a URDF link's body (URDF names may clash with the scene's).
+std::string LinkBody(int link) { return "link" + std::to_string(link); }
+std::string JointName(int joint) { return "joint" + std::to_string(joint); }
+
+/// One closing motion of a URDF gripper (the jaw, or one finger of a hand): its actuated joints
+/// move along their straight path q_a(s) = q_open + s (q_closed - q_open). The lead joint (the
+/// one moving most) carries the motor; the others follow it through equality constraints.
+struct Drive {
+  std::vector<int> actuated;  ///< indices into q_a, the lead first
+  double s_grasp = 0.0;       ///< s at the planned grasp
+  double s_start = 0.0;       ///< s the simulation starts from (backed off)
+  /// m per unit s: the contact points' speed along their pushing normals at s_grasp, summed
+  /// over the points (a jaw's two pad centres, a finger's planned contacts), and their count.
+  double normal_speed = 0.0;
+  int points = 0;
+};
+
+/// The normal speed of a body-fixed point of `link` along the unit `n_G` at s, the actuated
+/// vector given by `at(s)`, by central differences.
+template <typename PathAt>
+double NormalSpeed(const planner::KinematicGripper& k, int link, const Eigen::Vector3d& p_L,
+                   const Eigen::Vector3d& n_G, double s, const PathAt& at) {
+  const double lo = std::max(0.0, s - kSpeedStep), hi = std::min(1.0, s + kSpeedStep);
+  auto point = [&](double t) {
+    const std::vector<Eigen::Isometry3d> X_RL =
+        planner::ComputeLinkPoses(k.tree(), planner::JointValuesFromActuated(k.tree(), at(t)));
+    return Eigen::Vector3d(k.X_GR * X_RL[link] * p_L);
+  };
+  return (point(hi) - point(lo)).dot(n_G) / (hi - lo);
+}
+
+/// The actuated part of a full joint vector.
+Eigen::VectorXd ActuatedOf(const planner::KinematicTree& tree, const Eigen::VectorXd& q) {
+  Eigen::VectorXd q_a(tree.num_actuated());
+  for (int a = 0; a < tree.num_actuated(); ++a) q_a(a) = q(tree.actuated[a]);
+  return q_a;
+}
+
+/// The drives of a URDF gripper at the grasp: the jaw's one, or one per hand finger with a
+/// planned contact. Fingers without one stay where the plan put them.
+std::vector<Drive> UrdfDrives(const SceneInput& in, std::vector<int>* finger_of_drive) {
   const planner::KinematicGripper& k = *in.gripper.kinematic;
   const planner::KinematicTree& tree = k.tree();
-  const std::vector<Eigen::Isometry3d> X_RL = planner::ComputeLinkPoses(tree, in.q);
-  const std::vector<Eigen::Isometry3d> X_RL_open = planner::ComputeLinkPoses(tree, in.q_open);
+  const Eigen::VectorXd span = k.q_closed - k.q_open;
+  const Eigen::VectorXd q_a = ActuatedOf(tree, in.q);
+  auto make = [&](const std::vector<int>& joints) {
+    Drive d;
+    for (int a : joints) {
+      if (span(a) != 0.0) d.actuated.push_back(a);
+    }
+    std::stable_sort(d.actuated.begin(), d.actuated.end(),
+                     [&](int a, int b) { return std::abs(span(a)) > std::abs(span(b)); });
+    if (!d.actuated.empty()) {
+      const int lead = d.actuated.front();
+      d.s_grasp = std::clamp((q_a(lead) - k.q_open(lead)) / span(lead), 0.0, 1.0);
+    }
+    return d;
+  };
+  std::vector<Drive> drives;
+  if (in.gripper.kind == planner::GripperKind::kParallelJaw) {
+    std::vector<int> all(tree.num_actuated());
+    for (int a = 0; a < tree.num_actuated(); ++a) all[a] = a;
+    Drive d = make(all);
+    auto at = [&](double s) { return planner::ActuatedAlongPath(k, s); };
+    for (int pad = 0; pad < 2; ++pad) {
+      const std::vector<Eigen::Isometry3d> X_RL = planner::ComputeLinkPoses(
+          tree, planner::JointValuesFromActuated(tree, at(d.s_grasp)));
+      const Eigen::Vector3d n_G = planner::PadFaceInG(k, pad, X_RL).linear().col(1);
+      d.normal_speed += NormalSpeed(k, k.pads[pad].link, k.pads[pad].X_LF.translation(), n_G,
+                                    d.s_grasp, at);
+      ++d.points;
+    }
+    // start with the pads (and their grids) kBackOff outside their touch, each side
+    planner::KinematicsWorkspace workspace;
+    const double gap = planner::PadGapAt(k, d.s_grasp, &workspace);
+    d.s_start = planner::SolvePadGap(k, gap + 2.0 * (in.params.pad_depth + kBackOff), &workspace);
+    drives.push_back(d);
+    finger_of_drive->push_back(-1);
+    return drives;
+  }
+  // hands: the finger of each planned contact
+  const std::vector<Eigen::Isometry3d> X_RL =
+      planner::ComputeLinkPoses(tree, planner::JointValuesFromActuated(tree, q_a));
+  const Eigen::Isometry3d X_GO = in.X_OG.inverse();
+  for (std::size_t f = 0; f < k.fingers.size(); ++f) {
+    const planner::KinematicFinger& finger = k.fingers[f];
+    Drive d = make(finger.actuated);
+    if (d.actuated.empty()) continue;
+    auto at = [&](double s) {
+      Eigen::VectorXd q = q_a;
+      planner::SetFingerAlongPath(k, static_cast<int>(f), s, &q);
+      return q;
+    };
+    for (std::size_t c = 0; c < in.contacts.size() && c < in.contact_links.size(); ++c) {
+      const int link = in.contact_links[c];
+      if (std::find(finger.contact_links.begin(), finger.contact_links.end(), link) ==
+          finger.contact_links.end()) {
+        continue;
+      }
+      const Eigen::Vector3d p_L = (k.X_GR * X_RL[link]).inverse() * (X_GO * in.contacts[c].p_OC);
+      d.normal_speed +=
+          NormalSpeed(k, link, p_L, X_GO.linear() * in.contacts[c].n_C, d.s_grasp, at);
+      ++d.points;
+    }
+    // a finger that touched nothing, or cannot push its contacts, stays put
+    if (d.points == 0 || !(d.normal_speed > 0.0)) continue;
+    d.s_start = std::max(0.0, d.s_grasp - kBackOff * d.points / d.normal_speed);
+    drives.push_back(d);
+    finger_of_drive->push_back(static_cast<int>(f));
+  }
+  return drives;
+}
+
+/// A URDF gripper as its links and joints: the root link fixed on the palm, every other link a
+/// body at its joint; the joints that close (the drives' and the mimic joints following them)
+/// simulated, the others fixed at the grasp's values. The drives' lead joints get the motors
+/// (ctrl: the squeeze through the contact points' normal speed), the other drive joints follow
+/// them by equality, mimic joints by their multiplier and offset. A jaw's pads get a grid of
+/// small boxes on their faces. Writes the palm's bodies, the assets, the equalities and the
+/// motors, and fills `scene`'s ctrl, start values and fingers.
+void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostringstream& assets,
+                 std::ostringstream& equalities, std::ostringstream& motors, Scene* scene) {
+  const planner::KinematicGripper& k = *in.gripper.kinematic;
+  const planner::KinematicTree& tree = k.tree();
+  const ValidateParams& p = in.params;
+  const bool jaw = in.gripper.kind == planner::GripperKind::kParallelJaw;
+  std::vector<int> finger_of_drive;
+  const std::vector<Drive> drives = UrdfDrives(in, &finger_of_drive);
+
+  // the start: the plan's joints, each drive backed off along its path
+  Eigen::VectorXd q_a = ActuatedOf(tree, in.q);
+  if (jaw && !drives.empty()) q_a = planner::ActuatedAlongPath(k, drives[0].s_start);
+  for (std::size_t i = 0; i < drives.size(); ++i) {
+    if (!jaw) planner::SetFingerAlongPath(k, finger_of_drive[i], drives[i].s_start, &q_a);
+  }
+  const Eigen::VectorXd q = planner::JointValuesFromActuated(tree, q_a);
+  std::vector<char> simulated(tree.num_joints(), 0);
+  for (const Drive& d : drives) {
+    for (int a : d.actuated) simulated[tree.actuated[a]] = 1;
+  }
+  for (int j : tree.mimic_order) simulated[j] = simulated[tree.joints[j].mimic->index];
+
+  // the bodies, each link after its parent: a stack of open bodies
+  const std::vector<Eigen::Isometry3d> X_RL = planner::ComputeLinkPoses(tree, q);
   std::vector<planner::CollisionShape> shapes;
   planner::PoseCollisionShapes(k.collision, X_RL, k.X_GR, &shapes);
-  // which side each link rides on: 0 palm, +1 left, -1 right
-  std::vector<int> side(tree.num_links(), 0);
-  for (int l = 0; l < tree.num_links(); ++l) {
-    const Eigen::Isometry3d delta = X_RL[l].inverse() * X_RL_open[l];
-    const bool moves =
-        delta.translation().norm() > 1e-9 || Eigen::AngleAxisd(delta.linear()).angle() > 1e-9;
-    if (moves) side[l] = (k.X_GR * X_RL[l]).translation().y() >= 0.0 ? 1 : -1;
-  }
-  for (int p = 0; p < 2; ++p) {
-    if (k.pads[p].link >= 0) side[k.pads[p].link] = p == 0 ? 1 : -1;
-  }
+  std::vector<std::vector<int>> children(tree.num_links());
+  for (int j = 0; j < tree.num_joints(); ++j) children[tree.joints[j].parent].push_back(j);
+  // the lead's torque (N m or N) does the work of the squeeze at every contact point: a jaw's
+  // pads each press with it, a finger's contacts share it
+  auto torque_of = [&](const Drive& d, int lead) {
+    const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
+    return in.squeeze * per_joint * (jaw ? 1.0 : 1.0 / d.points);
+  };
   int meshes = 0;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    if (side[k.collision.shapes[i].link] == 0) ShapeGeom(palm, assets, &meshes, shapes[i], "hand");
-  }
-  const ValidateParams& p = in.params;
-  const double damping = in.squeeze / p.finger_speed;
-  for (int f = 0; f < 2; ++f) {
-    const int s = f == 0 ? 1 : -1;
-    const char* name = f == 0 ? kLeftBody : kRightBody;
-    // the fingers close along y_G from the grasp configuration (where the links touch) backed
-    // off by the pad grid and 2 mm; the linkage itself is not simulated
-    fingers << "      <body name=\"" << name << "\" pos=\"0 " << Num(s * (p.pad_depth + kBackOff))
-            << " 0\">\n"
-            << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"0 " << s
-            << " 0\" limited=\"true\" range=\"" << Num(-0.5 * k.max_span) << " 0.01\" damping=\""
-            << Num(damping) << "\"/>\n"
-            << "        <inertial pos=\"0 " << Num(s * 0.02) << " 0\" mass=\"" << Num(kFingerMass)
-            << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      if (side[k.collision.shapes[i].link] == s) {
-        ShapeGeom(fingers, assets, &meshes, shapes[i], "hand");
+  const double damping_scale = 1.0 / p.finger_speed;
+  std::function<void(int, const Eigen::Isometry3d&, int)> emit = [&](int link,
+                                                                     const Eigen::Isometry3d& X_PB,
+                                                                     int joint) {
+    bodies << "      <body name=\"" << LinkBody(link) << "\" pos=\"" << Vec(X_PB.translation())
+           << "\" quat=\"" << Quat(X_PB.linear()) << "\">\n";
+    if (joint >= 0) {
+      const planner::Joint& J = tree.joints[joint];
+      bodies << "        <joint name=\"" << JointName(joint) << "\" type=\""
+             << (J.type == planner::JointType::kPrismatic ? "slide" : "hinge") << "\" axis=\""
+             << Vec(J.axis_J) << "\"";
+      for (const Drive& d : drives) {
+        const int lead = d.actuated.front();
+        if (tree.actuated[lead] != joint) continue;
+        // the path's ends bound the lead; its damping sets the closing speed finger_speed
+        const double lo = std::min(k.q_open(lead), k.q_closed(lead));
+        const double hi = std::max(k.q_open(lead), k.q_closed(lead));
+        const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
+        bodies << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\" damping=\""
+               << Num(torque_of(d, lead) * per_joint / d.points * damping_scale) << "\"";
       }
+      bodies << "/>\n";
     }
-    // the pad grid on the pad face, standing pad_depth out of it towards the other pad
-    const planner::PadFace& pad = k.pads[f];
-    if (pad.link >= 0) {
-      const Eigen::Isometry3d X_GF = k.X_GR * X_RL[pad.link] * pad.X_LF;
+    bodies << "        <inertial pos=\"0 0 0\" mass=\"" << Num(kFingerMass)
+           << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
+    // the link's collision shapes, in its body frame
+    const Eigen::Isometry3d X_LG = (k.X_GR * X_RL[link]).inverse();
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (k.collision.shapes[i].link != link) continue;
+      planner::CollisionShape shape = shapes[i];
+      shape.X_GS = X_LG * shape.X_GS;
+      ShapeGeom(bodies, assets, &meshes, shape, k.is_contact_link[link] ? "pad" : "hand");
+    }
+    for (int pad = 0; jaw && pad < 2; ++pad) {
+      if (k.pads[pad].link != link) continue;
+      const planner::PadFace& face = k.pads[pad];
       const int n = p.pad_grid;
-      const Eigen::Vector3d cell(2.0 * pad.half_size.x() / n, p.pad_depth,
-                                 2.0 * pad.half_size.y() / n);
+      const Eigen::Vector3d cell(2.0 * face.half_size.x() / n, p.pad_depth,
+                                 2.0 * face.half_size.y() / n);
       for (int i = 0; i < n; ++i) {
         for (int j = 0; j < n; ++j) {
           planner::CollisionShape box;
           box.kind = planner::ShapeKind::kBox;
           box.size = cell;
-          box.X_GS = X_GF;
-          box.X_GS.translate(Eigen::Vector3d(-pad.half_size.x() + (i + 0.5) * cell.x(),
+          box.X_GS = face.X_LF;
+          box.X_GS.translate(Eigen::Vector3d(-face.half_size.x() + (i + 0.5) * cell.x(),
                                              0.5 * p.pad_depth,
-                                             -pad.half_size.y() + (j + 0.5) * cell.z()));
-          ShapeGeom(fingers, assets, &meshes, box, "pad");
+                                             -face.half_size.y() + (j + 0.5) * cell.z()));
+          ShapeGeom(bodies, assets, &meshes, box, "pad");
         }
       }
     }
-    fingers << "      </body>\n";
+    for (int c : children[link]) {
+      const planner::Joint& J = tree.joints[c];
+      // a simulated joint's body sits at the joint's zero, the others at their value
+      const Eigen::Isometry3d X_PC =
+          simulated[c] ? J.X_PJ : J.X_PJ * planner::JointMotion(J, q(c));
+      emit(J.child, X_PC, simulated[c] ? c : -1);
+    }
+    bodies << "      </body>\n";
+  };
+  emit(tree.root, k.X_GR, -1);
+
+  // the couplings: mimics, and each drive's joints following its lead along the path
+  const std::string stiff = "solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"";
+  for (int j : tree.mimic_order) {
+    if (!simulated[j]) continue;
+    const planner::JointMimic& m = *tree.joints[j].mimic;
+    equalities << "    <joint joint1=\"" << JointName(j) << "\" joint2=\"" << JointName(m.index)
+               << "\" polycoef=\"" << Num(m.offset) << " " << Num(m.multiplier) << " 0 0 0\" "
+               << stiff << "/>\n";
+  }
+  // a hand's fingers: coupled to the first one's lead once they all touch, at the ratio that
+  // moves their contacts at the same normal speed (so the squeeze can shift between them)
+  for (std::size_t i = 1; !jaw && i < drives.size(); ++i) {
+    const int lead0 = drives[0].actuated.front(), lead = drives[i].actuated.front();
+    const double v0 = drives[0].normal_speed / drives[0].points;
+    const double v = drives[i].normal_speed / drives[i].points;
+    const double ratio = (k.q_closed(lead) - k.q_open(lead)) /
+                         (k.q_closed(lead0) - k.q_open(lead0)) * (v0 / v);
+    Scene::Coupling c;
+    c.equality = "sync" + std::to_string(i);
+    c.joint1 = JointName(tree.actuated[lead]);
+    c.joint2 = JointName(tree.actuated[lead0]);
+    c.ratio = ratio;
+    equalities << "    <joint name=\"" << c.equality << "\" joint1=\"" << c.joint1 << "\" joint2=\""
+               << c.joint2 << "\" polycoef=\"0 " << Num(ratio) << " 0 0 0\" active=\"false\" "
+               << stiff << "/>\n";
+    scene->couplings.push_back(c);
+  }
+  for (std::size_t i = 0; i < drives.size(); ++i) {
+    const Drive& d = drives[i];
+    const int lead = d.actuated.front();
+    for (std::size_t c = 1; c < d.actuated.size(); ++c) {
+      const int a = d.actuated[c];
+      const double ratio = (k.q_closed(a) - k.q_open(a)) / (k.q_closed(lead) - k.q_open(lead));
+      equalities << "    <joint joint1=\"" << JointName(tree.actuated[a]) << "\" joint2=\""
+                 << JointName(tree.actuated[lead]) << "\" polycoef=\""
+                 << Num(k.q_open(a) - ratio * k.q_open(lead)) << " " << Num(ratio) << " 0 0 0\" "
+                 << stiff << "/>\n";
+    }
+    const double sign = k.q_closed(lead) > k.q_open(lead) ? 1.0 : -1.0;
+    motors << "    <motor name=\"" << JointName(tree.actuated[lead]) << "\" joint=\""
+           << JointName(tree.actuated[lead]) << "\"/>\n";
+    scene->ctrl.push_back(sign * torque_of(d, lead));
+  }
+  for (int j = 0; j < tree.num_joints(); ++j) {
+    if (simulated[j]) scene->start.emplace_back(JointName(j), q(j));
+  }
+  // the fingers whose touch the settling checks: a jaw's pads, a hand's closing fingers
+  if (jaw) {
+    for (int pad = 0; pad < 2; ++pad) {
+      scene->finger_bodies.push_back({LinkBody(k.pads[pad].link)});
+      scene->finger_closes.push_back(1);
+    }
+  } else {
+    for (std::size_t f = 0; f < k.fingers.size(); ++f) {
+      std::vector<std::string> names;
+      for (int l : k.fingers[f].contact_links) names.push_back(LinkBody(l));
+      scene->finger_bodies.push_back(names);
+      scene->finger_closes.push_back(
+          std::find(finger_of_drive.begin(), finger_of_drive.end(), static_cast<int>(f)) !=
+          finger_of_drive.end());
+    }
   }
 }
 
 }  // namespace
+
+int ClosingFingers(const planner::KinematicGripper& gripper, const std::vector<int>& contact_links) {
+  int count = 0;
+  for (const planner::KinematicFinger& finger : gripper.fingers) {
+    const bool touches = std::any_of(contact_links.begin(), contact_links.end(), [&](int link) {
+      return std::find(finger.contact_links.begin(), finger.contact_links.end(), link) !=
+             finger.contact_links.end();
+    });
+    count += touches ? 1 : 0;
+  }
+  return count;
+}
 
 bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip) {
   return (finger.p_GClosed - p_GTip).norm() > 1e-9;
@@ -245,7 +474,8 @@ RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double dens
   return r;
 }
 
-std::string BuildSceneMjcf(const SceneInput& in) {
+Scene BuildScene(const SceneInput& in) {
+  Scene scene;
   const ValidateParams& p = in.params;
   const planner::ParallelJawParams& jaw = in.gripper.jaw;
   std::ostringstream out;
@@ -276,10 +506,10 @@ std::string BuildSceneMjcf(const SceneInput& in) {
     }
     out << "\"/>\n";
   }
-  // a URDF jaw's link meshes join the assets
-  std::ostringstream urdf_palm, urdf_fingers;
+  // a URDF gripper's link meshes join the assets
+  std::ostringstream urdf_bodies, urdf_equalities, urdf_motors;
   const bool urdf = in.gripper.kinematic != nullptr;
-  if (urdf) UrdfJaw(in, urdf_palm, urdf_fingers, out);
+  if (urdf) UrdfGripper(in, urdf_bodies, out, urdf_equalities, urdf_motors, &scene);
   out << "  </asset>\n  <worldbody>\n";
 
   // the object: a free body whose frame is O
@@ -313,20 +543,23 @@ std::string BuildSceneMjcf(const SceneInput& in) {
   }
   std::vector<std::string> moving;
   if (urdf) {
-    out << urdf_palm.str() << urdf_fingers.str();
-    moving = {kLeftBody, kRightBody};
+    out << urdf_bodies.str();
   } else if (hand) {
     // fingertips only: the planner's link capsules stretch with the finger, a rigid body cannot
     for (std::size_t i = 0; i < in.gripper.hand.fingers.size(); ++i) {
       Fingertip(out, in, static_cast<int>(i));
-      if (FingerMoves(in.gripper.hand.fingers[i], in.p_GTips[i])) {
-        moving.push_back(kFingerPrefix + std::to_string(i));
-      }
+      const std::string name = kFingerPrefix + std::to_string(i);
+      const bool moves = FingerMoves(in.gripper.hand.fingers[i], in.p_GTips[i]);
+      if (moves) moving.push_back(name);
+      scene.finger_bodies.push_back({name});
+      scene.finger_closes.push_back(moves);
     }
   } else {
     Finger(out, in, +1, kLeftBody);
     Finger(out, in, -1, kRightBody);
     moving = {kLeftBody, kRightBody};
+    scene.finger_bodies = {{kLeftBody}, {kRightBody}};
+    scene.finger_closes = {1, 1};
   }
   out << "    </body>\n  </worldbody>\n";
 
@@ -334,18 +567,27 @@ std::string BuildSceneMjcf(const SceneInput& in) {
   // parameter, as the Panda's two fingers are), so that a push shifts the squeeze between them
   // while their sum stays constant; a motor per finger
   const std::string stiff = "solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"";
+  // the object held where it is while the fingers close (the support it rests on), released
+  // once they touch
   out << "  <equality>\n    <weld body1=\"" << kPalmBody << "\" body2=\"" << kTargetBody << "\" "
+      << stiff << "/>\n    <weld name=\"" << kHoldWeld << "\" body1=\"" << kObjectBody << "\" "
       << stiff << "/>\n";
   for (std::size_t i = 1; i < moving.size(); ++i) {
     out << "    <joint joint1=\"" << moving[0] << "\" joint2=\"" << moving[i]
         << "\" polycoef=\"0 1 0 0 0\" " << stiff << "/>\n";
   }
-  out << "  </equality>\n  <actuator>\n";
+  out << urdf_equalities.str() << "  </equality>\n  <actuator>\n";
+  // built-in fingers: jaw joints open along +-y_G, hand joints close along their paths
   for (const std::string& joint : moving) {
     out << "    <motor name=\"" << joint << "\" joint=\"" << joint << "\"/>\n";
+    scene.ctrl.push_back(hand ? in.squeeze : -in.squeeze);
   }
-  out << "  </actuator>\n</mujoco>\n";
-  return out.str();
+  out << urdf_motors.str() << "  </actuator>\n</mujoco>\n";
+  scene.mjcf = out.str();
+  return scene;
 }
+
+
+std::string BuildSceneMjcf(const SceneInput& input) { return BuildScene(input).mjcf; }
 
 }  // namespace grasp::validate

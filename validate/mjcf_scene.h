@@ -10,8 +10,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "evaluator/contact.h"
 #include "geometry/mesh.h"
 #include "planner/gripper.h"
+#include "planner/kinematic_gripper.h"
 #include "validate/validate_params.h"
 
 namespace grasp::validate {
@@ -41,16 +43,20 @@ struct SceneInput {
   /// by its convex hull).
   std::vector<Points3> parts;
   RigidInertia inertia;
-  planner::Gripper gripper;  ///< a box parallel jaw
+  planner::Gripper gripper;  ///< a box parallel jaw, a built-in hand or a URDF gripper
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
   double opening = 0.0;  ///< m, parallel jaw: initial distance between the pad faces
   /// Hand: fingertip centres in G the fingers start from (one per finger); a finger starting
   /// at its closed end is fixed there (it touched nothing when planned).
   std::vector<Eigen::Vector3d> p_GTips;
-  /// URDF jaw: the full joint vector at the grasp (pads backed off by the clearance) and at
-  /// the open end; the links that move between them ride on the left or right slide joint.
+  /// URDF gripper: the full joint vector at the grasp (where the contact links touch) and at
+  /// the open end.
   Eigen::VectorXd q;
   Eigen::VectorXd q_open;
+  /// URDF hand: the planned contacts (in O) and the link each lies on: they say which fingers
+  /// close and how the squeeze maps to their joints.
+  std::vector<evaluator::Contact> contacts;
+  std::vector<int> contact_links;
   double squeeze = 0.0;  ///< N, each finger's closing force (sets the joint damping)
   ValidateParams params;
 };
@@ -61,15 +67,55 @@ inline constexpr const char* kPalmBody = "palm";
 inline constexpr const char* kLeftBody = "left_finger";
 inline constexpr const char* kRightBody = "right_finger";
 inline constexpr const char* kTargetBody = "target";
+/// The weld holding the object in place while the fingers close.
+inline constexpr const char* kHoldWeld = "hold";
 /// Hand fingertip body i is "finger" + i (its joint and motor too).
 inline constexpr const char* kFingerPrefix = "finger";
 
 /// True when a hand finger starting at `p_GTip` can move (it is not at its closed end).
 bool FingerMoves(const planner::FingerParams& finger, const Eigen::Vector3d& p_GTip);
 
-/// The MJCF document. World = O; gravity is off (the trials switch it on).
-/// @pre the gripper is a box parallel jaw (no collision meshes), a URDF parallel jaw with q and
+/// How many of a URDF hand's fingers carry one of the links in `contact_links` (the fingers
+/// that close in the simulation).
+int ClosingFingers(const planner::KinematicGripper& gripper, const std::vector<int>& contact_links);
+
+/// A scene: its MJCF and how the trials drive it.
+struct Scene {
+  std::string mjcf;  ///< World = O; gravity is off (the trials switch it on)
+  /// Per motor, in the document's order: the control that applies the squeeze (N on a slide
+  /// joint, N m on a hinge).
+  std::vector<double> ctrl;
+  /// Joints (by name) and their values to set before the first step: a URDF gripper's start
+  /// (its bodies sit at the joints' zero).
+  std::vector<std::pair<std::string, double>> start;
+  /// Per finger (a jaw's two, a hand's each): the bodies whose contacts with the object are
+  /// that finger's, and whether it closes (it must touch after settling).
+  std::vector<std::vector<std::string>> finger_bodies;
+  std::vector<char> finger_closes;
+  /// A joint equality, inactive at the start, that makes joint1 follow joint2 at `ratio` from
+  /// where both are when it is switched on (its constant is set then).
+  struct Coupling {
+    std::string equality, joint1, joint2;
+    double ratio = 1.0;
+  };
+  /// URDF hands: each closing finger's lead coupled to the first one's, switched on once the
+  /// fingers touch.
+  std::vector<Coupling> couplings;
+};
+
+/// The scene of one grasp.
+///
+/// URDF grippers are their links and joints: each closing motion (the jaw's, or a hand finger's
+/// with a planned contact) moves its actuated joints along the planner's straight joint path,
+/// its lead joint driven by a motor whose torque does the squeeze's work at the contact points
+/// (a jaw's pad centres, a finger's planned contacts), the other joints following by equality
+/// constraints, mimic joints by their multiplier and offset; the joints that do not close stay
+/// at the plan's values. The fingers start 2 mm outside their touch.
+/// @pre the gripper is a box parallel jaw (no collision meshes), a URDF gripper with q and
 ///      q_open of the tree's joint count, or a built-in hand with p_GTips.size() == its fingers.
+Scene BuildScene(const SceneInput& input);
+
+/// BuildScene(input).mjcf.
 std::string BuildSceneMjcf(const SceneInput& input);
 
 }  // namespace grasp::validate

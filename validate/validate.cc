@@ -24,6 +24,7 @@ namespace {
 
 constexpr double kGravity = 9.81;      ///< m/s^2, along -z of the world (O)
 constexpr double kHoldRest = 0.2;      ///< s, still after the shake before the hold is judged
+constexpr double kCloseDwell = 0.05;   ///< s, every finger touching before the object is let go
 constexpr double kConvexSlack = 0.99;  ///< volume / hull volume below this: not convex
 /// Parts' hull volume / object volume outside [kPartsSlack, 1 / kPartsSlack]: a warning.
 constexpr double kPartsSlack = 0.5;
@@ -51,15 +52,19 @@ struct Sim {
   mjModel* m = nullptr;
   mjData* d = nullptr;
   int object = -1, palm = -1, target = -1;
-  std::vector<int> fingers;  ///< finger bodies: left and right, or the fingertips
+  std::vector<int> finger_of_body;  ///< per body: the finger whose body it is, or -1
+  int num_fingers = 0;
+  std::vector<int> hand_bodies;  ///< the palm and every body under it
   ~Sim() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
   }
 };
 
-/// Compiles MJCF text through MuJoCo's virtual file system (nothing touches the disk).
-void LoadScene(const std::string& xml, Sim* sim) {
+/// Compiles the scene's MJCF through MuJoCo's virtual file system (nothing touches the disk)
+/// and sets its start.
+void LoadScene(const Scene& scene, Sim* sim) {
+  const std::string& xml = scene.mjcf;
   // mjVFS holds every file name inline (megabytes): on the heap
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -86,8 +91,23 @@ void LoadScene(const std::string& xml, Sim* sim) {
   sim->object = mj_name2id(sim->m, mjOBJ_BODY, kObjectBody);
   sim->palm = mj_name2id(sim->m, mjOBJ_BODY, kPalmBody);
   sim->target = mj_name2id(sim->m, mjOBJ_BODY, kTargetBody);
+  sim->finger_of_body.assign(sim->m->nbody, -1);
+  sim->num_fingers = static_cast<int>(scene.finger_bodies.size());
+  for (int f = 0; f < sim->num_fingers; ++f) {
+    for (const std::string& name : scene.finger_bodies[f]) {
+      const int body = mj_name2id(sim->m, mjOBJ_BODY, name.c_str());
+      if (body >= 0) sim->finger_of_body[body] = f;
+    }
+  }
   for (int b = 0; b < sim->m->nbody; ++b) {
-    if (sim->m->body_parentid[b] == sim->palm && b != sim->palm) sim->fingers.push_back(b);
+    if (sim->m->body_rootid[b] == sim->palm) sim->hand_bodies.push_back(b);
+  }
+  for (const auto& [name, value] : scene.start) {
+    const int joint = mj_name2id(sim->m, mjOBJ_JOINT, name.c_str());
+    if (joint >= 0) sim->d->qpos[sim->m->jnt_qposadr[joint]] = value;
+  }
+  for (int a = 0; a < sim->m->nu && a < static_cast<int>(scene.ctrl.size()); ++a) {
+    sim->d->ctrl[a] = scene.ctrl[a];
   }
 }
 
@@ -122,11 +142,12 @@ Motion MotionInHand(const Sim& s, const Eigen::Isometry3d& X_GO_ref, const Eigen
 struct ContactSummary {
   double penetration = 0.0;
   int total = 0;
-  std::vector<int> per_finger;  ///< in Sim::fingers order
+  double normal_force = 0.0;  ///< N, the sum of the contacts' normal forces
+  std::vector<int> per_finger;  ///< per finger of the scene
 };
-ContactSummary Contacts(const Sim& s) {
+ContactSummary Contacts(const Sim& s, bool forces = false) {
   ContactSummary c;
-  c.per_finger.assign(s.fingers.size(), 0);
+  c.per_finger.assign(s.num_fingers, 0);
   for (int i = 0; i < s.d->ncon; ++i) {
     const mjContact& contact = s.d->contact[i];
     const int b1 = s.m->geom_bodyid[contact.geom1];
@@ -135,17 +156,19 @@ ContactSummary Contacts(const Sim& s) {
     const int other = b1 == s.object ? b2 : b1;
     c.penetration = std::max(c.penetration, -contact.dist);
     ++c.total;
-    for (std::size_t f = 0; f < s.fingers.size(); ++f) {
-      if (other == s.fingers[f]) ++c.per_finger[f];
+    if (forces) {
+      mjtNum force[6];
+      mj_contactForce(s.m, s.d, i, force);
+      c.normal_force += force[0];
     }
+    if (s.finger_of_body[other] >= 0) ++c.per_finger[s.finger_of_body[other]];
   }
   return c;
 }
 
-/// Holds the hand up against gravity (the arm's job): forces on the palm and the fingers.
+/// Holds the hand up against gravity (the arm's job): a force on every body of the hand.
 void CompensateHand(const Sim& s) {
-  s.d->xfrc_applied[6 * s.palm + 2] = -s.m->body_mass[s.palm] * s.m->opt.gravity[2];
-  for (int body : s.fingers) {
+  for (int body : s.hand_bodies) {
     s.d->xfrc_applied[6 * body + 2] = -s.m->body_mass[body] * s.m->opt.gravity[2];
   }
 }
@@ -214,8 +237,7 @@ PushOutcome Push(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_se
   s.m->opt.gravity[2] = 0.0;
   mj_copyData(s.d, s.m, settled);
   SetTarget(s, X_WG_settled);
-  s.d->xfrc_applied[6 * s.palm + 2] = 0.0;
-  for (int body : s.fingers) s.d->xfrc_applied[6 * body + 2] = 0.0;
+  for (int body : s.hand_bodies) s.d->xfrc_applied[6 * body + 2] = 0.0;
   const Eigen::Vector3d u = u_O.normalized();
   const double t0 = s.d->time;
   double push = 0.0;
@@ -259,7 +281,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   v.predicted_force = grasp.has_worst ? grasp.min_radius * grip_force : 0.0;
   v.squeeze = scene.squeeze;
   Sim s;
-  LoadScene(BuildSceneMjcf(scene), &s);
+  const Scene built = BuildScene(scene);
+  LoadScene(built, &s);
   const Eigen::Vector3d p_OCm = scene.inertia.p_OCm;
   double sim_time = 0.0;
   auto finish = [&](SimStatus status, const std::string& message) {
@@ -271,24 +294,47 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     return v;
   };
 
-  // trial 1: close with the squeeze and settle, no gravity
+  // trial 1, no gravity: the fingers close with the squeeze while the object is held in place
+  // (the support it rests on) until every closing finger has touched for kCloseDwell; then a
+  // hand's fingers are coupled, the object is released and the grasp settles
   mj_forward(s.m, s.d);
-  // jaw joints open along +-y_G, hand joints close along their paths
-  const bool hand = scene.gripper.kind == planner::GripperKind::kMultiFinger;
-  for (int a = 0; a < s.m->nu; ++a) s.d->ctrl[a] = hand ? scene.squeeze : -scene.squeeze;
   const int settle_steps = static_cast<int>(std::ceil(p.settle_time / p.timestep));
+  const int dwell_steps = static_cast<int>(std::ceil(kCloseDwell / p.timestep));
+  auto all_touch = [&] {
+    const ContactSummary c = Contacts(s);
+    for (int f = 0; f < s.num_fingers; ++f) {
+      if (built.finger_closes[f] && c.per_finger[f] == 0) return false;
+    }
+    return true;
+  };
+  int close_steps = 0;
+  for (int touching = 0; close_steps < settle_steps && touching < dwell_steps; ++close_steps) {
+    Step(s, &v.max_penetration);
+    touching = all_touch() ? touching + 1 : 0;
+  }
+  for (const Scene::Coupling& c : built.couplings) {
+    const int eq = mj_name2id(s.m, mjOBJ_EQUALITY, c.equality.c_str());
+    const double q1 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint1.c_str())]];
+    const double q2 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint2.c_str())]];
+    mjtNum* data = s.m->eq_data + mjNEQDATA * eq;
+    std::fill(data, data + mjNEQDATA, 0.0);
+    data[0] = q1 - c.ratio * q2;
+    data[1] = c.ratio;
+    s.m->eq_active[eq] = 1;
+  }
+  s.m->eq_active[mj_name2id(s.m, mjOBJ_EQUALITY, kHoldWeld)] = 0;
   for (int i = 0; i < settle_steps; ++i) Step(s, &v.max_penetration);
-  sim_time += settle_steps * p.timestep;
+  sim_time += (close_steps + settle_steps) * p.timestep;
   if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
-  const ContactSummary settled = Contacts(s);
+  const ContactSummary settled = Contacts(s, /*forces=*/true);
   v.settle_contacts = settled.total;
+  v.settle_normal_force = settled.normal_force;
   const Motion settle_motion = MotionInHand(s, scene.X_OG.inverse(), p_OCm);
   v.settle_distance = settle_motion.distance;
   v.settle_angle = settle_motion.angle;
   // every finger that closed must touch (a jaw: both)
-  for (std::size_t f = 0; f < s.fingers.size(); ++f) {
-    const bool closes = !hand || FingerMoves(scene.gripper.hand.fingers[f], scene.p_GTips[f]);
-    if (closes && settled.per_finger[f] == 0) {
+  for (int f = 0; f < s.num_fingers; ++f) {
+    if (built.finger_closes[f] && settled.per_finger[f] == 0) {
       return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
     }
   }
@@ -415,20 +461,26 @@ ValidateResult Validate(const ValidateRequest& request) {
   planner::Gripper gripper = request.gripper;
   if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
   const bool hand = gripper.kind == planner::GripperKind::kMultiFinger;
-  if ((gripper.kinematic && hand) || (!gripper.kinematic && !gripper.jaw.meshes.empty())) {
+  if (!gripper.kinematic && !gripper.jaw.meshes.empty()) {
     throw std::invalid_argument("gripper '" + gripper.name() +
-                                "': URDF hands and mesh jaws cannot be simulated yet (box jaws, "
-                                "URDF jaws and the built-in hands can)");
+                                "': mesh jaws cannot be simulated yet (box jaws, URDF grippers "
+                                "and the built-in hands can)");
   }
   for (const SimGrasp& g : request.grasps) {
     const int joints = gripper.kinematic ? gripper.kinematic->tree().num_joints() : 0;
     if (gripper.kinematic && (g.q.size() != joints || g.q_open.size() != joints)) {
-      throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": the URDF jaw needs its " +
-                                  std::to_string(joints) + " joint values at the grasp and open");
+      throw std::invalid_argument("grasp " + std::to_string(g.rank) +
+                                  ": the URDF gripper needs its " + std::to_string(joints) +
+                                  " joint values at the grasp and open");
+    }
+    if (gripper.kinematic && hand && g.contact_links.size() != g.contacts.size()) {
+      throw std::invalid_argument("grasp " + std::to_string(g.rank) +
+                                  ": the URDF hand needs the link of every contact");
     }
   }
   for (const SimGrasp& g : request.grasps) {
-    if (hand && !g.p_GTips.empty() && g.p_GTips.size() != gripper.hand.fingers.size()) {
+    if (hand && !gripper.kinematic && !g.p_GTips.empty() &&
+        g.p_GTips.size() != gripper.hand.fingers.size()) {
       throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": " +
                                   std::to_string(g.p_GTips.size()) + " fingertips for a hand of " +
                                   std::to_string(gripper.hand.fingers.size()) + " fingers");
@@ -512,11 +564,15 @@ ValidateResult Validate(const ValidateRequest& request) {
       grasp_scene.X_OG = g.X_OG;
       grasp_scene.q = g.q;
       grasp_scene.q_open = g.q_open;
+      grasp_scene.contacts = g.contacts;
+      grasp_scene.contact_links = g.contact_links;
       grasp_scene.opening =
           g.opening > 0.0 ? std::min(g.opening, gripper.jaw.max_opening) : gripper.jaw.max_opening;
       // the grip force split evenly over the fingers that close
       int closing = 2;
-      if (hand) {
+      if (hand && gripper.kinematic) {
+        closing = ClosingFingers(*gripper.kinematic, g.contact_links);
+      } else if (hand) {
         closing = 0;
         for (std::size_t f = 0; f < gripper.hand.fingers.size(); ++f) {
           grasp_scene.p_GTips.push_back(g.p_GTips.empty() ? gripper.hand.fingers[f].p_GOpen

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "evaluator/contact.h"
 #include "geometry/mesh.h"
 #include "planner/gripper.h"
 #include "validate/validate_params.h"
@@ -46,6 +47,10 @@ struct SimGrasp {
   /// and `open_joints`).
   Eigen::VectorXd q;
   Eigen::VectorXd q_open;
+  /// URDF hands: the planned contacts (in O, inward normals) and the link each lies on (the
+  /// plan's `contacts` and their `link`): the fingers with a contact close.
+  std::vector<evaluator::Contact> contacts;
+  std::vector<int> contact_links;
   /// S along the worst direction in grip-force units (min_radius_exact).
   double min_radius = 0.0;
   Eigen::Vector3d worst_direction = Eigen::Vector3d::Zero();  ///< u, unit, in O
@@ -101,6 +106,10 @@ struct GraspValidation {
   double squeeze = 0.0;          ///< N, each closing finger's force (grip force / closing fingers)
   double max_penetration = 0.0;  ///< m, deepest object-gripper penetration in any trial
   int settle_contacts = 0;       ///< object-gripper contact points after settling
+  /// N, the sum of the object-gripper contacts' normal forces after settling: the grip force
+  /// the simulation applied (a jaw's equals grip_force; a hand's coupled fingers can wedge the
+  /// object and exceed it).
+  double settle_normal_force = 0.0;
   /// How far the object moved in the hand while the fingers closed and settled, from the
   /// planned X_OG: centroid displacement (m) and rotation (deg). Large values mean the simulated
   /// grasp is not the planned one.
@@ -114,8 +123,8 @@ struct GraspValidation {
 /// A validation run.
 struct ValidateRequest {
   const SimObject* object = nullptr;  ///< not owned
-  /// A box or URDF parallel jaw or a built-in hand (not a URDF hand, not a mesh jaw), with a
-  /// grip force.
+  /// A box parallel jaw, a built-in hand or a URDF gripper (not a mesh jaw), with a grip
+  /// force.
   planner::Gripper gripper;
   std::vector<SimGrasp> grasps;
   ValidateParams params;
@@ -142,8 +151,8 @@ struct ValidateResult {
 /// "Physics validation") and runs the three trials. Deterministic: the same request gives the
 /// same numbers for any thread count. Never prints.
 /// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper that
-///         is a URDF hand or a mesh jaw or has no grip force, a URDF jaw grasp without its
-///         joint vectors, a hand grasp whose fingertips do not
+///         is a mesh jaw or has no grip force, a URDF grasp without its joint vectors (or a
+///         URDF hand's without its contacts' links), a hand grasp whose fingertips do not
 ///         match the hand's fingers, an object with no volume, or a part
 ///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
 ///         line, "MuJoCo: ...").

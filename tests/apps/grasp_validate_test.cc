@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "apps/cli_runner.h"
@@ -85,10 +86,62 @@ TEST_CASE("grasp validate: URDF jaws (Robotiq 2F-85, Franka hand) hold the can",
     INFO(v.dump());
     CHECK(v["status"] == "ok");
     CHECK(v["hold_success"] == true);
-    CHECK(v["settle_contacts"].get<int>() >= 4);
+    CHECK(v["settle_contacts"].get<int>() >= 3);
     CHECK(v["max_penetration"].get<double>() < 0.001);
     CHECK(v["breaking_force"].is_number());
+    // the motor's torque through the linkage (the Robotiq's four-bar) presses with grip_force
+    const double grip = json::parse(ReadFile(scratch.out("v.json")))["objects"][0]["grip_force"];
+    CHECK(v["settle_normal_force"].get<double>() == Approx(grip).epsilon(0.03));
   }
+}
+
+TEST_CASE("grasp validate: the Allegro hand (URDF) closes its fingers' joints on the can",
+          "[apps][validate][urdf]") {
+  GRASP_REQUIRE_SHARED(allegro, "grippers/allegro_hand/allegro_hand_right.urdf");
+  Scratch scratch;
+  const std::string plan = scratch.in("plan.json");
+  const Run planned_run = RunGrasp(
+      scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) +
+                   " --gripper " +
+                   Quote(grasp::testing::SourceFile("configs/grippers/allegro_right.yaml")) +
+                   " --samples 120 --top 3 --threads 1 --quiet --out " + Quote(plan));
+  REQUIRE(planned_run.code == 0);
+  // the Allegro has no grip force of its own
+  CheckRejected(scratch, "--plan " + Quote(plan), "no grip_force");
+  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --grip-force 20 " +
+                                        kQuick + " --out " + Quote(scratch.out("v.json")));
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const json doc = json::parse(ReadFile(scratch.out("v.json")));
+  const json planned = json::parse(ReadFile(plan))["grasps"];
+  REQUIRE(doc["validations"].size() == planned.size());
+  int held = 0;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    const json& v = doc["validations"][i];
+    INFO(v.dump());
+    // the squeeze is shared by the fingers with a planned contact (the thumb and 2 or 3 others)
+    std::set<int> closing;
+    for (const json& c : planned[i]["contacts"]) {
+      const std::string link = c["link"];
+      closing.insert(std::stoi(link.substr(5)) / 4);  // link_N.0[_tip]: finger N / 4
+    }
+    CHECK(v["squeeze"].get<double>() == Approx(20.0 / closing.size()).epsilon(1e-12));
+    CHECK(v["max_penetration"].get<double>() < 0.001);
+    if (v["status"] == "ok") CHECK(v["settle_distance"].get<double>() < 0.005);
+    held += v["hold_success"].get<bool>() ? 1 : 0;
+  }
+  CHECK(held >= 1);
+}
+
+TEST_CASE("grasp validate: a jaw of collision meshes is not simulated yet: one line",
+          "[apps][validate][urdf]") {
+  GRASP_REQUIRE_SHARED(franka, "grippers/franka_hand/franka_hand.urdf");
+  Scratch scratch;
+  const std::string plan =
+      PlanOf(scratch, "data/can.obj",
+             "--gripper " +
+                 Quote(grasp::testing::SourceFile("configs/grippers/franka_hand_mesh.yaml")));
+  CheckRejected(scratch, "--plan " + Quote(plan), "mesh jaws cannot be simulated yet");
 }
 
 TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 threads",

@@ -4,6 +4,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "io/gripper_yaml.h"
+#include "io/io_test_common.h"
+#include "io/urdf_fixtures.h"
+#include "planner/forward_kinematics.h"
+
 namespace {
 
 constexpr double kTol = 1e-12;
@@ -71,7 +78,7 @@ TEST_CASE("BuildSceneMjcf: pads are grids of small boxes, the palm is welded to 
   };
   CHECK(count("class=\"pad\" type=\"box\"") == 2 * 9);
   CHECK(count("mocap=\"true\"") == 1);
-  CHECK(count("<weld ") == 1);
+  CHECK(count("<weld ") == 2);  // the palm to its target, the object held while closing
   CHECK(count("type=\"slide\"") == 2);
   CHECK(count("<motor ") == 2);
   CHECK(count("type=\"mesh\"") == 1);
@@ -104,4 +111,51 @@ TEST_CASE(
   CHECK(count("<motor ") == 3);
   CHECK(!grasp::validate::FingerMoves(in.gripper.hand.fingers[3], in.p_GTips[3]));
   CHECK(grasp::validate::FingerMoves(in.gripper.hand.fingers[0], in.p_GTips[0]));
+}
+
+TEST_CASE(
+    "BuildScene: a URDF jaw's links are bodies on their joints, mimics are equalities, the motor "
+    "torque does the squeeze's work",
+    "[validate][mjcf][urdf]") {
+  grasp::io::testing::ScratchDir dir;
+  dir.Write("hinge_jaw.urdf", grasp::testing::HingeJawUrdf());
+  const grasp::planner::Gripper jaw =
+      grasp::io::LoadGripper(dir.Write("hinge.yaml", grasp::testing::HingeJawYaml()));
+  const grasp::planner::KinematicGripper& k = *jaw.kinematic;
+  const grasp::planner::KinematicTree& tree = k.tree();
+  const grasp::geometry::TriangleMesh box = Box(0.02, 0.02, 0.05, Eigen::Vector3d::Zero());
+  grasp::validate::SceneInput in;
+  in.parts.push_back(box.vertices);
+  in.inertia = grasp::validate::ComputeRigidInertia(box, 500);
+  in.gripper = jaw;
+  in.squeeze = 25.0;
+  // the pads 20 mm apart: the hinges at asin(1/6) (inner faces at +-(0.02 - 0.06 sin q))
+  const double q_touch = std::asin(1.0 / 6.0);
+  Eigen::VectorXd q_a = Eigen::VectorXd::Constant(1, q_touch);
+  in.q = grasp::planner::JointValuesFromActuated(tree, q_a);
+  in.q_open = grasp::planner::JointValuesFromActuated(tree, k.q_open);
+  const grasp::validate::Scene scene = grasp::validate::BuildScene(in);
+  const std::string& xml = scene.mjcf;
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (std::size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("type=\"hinge\"") == 4);       // both arms and both pads: all close
+  CHECK(count("<joint joint1=") == 3);        // the three mimics of left_hinge
+  CHECK(count("polycoef=\"0 -1 0 0 0\"") == 2);  // the pads turning back
+  CHECK(count("<motor ") == 1);
+  CHECK(count("class=\"pad\" type=\"box\"") == 2 + 2 * 9);  // the pad links and their grids
+  CHECK(count("active=\"false\"") == 0);     // no finger couplings: a jaw
+  // each pad's face closes at 0.06 cos q per radian: the torque 2 x 25 N x 0.06 cos q
+  REQUIRE(scene.ctrl.size() == 1);
+  CHECK(scene.ctrl[0] == Approx(2.0 * 25.0 * 0.06 * std::cos(q_touch)).epsilon(1e-6));
+  // the start: backed off to a gap 2 x (1 mm pad grid + 2 mm) wider, every hinge set
+  REQUIRE(scene.start.size() == 4);
+  const double q_start = std::asin((0.02 - 0.013) / 0.06);
+  for (const auto& [name, value] : scene.start) {
+    CHECK(std::abs(std::abs(value) - q_start) < 1e-9);
+  }
+  REQUIRE(scene.finger_bodies.size() == 2);
+  CHECK(scene.finger_closes == std::vector<char>{1, 1});
 }

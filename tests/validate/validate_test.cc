@@ -6,7 +6,11 @@
 #include <catch2/catch.hpp>
 
 #include "evaluator/evaluate.h"
+#include "io/gripper_yaml.h"
+#include "io/io_test_common.h"
 #include "io/object_loader.h"
+#include "io/urdf_fixtures.h"
+#include "planner/kinematic_gripper.h"
 #include "planner/plan.h"
 #include "planner/planner_model.h"
 #include "test_common.h"
@@ -337,4 +341,105 @@ TEST_CASE("Validate: four point-like fingertips on the paper's box break at S x 
     REQUIRE(v.force_ratio);
     CHECK(*v.force_ratio == Approx(1.0).epsilon(kForceTol));
   }
+}
+
+TEST_CASE(
+    "Validate: a URDF jaw on a linkage presses with its grip force; the breaking force along "
+    "the pads is mu x grip",
+    "[validate][physics][urdf]") {
+  grasp::io::testing::ScratchDir dir;
+  dir.Write("hinge_jaw.urdf", grasp::testing::HingeJawUrdf());
+  const grasp::planner::Gripper jaw =
+      grasp::io::LoadGripper(dir.Write("hinge.yaml", grasp::testing::HingeJawYaml()));
+  const grasp::planner::KinematicGripper& k = *jaw.kinematic;
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  // the Panda's top grasp with the hinge jaw: its pads (the hinges at about 0.15 rad) touch the
+  // box's x faces, 20 mm apart
+  SimGrasp g = TopGrasp();
+  grasp::planner::KinematicsWorkspace workspace;
+  const double s = grasp::planner::SolvePadGap(k, 0.020, &workspace);
+  g.q = grasp::planner::JointValuesFromActuated(k.tree(), grasp::planner::ActuatedAlongPath(k, s));
+  g.q_open = grasp::planner::JointValuesFromActuated(k.tree(), k.q_open);
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = jaw;
+  request.grasps = {g};
+  request.params = QuickParams();
+  const ValidateResult result = grasp::validate::Validate(request);
+  REQUIRE(result.validations.size() == 1);
+  const GraspValidation& v = result.validations[0];
+  INFO(grasp::validate::ToString(v.status) << " " << v.message << ": normal force "
+                                           << v.settle_normal_force << " N, breaking "
+                                           << v.breaking_force.value_or(-1) << " N, settle "
+                                           << v.settle_distance << " m " << v.settle_angle
+                                           << " deg");
+  CHECK(v.status == grasp::validate::SimStatus::kOk);
+  CHECK(v.hold_success);
+  CHECK(v.settle_distance < 0.001);
+  CHECK(v.settle_contacts >= 2 * 4);  // the pad grids on the flat faces
+  CHECK(v.max_penetration < 0.001);
+  // the hinge motor's torque, through the pads' normal speed, squeezes with 25 N a pad
+  CHECK(v.squeeze == Approx(25.0).epsilon(1e-12));
+  CHECK(v.settle_normal_force == Approx(50.0).epsilon(0.03));
+  REQUIRE(v.breaking_force);
+  CHECK(*v.breaking_force == Approx(0.3 * 50.0).epsilon(kForceTol));
+}
+
+TEST_CASE("Validate: planned grasps of a URDF hand: its fingers close on their joints and hold",
+          "[validate][physics][urdf][hand]") {
+  grasp::io::testing::ScratchDir dir;
+  dir.Write("hand.urdf", grasp::testing::HandUrdf());
+  const grasp::planner::Gripper hand =
+      grasp::io::LoadGripper(dir.Write("hand.yaml", grasp::testing::HandYaml()));
+  grasp::io::ObjectLoadParams load;
+  load.meters = true;
+  grasp::io::LoadedObject can =
+      grasp::io::LoadObject(grasp::testing::SourceFile("data/can.obj"), load);
+  SimObject object;
+  object.mesh = can.model.mesh;
+  const grasp::planner::PlannerModel model(std::move(can.model), hand);
+  grasp::planner::PlanRequest plan_request;
+  plan_request.params.samples = 100;
+  plan_request.params.top = 4;
+  plan_request.params.threads = 1;
+  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
+  REQUIRE(!plan.grasps.empty());
+  ValidateRequest request;
+  request.object = &object;
+  request.gripper = hand;
+  request.params = QuickParams();
+  request.params.grip_force = 20.0;
+  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
+    SimGrasp s;
+    s.rank = g.rank;
+    s.X_OG = g.candidate.X_OG;
+    s.q = g.candidate.q;
+    s.q_open = g.candidate.q_open;
+    s.contacts = g.candidate.contacts;
+    s.contact_links = g.candidate.contact_links;
+    s.min_radius = g.metrics.min_radius_exact;
+    s.worst_direction = g.metrics.worst_direction;
+    s.has_worst = g.metrics.worst_vertex >= 0;
+    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
+    request.grasps.push_back(s);
+  }
+  const ValidateResult result = grasp::validate::Validate(request);
+  int held = 0;
+  for (const GraspValidation& v : result.validations) {
+    INFO("rank " << v.rank << " " << grasp::validate::ToString(v.status) << " " << v.message
+                 << ": settle " << v.settle_distance << " m " << v.settle_angle << " deg, "
+                 << v.settle_contacts << " contacts, normal force " << v.settle_normal_force
+                 << " N, hold " << v.hold_distance << " m, breaking "
+                 << v.breaking_force.value_or(-1) << " N, predicted " << v.predicted_force
+                 << " N");
+    CHECK(v.max_penetration < 0.001);
+    CHECK(v.squeeze == Approx(20.0 / 3).epsilon(1e-12));  // the fixture's three fingers close
+    if (v.status == grasp::validate::SimStatus::kOk) {
+      CHECK(v.settle_contacts >= 3);
+      CHECK(v.settle_distance < 0.005);
+    }
+    held += v.hold_success ? 1 : 0;
+  }
+  CHECK(held >= 1);
 }
