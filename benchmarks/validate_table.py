@@ -3,11 +3,14 @@
 
 For each object: plan with the Panda, simulate the top grasps with the object's CoACD pieces as
 its collision geometry, and report the median (and quartiles) of measured / predicted breaking
-force, the Spearman correlations of min_radius and epsilon with the breaking force, the hold
-success rate of the top 5 and the wall time per grasp.
+force, the grasps that lost a finger's touch on settling (no_grasp), the median total
+normal force after settling over the grip force, the Spearman correlations of min_radius and
+epsilon with the breaking force, the hold success rate of the top 5 and the wall time per
+grasp; then the means and counts over the objects.
 
 Usage: python3 benchmarks/validate_table.py GRASP_BINARY YCB_DIR [OBJECT ...] [--top N]
                                             [--samples N] [--gripper NAME_OR_YAML]
+                                            [--grip-force N]
 """
 import glob
 import json
@@ -31,7 +34,7 @@ def fmt(x, digits=2):
 
 def main():
     args = [a for a in sys.argv[1:]]
-    options = {"--top": "10", "--samples": "300", "--gripper": "panda"}
+    options = {"--top": "10", "--samples": "300", "--gripper": "panda", "--grip-force": None}
     for key in list(options):
         if key in args:
             i = args.index(key)
@@ -40,9 +43,12 @@ def main():
     top = int(options["--top"])
     binary, ycb = args[0], args[1]
     objects = args[2:] or sorted(d for d in os.listdir(ycb) if os.path.isdir(os.path.join(ycb, d)))
-    print("| object | grasps | held (top 5) | ratio median [q1, q3] | slips by rotation | "
-          "spearman min_radius | spearman epsilon | s per grasp |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| object | grasps | no grasp | held (top 5) | ratio median [q1, q3] | slips by rotation | "
+          "normal force / grip | spearman min_radius | spearman epsilon | s per grasp |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    grip = ["--grip-force", options["--grip-force"]] if options["--grip-force"] else []
+    spearman = []  # (min_radius, epsilon) per object with both
+    held_all = [0, 0]
     with tempfile.TemporaryDirectory() as tmp:
         for name in objects:
             mesh = os.path.join(ycb, name, "textured.obj")
@@ -53,9 +59,9 @@ def main():
                             "--samples", options["--samples"], "--top", str(top), "--quiet",
                             "--out", plan], check=True)
             if not json.load(open(plan))["grasps"]:
-                print(f"| {name} | 0 (the plan found none) | | | | | | |", flush=True)
+                print(f"| {name} | 0 (the plan found none) | | | | | | | | |", flush=True)
                 continue
-            subprocess.run([binary, "validate", "--plan", plan, "--quiet", "--out", out,
+            subprocess.run([binary, "validate", "--plan", plan, "--quiet", "--out", out, *grip,
                             "--object-parts", *parts], check=True)
             doc = json.load(open(out))
             v = doc["validations"]
@@ -66,9 +72,25 @@ def main():
             held5 = sum(1 for g in v[:5] if g["hold_success"])
             wall = statistics.mean(g["wall_seconds"] for g in v) if v else None
             sp = doc["spearman"]
-            print(f"| {name} | {len(v)} | {held5}/{min(5, len(v))} | {fmt(med)} [{fmt(q1)}, {fmt(q3)}] | "
-                  f"{rotation}/{len(ratios)} | {fmt(sp['min_radius'])} | {fmt(sp['epsilon'])} | "
+            no_grasp = sum(1 for g in v if g["status"] == "no_grasp")
+            force = doc["objects"][0]["grip_force"]
+            normal = [g["settle_normal_force"] / force for g in v if g["status"] != "no_grasp"]
+            normal_med = statistics.median(normal) if normal else None
+            held_all[0] += held5
+            held_all[1] += min(5, len(v))
+            if sp["min_radius"] is not None and sp["epsilon"] is not None:
+                spearman.append((sp["min_radius"], sp["epsilon"]))
+            print(f"| {name} | {len(v)} | {no_grasp} | {held5}/{min(5, len(v))} | "
+                  f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}] | {rotation}/{len(ratios)} | "
+                  f"{fmt(normal_med)} | {fmt(sp['min_radius'])} | {fmt(sp['epsilon'])} | "
                   f"{fmt(wall, 1)} |", flush=True)
+    if spearman:
+        better = sum(1 for a, b in spearman if a > b)
+        worse = sum(1 for a, b in spearman if a < b)
+        print(f"\nSpearman over {len(spearman)} objects: min_radius mean "
+              f"{statistics.mean(a for a, _ in spearman):.2f}, epsilon mean "
+              f"{statistics.mean(b for _, b in spearman):.2f}; min_radius better on {better}, "
+              f"worse on {worse}. Held (top 5): {held_all[0]}/{held_all[1]}.")
 
 
 if __name__ == "__main__":

@@ -143,7 +143,7 @@ struct ContactSummary {
   double penetration = 0.0;
   int total = 0;
   double normal_force = 0.0;  ///< N, the sum of the contacts' normal forces
-  std::vector<int> per_finger;  ///< per finger of the scene
+  std::vector<int> per_finger;  ///< per finger of the scene: its points within kTouchGap
 };
 ContactSummary Contacts(const Sim& s, bool forces = false) {
   ContactSummary c;
@@ -154,6 +154,9 @@ ContactSummary Contacts(const Sim& s, bool forces = false) {
     const int b2 = s.m->geom_bodyid[contact.geom2];
     if (b1 != s.object && b2 != s.object) continue;
     const int other = b1 == s.object ? b2 : b1;
+    // within kTouchGap a finger touches; only the contacts in the solver count beyond that
+    if (s.finger_of_body[other] >= 0) ++c.per_finger[s.finger_of_body[other]];
+    if (contact.exclude != 0) continue;
     c.penetration = std::max(c.penetration, -contact.dist);
     ++c.total;
     if (forces) {
@@ -161,7 +164,6 @@ ContactSummary Contacts(const Sim& s, bool forces = false) {
       mj_contactForce(s.m, s.d, i, force);
       c.normal_force += force[0];
     }
-    if (s.finger_of_body[other] >= 0) ++c.per_finger[s.finger_of_body[other]];
   }
   return c;
 }

@@ -436,7 +436,8 @@ TEST_CASE("Validate: planned grasps of a URDF hand: its fingers close on their j
     CHECK(v.max_penetration < 0.001);
     CHECK(v.squeeze == Approx(20.0 / 3).epsilon(1e-12));  // the fixture's three fingers close
     if (v.status == grasp::validate::SimStatus::kOk) {
-      CHECK(v.settle_contacts >= 3);
+      // every finger within kTouchGap; over-constrained, one may carry no load
+      CHECK(v.settle_contacts >= 2);
       CHECK(v.settle_distance < 0.005);
     }
     held += v.hold_success ? 1 : 0;
