@@ -480,9 +480,6 @@ Scene BuildScene(const SceneInput& in) {
   const ValidateParams& p = in.params;
   const planner::ParallelJawParams& jaw = in.gripper.jaw;
   std::ostringstream out;
-  // the gripper's contacts are reported from kTouchGap away (a finger resting on the object
-  // without load still touches it) but act only when they touch (margin = gap)
-  const std::string touch = "margin=\"" + Num(kTouchGap) + "\" gap=\"" + Num(kTouchGap) + "\"";
   // stiff contacts: solref time constant contact_time, critical damping; solimp from 0.99 at
   // contact to 0.999 at 1 mm penetration; elliptic cones and noslip iterations against creep
   out << "<mujoco model=\"grasp_validate\">\n"
@@ -497,10 +494,8 @@ Scene BuildScene(const SceneInput& in) {
       << " 1\" solimp=\"0.99 0.999 0.001 0.5 2\" condim=\"3\" friction=\"" << Num(p.mu)
       << " 0 0\"/>\n"
       << "    <default class=\"object\"><geom contype=\"1\" conaffinity=\"2\"/></default>\n"
-      << "    <default class=\"pad\"><geom contype=\"2\" conaffinity=\"1\" " << touch
-      << "/></default>\n"
-      << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\" " << touch
-      << "/></default>\n"
+      << "    <default class=\"pad\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
+      << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
       << "  </default>\n";
 
   // the object's pieces as meshes of points (MuJoCo takes their convex hulls)

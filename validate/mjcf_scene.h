@@ -61,10 +61,6 @@ struct SceneInput {
   ValidateParams params;
 };
 
-/// m: a finger this close to the object touches it (MuJoCo reports the gripper's contacts from
-/// this distance; they act only when they touch).
-constexpr double kTouchGap = 0.0005;
-
 /// Names in the scene, for looking up ids.
 inline constexpr const char* kObjectBody = "object";
 inline constexpr const char* kPalmBody = "palm";

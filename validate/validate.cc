@@ -25,6 +25,7 @@ namespace {
 constexpr double kGravity = 9.81;      ///< m/s^2, along -z of the world (O)
 constexpr double kHoldRest = 0.2;      ///< s, still after the shake before the hold is judged
 constexpr double kCloseDwell = 0.05;   ///< s, every finger touching before the object is let go
+constexpr double kTouchGap = 0.0005;   ///< m, a settled finger this close touches the object
 constexpr double kConvexSlack = 0.99;  ///< volume / hull volume below this: not convex
 /// Parts' hull volume / object volume outside [kPartsSlack, 1 / kPartsSlack]: a warning.
 constexpr double kPartsSlack = 0.5;
@@ -143,7 +144,7 @@ struct ContactSummary {
   double penetration = 0.0;
   int total = 0;
   double normal_force = 0.0;  ///< N, the sum of the contacts' normal forces
-  std::vector<int> per_finger;  ///< per finger of the scene: its points within kTouchGap
+  std::vector<int> per_finger;  ///< per finger of the scene
 };
 ContactSummary Contacts(const Sim& s, bool forces = false) {
   ContactSummary c;
@@ -154,9 +155,7 @@ ContactSummary Contacts(const Sim& s, bool forces = false) {
     const int b2 = s.m->geom_bodyid[contact.geom2];
     if (b1 != s.object && b2 != s.object) continue;
     const int other = b1 == s.object ? b2 : b1;
-    // within kTouchGap a finger touches; only the contacts in the solver count beyond that
     if (s.finger_of_body[other] >= 0) ++c.per_finger[s.finger_of_body[other]];
-    if (contact.exclude != 0) continue;
     c.penetration = std::max(c.penetration, -contact.dist);
     ++c.total;
     if (forces) {
@@ -166,6 +165,24 @@ ContactSummary Contacts(const Sim& s, bool forces = false) {
     }
   }
   return c;
+}
+
+/// True when a geom of finger `finger` is within `margin` of one of the object's (MuJoCo's
+/// narrow phase on every pair, at the current poses).
+bool FingerNear(const Sim& s, int finger, double margin) {
+  mjContact found[mjMAXCONPAIR];
+  for (int g = 0; g < s.m->ngeom; ++g) {
+    if (s.finger_of_body[s.m->geom_bodyid[g]] != finger) continue;
+    for (int o = 0; o < s.m->ngeom; ++o) {
+      if (s.m->geom_bodyid[o] != s.object) continue;
+      // the collision table is filled for type(g1) <= type(g2)
+      const bool swap = s.m->geom_type[g] > s.m->geom_type[o];
+      const int g1 = swap ? o : g, g2 = swap ? g : o;
+      const mjfCollision collide = mjCOLLISIONFUNC[s.m->geom_type[g1]][s.m->geom_type[g2]];
+      if (collide != nullptr && collide(s.m, s.d, found, g1, g2, margin) > 0) return true;
+    }
+  }
+  return false;
 }
 
 /// Holds the hand up against gravity (the arm's job): a force on every body of the hand.
@@ -334,9 +351,10 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   const Motion settle_motion = MotionInHand(s, scene.X_OG.inverse(), p_OCm);
   v.settle_distance = settle_motion.distance;
   v.settle_angle = settle_motion.angle;
-  // every finger that closed must touch (a jaw: both)
+  // every finger that closed must touch (a jaw: both), or rest within kTouchGap (an
+  // over-constrained hand can leave one unloaded)
   for (int f = 0; f < s.num_fingers; ++f) {
-    if (built.finger_closes[f] && settled.per_finger[f] == 0) {
+    if (built.finger_closes[f] && settled.per_finger[f] == 0 && !FingerNear(s, f, kTouchGap)) {
       return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
     }
   }
