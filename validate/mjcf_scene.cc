@@ -206,11 +206,11 @@ std::vector<Drive> UrdfDrives(const SceneInput& in, std::vector<int>* finger_of_
     Drive d = make(all);
     auto at = [&](double s) { return planner::ActuatedAlongPath(k, s); };
     for (int pad = 0; pad < 2; ++pad) {
-      const std::vector<Eigen::Isometry3d> X_RL = planner::ComputeLinkPoses(
-          tree, planner::JointValuesFromActuated(tree, at(d.s_grasp)));
+      const std::vector<Eigen::Isometry3d> X_RL =
+          planner::ComputeLinkPoses(tree, planner::JointValuesFromActuated(tree, at(d.s_grasp)));
       const Eigen::Vector3d n_G = planner::PadFaceInG(k, pad, X_RL).linear().col(1);
-      d.normal_speed += NormalSpeed(k, k.pads[pad].link, k.pads[pad].X_LF.translation(), n_G,
-                                    d.s_grasp, at);
+      d.normal_speed +=
+          NormalSpeed(k, k.pads[pad].link, k.pads[pad].X_LF.translation(), n_G, d.s_grasp, at);
       ++d.points;
     }
     // start with the pads (and their grids) kBackOff outside their touch, each side
@@ -352,8 +352,7 @@ void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostrings
     for (int c : children[link]) {
       const planner::Joint& J = tree.joints[c];
       // a simulated joint's body sits at the joint's zero, the others at their value
-      const Eigen::Isometry3d X_PC =
-          simulated[c] ? J.X_PJ : J.X_PJ * planner::JointMotion(J, q(c));
+      const Eigen::Isometry3d X_PC = simulated[c] ? J.X_PJ : J.X_PJ * planner::JointMotion(J, q(c));
       emit(J.child, X_PC, simulated[c] ? c : -1);
     }
     bodies << "      </body>\n";
@@ -375,8 +374,8 @@ void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostrings
     const int lead0 = drives[0].actuated.front(), lead = drives[i].actuated.front();
     const double v0 = drives[0].normal_speed / drives[0].points;
     const double v = drives[i].normal_speed / drives[i].points;
-    const double ratio = (k.q_closed(lead) - k.q_open(lead)) /
-                         (k.q_closed(lead0) - k.q_open(lead0)) * (v0 / v);
+    const double ratio =
+        (k.q_closed(lead) - k.q_open(lead)) / (k.q_closed(lead0) - k.q_open(lead0)) * (v0 / v);
     Scene::Coupling c;
     c.equality = "sync" + std::to_string(i);
     c.joint1 = JointName(tree.actuated[lead]);
@@ -417,16 +416,16 @@ void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostrings
       std::vector<std::string> names;
       for (int l : k.fingers[f].contact_links) names.push_back(LinkBody(l));
       scene->finger_bodies.push_back(names);
-      scene->finger_closes.push_back(
-          std::find(finger_of_drive.begin(), finger_of_drive.end(), static_cast<int>(f)) !=
-          finger_of_drive.end());
+      scene->finger_closes.push_back(std::find(finger_of_drive.begin(), finger_of_drive.end(),
+                                               static_cast<int>(f)) != finger_of_drive.end());
     }
   }
 }
 
 }  // namespace
 
-int ClosingFingers(const planner::KinematicGripper& gripper, const std::vector<int>& contact_links) {
+int ClosingFingers(const planner::KinematicGripper& gripper,
+                   const std::vector<int>& contact_links) {
   int count = 0;
   for (const planner::KinematicFinger& finger : gripper.fingers) {
     const bool touches = std::any_of(contact_links.begin(), contact_links.end(), [&](int link) {
@@ -587,7 +586,6 @@ Scene BuildScene(const SceneInput& in) {
   scene.mjcf = out.str();
   return scene;
 }
-
 
 std::string BuildSceneMjcf(const SceneInput& input) { return BuildScene(input).mjcf; }
 

@@ -143,7 +143,7 @@ Motion MotionInHand(const Sim& s, const Eigen::Isometry3d& X_GO_ref, const Eigen
 struct ContactSummary {
   double penetration = 0.0;
   int total = 0;
-  double normal_force = 0.0;  ///< N, the sum of the contacts' normal forces
+  double normal_force = 0.0;    ///< N, the sum of the contacts' normal forces
   std::vector<int> per_finger;  ///< per finger of the scene
 };
 ContactSummary Contacts(const Sim& s, bool forces = false) {
@@ -355,7 +355,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   // over-constrained hand can leave one unloaded)
   for (int f = 0; f < s.num_fingers; ++f) {
     if (built.finger_closes[f] && settled.per_finger[f] == 0 && !FingerNear(s, f, kTouchGap)) {
-      return finish(SimStatus::kNoGrasp, "after settling, a finger does not touch the object");
+      return finish(SimStatus::kNoGrasp,
+                    "after settling, a finger is more than 0.5 mm from the object");
     }
   }
   const Eigen::Isometry3d X_GO_settled = ObjectInHand(s);
@@ -397,8 +398,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   }
   const double limit = p.max_push * grip_force;
   auto push = [&](const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O, double predicted) {
-    return Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p, u_O, p_O, limit,
-                predicted, &sim_time, &v.max_penetration);
+    return Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p, u_O, p_O, limit, predicted,
+                &sim_time, &v.max_penetration);
   };
   const PushOutcome worst = push(grasp.worst_direction, grasp.p_OWorst, v.predicted_force);
   if (worst.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
@@ -411,9 +412,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     const double predicted = extra.radius * grip_force;
     const PushOutcome outcome = push(extra.direction, extra.p_O, predicted);
     if (outcome.unstable) return finish(SimStatus::kUnstable, "the simulation became unstable");
-    v.pushes.push_back({extra.direction.normalized(), extra.p_O, predicted,
-                        outcome.breaking_force, outcome.force_ratio, outcome.slip_distance,
-                        outcome.slip_angle});
+    v.pushes.push_back({extra.direction.normalized(), extra.p_O, predicted, outcome.breaking_force,
+                        outcome.force_ratio, outcome.slip_distance, outcome.slip_angle});
   }
   return finish(SimStatus::kOk, "");
 }

@@ -65,7 +65,7 @@ struct SimGrasp {
 /// What can go wrong with one grasp's simulation. Not errors: a result.
 enum class SimStatus {
   kOk,            ///< all three trials ran
-  kNoGrasp,       ///< after settling, a finger does not touch the object
+  kNoGrasp,       ///< after settling, a closing finger is more than 0.5 mm from the object
   kUnstable,      ///< MuJoCo reported an unstable simulation (bad accelerations)
   kNoPrediction,  ///< the grasp has no worst direction: the disturbance trial was skipped
 };
@@ -116,8 +116,8 @@ struct GraspValidation {
   double settle_distance = 0.0;
   double settle_angle = 0.0;
   std::vector<PushValidation> pushes;  ///< the grasp's further pushes, in its order
-  double sim_seconds = 0.0;   ///< simulated time, all trials
-  double wall_seconds = 0.0;  ///< wall-clock time of this grasp
+  double sim_seconds = 0.0;            ///< simulated time, all trials
+  double wall_seconds = 0.0;           ///< wall-clock time of this grasp
 };
 
 /// A validation run.

@@ -101,8 +101,7 @@ TEST_CASE("grasp validate: the Allegro hand (URDF) closes its fingers' joints on
   Scratch scratch;
   const std::string plan = scratch.in("plan.json");
   const Run planned_run = RunGrasp(
-      scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) +
-                   " --gripper " +
+      scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) + " --gripper " +
                    Quote(grasp::testing::SourceFile("configs/grippers/allegro_right.yaml")) +
                    " --samples 120 --top 3 --threads 1 --quiet --out " + Quote(plan));
   REQUIRE(planned_run.code == 0);
@@ -137,10 +136,9 @@ TEST_CASE("grasp validate: a jaw of collision meshes is not simulated yet: one l
           "[apps][validate][urdf]") {
   GRASP_REQUIRE_SHARED(franka, "grippers/franka_hand/franka_hand.urdf");
   Scratch scratch;
-  const std::string plan =
-      PlanOf(scratch, "data/can.obj",
-             "--gripper " +
-                 Quote(grasp::testing::SourceFile("configs/grippers/franka_hand_mesh.yaml")));
+  const std::string plan = PlanOf(
+      scratch, "data/can.obj",
+      "--gripper " + Quote(grasp::testing::SourceFile("configs/grippers/franka_hand_mesh.yaml")));
   CheckRejected(scratch, "--plan " + Quote(plan), "mesh jaws cannot be simulated yet");
 }
 
@@ -206,8 +204,8 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
   CHECK(stored == doc["validations"][0]);
 
   // the database's report shows it
-  const Run report = RunGrasp(scratch, "report --quiet --db " + db + " --out " +
-                                           Quote(scratch.out("report")));
+  const Run report =
+      RunGrasp(scratch, "report --quiet --db " + db + " --out " + Quote(scratch.out("report")));
   REQUIRE(report.code == 0);
   const std::string held = doc["validations"][0]["hold_success"] == true ? "1" : "0";
   CHECK(ReadFile(scratch.out("report/index.html")).find("<td>" + held + " of 1</td>") !=
@@ -238,17 +236,16 @@ TEST_CASE("grasp validate: every completed object of a database", "[apps][valida
                                  std::filesystem::perm_options::remove);
   }
   if (geteuid() != 0 || !runner.empty()) {
-    std::filesystem::permissions(scratch.root(""),
-                                 std::filesystem::perms::others_exec |
-                                     std::filesystem::perms::others_read,
-                                 std::filesystem::perm_options::add);
+    std::filesystem::permissions(
+        scratch.root(""), std::filesystem::perms::others_exec | std::filesystem::perms::others_read,
+        std::filesystem::perm_options::add);
     Run locked;
     const std::string out_file = scratch.root("locked_stdout.txt");
     const std::string err_file = scratch.root("locked_stderr.txt");
-    const int status = std::system((runner + Quote(GRASP_BINARY) + " validate --db " + db +
-                                    " --top 1 " + kQuick + " > " + Quote(out_file) + " 2> " +
-                                    Quote(err_file) + " < /dev/null")
-                                       .c_str());
+    const int status =
+        std::system((runner + Quote(GRASP_BINARY) + " validate --db " + db + " --top 1 " + kQuick +
+                     " > " + Quote(out_file) + " 2> " + Quote(err_file) + " < /dev/null")
+                        .c_str());
     locked.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     locked.out = ReadFile(out_file);
     locked.err = ReadFile(err_file);
@@ -271,9 +268,9 @@ TEST_CASE("grasp validate --directions: a further push per direction at its wors
   Scratch scratch;
   const std::string plan = PlanOf(scratch, "data/can.obj", "");
   const std::string out = scratch.out("v.json");
-  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) +
-                                        " --top 1 --directions grid:90 " + kQuick + " --out " +
-                                        Quote(out));
+  const Run run =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 --directions grid:90 " +
+                            kQuick + " --out " + Quote(out));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   const json v = json::parse(ReadFile(out))["validations"][0];
@@ -283,11 +280,10 @@ TEST_CASE("grasp validate --directions: a further push per direction at its wors
   json contacts;
   contacts["contacts"] = doc["grasps"][0]["contacts"];
   const std::string contacts_file = scratch.Write("contacts.json", contacts.dump());
-  const Run eval = RunGrasp(scratch, "eval --mesh " +
-                                         Quote(grasp::testing::SourceFile("data/can.obj")) +
-                                         " --contacts " + Quote(contacts_file) +
-                                         " --directions grid:90 --json " +
-                                         Quote(scratch.out("e.json")));
+  const Run eval =
+      RunGrasp(scratch, "eval --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) +
+                            " --contacts " + Quote(contacts_file) +
+                            " --directions grid:90 --json " + Quote(scratch.out("e.json")));
   REQUIRE(eval.code == 0);
   const json surface = json::parse(ReadFile(scratch.out("e.json")))["surface"];
   const double grip_force = doc["gripper"]["grip_force"].get<double>();
@@ -316,8 +312,8 @@ TEST_CASE("grasp validate --directions: a further push per direction at its wors
     CHECK(push["breaking_force"].is_number() == push["force_ratio"].is_number());
   }
   // without --directions: none
-  const Run plain = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
-                                          " --out " + Quote(out));
+  const Run plain = RunGrasp(
+      scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick + " --out " + Quote(out));
   REQUIRE(plain.code == 0);
   CHECK(json::parse(ReadFile(out))["validations"][0]["pushes"].empty());
 }

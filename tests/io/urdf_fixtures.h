@@ -72,12 +72,14 @@ inline std::string HingeJawUrdf() {
     const std::string y = side == 0 ? "0.03" : "-0.03", pad_y = side == 0 ? "-0.005" : "0.005";
     const std::string axis = side == 0 ? "1 0 0" : "-1 0 0";
     const std::string mimic = side == 0 ? "" : "<mimic joint=\"left_hinge\"/>";
-    urdf += "  <link name=\"" + n + "_arm\"><collision><origin xyz=\"0 0 0.03\"/><geometry>"
+    urdf += "  <link name=\"" + n +
+            "_arm\"><collision><origin xyz=\"0 0 0.03\"/><geometry>"
             "<box size=\"0.01 0.01 0.06\"/></geometry></collision></link>\n";
     urdf += "  <link name=\"" + n + "_pad\"><collision><origin xyz=\"0 " + pad_y +
             " 0\"/><geometry><box size=\"0.02 0.01 0.03\"/></geometry></collision></link>\n";
-    urdf += "  <joint name=\"" + n + "_hinge\" type=\"revolute\"><parent link=\"palm\"/><child link=\"" +
-            n + "_arm\"/><origin xyz=\"0 " + y + " 0\"/><axis xyz=\"" + axis +
+    urdf += "  <joint name=\"" + n +
+            "_hinge\" type=\"revolute\"><parent link=\"palm\"/><child link=\"" + n +
+            "_arm\"/><origin xyz=\"0 " + y + " 0\"/><axis xyz=\"" + axis +
             "\"/><limit lower=\"0\" upper=\"0.4\" effort=\"1\" velocity=\"1\"/>" + mimic +
             "</joint>\n";
     urdf += "  <joint name=\"" + n + "_pad_joint\" type=\"revolute\"><parent link=\"" + n +

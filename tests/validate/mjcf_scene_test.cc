@@ -141,12 +141,12 @@ TEST_CASE(
     for (std::size_t at = xml.find(what); at != std::string::npos; at = xml.find(what, at + 1)) ++n;
     return n;
   };
-  CHECK(count("type=\"hinge\"") == 4);       // both arms and both pads: all close
-  CHECK(count("<joint joint1=") == 3);        // the three mimics of left_hinge
+  CHECK(count("type=\"hinge\"") == 4);           // both arms and both pads: all close
+  CHECK(count("<joint joint1=") == 3);           // the three mimics of left_hinge
   CHECK(count("polycoef=\"0 -1 0 0 0\"") == 2);  // the pads turning back
   CHECK(count("<motor ") == 1);
   CHECK(count("class=\"pad\" type=\"box\"") == 2 + 2 * 9);  // the pad links and their grids
-  CHECK(count("active=\"false\"") == 0);     // no finger couplings: a jaw
+  CHECK(count("active=\"false\"") == 0);                    // no finger couplings: a jaw
   // each pad's face closes at 0.06 cos q per radian: the torque 2 x 25 N x 0.06 cos q
   REQUIRE(scene.ctrl.size() == 1);
   CHECK(scene.ctrl[0] == Approx(2.0 * 25.0 * 0.06 * std::cos(q_touch)).epsilon(1e-6));

@@ -369,11 +369,10 @@ TEST_CASE(
   const ValidateResult result = grasp::validate::Validate(request);
   REQUIRE(result.validations.size() == 1);
   const GraspValidation& v = result.validations[0];
-  INFO(grasp::validate::ToString(v.status) << " " << v.message << ": normal force "
-                                           << v.settle_normal_force << " N, breaking "
-                                           << v.breaking_force.value_or(-1) << " N, settle "
-                                           << v.settle_distance << " m " << v.settle_angle
-                                           << " deg");
+  INFO(grasp::validate::ToString(v.status)
+       << " " << v.message << ": normal force " << v.settle_normal_force << " N, breaking "
+       << v.breaking_force.value_or(-1) << " N, settle " << v.settle_distance << " m "
+       << v.settle_angle << " deg");
   CHECK(v.status == grasp::validate::SimStatus::kOk);
   CHECK(v.hold_success);
   CHECK(v.settle_distance < 0.001);
@@ -431,8 +430,7 @@ TEST_CASE("Validate: planned grasps of a URDF hand: its fingers close on their j
                  << ": settle " << v.settle_distance << " m " << v.settle_angle << " deg, "
                  << v.settle_contacts << " contacts, normal force " << v.settle_normal_force
                  << " N, hold " << v.hold_distance << " m, breaking "
-                 << v.breaking_force.value_or(-1) << " N, predicted " << v.predicted_force
-                 << " N");
+                 << v.breaking_force.value_or(-1) << " N, predicted " << v.predicted_force << " N");
     CHECK(v.max_penetration < 0.001);
     CHECK(v.squeeze == Approx(20.0 / 3).epsilon(1e-12));  // the fixture's three fingers close
     if (v.status == grasp::validate::SimStatus::kOk) {
