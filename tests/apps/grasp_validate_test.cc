@@ -107,8 +107,9 @@ TEST_CASE("grasp validate: the Allegro hand (URDF) closes its fingers' joints on
   REQUIRE(planned_run.code == 0);
   // the Allegro has no grip force of its own
   CheckRejected(scratch, "--plan " + Quote(plan), "no grip_force");
-  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --grip-force 20 " +
-                                        kQuick + " --out " + Quote(scratch.out("v.json")));
+  const Run run =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + " --grip-force 20 " + kQuick +
+                            " --threads 1 --out " + Quote(scratch.out("v.json")));
   INFO(run.err);
   REQUIRE(run.code == 0);
   const json doc = json::parse(ReadFile(scratch.out("v.json")));
@@ -130,6 +131,16 @@ TEST_CASE("grasp validate: the Allegro hand (URDF) closes its fingers' joints on
     held += v["hold_success"].get<bool>() ? 1 : 0;
   }
   CHECK(held >= 1);
+  // the same numbers on 1 and 2 threads (one model per grasp)
+  const Run two =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + " --grip-force 20 " + kQuick +
+                            " --threads 2 --out " + Quote(scratch.out("v2.json")));
+  REQUIRE(two.code == 0);
+  json a = doc["validations"], b = json::parse(ReadFile(scratch.out("v2.json")))["validations"];
+  for (json* runs : {&a, &b}) {
+    for (json& v : *runs) v.erase("wall_seconds");
+  }
+  CHECK(a == b);
 }
 
 TEST_CASE("grasp validate: a jaw of collision meshes is not simulated yet: one line",
