@@ -185,25 +185,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   const int n = o.top > 0 ? std::min(o.top, count) : count;
   for (int i = 0; i < n; ++i) {
     const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i, &gripper);
-    validate::SimGrasp s;
-    s.rank = g.rank;
-    s.X_OG = g.candidate.X_OG;
-    s.opening = g.candidate.opening;
-    s.p_GTips = g.candidate.p_GTips;
-    s.q = g.candidate.q;
-    s.q_open = g.candidate.q_open;
-    s.contacts = g.candidate.contacts;
-    s.contact_links = g.candidate.contact_links;
-    s.min_radius = g.metrics.min_radius_exact;
-    s.epsilon = g.metrics.epsilon;
-    s.volume = g.metrics.volume;
-    const int vertex = g.metrics.worst_vertex;
-    s.has_worst = vertex >= 0 && vertex < sim_object.mesh.num_vertices() &&
-                  g.metrics.worst_direction.norm() > 0.0;
-    if (s.has_worst) {
-      s.worst_direction = g.metrics.worst_direction.normalized();
-      s.p_OWorst = sim_object.mesh.vertices.row(vertex).transpose();
-    }
+    validate::SimGrasp s = validate::SimGraspFromPlanned(g, sim_object.mesh);
     push_vertices.emplace_back();
     if (push_directions) {
       s.pushes = FurtherPushes(object.model, *push_set, setup.params.eval, *push_directions,

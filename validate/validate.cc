@@ -443,6 +443,31 @@ void ValidateValidateParams(const ValidateParams& params) {
   }
 }
 
+SimGrasp SimGraspFromPlanned(const planner::PlannedGrasp& grasp,
+                             const geometry::TriangleMesh& mesh) {
+  const planner::GraspCandidate& c = grasp.candidate;
+  SimGrasp s;
+  s.rank = grasp.rank;
+  s.X_OG = c.X_OG;
+  s.opening = c.opening;
+  s.p_GTips = c.p_GTips;
+  s.q = c.q;
+  s.q_open = c.q_open;
+  s.contacts = c.contacts;
+  s.contact_links = c.contact_links;
+  s.min_radius = grasp.metrics.min_radius_exact;
+  s.epsilon = grasp.metrics.epsilon;
+  s.volume = grasp.metrics.volume;
+  const int vertex = grasp.metrics.worst_vertex;
+  s.has_worst = vertex >= 0 && vertex < mesh.num_vertices() &&
+                grasp.metrics.worst_direction.norm() > 0.0;
+  if (s.has_worst) {
+    s.worst_direction = grasp.metrics.worst_direction.normalized();
+    s.p_OWorst = mesh.vertices.row(vertex).transpose();
+  }
+  return s;
+}
+
 std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
                                           const std::vector<double>& y) {
   const std::size_t n = x.size();

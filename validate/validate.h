@@ -16,6 +16,7 @@
 #include "evaluator/contact.h"
 #include "geometry/mesh.h"
 #include "planner/gripper.h"
+#include "planner/plan.h"
 #include "validate/validate_params.h"
 
 namespace grasp::validate {
@@ -157,6 +158,12 @@ struct ValidateResult {
 ///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
 ///         line, "MuJoCo: ...").
 ValidateResult Validate(const ValidateRequest& request);
+
+/// The simulation of a planned grasp: its pose, opening, fingertips, joints and contacts, its
+/// scores, and its worst direction at its worst vertex of `mesh` (the planned object's mesh;
+/// has_worst is false for a vertex outside it or a zero direction). No further pushes.
+SimGrasp SimGraspFromPlanned(const planner::PlannedGrasp& grasp,
+                             const geometry::TriangleMesh& mesh);
 
 /// Spearman rank correlation of x and y (average ranks for ties); nullopt for fewer than 3
 /// pairs or a constant x or y.

@@ -245,15 +245,7 @@ TEST_CASE("Validate: a planned three-finger grasp of the can holds", "[validate]
   request.params = QuickParams();
   request.params.grip_force = 20.0;
   for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
-    SimGrasp s;
-    s.rank = g.rank;
-    s.X_OG = g.candidate.X_OG;
-    s.p_GTips = g.candidate.p_GTips;
-    s.min_radius = g.metrics.min_radius_exact;
-    s.worst_direction = g.metrics.worst_direction;
-    s.has_worst = g.metrics.worst_vertex >= 0;
-    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
-    request.grasps.push_back(s);
+    request.grasps.push_back(grasp::validate::SimGraspFromPlanned(g, object.mesh));
   }
   const ValidateResult result = grasp::validate::Validate(request);
   int held = 0;
@@ -410,18 +402,7 @@ TEST_CASE("Validate: planned grasps of a URDF hand: its fingers close on their j
   request.params = QuickParams();
   request.params.grip_force = 20.0;
   for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
-    SimGrasp s;
-    s.rank = g.rank;
-    s.X_OG = g.candidate.X_OG;
-    s.q = g.candidate.q;
-    s.q_open = g.candidate.q_open;
-    s.contacts = g.candidate.contacts;
-    s.contact_links = g.candidate.contact_links;
-    s.min_radius = g.metrics.min_radius_exact;
-    s.worst_direction = g.metrics.worst_direction;
-    s.has_worst = g.metrics.worst_vertex >= 0;
-    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
-    request.grasps.push_back(s);
+    request.grasps.push_back(grasp::validate::SimGraspFromPlanned(g, object.mesh));
   }
   const ValidateResult result = grasp::validate::Validate(request);
   int held = 0;
