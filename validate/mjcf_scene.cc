@@ -65,14 +65,43 @@ void Finger(std::ostringstream& out, const SceneInput& in, int side, const char*
       Box(out, cell, c, "pad");
     }
   }
-  // the finger box behind the pads, from the fingertip back
-  const double tip_z = 0.5 * jaw.pad_height;
-  const Eigen::Vector3d finger(jaw.pad_width, jaw.finger_thickness, jaw.finger_length);
-  Box(out, finger,
-      Eigen::Vector3d(0.0, side * (r + 0.5 * jaw.finger_thickness),
-                      tip_z - 0.5 * jaw.finger_length),
-      "hand");
+  // the finger behind the pads: its collision meshes (JawMeshAssets), else its box from the
+  // fingertip back
+  const planner::JawPart part =
+      side > 0 ? planner::JawPart::kLeftFinger : planner::JawPart::kRightFinger;
+  for (std::size_t i = 0; i < jaw.meshes.size(); ++i) {
+    if (jaw.meshes[i].part != part) continue;
+    out << "        <geom class=\"hand\" type=\"mesh\" mesh=\"jaw" << i << "\"/>\n";
+  }
+  if (jaw.meshes.empty()) {
+    const double tip_z = 0.5 * jaw.pad_height;
+    const Eigen::Vector3d finger(jaw.pad_width, jaw.finger_thickness, jaw.finger_length);
+    Box(out, finger,
+        Eigen::Vector3d(0.0, side * (r + 0.5 * jaw.finger_thickness),
+                        tip_z - 0.5 * jaw.finger_length),
+        "hand");
+  }
   out << "      </body>\n";
+}
+
+/// A mesh jaw's collision meshes as assets "jaw<i>", their points in the body they ride on:
+/// the palm's in G, a finger's in its body (whose origin is its pad face), moved back behind
+/// the pad grid as the finger box is.
+void JawMeshAssets(std::ostringstream& assets, const SceneInput& in) {
+  const planner::ParallelJawParams& jaw = in.gripper.jaw;
+  for (std::size_t i = 0; i < jaw.meshes.size(); ++i) {
+    const planner::GripperMesh& m = jaw.meshes[i];
+    // a finger part at zero opening is where its body frame puts it at any opening
+    const double side = m.part == planner::JawPart::kLeftFinger    ? 1.0
+                        : m.part == planner::JawPart::kRightFinger ? -1.0
+                                                                   : 0.0;
+    const Eigen::Vector3d back(0.0, side * in.params.pad_depth, 0.0);
+    assets << "    <mesh name=\"jaw" << i << "\" vertex=\"";
+    for (int v = 0; v < m.mesh.vertices.rows(); ++v) {
+      assets << (v ? " " : "") << Vec(m.X_GP * Eigen::Vector3d(m.mesh.vertices.row(v)) + back);
+    }
+    assets << "\"/>\n";
+  }
 }
 
 /// A hand's fingertip: a sphere on a slide joint along its closing path, from the start
@@ -510,6 +539,8 @@ Scene BuildScene(const SceneInput& in) {
   std::ostringstream urdf_bodies, urdf_equalities, urdf_motors;
   const bool urdf = in.gripper.kinematic != nullptr;
   if (urdf) UrdfGripper(in, urdf_bodies, out, urdf_equalities, urdf_motors, &scene);
+  const bool hand = in.gripper.kind == planner::GripperKind::kMultiFinger;
+  if (!urdf && !hand) JawMeshAssets(out, in);
   out << "  </asset>\n  <worldbody>\n";
 
   // the object: a free body whose frame is O
@@ -531,13 +562,17 @@ Scene BuildScene(const SceneInput& in) {
   out << "    <body name=\"" << kTargetBody << "\" mocap=\"true\" " << pose << "/>\n"
       << "    <body name=\"" << kPalmBody << "\" " << pose << ">\n"
       << "      <freejoint name=\"palm\"/>\n";
-  const bool hand = in.gripper.kind == planner::GripperKind::kMultiFinger;
   const double tip_z = 0.5 * jaw.pad_height;
   const double palm_z =
       hand ? -in.gripper.hand.palm_offset : tip_z - jaw.finger_length - 0.5 * jaw.palm_size.z();
   out << "      <inertial pos=\"0 0 " << Num(palm_z) << "\" mass=\"" << Num(kPalmMass)
       << "\" diaginertia=\"0.01 0.01 0.01\"/>\n";
-  if (!urdf) {
+  if (!urdf && !hand && !jaw.meshes.empty()) {
+    for (std::size_t i = 0; i < jaw.meshes.size(); ++i) {
+      if (jaw.meshes[i].part != planner::JawPart::kPalm) continue;
+      out << "      <geom class=\"hand\" type=\"mesh\" mesh=\"jaw" << i << "\"/>\n";
+    }
+  } else if (!urdf) {
     Box(out, hand ? in.gripper.hand.palm_size : jaw.palm_size, Eigen::Vector3d(0.0, 0.0, palm_z),
         "hand");
   }

@@ -43,7 +43,7 @@ struct SceneInput {
   /// by its convex hull).
   std::vector<Points3> parts;
   RigidInertia inertia;
-  planner::Gripper gripper;  ///< a box parallel jaw, a built-in hand or a URDF gripper
+  planner::Gripper gripper;  ///< any of BuildScene's (below)
   Eigen::Isometry3d X_OG = Eigen::Isometry3d::Identity();
   double opening = 0.0;  ///< m, parallel jaw: initial distance between the pad faces
   /// Hand: fingertip centres in G the fingers start from (one per finger); a finger starting
@@ -111,7 +111,7 @@ struct Scene {
 /// (a jaw's pad centres, a finger's planned contacts), the other joints following by equality
 /// constraints, mimic joints by their multiplier and offset; the joints that do not close stay
 /// at the plan's values. The fingers start 2 mm outside their touch.
-/// @pre the gripper is a box parallel jaw (no collision meshes), a URDF gripper with q and
+/// @pre the gripper is a YAML parallel jaw (boxes or collision meshes), a URDF gripper with q and
 ///      q_open of the tree's joint count, or a built-in hand with p_GTips.size() == its fingers.
 Scene BuildScene(const SceneInput& input);
 

@@ -459,8 +459,8 @@ SimGrasp SimGraspFromPlanned(const planner::PlannedGrasp& grasp,
   s.epsilon = grasp.metrics.epsilon;
   s.volume = grasp.metrics.volume;
   const int vertex = grasp.metrics.worst_vertex;
-  s.has_worst = vertex >= 0 && vertex < mesh.num_vertices() &&
-                grasp.metrics.worst_direction.norm() > 0.0;
+  s.has_worst =
+      vertex >= 0 && vertex < mesh.num_vertices() && grasp.metrics.worst_direction.norm() > 0.0;
   if (s.has_worst) {
     s.worst_direction = grasp.metrics.worst_direction.normalized();
     s.p_OWorst = mesh.vertices.row(vertex).transpose();
@@ -506,11 +506,6 @@ ValidateResult Validate(const ValidateRequest& request) {
   planner::Gripper gripper = request.gripper;
   if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
   const bool hand = gripper.kind == planner::GripperKind::kMultiFinger;
-  if (!gripper.kinematic && !gripper.jaw.meshes.empty()) {
-    throw std::invalid_argument("gripper '" + gripper.name() +
-                                "': mesh jaws cannot be simulated yet (box jaws, URDF grippers "
-                                "and the built-in hands can)");
-  }
   for (const SimGrasp& g : request.grasps) {
     const int joints = gripper.kinematic ? gripper.kinematic->tree().num_joints() : 0;
     if (gripper.kinematic && (g.q.size() != joints || g.q_open.size() != joints)) {

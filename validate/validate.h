@@ -124,8 +124,8 @@ struct GraspValidation {
 /// A validation run.
 struct ValidateRequest {
   const SimObject* object = nullptr;  ///< not owned
-  /// A box parallel jaw, a built-in hand or a URDF gripper (not a mesh jaw), with a grip
-  /// force.
+  /// A parallel jaw (boxes, collision meshes or a URDF), a built-in hand or a URDF hand, with
+  /// a grip force.
   planner::Gripper gripper;
   std::vector<SimGrasp> grasps;
   ValidateParams params;
@@ -151,8 +151,8 @@ struct ValidateResult {
 /// Validates every grasp: builds a MuJoCo model per grasp (MJCF in memory, README.md
 /// "Physics validation") and runs the three trials. Deterministic: the same request gives the
 /// same numbers for any thread count. Never prints.
-/// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper that
-///         is a mesh jaw or has no grip force, a URDF grasp without its joint vectors (or a
+/// @throws std::invalid_argument for a bad parameter (ValidateValidateParams), a gripper
+///         without a grip force, a URDF grasp without its joint vectors (or a
 ///         URDF hand's without its contacts' links), a hand grasp whose fingertips do not
 ///         match the hand's fingers, an object with no volume, or a part
 ///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one

@@ -143,14 +143,23 @@ TEST_CASE("grasp validate: the Allegro hand (URDF) closes its fingers' joints on
   CHECK(a == b);
 }
 
-TEST_CASE("grasp validate: a jaw of collision meshes is not simulated yet: one line",
+TEST_CASE("grasp validate: a jaw of collision meshes (the Franka hand's) holds the can",
           "[apps][validate][urdf]") {
   GRASP_REQUIRE_SHARED(franka, "grippers/franka_hand/franka_hand.urdf");
   Scratch scratch;
   const std::string plan = PlanOf(
       scratch, "data/can.obj",
       "--gripper " + Quote(grasp::testing::SourceFile("configs/grippers/franka_hand_mesh.yaml")));
-  CheckRejected(scratch, "--plan " + Quote(plan), "mesh jaws cannot be simulated yet");
+  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
+                                        " --out " + Quote(scratch.out("v.json")));
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const json v = json::parse(ReadFile(scratch.out("v.json")))["validations"][0];
+  INFO(v.dump());
+  CHECK(v["status"] == "ok");
+  CHECK(v["hold_success"] == true);
+  CHECK(v["max_penetration"].get<double>() < 0.001);
+  CHECK(v["breaking_force"].is_number());
 }
 
 TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 threads",

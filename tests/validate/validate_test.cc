@@ -210,10 +210,19 @@ TEST_CASE("Validate: bad parameters and grippers are rejected with the field nam
   request.object = &object;
   request.gripper = grasp::planner::MakeHand(3);
   CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("--grip-force"));
-  request.gripper = grasp::planner::MakeGenericJaw();
-  request.gripper.grip_force = 10.0;
-  request.gripper.jaw.meshes.emplace_back();
-  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("cannot be simulated"));
+  // a URDF hand's grasp needs its joint vectors and the link of each contact
+  grasp::io::testing::ScratchDir dir;
+  dir.Write("hand.urdf", grasp::testing::HandUrdf());
+  request.gripper = grasp::io::LoadGripper(dir.Write("hand.yaml", grasp::testing::HandYaml()));
+  request.params.grip_force = 10.0;
+  SimGrasp g;
+  request.grasps = {g};
+  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("joint values"));
+  const int joints = request.gripper.kinematic->tree().num_joints();
+  g.q = g.q_open = Eigen::VectorXd::Zero(joints);
+  g.contacts.resize(1);
+  request.grasps = {g};
+  CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("link of every contact"));
 }
 
 TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[validate]") {
