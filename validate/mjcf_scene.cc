@@ -233,6 +233,7 @@ std::vector<Drive> UrdfDrives(const SceneInput& in, std::vector<int>* finger_of_
     std::vector<int> all(tree.num_actuated());
     for (int a = 0; a < tree.num_actuated(); ++a) all[a] = a;
     Drive d = make(all);
+    if (d.actuated.empty()) return drives;  // nothing closes (BuildKinematicGripper forbids it)
     auto at = [&](double s) { return planner::ActuatedAlongPath(k, s); };
     for (int pad = 0; pad < 2; ++pad) {
       const std::vector<Eigen::Isometry3d> X_RL =
