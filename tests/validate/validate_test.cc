@@ -71,6 +71,31 @@ ValidateResult RunOne(const SimObject& object, const SimGrasp& grasp, const Vali
   return grasp::validate::Validate(request);
 }
 
+/// The shipped can in meters.
+grasp::io::LoadedObject Can() {
+  grasp::io::ObjectLoadParams load;
+  load.meters = true;
+  return grasp::io::LoadObject(grasp::testing::SourceFile("data/can.obj"), load);
+}
+
+/// Plans `object` with `gripper` (`samples` draws, the best `top`, one thread) and returns the
+/// grasps as simulation inputs; `sim` gets the object's mesh.
+std::vector<SimGrasp> PlannedSimGrasps(grasp::io::LoadedObject object,
+                                       const grasp::planner::Gripper& gripper, int samples, int top,
+                                       SimObject* sim) {
+  sim->mesh = object.model.mesh;
+  const grasp::planner::PlannerModel model(std::move(object.model), gripper);
+  grasp::planner::PlanRequest request;
+  request.params.samples = samples;
+  request.params.top = top;
+  request.params.threads = 1;
+  std::vector<SimGrasp> grasps;
+  for (const grasp::planner::PlannedGrasp& g : grasp::planner::Plan(model, request).grasps) {
+    grasps.push_back(grasp::validate::SimGraspFromPlanned(g, sim->mesh));
+  }
+  return grasps;
+}
+
 }  // namespace
 
 TEST_CASE("Validate: the Panda holds the box across its faces; the breaking force is mu x grip",
@@ -160,31 +185,13 @@ TEST_CASE("Validate: the same request gives the same numbers, for any thread cou
 }
 
 TEST_CASE("Validate: planned Panda grasps of the box hold", "[validate][physics][plan]") {
-  grasp::io::LoadedObject box = PaperBox();
   SimObject object;
-  object.mesh = box.model.mesh;
-  const grasp::planner::PlannerModel model(std::move(box.model), grasp::planner::MakePandaHand());
-  grasp::planner::PlanRequest plan_request;
-  plan_request.params.samples = 40;
-  plan_request.params.top = 2;
-  plan_request.params.threads = 1;
-  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
-  REQUIRE(!plan.grasps.empty());
   ValidateRequest request;
+  request.grasps = PlannedSimGrasps(PaperBox(), grasp::planner::MakePandaHand(), 40, 2, &object);
+  REQUIRE(!request.grasps.empty());
   request.object = &object;
   request.gripper = grasp::planner::MakePandaHand();
   request.params = QuickParams();
-  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
-    SimGrasp s;
-    s.rank = g.rank;
-    s.X_OG = g.candidate.X_OG;
-    s.opening = g.candidate.opening;
-    s.min_radius = g.metrics.min_radius_exact;
-    s.worst_direction = g.metrics.worst_direction;
-    s.has_worst = g.metrics.worst_vertex >= 0;
-    if (s.has_worst) s.p_OWorst = object.mesh.vertices.row(g.metrics.worst_vertex).transpose();
-    request.grasps.push_back(s);
-  }
   const ValidateResult result = grasp::validate::Validate(request);
   for (const GraspValidation& v : result.validations) {
     INFO("rank " << v.rank << " " << grasp::validate::ToString(v.status) << ": hold "
@@ -235,27 +242,14 @@ TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[val
 }
 
 TEST_CASE("Validate: a planned three-finger grasp of the can holds", "[validate][physics][hand]") {
-  grasp::io::ObjectLoadParams load;
-  load.meters = true;
-  grasp::io::LoadedObject can =
-      grasp::io::LoadObject(grasp::testing::SourceFile("data/can.obj"), load);
   SimObject object;
-  object.mesh = can.model.mesh;
-  const grasp::planner::PlannerModel model(std::move(can.model), grasp::planner::MakeHand(3));
-  grasp::planner::PlanRequest plan_request;
-  plan_request.params.samples = 100;
-  plan_request.params.top = 4;
-  plan_request.params.threads = 1;
-  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
-  REQUIRE(!plan.grasps.empty());
   ValidateRequest request;
+  request.grasps = PlannedSimGrasps(Can(), grasp::planner::MakeHand(3), 100, 4, &object);
+  REQUIRE(!request.grasps.empty());
   request.object = &object;
   request.gripper = grasp::planner::MakeHand(3);
   request.params = QuickParams();
   request.params.grip_force = 20.0;
-  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
-    request.grasps.push_back(grasp::validate::SimGraspFromPlanned(g, object.mesh));
-  }
   const ValidateResult result = grasp::validate::Validate(request);
   int held = 0;
   for (const GraspValidation& v : result.validations) {
@@ -392,27 +386,14 @@ TEST_CASE("Validate: planned grasps of a URDF hand: its fingers close on their j
   dir.Write("hand.urdf", grasp::testing::HandUrdf());
   const grasp::planner::Gripper hand =
       grasp::io::LoadGripper(dir.Write("hand.yaml", grasp::testing::HandYaml()));
-  grasp::io::ObjectLoadParams load;
-  load.meters = true;
-  grasp::io::LoadedObject can =
-      grasp::io::LoadObject(grasp::testing::SourceFile("data/can.obj"), load);
   SimObject object;
-  object.mesh = can.model.mesh;
-  const grasp::planner::PlannerModel model(std::move(can.model), hand);
-  grasp::planner::PlanRequest plan_request;
-  plan_request.params.samples = 100;
-  plan_request.params.top = 4;
-  plan_request.params.threads = 1;
-  const grasp::planner::PlanResult plan = grasp::planner::Plan(model, plan_request);
-  REQUIRE(!plan.grasps.empty());
   ValidateRequest request;
+  request.grasps = PlannedSimGrasps(Can(), hand, 100, 4, &object);
+  REQUIRE(!request.grasps.empty());
   request.object = &object;
   request.gripper = hand;
   request.params = QuickParams();
   request.params.grip_force = 20.0;
-  for (const grasp::planner::PlannedGrasp& g : plan.grasps) {
-    request.grasps.push_back(grasp::validate::SimGraspFromPlanned(g, object.mesh));
-  }
   const ValidateResult result = grasp::validate::Validate(request);
   int held = 0;
   for (const GraspValidation& v : result.validations) {
