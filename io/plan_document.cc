@@ -62,6 +62,32 @@ Eigen::VectorXd JointsFromNames(const gripper::KinematicTree& tree, const Docume
   return gripper::JointValuesFromActuated(tree, q_a);
 }
 
+/// A grasp's robust scores (planner/robust_score.h).
+Json RobustToJson(const planner::RobustScores& robust) {
+  Json out;
+  out["samples"] = robust.samples;
+  out["touched"] = robust.touched;
+  out["force_closure"] = robust.force_closure;
+  out["min_radius"] = Number(robust.min_radius);
+  out["epsilon"] = Number(robust.epsilon);
+  out["min_radius_mean"] = Number(robust.min_radius_mean);
+  out["epsilon_mean"] = Number(robust.epsilon_mean);
+  return out;
+}
+
+/// Reads RobustToJson's object.
+planner::RobustScores RobustFromJson(const DocumentNode& node) {
+  planner::RobustScores robust;
+  robust.samples = node.Get("samples").Int();
+  robust.touched = node.Get("touched").Int();
+  robust.force_closure = node.Get("force_closure").Int();
+  robust.min_radius = node.Get("min_radius").Number();
+  robust.epsilon = node.Get("epsilon").Number();
+  robust.min_radius_mean = node.Get("min_radius_mean").Number();
+  robust.epsilon_mean = node.Get("epsilon_mean").Number();
+  return robust;
+}
+
 }  // namespace
 
 Json PlannedGraspToJson(const planner::PlannedGrasp& grasp, const gripper::Gripper* gripper) {
@@ -107,6 +133,7 @@ Json PlannedGraspToJson(const planner::PlannedGrasp& grasp, const gripper::Gripp
     contacts.push_back(j);
   }
   out["contacts"] = contacts;
+  out["robust"] = grasp.robust ? RobustToJson(*grasp.robust) : Json(nullptr);
   return out;
 }
 
@@ -230,6 +257,9 @@ planner::PlannedGrasp PlannedGraspFromJson(const DocumentNode& g, int fallback_r
   }
   if (const auto metrics = g.Find("metrics"); metrics && metrics->IsObject()) {
     grasp.metrics = MetricsFromJson(*metrics);
+  }
+  if (const auto robust = g.Find("robust"); robust && robust->IsObject()) {
+    grasp.robust = RobustFromJson(*robust);
   }
   return grasp;
 }

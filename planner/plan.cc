@@ -19,6 +19,7 @@
 #include "planner/kinematic_sampler.h"
 #include "planner/multi_finger_sampler.h"
 #include "planner/random.h"
+#include "planner/robust_score.h"
 
 namespace grasp::planner {
 namespace {
@@ -290,6 +291,28 @@ std::vector<PlannedGrasp> EvaluateKept(const evaluator::ObjectModel& object,
   return grasps;
 }
 
+/// Step 6 (optional): the kept grasps' robust scores, in parallel.
+void ScoreRobustly(const PlannerModel& model, const PlanParams& params,
+                   const evaluator::DisturbanceSet& set, const geometry::DirectionSet* directions,
+                   const evaluator::DirectionCache* cache, int threads,
+                   const std::atomic<bool>* cancel, std::vector<PlannedGrasp>* grasps) {
+  RobustRequest request;
+  request.params = &params;
+  request.set = &set;
+  request.directions = directions;
+  request.cache = cache;
+#pragma omp parallel num_threads(threads)
+  {
+    evaluator::EvalWorkspace workspace;
+#pragma omp for schedule(dynamic)
+    for (int i = 0; i < static_cast<int>(grasps->size()); ++i) {
+      if (cancel != nullptr && cancel->load()) continue;
+      PlannedGrasp& grasp = (*grasps)[i];
+      grasp.robust = ComputeRobustScores(model, request, grasp.candidate, workspace);
+    }
+  }
+}
+
 /// The evaluator params of ranking: only what the score needs.
 evaluator::EvalParams RankParams(const PlanParams& params, const evaluator::DisturbanceSet& set) {
   evaluator::EvalParams rank_params = params.eval;
@@ -478,6 +501,10 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
     }
     result.grasps =
         EvaluateKept(object, set, kept, params, directions, &cache, threads, request.cancel);
+    if (params.robust.samples > 0) {
+      ScoreRobustly(model, params, set, directions, &cache, threads, request.cancel,
+                    &result.grasps);
+    }
   }
   stats.final_seconds = SecondsSince(final_start);
   stats.seconds = SecondsSince(start);

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,6 +45,8 @@ struct PlannedGrasp {
   double score = 0.0;
   GraspCandidate candidate;
   evaluator::EvalResult metrics;  ///< full evaluation (every compute_* flag on)
+  /// Scores under perturbation (planner/robust_score.h), when params.robust.samples > 0.
+  std::optional<RobustScores> robust;
 };
 
 /// Counters and timings of a run. Timings are summed over threads (CPU seconds) except

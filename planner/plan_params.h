@@ -15,6 +15,7 @@
 #include "gripper/gripper.h"
 #include "planner/pad_patch.h"
 #include "planner/pose_distance.h"
+#include "planner/robust_score.h"
 #include "planner/sampler_params.h"
 
 namespace grasp::planner {
@@ -73,6 +74,8 @@ struct PlanParams {
   double duplicate_distance = 0.01;  ///< m (with rotations weighted): closer grasps are merged
   /// kg: the object's weight joins the offset wrench while planning (WeightOffset); 0 = none.
   double mass = 0.0;
+  /// Robust scores of the kept grasps (off by default).
+  RobustParams robust;
   /// Evaluator parameters (friction, disturbance, offset wrench, surface algorithm, directions).
   /// The compute_* flags are set by the planner: the score only while ranking, everything for
   /// the kept grasps.
@@ -214,6 +217,7 @@ struct PlanParams {
                  .In(Range::Between(2, 8))
                  .Placeholder("K"),
              &contact_set.contacts);
+    robust.Serialize(a);
     // not options (yet): validated only
     a->Visit(FieldInfo("approach_cone",
                        "multi_finger sampler: the approach lies within this angle of the inward "
@@ -280,11 +284,11 @@ void ValidatePlanParams(const PlanParams& params);
 /// planned antipodally (its fingers swap), else 1.
 /// @throws std::invalid_argument for a sampler that does not fit the gripper (antipodal needs a
 ///         parallel jaw, multi_finger a hand).
+PlanParams ResolvePlanParams(const PlanParams& params, const gripper::Gripper& gripper);
+
 /// Gravity's part of the offset wrench for an object of `mass` kg held by `gripper`: its
 /// weight along -z of O in units of the gripper's grip force (planner/pad_patch.h's
 /// kDefaultGripForce when it has none).
 Eigen::Vector3d WeightOffset(double mass, const gripper::Gripper& gripper);
-
-PlanParams ResolvePlanParams(const PlanParams& params, const gripper::Gripper& gripper);
 
 }  // namespace grasp::planner

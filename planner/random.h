@@ -3,6 +3,7 @@
 /// Deterministic random numbers for the samplers: one engine per sampler draw, seeded from the
 /// run's seed and the draw's index, so results do not depend on the thread count.
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -28,6 +29,14 @@ inline double Uniform01(std::mt19937_64& rng) {
 /// Uniform in [lo, hi).
 inline double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * Uniform01(rng);
+}
+
+/// Standard normal (Box-Muller on Uniform01: the same on every platform, unlike
+/// std::normal_distribution).
+inline double Normal01(std::mt19937_64& rng) {
+  const double u = 1.0 - Uniform01(rng);  // in (0, 1]
+  const double v = Uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
 }
 
 /// A unit vector uniformly distributed in the spherical cap of half-angle `angle` (radians)

@@ -88,6 +88,7 @@ grasp_add_suite(planner_tests
     planner/planner_model_test.cc
     planner/pose_distance_test.cc
     planner/random_test.cc
+    planner/robust_score_test.cc
     planner/ray_caster_test.cc
     planner/surface_sampler_test.cc
   LIBS grasp::planner)

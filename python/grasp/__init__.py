@@ -377,7 +377,10 @@ class PlannedGrasp:
     ``grasp eval --contacts`` reads them) and metrics (an EvalResult without surface). URDF
     grippers also have ``joints`` and ``open_joints`` (dicts: every non-fixed joint's value by
     its URDF name, at the grasp and before closing), ``root_pose`` (4, 4) X_O of the root link
-    and ``pregrasp_pose`` (4, 4) X_OG at the standoff; these are None for the other grippers."""
+    and ``pregrasp_pose`` (4, 4) X_OG at the standoff; these are None for the other grippers.
+    ``robust`` is the dict of robust scores (``samples``, ``touched``, ``force_closure``,
+    ``min_radius``, ``epsilon``, ``min_radius_mean``, ``epsilon_mean``) when the plan had
+    ``robust_samples`` > 0, else None."""
 
     def __init__(self, fields):
         self._fields = fields
@@ -399,6 +402,7 @@ class PlannedGrasp:
         self.root_pose = _rows(fields["root_pose"], 4) if "root_pose" in fields else None
         self.pregrasp_pose = (_rows(fields["pregrasp_pose"], 4)
                               if "pregrasp_pose" in fields else None)
+        self.robust = dict(fields["robust"]) if fields.get("robust") else None
 
     def as_dict(self):
         """The grasp exactly as ``grasp plan`` writes it (JSON values)."""

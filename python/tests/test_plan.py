@@ -139,3 +139,20 @@ def test_urdf_gripper_joints_match_cli(tmp_path):
     # the box grippers have none of these
     box = grasp.plan(DATA / "can.obj", "panda", samples=20, top=1, seed=3)[0]
     assert box.joints is None and box.root_pose is None and box.contacts.links is None
+
+
+def test_robust_scores_as_cli(tmp_path):
+    # robust_samples: the same perturbations from Python and the command, stored per grasp
+    out = tmp_path / "plan.json"
+    run_cli("plan", "--mesh", DATA / "can.obj", "--gripper", "panda", "--samples", "60",
+            "--top", "3", "--seed", "3", "--robust-samples", "6", "--quiet", "--out", out)
+    doc = json.loads(out.read_text())
+    planned = grasp.plan(grasp.Mesh.load(DATA / "can.obj"), "panda", samples=60, top=3, seed=3,
+                         robust_samples=6, threads=1)
+    assert len(planned) == len(doc["grasps"]) > 0
+    for g, d in zip(planned, doc["grasps"]):
+        assert g.robust == d["robust"]
+        assert g.robust["samples"] == 6
+        assert 0 <= g.robust["force_closure"] <= g.robust["touched"] <= 6
+    assert grasp.plan(grasp.Mesh.load(DATA / "can.obj"), "panda", samples=20, top=1)[0].robust \
+        is None

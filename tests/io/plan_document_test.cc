@@ -44,6 +44,7 @@ planner::PlannedGrasp SomeGrasp() {
   g.metrics.volume_method = evaluator::VolumeMethod::kExact;
   g.metrics.num_directions = 614;
   g.metrics.num_vertices = 8;
+  g.robust = planner::RobustScores{16, 15, 12, 0.011, 0.013, 0.02, 0.025};
   return g;
 }
 
@@ -69,6 +70,20 @@ TEST_CASE("plan_document: a grasp reads back as it was written") {
   CHECK(back.metrics.volume_method == evaluator::VolumeMethod::kExact);
   // the metrics block itself round-trips
   CHECK(MetricsToJson(back.metrics, 2) == MetricsToJson(g.metrics, 2));
+  REQUIRE(back.robust);
+  CHECK(back.robust->samples == 16);
+  CHECK(back.robust->touched == 15);
+  CHECK(back.robust->force_closure == 12);
+  CHECK(back.robust->min_radius == 0.011);
+  CHECK(back.robust->epsilon == 0.013);
+  CHECK(back.robust->min_radius_mean == 0.02);
+  CHECK(back.robust->epsilon_mean == 0.025);
+  // without robust scores: null, and none read back
+  planner::PlannedGrasp plain = g;
+  plain.robust.reset();
+  const Json plain_json = PlannedGraspToJson(plain);
+  CHECK(plain_json.at("robust").is_null());
+  CHECK_FALSE(PlannedGraspFromJson(DocumentNode(plain_json, "grasp"), 0).robust);
 }
 
 TEST_CASE("plan_document: the quaternion has w >= 0 and matches the matrix") {
