@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "apps/command_runner.h"
+#include "common/format.h"
 #include "database/grasp_database.h"
 #include "evaluator/disturbance.h"
 #include "geometry/mesh_io.h"
@@ -28,6 +29,7 @@
 #include "io/plan_document.h"
 #include "io/staged_outputs.h"
 #include "io/text_values.h"
+#include "planner/plan_params.h"
 #include "validate/further_pushes.h"
 #include "validate/validate.h"
 
@@ -166,6 +168,17 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     }
     params.mass = *kg;
   }
+  // a plan ranked with the object's weight predicts the margin beyond it: the trials simulate
+  // that mass unless told otherwise, and the disturbance trial pushes under gravity
+  const double plan_mass = setup.params.mass;
+  if (plan_mass > 0.0 && params.mass == 0.0) params.mass = plan_mass;
+  if (plan_mass > 0.0 && std::abs(params.mass - plan_mass) > 1e-9 * plan_mass) {
+    warnings->push_back(name + ": the plan ranked with a mass of " + FormatNumber(plan_mass) +
+                        " kg and the trials simulate " + FormatNumber(params.mass) +
+                        " kg: the predictions are the margins beyond the plan's weight");
+  }
+  evaluator::EvalParams push_eval = setup.params.eval;
+  push_eval.gravity += planner::WeightOffset(plan_mass, gripper);
 
   // the object as the plan loaded it (vertex indices must match the plan's worst_vertex)
   io::ObjectLoadParams load;
@@ -211,10 +224,11 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   for (int i = 0; i < n; ++i) {
     const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i, &gripper);
     validate::SimGrasp s = validate::SimGraspFromPlanned(g, sim_object.mesh);
+    s.push_under_gravity = plan_mass > 0.0;
     push_vertices.emplace_back();
     if (push_directions) {
       s.pushes =
-          validate::FurtherPushes(object.model, *push_set, setup.params.eval, *push_directions,
+          validate::FurtherPushes(object.model, *push_set, push_eval, *push_directions,
                                   g.candidate.contacts, &push_vertices.back());
     }
     request.grasps.push_back(s);

@@ -56,6 +56,8 @@ struct Sim {
   std::vector<int> finger_of_body;  ///< per body: the finger whose body it is, or -1
   int num_fingers = 0;
   std::vector<int> hand_bodies;  ///< the palm and every body under it
+  /// Disturbance trial: push under gravity (the prediction is the margin beyond the weight).
+  bool push_under_gravity = false;
   ~Sim() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
@@ -260,19 +262,20 @@ struct LoadRun {
   Motion largest;     ///< the largest motion during the run
 };
 
-/// From the settled state, no gravity: a push along u (in O, turned with the object) at the
-/// object point p_O, or a couple about u, of magnitude load(t) (t from the start) until the
-/// object moves more than the slip thresholds in the hand or load(t) < 0 (the history is over).
+/// From the settled state, without gravity (with it, the hand held up, when
+/// s.push_under_gravity): a push along u (in O, turned with the object) at the object point
+/// p_O, or a couple about u, of magnitude load(t) (t from the start) until the object moves
+/// more than the slip thresholds in the hand or load(t) < 0 (the history is over).
 template <typename Load>
 LoadRun RunLoad(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_settled,
                 const Eigen::Isometry3d& X_GO_settled, const Eigen::Vector3d& p_OCm,
                 const ValidateParams& p, const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O,
                 bool couple, const Load& load, double* sim_time, double* max_penetration) {
   LoadRun run;
-  s.m->opt.gravity[2] = 0.0;
+  s.m->opt.gravity[2] = s.push_under_gravity ? -kGravity : 0.0;
   mj_copyData(s.d, s.m, settled);
   SetTarget(s, X_WG_settled);
-  for (int body : s.hand_bodies) s.d->xfrc_applied[6 * body + 2] = 0.0;
+  CompensateHand(s);
   const Eigen::Vector3d u = u_O.normalized();
   const double t0 = s.d->time;
   for (double value = load(0.0); value >= 0.0; value = load(s.d->time - t0)) {
@@ -484,12 +487,14 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
   }
 
-  // trial 3: from the settled grasp, no gravity, push at the worst vertex along u (then the
-  // further pushes, which run without a worst direction too)
+  // trial 3: from the settled grasp, no gravity (or under gravity, when the prediction is the
+  // margin beyond the weight), push at the worst vertex along u (then the further pushes,
+  // which run without a worst direction too)
   if (!grasp.has_worst && grasp.pushes.empty()) {
     return finish(SimStatus::kNoPrediction, "the grasp has no worst direction and vertex");
   }
   const double limit = p.max_push * grip_force;
+  s.push_under_gravity = grasp.push_under_gravity;
   auto push = [&](const SimPush& what, double predicted) {
     return Push(s, settled_data, X_WG_settled, X_GO_settled, p_OCm, p, what, limit, predicted,
                 &sim_time, &v.max_penetration);

@@ -70,6 +70,9 @@ struct SimGrasp {
   double volume = 0.0;
   /// Pushes beyond the worst one, each from the settled grasp (e.g. validate --directions).
   std::vector<SimPush> pushes;
+  /// The predictions are the margin beyond the object's weight (the plan ranked with its mass):
+  /// the disturbance trial then pushes under gravity, the hand held up, as the hold trial lifts.
+  bool push_under_gravity = false;
 };
 
 /// What can go wrong with one grasp's simulation. Not errors: a result.

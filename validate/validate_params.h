@@ -51,7 +51,10 @@ struct ValidateParams {
                  .Unit("kg/m^3")
                  .Placeholder("RHO"),
              &density);
-    a->Visit(FieldInfo("mass", "Object mass, replacing volume times density; 0 = use --density")
+    a->Visit(FieldInfo("mass",
+                       "Object mass, replacing volume times density; 0 = the plan's mass when it "
+                       "ranked with one (the disturbance trial then pushes under gravity), else "
+                       "--density")
                  .In(Range::Between(0.0, 1000.0))
                  .Unit("kg")
                  .Placeholder("KG"),

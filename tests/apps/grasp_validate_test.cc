@@ -401,3 +401,25 @@ TEST_CASE("grasp validate --masses: the object's mass comes from the file", "[ap
   CHECK(doc["objects"][0]["mass"].get<double>() == Approx(0.0123).epsilon(1e-12));
   CHECK(doc["objects"][0]["params"]["mass"].get<double>() == 0.0123);
 }
+
+TEST_CASE("grasp validate: a plan ranked with a mass simulates that mass, and says when told "
+          "another",
+          "[apps][validate]") {
+  Scratch scratch;
+  const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm --mass 0.2");
+  const std::string quick = " --top 1 --shake-cycles 0 --push-bisections 0 --out ";
+  Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + quick + Quote(scratch.out("a.json")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  CHECK(run.err.find("warning") == std::string::npos);
+  json doc = json::parse(ReadFile(scratch.out("a.json")));
+  CHECK(doc["objects"][0]["mass"].get<double>() == 0.2);
+  // another mass: simulated, with a warning that the predictions assume the plan's weight
+  run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --mass 0.5" + quick +
+                              Quote(scratch.out("b.json")));
+  REQUIRE(run.code == 0);
+  CHECK(run.err.find("the plan ranked with a mass of 0.2 kg and the trials simulate 0.5 kg") !=
+        std::string::npos);
+  doc = json::parse(ReadFile(scratch.out("b.json")));
+  CHECK(doc["objects"][0]["mass"].get<double>() == 0.5);
+}

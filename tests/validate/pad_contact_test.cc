@@ -176,6 +176,29 @@ TEST_CASE("Pad contact, flat: translation breaks at mu N (3 %), spin at mu N Rec
   CHECK(v.settle_normal_force == Approx(2.0 * kSqueeze).epsilon(0.02));
 }
 
+TEST_CASE("Pad contact, flat, under the weight: a push along gravity breaks at 2 mu N - m g, "
+          "against it at 2 mu N + m g (3 %)",
+          "[validate][physics][analytic]") {
+  // a plan ranked with the object's weight predicts the margin beyond it: the disturbance
+  // trial then pushes under gravity (SimGrasp::push_under_gravity)
+  ValidateParams p = DefaultPhysics();
+  p.mass = 1.0;
+  const double weight = p.mass * 9.81;
+  const double friction = 2.0 * p.mu * kSqueeze;
+  for (const double sign : {-1.0, 1.0}) {
+    SimGrasp g = TopGrasp(0.04);
+    g.worst_direction = sign * Eigen::Vector3d::UnitZ();  // along the pads, down or up
+    g.min_radius = p.mu;
+    g.push_under_gravity = true;
+    const GraspValidation v = Run(PaperBox(), g, p);
+    const double expected = friction + sign * weight;
+    INFO("push along " << sign << " z: breaking force " << v.breaking_force.value_or(-1)
+                       << " N (" << expected << ")");
+    REQUIRE(v.breaking_force);
+    CHECK(*v.breaking_force == Approx(expected).epsilon(0.03));
+  }
+}
+
 TEST_CASE("Pad contact, sphere: penetration a^2 / (2 R) and spin mu N 8 a / 15 with "
           "N = k pi a^4 / (4 R) (10 %)",
           "[validate][physics][analytic]") {
