@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -54,13 +55,13 @@ void ComputeContactTangents(const Eigen::Vector3d& n, Eigen::Vector3d* t1, Eigen
 }
 
 int PrimitiveWrenchCount(const std::vector<Contact>& contacts, const FrictionParams& friction) {
-  std::map<int, int> patches;
+  std::set<int> patches;
   int points = 0;
   for (const Contact& c : contacts) {
     if (c.patch < 0) {
       ++points;
     } else {
-      patches[c.patch] = 1;
+      patches.insert(c.patch);
     }
   }
   return points * friction.edges +

@@ -16,11 +16,6 @@ constexpr double kPi = 3.14159265358979323846;
 /// A slip speed below this fraction of the twist's largest element speed counts as none.
 constexpr double kStill = 1e-12;
 
-/// A unit basis (b1, b2) of the plane perpendicular to the unit vector `e`.
-void PerpendicularBasis(const Eigen::Vector3d& e, Eigen::Vector3d* b1, Eigen::Vector3d* b2) {
-  ComputeContactTangents(e, b1, b2);
-}
-
 }  // namespace
 
 int PatchGeneratorCount(int edges) { return edges + 2 * ((edges + 1) / 2) + 2; }
@@ -126,7 +121,7 @@ JawPress PressJaw(const std::array<JawPad, 2>& pads, double stiffness, double lo
   // the axes the object may turn about: perpendicular to the closing direction
   Eigen::Vector3d e = (pads[0].e_O - pads[1].e_O).normalized();
   Eigen::Vector3d b1, b2;
-  PerpendicularBasis(e, &b1, &b2);
+  ComputeContactTangents(e, &b1, &b2);
   // the turn's centre: midway between the pads' area centroids
   Eigen::Vector3d p_OM = Eigen::Vector3d::Zero();
   double scale = 0.0;

@@ -116,7 +116,6 @@ JawContacts ComputeJawContacts(const std::array<std::vector<PatchHit>, 2>& hits,
     }
   }
   const evaluator::JawPress press = evaluator::PressJaw(pads, params.material.foundation(), load);
-  out.tilt = press.tilt_angle;
   if (press.balanced && press.tilt_angle <= params.max_tilt) {
     for (int pad = 0; pad < 2; ++pad) {
       out.contacts[pad] = Elements(reachable[pad], press.force[pad], pad);

@@ -71,7 +71,6 @@ struct JawContacts {
   /// Patch model: the squeeze holds the object in place: friction can hold its couple, or the
   /// pads' compliance balances it within max_tilt (always true for the corners model).
   bool held = true;
-  double tilt = 0.0;  ///< rad, the turn of the object when the compliance balances the squeeze
 };
 
 /// The contacts of a jaw's two pads pushing along `e_O[pad]` (unit, in O): each pad as
