@@ -15,6 +15,7 @@
 #include "io/database_records.h"
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
+#include "io/masses_file.h"
 #include "io/mesh_list.h"
 #include "io/object_loader.h"
 #include "io/plan_document.h"
@@ -44,6 +45,7 @@ struct Planning {
   std::string version;
   bool require_closed = false;
   const std::atomic<bool>* cancel = nullptr;
+  std::optional<io::MassTable> masses;  ///< per-object masses (BuildParams::masses)
 };
 
 /// An exception's message on one line, without trailing spaces.
@@ -95,6 +97,11 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
     planner::PlanRequest request;
     request.params = p.settings.params;
     request.params.threads = threads;
+    Json params = p.params;
+    if (p.masses) {  // listed: BuildDatabase checked every object
+      request.params.mass = p.masses->Find(job.mesh.name, job.mesh.path).value_or(0.0);
+      params["mass"] = request.params.mass;
+    }
     request.directions = &p.settings.directions;
     request.cancel = p.cancel;
     const planner::PlanResult plan = planner::Plan(model, request);
@@ -110,7 +117,7 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
     input.mesh = mesh_json;
     input.gripper_source = p.setup->gripper;
     input.gripper = &p.settings.gripper;
-    input.params = p.params;
+    input.params = params;
     input.params["mesh"] = job.mesh.path;
     input.params["out"] = nullptr;
     Json doc = io::PlanDocument(input, plan);
@@ -152,9 +159,27 @@ std::vector<Job> ListJobs(const std::vector<io::MeshEntry>& meshes, const databa
   return jobs;
 }
 
+/// Fails unless `masses` lists every job's object (by name or mesh).
+void CheckMassesList(const io::MassTable& masses, const std::vector<Job>& jobs) {
+  std::vector<const Job*> missing;
+  for (const Job& job : jobs) {
+    if (!masses.Find(job.mesh.name, job.mesh.path)) missing.push_back(&job);
+  }
+  if (missing.empty()) return;
+  std::string more;
+  if (missing.size() > 1) more = " (and " + std::to_string(missing.size() - 1) + " more objects)";
+  throw InputError("--masses '" + masses.path + "' lists no mass for '" + missing[0]->mesh.name +
+                   "' (nor for its mesh '" + missing[0]->mesh.path + "')" + more);
+}
+
 /// The run of this config in the database (and its gripper), inserted if new.
 std::int64_t EnsureRun(database::GraspDatabase* db, const Planning& p, std::string* config_hash) {
-  const Json config = io::RunConfigJson(*p.setup, p.settings, p.version);
+  Json config = io::RunConfigJson(*p.setup, p.settings, p.version);
+  if (p.masses) {  // the whole table, so that every shard of one file has the same run
+    Json masses = Json::object();
+    for (const auto& [name, kg] : p.masses->masses) masses[name] = kg;
+    config["masses"] = masses;
+  }
   database::RunRecord run;
   run.config_json = config.dump();
   run.config_hash = database::Sha256Hex(run.config_json);
@@ -310,6 +335,10 @@ BuildResult BuildDatabase(const BuildRequest& request) {
                      "' does not exist");
   }
   const std::vector<Job> jobs = ListJobs(meshes, result.shard);
+  if (!params.masses.empty()) {
+    planning.masses = io::ReadMassesFile(params.masses);
+    CheckMassesList(*planning.masses, jobs);
+  }
   result.listed = static_cast<int>(meshes.size());
   result.objects = static_cast<int>(jobs.size());
 

@@ -30,6 +30,8 @@ struct BuildParams {
   bool retry_failed = false;            ///< with resume: plan the failed objects again
   bool require_closed = false;          ///< open meshes fail instead of being planned
   int jobs = 1;                         ///< objects planned at once
+  /// A masses file (io::ReadMassesFile): each object is planned with its weight; "" = none.
+  std::string masses;
 
   /// The fields (common/param_field.h); the command-line options of `grasp db build`.
   template <typename Archive>
@@ -54,6 +56,13 @@ struct BuildParams {
                  .In(Range::AtLeast(1))
                  .Placeholder("N"),
              &jobs);
+    a->Visit(FieldInfo("masses",
+                       "Per-object masses: a CSV of name,kg lines (the object's name or its "
+                       "mesh's file stem; e.g. data/ycb_masses.csv); each object is planned with "
+                       "its weight, as 'grasp plan --mass' (it replaces --mass), and every object "
+                       "must be listed; the masses are part of the run's config")
+                 .Placeholder("FILE.csv"),
+             &masses);
   }
 };
 

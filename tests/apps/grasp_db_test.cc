@@ -706,3 +706,36 @@ TEST_CASE("grasp db build --no-resume plans finished objects again (issue 25 ite
   CHECK(Query(scratch, "again.sqlite") == first);
   CHECK(Stats(scratch, "again.sqlite")["objects"].size() == 2);
 }
+
+TEST_CASE("grasp db build --masses: each object planned with its weight, as grasp plan --mass") {
+  Scratch scratch;
+  const std::vector<std::string> names = WriteObjects(scratch, 2);  // box, cylinder
+  const std::string masses = scratch.Write("m.csv", "name,kg\nbox,0.4\ncylinder,0.15\n");
+  const Run build = Build(scratch, "w.sqlite", "--masses " + Quote(masses));
+  INFO("stderr: " << build.err);
+  REQUIRE(build.code == 0);
+  const std::map<std::string, json> docs = Query(scratch, "w.sqlite");
+  REQUIRE(docs.size() == 2);
+  for (const auto& [name, kg] : {std::pair<std::string, double>{"box", 0.4}, {"cylinder", 0.15}}) {
+    INFO("object " << name);
+    const Run plan = RunGrasp(scratch, "plan --quiet --mesh " +
+                                           Quote(scratch.in("objects/" + name + ".obj")) + " " +
+                                           kPlan + " --mass " + FullPrecision(kg) + " --out " +
+                                           Quote(scratch.out("plan.json")));
+    REQUIRE(plan.code == 0);
+    const json planned = json::parse(ReadFile(scratch.out("plan.json")));
+    CHECK(docs.at(name)["params"]["mass"] == kg);
+    CHECK(docs.at(name)["grasps"] == planned["grasps"]);
+  }
+  // other masses are another run: planned again, not skipped
+  const std::string heavier = scratch.Write("m2.csv", "box,0.8\ncylinder,0.15\n");
+  const Run again = Build(scratch, "w.sqlite", "--masses " + Quote(heavier));
+  REQUIRE(again.code == 0);
+  CHECK(again.out.find("2 objects done, 0 failed, 0 already complete;") != std::string::npos);
+  // an object the file does not list: one line, exit code 2, no database
+  const std::string partial = scratch.Write("m3.csv", "box,0.4\n");
+  CheckBadInput(Build(scratch, "none.sqlite", "--masses " + Quote(partial)),
+                "grasp db build: error: --masses '" + partial +
+                    "' lists no mass for 'cylinder'");
+  CHECK_FALSE(fs::exists(scratch.out("none.sqlite")));
+}
