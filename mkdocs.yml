@@ -38,6 +38,7 @@ nav:
   - Python: python.md
   - C++ API and CMake package: cpp.md
   - Simulation model: simulation-model.md
+  - Limits on input: reliability.md
   - Layout and design: architecture.md
   - Tests: tests.md
   - Benchmarks: benchmarks.md

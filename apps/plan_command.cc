@@ -18,6 +18,7 @@
 #include "io/plan_document.h"
 #include "io/ply_writer.h"
 #include "io/staged_outputs.h"
+#include "io/threads.h"
 #include "planner/planner_model.h"
 
 #ifndef GRASP_VERSION
@@ -102,6 +103,7 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // plan
   planner::PlanRequest request;
   request.params = settings.params;
+  request.params.threads = io::ThreadsToUse(request.params.threads);
   request.directions = &settings.directions;
   request.prune = !o.no_prune;
   if (!o.quiet && isatty(STDERR_FILENO)) request.progress = PrintProgress;

@@ -19,15 +19,18 @@
 #include "io/document_reader.h"
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/json.h"
 #include "io/masses_file.h"
 #include "io/mesh_list.h"
 #include "io/object_loader.h"
 #include "io/params_io.h"
+#include "io/plan_checks.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/staged_outputs.h"
 #include "io/text_values.h"
+#include "io/threads.h"
 #include "validate/further_pushes.h"
 #include "validate/validate.h"
 
@@ -177,11 +180,13 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   } catch (const std::exception& e) {
     throw InputError(where + ": cannot read mesh '" + mesh_path + "': " + e.what());
   }
+  io::CheckPlanObject(doc.Get("object").Get("mesh").json(), object, where);
   validate::SimObject sim_object;
   sim_object.mesh = object.model.mesh;
   for (const std::string& file : part_files) {
     geometry::LoadedMesh part;
     try {
+      io::CheckInputFile(file, "object part");
       part = geometry::LoadMesh(file);
     } catch (const std::exception& e) {
       throw InputError("--object-parts '" + file + "': " + e.what());
@@ -206,10 +211,12 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   request.object = &sim_object;
   request.gripper = gripper;
   request.params = params;
+  request.params.threads = io::ThreadsToUse(request.params.threads);
   const int count = static_cast<int>(grasps.Size());
   const int n = o.top > 0 ? std::min(o.top, count) : count;
   for (int i = 0; i < n; ++i) {
     const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps.At(i), i, &gripper);
+    io::CheckPlannedGrasp(g, gripper, where + ": grasps[" + std::to_string(i) + "]");
     validate::SimGrasp s = validate::SimGraspFromPlanned(g, sim_object.mesh);
     push_vertices.emplace_back();
     if (push_directions) {
@@ -460,7 +467,13 @@ CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
                   "Further pushes of every grasp: along each direction of this set (grid:DEG or "
                   "geodesic:LEVEL, at most 200 directions) at that direction's worst vertex, "
                   "from the settled grasp; reported in pushes[]. Default: only the worst push.")
-      ->type_name("SPEC");
+      ->type_name("SPEC")
+      ->check(CLI::Validator(
+          [](const std::string& value) -> std::string {
+            return value.empty() ? "is empty: name a direction set (grid:DEG or geodesic:LEVEL)"
+                                 : "";
+          },
+          "", "not-empty"));
   cmd->add_option("--masses", o->masses,
                   "Per-object masses: a CSV of name,kg lines (the object's name or its mesh's "
                   "file stem; e.g. data/ycb_masses.csv); replaces --mass and --density, and an "
@@ -468,7 +481,11 @@ CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
       ->type_name("FILE.csv");
   cmd->add_option("--top", o->top, "Validate the first N grasps of each object (0: all).")
       ->type_name("N")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](const std::string& value) -> std::string {
+            return value.find('-') == std::string::npos ? "" : "must be 0 or more, got " + value;
+          },
+          "", "non-negative"));
   cmd->add_flag("--no-store", o->no_store,
                 "--db: do not store the validations in the database (by default each grasp's "
                 "simulation is stored with it, replacing an earlier one; 'grasp db export' and "

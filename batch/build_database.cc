@@ -19,6 +19,7 @@
 #include "io/object_loader.h"
 #include "io/plan_document.h"
 #include "io/text_values.h"
+#include "io/threads.h"
 #include "planner/planner_model.h"
 
 namespace grasp::batch {
@@ -191,7 +192,7 @@ class Scheduler {
   /// @throws InputError with the database's message when it cannot be written.
   void Run(int threads) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const int total_threads = threads > 0 ? threads : cores;
+    const int total_threads = threads > 0 ? io::ThreadsToUse(threads) : cores;
     const int workers = std::min<int>(request_.params.jobs, std::max<std::size_t>(todo_.size(), 1));
     threads_per_object_ = std::max(1, total_threads / workers);
     start_ = Clock::now();

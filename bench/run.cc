@@ -14,6 +14,7 @@
 #include "io/input_error.h"
 #include "io/object_loader.h"
 #include "io/params_io.h"
+#include "io/threads.h"
 #include "planner/planner_model.h"
 
 namespace grasp::bench {
@@ -137,6 +138,7 @@ BenchReport RunBench(const std::vector<BenchConfig>& configs,
           planner::PlanRequest request;
           request.params = c.settings.params;
           request.params.seed += static_cast<std::uint64_t>(r);
+          request.params.threads = io::ThreadsToUse(request.params.threads);
           request.directions = &c.settings.directions;
           // every candidate evaluated: the force-closure rate is one of the bench's results
           request.prune = false;

@@ -1,5 +1,6 @@
 #include "gripper/kinematic_tree.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -31,6 +32,18 @@ bool IsRigid(const Eigen::Isometry3d& X) {
   return error < kRotationTolerance && R.determinant() > 0.0;
 }
 
+/// Whether every entry of `values` is at most `limit` in magnitude (false for NaN).
+bool WithinMagnitude(const Eigen::Ref<const Eigen::MatrixXd>& values, double limit) {
+  return values.size() == 0 || values.cwiseAbs().maxCoeff() <= limit;
+}
+
+/// " (at most LIMIT UNIT in magnitude)", for messages.
+std::string Beyond(double limit, const std::string& unit) {
+  std::ostringstream out;
+  out << " (at most " << limit << (unit.empty() ? "" : " " + unit) << " in magnitude)";
+  return out.str();
+}
+
 /// Throws std::invalid_argument "WHERE: WHAT 'NAME': PROBLEM".
 [[noreturn]] void Fail(const KinematicTree& tree, int line, const std::string& what,
                        const std::string& name, const std::string& problem) {
@@ -45,6 +58,23 @@ void CheckGeometry(const KinematicTree& tree, const Link& link, const LinkGeomet
   if (!IsRigid(geometry.X_LS)) {
     Fail(tree, link.line, "link", link.name,
          what + " has a pose that is not a finite rigid motion");
+  }
+  if (!WithinMagnitude(geometry.X_LS.translation(), kMaxTreeLength)) {
+    const Eigen::Vector3d p = geometry.X_LS.translation();
+    Fail(tree, link.line, "link", link.name,
+         what + " origin " + Number(p.x()) + " " + Number(p.y()) + " " + Number(p.z()) +
+             " is too far" + Beyond(kMaxTreeLength, "m"));
+  }
+  if (geometry.kind != GeometryKind::kMesh && !WithinMagnitude(geometry.size, kMaxTreeLength)) {
+    Fail(tree, link.line, "link", link.name,
+         what + " size " + Number(geometry.size.cwiseAbs().maxCoeff()) + " m is too large" +
+             Beyond(kMaxTreeLength, "m"));
+  }
+  if (geometry.mesh != nullptr && !WithinMagnitude(geometry.mesh->vertices, kMaxTreeLength)) {
+    Fail(tree, link.line, "link", link.name,
+         what + " '" + geometry.source + "' has a vertex " +
+             Number(geometry.mesh->vertices.cwiseAbs().maxCoeff()) + " m from its origin" +
+             Beyond(kMaxTreeLength, "m") + "; is its scale right?");
   }
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   switch (geometry.kind) {
@@ -162,6 +192,12 @@ void CheckJointValues(const KinematicTree& tree, Joint* joint) {
   if (!IsRigid(joint->X_PJ)) {
     Fail(tree, joint->line, "joint", joint->name, "its origin is not a finite rigid motion");
   }
+  if (!WithinMagnitude(joint->X_PJ.translation(), kMaxTreeLength)) {
+    const Eigen::Vector3d p = joint->X_PJ.translation();
+    Fail(tree, joint->line, "joint", joint->name,
+         "its origin " + Number(p.x()) + " " + Number(p.y()) + " " + Number(p.z()) + " is too far" +
+             Beyond(kMaxTreeLength, "m"));
+  }
   switch (joint->type) {
     case JointType::kFixed:
       joint->lower = joint->upper = 0.0;
@@ -173,6 +209,11 @@ void CheckJointValues(const KinematicTree& tree, Joint* joint) {
         Fail(tree, joint->line, "joint", joint->name,
              "limits must be finite with lower <= upper, got [" + Number(joint->lower) + ", " +
                  Number(joint->upper) + "]");
+      }
+      if (std::abs(joint->lower) > kMaxTreeLength || std::abs(joint->upper) > kMaxTreeLength) {
+        Fail(tree, joint->line, "joint", joint->name,
+             "limits [" + Number(joint->lower) + ", " + Number(joint->upper) + "] are too large" +
+                 Beyond(kMaxTreeLength, joint->type == JointType::kPrismatic ? "m" : "rad"));
       }
       break;
     case JointType::kContinuous:
@@ -300,7 +341,38 @@ void ResolveMimics(const std::map<std::string, int>& joint_index, KinematicTree*
            "its mimic multiplier and offset must be finite, got " + Number(mimic.multiplier) +
                " and " + Number(mimic.offset));
     }
+    if (std::abs(mimic.multiplier) > kMaxMimicMultiplier ||
+        std::abs(mimic.offset) > kMaxTreeLength) {
+      Fail(*tree, joint.line, "joint", joint.name,
+           "its mimic multiplier " + Number(mimic.multiplier) + " or offset " +
+               Number(mimic.offset) + " is too large (at most " + Number(kMaxMimicMultiplier) +
+               " and " + Number(kMaxTreeLength) + " in magnitude)");
+    }
     mimic.index = target->second;
+  }
+}
+
+/// The range of every joint's value, mimics following their joints (in mimic_order); a
+/// prismatic joint's, when bounded, must stay within kMaxTreeLength m.
+void CheckMimicTravel(KinematicTree* tree) {
+  std::vector<std::pair<double, double>> range(tree->joints.size());
+  for (int j = 0; j < tree->num_joints(); ++j) {
+    range[j] = {tree->joints[j].lower, tree->joints[j].upper};
+  }
+  for (const int j : tree->mimic_order) {
+    const Joint& joint = tree->joints[j];
+    const JointMimic& mimic = *joint.mimic;
+    const auto [lower, upper] = range[mimic.index];
+    // 0 * inf is NaN: a zero multiplier gives the offset alone
+    const double a = mimic.multiplier == 0.0 ? 0.0 : mimic.multiplier * lower;
+    const double b = mimic.multiplier == 0.0 ? 0.0 : mimic.multiplier * upper;
+    range[j] = {std::min(a, b) + mimic.offset, std::max(a, b) + mimic.offset};
+    const double travel = std::max(std::abs(range[j].first), std::abs(range[j].second));
+    // a chain from a continuous joint is unbounded by design; bounded ones must stay in reach
+    if (joint.type == JointType::kPrismatic && std::isfinite(travel) && travel > kMaxTreeLength) {
+      Fail(*tree, joint.line, "joint", joint.name,
+           "its mimic moves it up to " + Number(travel) + " m" + Beyond(kMaxTreeLength, "m"));
+    }
   }
 }
 
@@ -342,6 +414,7 @@ KinematicTree BuildKinematicTree(KinematicTree tree) {
   OrderJoints(&tree);
   ResolveMimics(joint_index, &tree);
   OrderMimics(&tree);
+  CheckMimicTravel(&tree);
   return tree;
 }
 

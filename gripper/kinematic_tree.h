@@ -111,6 +111,13 @@ struct KinematicTree {
   int num_actuated() const { return static_cast<int>(actuated.size()); }
 };
 
+/// Largest magnitude of a length in a tree, in m: origin translations, geometry sizes, mesh
+/// vertices, prismatic limits and the bounded travel of prismatic mimics; also of revolute limits
+/// (rad) and mimic offsets. Numbers beyond it are a mistake (1e20 aborted inside Embree).
+constexpr double kMaxTreeLength = 1e3;
+/// Largest magnitude of a mimic multiplier.
+constexpr double kMaxMimicMultiplier = 1e6;
+
 /// Validates `tree` and fills its derived fields (link and joint indices, root, orders, the
 /// actuated joints), normalises the joint axes and sets the limits of continuous (-inf, +inf)
 /// and fixed (0, 0) joints.
@@ -120,7 +127,8 @@ struct KinematicTree {
 /// matrices; finite, non-zero axes for moving joints; finite limits lower <= upper for
 /// revolute and prismatic joints; a mimic follows an existing, non-fixed joint other than
 /// itself, with finite multiplier and offset, without a cycle of mimics, and is not fixed
-/// itself; positive, finite geometry sizes; collision meshes present with triangles.
+/// itself; positive, finite geometry sizes; collision meshes present with triangles; the
+/// magnitudes kMaxTreeLength and kMaxMimicMultiplier.
 /// @throws std::invalid_argument with a one-line message "SOURCE[:LINE]: joint 'NAME': ..."
 ///         naming the source file (KinematicTree::source) and the element.
 KinematicTree BuildKinematicTree(KinematicTree tree);

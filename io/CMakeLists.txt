@@ -14,12 +14,14 @@ add_library(grasp_io
   gripper_yaml.cc
   html.cc
   input_file.cc
+  threads.cc
   json.cc
   masses_file.cc
   mesh_list.cc
   object_loader.cc
   params_io.cc
   plan_config.cc
+  plan_checks.cc
   plan_csv.cc
   plan_document.cc
   ply_writer.cc

@@ -12,6 +12,7 @@
 #include "gripper/collision.h"
 #include "io/input_error.h"
 #include "io/text_values.h"
+#include "io/threads.h"
 #include "planner/contact_placement.h"
 
 namespace grasp::io {
@@ -101,7 +102,7 @@ EvalBatchResult EvaluateBatch(const LoadedObject& object, const geometry::Direct
   // grasps in parallel, one workspace per thread; results keep the input order
   out.results.resize(count);
   std::vector<std::exception_ptr> failures(count);
-  const int threads = request.threads > 0 ? request.threads : omp_get_max_threads();
+  const int threads = ThreadsToUse(request.threads);
 #pragma omp parallel num_threads(threads)
   {
     evaluator::EvalWorkspace workspace;

@@ -169,7 +169,10 @@ gripper::GripperMesh ReadMesh(const DocumentNode& map, const std::string& base_d
   if (!error) path = absolute;
   part.source = path.lexically_normal().string();
   try {
+    CheckInputFile(part.source, "mesh file");
     part.mesh = geometry::LoadMesh(part.source).mesh;
+  } catch (const InputError& e) {
+    file_node.Fail(e.what());
   } catch (const geometry::MeshError& e) {
     file_node.Fail(e.what());
   }

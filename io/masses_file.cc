@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "io/input_error.h"
+#include "io/input_file.h"
 #include "io/mesh_list.h"
 
 namespace grasp::io {
@@ -33,6 +34,7 @@ std::optional<double> MassTable::Find(const std::string& name, const std::string
 }
 
 MassTable ReadMassesFile(const std::string& path) {
+  CheckInputFile(path, "masses file");
   std::ifstream in(path);
   if (!in) throw InputError("masses file '" + path + "': cannot read it");
   MassTable table;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/input_file.h"
 
 namespace grasp::io {
 namespace {
@@ -100,6 +101,7 @@ std::vector<MeshEntry> ListMeshes(const std::string& source,
     const fs::path file = fs::absolute(source).lexically_normal();
     out.push_back({ObjectNameOf(file.string()), file.string()});
   } else {
+    CheckInputFile(source, "mesh list");
     std::ifstream in(source);
     if (!in) throw InputError(where + ": cannot read the list file");
     const fs::path base = fs::absolute(source).parent_path().lexically_normal();

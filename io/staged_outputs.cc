@@ -1,5 +1,6 @@
 #include "io/staged_outputs.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -86,6 +87,16 @@ void CheckOutputPath(const std::string& path, const std::string& option) {
     throw InputError(option + " '" + path + "': directory '" + directory.string() +
                      "' does not exist");
   }
+  // writable: a file can be made there (as Stage will), tried now rather than after the work
+  const fs::path probe =
+      directory / ("." + target.filename().string() + ".probe." + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) {
+    throw InputError(option + " '" + path + "': cannot write in directory '" + directory.string() +
+                     "' (" + std::strerror(errno) + ")");
+  }
+  ::close(fd);
+  fs::remove(probe, error);
 }
 
 void WriteTextOutput(const std::string& path, const std::string& text) {

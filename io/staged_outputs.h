@@ -48,8 +48,8 @@ class StagedOutputs {
 /// @throws InputError naming `path` if it cannot be written.
 void WriteTextOutput(const std::string& path, const std::string& text);
 
-/// Checks, before any work, that `path` can be an output file: not empty, not a directory, and
-/// its directory exists.
+/// Checks, before any work, that `path` can be an output file: not empty, not a directory, its
+/// directory exists and a file can be created in it (tried with a hidden file, then removed).
 /// @throws InputError naming `option` and the path.
 void CheckOutputPath(const std::string& path, const std::string& option);
 

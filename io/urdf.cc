@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "geometry/mesh_io.h"
+#include "io/input_file.h"
 
 namespace grasp::io {
 namespace {
@@ -109,6 +109,59 @@ ElementLines ScanXml(const std::string& path, const std::string& text) {
   return lines;
 }
 
+/// The 1-based line of `text[at]`.
+int LineAt(const std::string& text, std::size_t at) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+}
+
+/// Checks that the elements of `text` nest at most kMaxUrdfDepth deep, before any XML parser
+/// sees it (tinyxml and urdfdom recurse once per level, and 50,000 levels overflow the stack).
+/// A lexical scan: comments, CDATA, declarations and processing instructions are skipped, quoted
+/// attribute values may hold '>'. Malformed XML is left to the parser.
+/// @throws InputError "PATH:LINE: XML elements nest deeper than N levels".
+void CheckXmlDepth(const std::string& path, const std::string& text) {
+  int depth = 0;
+  std::size_t at = 0;
+  auto skip_past = [&](const char* end) {
+    const std::size_t found = text.find(end, at);
+    at = found == std::string::npos ? text.size() : found + std::char_traits<char>::length(end);
+  };
+  while ((at = text.find('<', at)) != std::string::npos) {
+    const std::size_t start = at;
+    if (text.compare(at, 4, "<!--") == 0) {
+      skip_past("-->");
+    } else if (text.compare(at, 9, "<![CDATA[") == 0) {
+      skip_past("]]>");
+    } else if (text.compare(at, 2, "<?") == 0) {
+      skip_past("?>");
+    } else if (text.compare(at, 2, "<!") == 0) {
+      skip_past(">");
+    } else if (text.compare(at, 2, "</") == 0) {
+      --depth;
+      skip_past(">");
+    } else {
+      // a start tag: to its '>' outside quotes; "/>" closes it at once
+      char quote = 0;
+      ++at;
+      while (at < text.size() && (quote != 0 || text[at] != '>')) {
+        if (quote != 0 && text[at] == quote) {
+          quote = 0;
+        } else if (quote == 0 && (text[at] == '"' || text[at] == '\'')) {
+          quote = text[at];
+        }
+        ++at;
+      }
+      const bool empty = at < text.size() && text[at - 1] == '/';
+      ++at;
+      if (!empty && ++depth > kMaxUrdfDepth) {
+        throw InputError(path + ":" + std::to_string(LineAt(text, start)) +
+                         ": XML elements nest deeper than " + std::to_string(kMaxUrdfDepth) +
+                         " levels");
+      }
+    }
+  }
+}
+
 /// urdfdom's model of `text`, with its messages captured.
 /// @throws InputError "PATH: invalid URDF: MESSAGES" when urdfdom fails or logs an error
 ///         (it drops a malformed <collision> with an error but still returns a model).
@@ -186,6 +239,7 @@ class UrdfReader {
 
   gripper::KinematicTree Read() {
     const std::string text = ReadText();
+    CheckXmlDepth(path_, text);
     const ElementLines lines = ScanXml(path_, text);
     const urdf::ModelInterfaceSharedPtr model = ParseWithUrdfdom(path_, text);
 
@@ -217,18 +271,7 @@ class UrdfReader {
            name + "': ";
   }
 
-  std::string ReadText() const {
-    std::error_code error;
-    const fs::file_status status = fs::status(path_, error);
-    if (!fs::exists(status)) throw InputError(path_ + ": file not found");
-    if (fs::is_directory(status)) throw InputError(path_ + ": is a directory, not a URDF file");
-    std::ifstream in(path_, std::ios::binary);
-    if (!in.is_open()) throw InputError(path_ + ": cannot read: permission denied");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path_ + ": cannot read the file");
-    return text.str();
-  }
+  std::string ReadText() const { return ReadInputFile(path_, "URDF file", kMaxUrdfBytes); }
 
   gripper::Link ConvertLink(const urdf::Link& urdf_link, int line) {
     gripper::Link link;
@@ -300,9 +343,10 @@ class UrdfReader {
     if (candidates.empty()) {
       throw InputError(where + ": unsupported reference (package://, file:// or a path expected)");
     }
+    // the first that exists; a directory or a device there is an error, not "not found"
     const auto found = std::find_if(candidates.begin(), candidates.end(), [](const std::string& p) {
       std::error_code error;
-      return fs::is_regular_file(p, error);
+      return fs::exists(p, error);
     });
     if (found == candidates.end()) {
       std::string tried;
@@ -310,6 +354,11 @@ class UrdfReader {
         tried += (tried.empty() ? "" : ", ") + candidate;
       }
       throw InputError(where + ": file not found (looked for " + tried + ")");
+    }
+    try {
+      CheckInputFile(*found, "mesh file");
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
     }
     geometry->source = *found;
     if (!load) return;

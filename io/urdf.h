@@ -12,6 +12,7 @@
 /// and the mesh shared. Nothing is printed: urdfdom's console_bridge messages are captured
 /// and end up in the error message.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,12 @@
 #include "io/input_error.h"
 
 namespace grasp::io {
+
+/// Deepest nesting of XML elements in a URDF (a URDF needs 5: robot, link, collision, geometry,
+/// mesh).
+constexpr int kMaxUrdfDepth = 100;
+/// Largest URDF file, in bytes (16 MiB).
+constexpr std::size_t kMaxUrdfBytes = 16u << 20;
 
 /// What to read besides the kinematics and the collision geometry.
 struct UrdfReadParams {
@@ -30,7 +37,9 @@ struct UrdfReadParams {
 /// Reads the URDF file at `path` and builds its tree (gripper::BuildKinematicTree); the
 /// tree's source is `path` as given.
 /// @throws InputError with a one-line message naming the file, and where it applies the line
-///         and the element: a missing or unreadable file, XML that does not parse (with line
+///         and the element: a missing or unreadable file (CheckInputFile: a FIFO, a device or
+///         a file over kMaxUrdfBytes too), elements nested deeper than kMaxUrdfDepth, XML
+///         that does not parse (with line
 ///         and column), a URDF that urdfdom rejects or reports errors in (its messages,
 ///         joined), an unsupported joint type (planar, floating), a mesh that cannot be found
 ///         or read, and every check of gripper::BuildKinematicTree (a link or joint the URDF

@@ -52,8 +52,29 @@ Json PlainScalar(const std::string& text) {
   return text;
 }
 
+/// What a conversion has used of the budgets kMaxYamlNodes and kMaxYamlDepth.
+struct Budget {
+  std::size_t nodes = 0;
+  int depth = 0;
+};
+
 void Convert(const YAML::Node& node, const std::string& path, const std::string& document,
-             Json* out, SourceMap* source) {
+             Json* out, SourceMap* source, Budget* budget) {
+  // bounded work: every node counts, an alias at each use
+  if (++budget->nodes > kMaxYamlNodes) {
+    throw InputError(document + ": more than " + std::to_string(kMaxYamlNodes) +
+                     " YAML nodes (aliases counted at each use), at " +
+                     (path.empty() ? std::string("the top") : path));
+  }
+  if (budget->depth > kMaxYamlDepth) {
+    throw InputError(document + ": " + path + ": YAML nested deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels");
+  }
+  struct Deeper {
+    explicit Deeper(Budget* b) : budget(b) { ++budget->depth; }
+    ~Deeper() { --budget->depth; }
+    Budget* budget;
+  } deeper(budget);
   // the top's line says nothing
   if (!path.empty() && !node.Mark().is_null()) source->lines[path] = node.Mark().line + 1;
   switch (node.Type()) {
@@ -67,7 +88,7 @@ void Convert(const YAML::Node& node, const std::string& path, const std::string&
             document + ": " + child + " (line " + std::to_string(entry.first.Mark().line + 1) + ")";
         if (!entry.first.IsScalar()) throw InputError(where + ": a key must be a plain name");
         if (!seen.insert(key).second) throw InputError(where + ": key repeated");
-        Convert(entry.second, child, document, &(*out)[key], source);
+        Convert(entry.second, child, document, &(*out)[key], source, budget);
       }
       return;
     }
@@ -75,7 +96,8 @@ void Convert(const YAML::Node& node, const std::string& path, const std::string&
       *out = Json::array();
       for (std::size_t i = 0; i < node.size(); ++i) {
         out->push_back(nullptr);
-        Convert(node[i], path + "[" + std::to_string(i) + "]", document, &out->back(), source);
+        Convert(node[i], path + "[" + std::to_string(i) + "]", document, &out->back(), source,
+                budget);
       }
       return;
     }
@@ -92,6 +114,10 @@ void Convert(const YAML::Node& node, const std::string& path, const std::string&
 }  // namespace
 
 YamlDocument ParseYaml(const std::string& text, const std::string& document) {
+  if (text.size() > kMaxYamlBytes) {
+    throw InputError(document + ": YAML text of " + std::to_string(text.size()) +
+                     " bytes, more than " + std::to_string(kMaxYamlBytes >> 20) + " MiB");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -104,7 +130,8 @@ YamlDocument ParseYaml(const std::string& text, const std::string& document) {
     throw InputError(where + ": " + e.msg);
   }
   YamlDocument out;
-  Convert(root, "", document, &out.root, &out.source);
+  Budget budget;
+  Convert(root, "", document, &out.root, &out.source, &budget);
   return out;
 }
 

@@ -34,6 +34,7 @@
 #include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/scores.h"
+#include "io/threads.h"
 #include "planner/planner_model.h"
 
 #ifndef GRASP_VERSION
@@ -231,6 +232,10 @@ py::tuple EvaluateMany(const io::LoadedObject& object, const std::vector<Contact
                        const Options& options, int threads, double contact_tolerance, bool strict) {
   io::EvalBatchRequest request;
   ApplyOptions(options, &request.params);
+  if (threads < 0 || threads > io::kMaxThreads) {
+    throw io::InputError("threads must be in 0..." + std::to_string(io::kMaxThreads) +
+                         " (0: every core), got " + std::to_string(threads));
+  }
   request.threads = threads;
   request.contact_tolerance = contact_tolerance;
   request.strict = strict;
@@ -305,6 +310,7 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
     const planner::PlannerModel model(object.model, settings.gripper);
     planner::PlanRequest request;
     request.params = settings.params;
+    request.params.threads = io::ThreadsToUse(request.params.threads);
     request.directions = &settings.directions;
     request.cancel = &cancel;
     request.prune = prune;

@@ -13,6 +13,7 @@ one-line message. Warnings (an open mesh, a contact off the surface, ...) go thr
 """
 
 import math
+import numbers
 import os
 import warnings as _warnings
 
@@ -67,6 +68,31 @@ def _text(value):
 
 def _options(**values):
     return {key: _text(value) for key, value in values.items() if value is not None}
+
+
+def _mesh_of(mesh):
+    """``mesh`` as a Mesh: one already, or loaded from a path; else ValueError."""
+    if isinstance(mesh, (str, os.PathLike)):
+        return Mesh.load(mesh)
+    if not isinstance(mesh, Mesh):
+        raise ValueError(f"mesh must be a grasp.Mesh or a path, got {type(mesh).__name__}")
+    return mesh
+
+
+def _flag(value, name):
+    """``value`` as a bool: True or False (numpy's too), not a string or a number."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise ValueError(f"{name} must be True or False, got {value!r}")
+
+
+def _thread_count(threads):
+    """``threads`` as an int in 0..1024, else ValueError."""
+    if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
+        raise ValueError(f"threads must be an integer in 0...1024 (0: every core), got {threads!r}")
+    if not 0 <= threads <= 1024:
+        raise ValueError(f"threads must be in 0...1024 (0: every core), got {threads}")
+    return int(threads)
 
 
 def _number(value):
@@ -240,6 +266,10 @@ def _grasp_arrays(grasp):
         items = (grasp.positions, grasp.normals, grasp.tangents)
         patches, shares = grasp.patches, grasp.shares
     elif isinstance(grasp, dict):
+        missing = [key for key in ("positions", "normals") if key not in grasp]
+        if missing:
+            raise ValueError(f"a grasp dict needs 'positions' and 'normals' (missing: "
+                             f"{', '.join(missing)})")
         items = (grasp["positions"], grasp["normals"], grasp.get("tangents"))
         patches, shares = grasp.get("patches"), grasp.get("shares")
     else:
@@ -276,8 +306,8 @@ def evaluate_many(mesh, grasps, *, mu=0.3, edges=8, mu_disturbance=1.5, gravity=
     Contacts off the surface or with outward normals are warned about (errors with
     ``strict``). Returns a list of EvalResult. Raises ValueError with the command's message.
     """
-    if isinstance(mesh, (str, os.PathLike)):
-        mesh = Mesh.load(mesh)
+    mesh = _mesh_of(mesh)
+    threads = _thread_count(threads)
     arrays = [_grasp_arrays(g) for g in grasps]
     results, messages = _grasp.evaluate_many(
         mesh._mesh, arrays,
@@ -447,14 +477,16 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
     differ). Runs with the GIL released. Returns a Plan. Raises ValueError with the command's
     message (an unknown option lists the allowed ones).
     """
-    if isinstance(mesh, (str, os.PathLike)):
-        mesh = Mesh.load(mesh)
+    mesh = _mesh_of(mesh)
     if not isinstance(gripper, Gripper):
-        gripper = Gripper.load(gripper)
+        if not isinstance(gripper, (str, os.PathLike)):
+            raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
+                             f"{type(gripper).__name__}")
+        gripper = Gripper.load(os.fspath(gripper))
     document, messages = _grasp.plan(
         mesh._mesh, gripper._gripper,
         _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
-        bool(prune))
+        _flag(prune, "prune"))
     _emit(messages)
     return Plan(document)
 
@@ -483,8 +515,12 @@ class Database:
         finished and grasps (at most ``top`` per object, 0 = all, scoring at least
         ``min_score``), each with its columns, ``grasp``, the grasp as ``grasp plan`` wrote
         it, and ``validation``, its simulation by ``grasp validate --db`` (None if none)."""
-        return _grasp.db_results(self.path, object, run, int(top), min_score,
-                                 bool(include_failed))
+        if run is not None and (isinstance(run, bool) or not isinstance(run, numbers.Integral)):
+            raise ValueError(f"run must be a run id (an integer) or None, got {run!r}")
+        if object is not None and not isinstance(object, str):
+            raise ValueError(f"object must be an object name (a str) or None, got {object!r}")
+        return _grasp.db_results(self.path, object, None if run is None else int(run), int(top),
+                                 min_score, _flag(include_failed, "include_failed"))
 
     def objects(self):
         """The objects with a stored result (done or failed), one dict each as in results()."""

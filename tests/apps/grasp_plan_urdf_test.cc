@@ -416,7 +416,7 @@ TEST_CASE("URDF grippers: bad input is one line naming the file and the element,
                                      "<joint name=\"extra\" type=\"fixed\"><parent link=\"right\"/>"
                                      "<child link=\"left\"/></joint></robot>"));
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {replace(jaw, "slide_jaw.urdf", "absent.urdf"), "absent.urdf: file not found"},
+      {replace(jaw, "slide_jaw.urdf", "absent.urdf"), "absent.urdf' does not exist"},
       {replace(jaw, "slide_jaw.urdf", "broken.urdf"), "XML error"},
       {replace(jaw, "slide_jaw.urdf", "mesh.urdf"),
        "link 'palm': collision mesh 'meshes/palm.stl': file not found"},

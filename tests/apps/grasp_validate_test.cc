@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
 #include "apps/cli_test.h"
+#include "io/urdf_fixtures.h"
 #include "test_common.h"
 
 namespace {
@@ -385,6 +387,88 @@ TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[
                 "lists no mass for 'box_2x2x5'");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --mass 1 --masses " + Quote(other),
                 "give --mass or --masses, not both");
+}
+
+TEST_CASE("grasp validate: edited or stale plans are refused before simulating (issue 25)",
+          "[apps][validate][hostile]") {
+  Scratch scratch;
+  // a plan of the URDF slide jaw: poses, joints and scores to spoil one at a time
+  scratch.Write("slide_jaw.urdf", grasp::testing::SlideJawUrdf());
+  scratch.Write("slide.yaml", grasp::testing::SlideJawYaml());
+  const std::string plan =
+      PlanOf(scratch, "data/can.obj", "--gripper " + Quote(scratch.in("slide.yaml")));
+  const json doc = json::parse(ReadFile(plan));
+  REQUIRE(doc["grasps"][0].contains("joints"));
+  const auto spoiled = [&](const std::string& name, const std::function<void(json*)>& edit) {
+    json copy = doc;
+    edit(&copy);
+    return "--plan " + Quote(scratch.Write(name, copy.dump())) + " " + kQuick;
+  };
+  const auto rows = [](json* d) -> json& { return (*d)["grasps"][0]["pose"]["matrix"]; };
+  // poses that are not rotations were simulated (54 mm penetration reported as a result)
+  CheckRejected(scratch,
+                spoiled("scaled.json",
+                        [&](json* d) {
+                          for (int i = 0; i < 3; ++i)
+                            for (int j = 0; j < 3; ++j)
+                              rows(d)[i][j] = 2.0 * rows(d)[i][j].get<double>();
+                        }),
+                "grasps[0]: pose: not a rigid motion: its rotation part is scaled or skewed");
+  CheckRejected(
+      scratch,
+      spoiled("skewed.json", [&](json* d) { rows(d)[0][1] = rows(d)[0][1].get<double>() + 0.1; }),
+      "scaled or skewed");
+  CheckRejected(scratch,
+                spoiled("mirrored.json",
+                        [&](json* d) {
+                          for (int j = 0; j < 4; ++j) rows(d)[0][j] = -rows(d)[0][j].get<double>();
+                        }),
+                "grasps[0]: pose: not a rigid motion: its rotation part mirrors (determinant -1");
+  CheckRejected(scratch,
+                spoiled("zero.json",
+                        [&](json* d) {
+                          for (int i = 0; i < 4; ++i)
+                            for (int j = 0; j < 4; ++j) rows(d)[i][j] = 0.0;
+                        }),
+                "its bottom row is 0 0 0 0, not 0 0 0 1");
+  CheckRejected(scratch, spoiled("bottom.json", [&](json* d) { rows(d)[3][0] = 0.5; }),
+                "its bottom row is 0.5 0 0 1, not 0 0 0 1");
+  CheckRejected(
+      scratch,
+      spoiled("pregrasp.json", [&](json* d) { (*d)["grasps"][0]["pregrasp_pose"][1][1] = 3.0; }),
+      "grasps[0]: pregrasp_pose: not a rigid motion");
+  // joints far outside their limits (0 .. 0.04 m), a negative min_radius
+  CheckRejected(
+      scratch,
+      spoiled("joints.json", [&](json* d) { (*d)["grasps"][0]["joints"]["left_slide"] = 5.0; }),
+      "grasps[0]: joints.left_slide: 5 m is outside the joint's limits [0, 0.04]");
+  CheckRejected(
+      scratch,
+      spoiled("radius.json", [&](json* d) { (*d)["grasps"][0]["metrics"]["min_radius"] = -1.0; }),
+      "grasps[0]: metrics.min_radius: -1 is not a radius");
+  // unknown units, a mesh swapped for another object's
+  CheckRejected(scratch,
+                spoiled("km.json", [&](json* d) { (*d)["object"]["mesh"]["units"] = "km"; }),
+                "object.mesh.units: \"km\" is not a unit (auto, m, cm, mm)");
+  CheckRejected(scratch,
+                spoiled("swapped.json",
+                        [&](json* d) {
+                          (*d)["object"]["mesh"]["path"] =
+                              grasp::testing::SourceFile("data/box_2x2x5.obj");
+                        }),
+                "the plan recorded " + doc["object"]["mesh"]["vertices"].dump() +
+                    " (the file changed, or is another object's): plan it again");
+  // an empty --directions, a negative --top (printed DBL_MAX in full)
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --directions ''", "--directions");
+  CheckRejected(scratch, "--plan " + Quote(plan) + " --directions ''", "is empty");
+  const Run top = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top -1");
+  grasp::apps::testing::CheckErrorLine(top, "grasp validate: error: ", "--top");
+  CHECK(top.err.size() < 120);
+  // the unspoiled plan still validates
+  const Run good = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --top 1 " + kQuick +
+                                         " --out " + Quote(scratch.out("v.json")));
+  INFO(good.err);
+  CHECK(good.code == 0);
 }
 
 TEST_CASE("grasp validate --masses: the object's mass comes from the file", "[apps][validate]") {

@@ -15,6 +15,7 @@
 
 #include "apps/cli_test.h"
 #include "geometry/shapes.h"
+#include "io/urdf_fixtures.h"
 #include "test_common.h"
 
 namespace {
@@ -293,4 +294,83 @@ TEST_CASE("hostile: CSV cells that a spreadsheet would run are kept as text", "[
   CHECK(csv.out.find("\n=cmd,") == std::string::npos);
   const Run nan = RunGrasp(scratch, "db query --min-score nan --db " + db);
   CheckErrorLine(nan, "grasp db query: error: ", "--min-score nan: must be a finite number");
+}
+
+namespace {
+
+/// A gripper YAML of the slide jaw whose URDF is `urdf` (in in/).
+std::string SlideYaml(const Scratch& scratch, const std::string& name, const std::string& urdf) {
+  return scratch.Write(name, grasp::testing::SlideJawYaml(urdf));
+}
+
+}  // namespace
+
+TEST_CASE("hostile: URDFs nested 50,000 deep, numbers near 1e20, FIFOs are one line (issue 25)",
+          "[apps][hostile]") {
+  Scratch scratch;
+  const std::string jaw = grasp::testing::SlideJawUrdf();
+  auto replaced = [&jaw](const std::string& from, const std::string& to) {
+    std::string text = jaw;
+    return text.replace(text.find(from), from.size(), to);
+  };
+  // 50,000 nested elements: SIGSEGV in gripper check and plan --gripper
+  std::string nest;
+  for (int i = 0; i < 50000; ++i) nest += "<g>";
+  for (int i = 0; i < 50000; ++i) nest += "</g>";
+  scratch.Write("deep.urdf", replaced("</robot>", nest + "</robot>"));
+  // 1e20 aborted in Embree (plan) and passed gripper check with a warning
+  scratch.Write("far.urdf",
+                replaced("<origin xyz=\"0 0 0.01\"/>", "<origin xyz=\"1e20 0 0.0584\"/>"));
+  scratch.Write("mimic.urdf", replaced("<mimic joint=\"left_slide\"/>",
+                                       "<mimic joint=\"left_slide\" multiplier=\"1e40\"/>"));
+  const std::string fifo = scratch.in("fifo.urdf");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string can =
+      "--mesh " + Source("data/can.obj") + " --out " + Quote(scratch.out("plan.json"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"deep.urdf", "XML elements nest deeper than 100 levels"},
+      {"far.urdf", "its origin 1e+20 0 0.0584 is too far (at most 1000 m in magnitude)"},
+      {"mimic.urdf", "its mimic multiplier 1e+40 or offset 0 is too large"},
+      {"fifo.urdf", "is not a regular file"},
+  };
+  for (const auto& [urdf, expected] : cases) {
+    const std::string yaml = SlideYaml(scratch, urdf + ".yaml", urdf);
+    CheckRefused(scratch, "gripper check", Quote(yaml), expected);
+    CheckRefused(scratch, "plan", can + " --gripper " + Quote(yaml), expected);
+  }
+}
+
+TEST_CASE("hostile: YAML alias bombs in configs and gripper files are refused (issue 25)",
+          "[apps][hostile]") {
+  Scratch scratch;
+  // 10^8 nodes in some 400 bytes: std::bad_alloc, or all of the machine's memory
+  std::string bomb = "a0: &a0 [x]\n";
+  for (int i = 1; i <= 8; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += (k ? ", *a" : "*a") + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  const std::string config = scratch.Write("bomb.yaml", bomb);
+  const std::string gripper = scratch.Write("bomb_gripper.yaml", "name: b\n" + bomb);
+  const std::string can =
+      "--mesh " + Source("data/can.obj") + " --out " + Quote(scratch.out("plan.json"));
+  CheckRefused(scratch, "plan", can + " --config " + Quote(config), "more than 100000 YAML nodes");
+  CheckRefused(scratch, "plan", can + " --gripper " + Quote(gripper),
+               "more than 100000 YAML nodes");
+  CheckRefused(scratch, "gripper check", Quote(gripper), "more than 100000 YAML nodes");
+}
+
+TEST_CASE("hostile: an --out nobody may write is refused before the work (issue 25, item 9)",
+          "[apps][hostile]") {
+  Scratch scratch;
+  // /proc takes no new files, even from root; validate simulated for 5.5 s before failing
+  const Run plan = RunGrasp(scratch, "plan --mesh " + Source("data/can.obj") +
+                                         " --samples 40 --top 1 --threads 1 --quiet --out " +
+                                         Quote(scratch.in("plan.json")));
+  REQUIRE(plan.code == 0);
+  CheckRefused(scratch, "plan", "--mesh " + Source("data/can.obj") + " --out /proc/plan.json",
+               "--out '/proc/plan.json': cannot write in directory '/proc'");
+  CheckRefused(scratch, "validate",
+               "--plan " + Quote(scratch.in("plan.json")) + " --out /proc/v.json",
+               "--out '/proc/v.json': cannot write in directory '/proc'");
 }

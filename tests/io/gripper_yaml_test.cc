@@ -1,5 +1,7 @@
 #include "io/gripper_yaml.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -364,7 +366,16 @@ TEST_CASE("gripper config: a mesh file that does not load") {
   const std::string yaml =
       dir.Write("g.yaml", std::string(kJawHead) + "meshes:\n  - {part: palm, file: nope.stl}\n");
   CheckMessage(InputErrorOf([&] { LoadGripper(yaml); }),
-               {yaml, "meshes[0].file", "line 4", "nope.stl", "not found"});
+               {yaml, "meshes[0].file", "line 4", "nope.stl", "does not exist"});
+  // a FIFO would block the read, a device never end (issue 25)
+  const std::string fifo = dir.path("fifo.stl");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  for (const std::string& special : {fifo, std::string("/dev/zero")}) {
+    const std::string bad = dir.Write(
+        "f.yaml", std::string(kJawHead) + "meshes:\n  - {part: palm, file: " + special + "}\n");
+    CheckMessage(InputErrorOf([&] { LoadGripper(bad); }),
+                 {bad, "meshes[0].file", "mesh file '" + special + "' is not a regular file"});
+  }
   dir.Write("empty.stl", "");
   const std::string empty =
       dir.Write("e.yaml", std::string(kJawHead) + "meshes:\n  - {part: palm, file: empty.stl}\n");
@@ -555,7 +566,7 @@ TEST_CASE("URDF gripper config: bad input is one line naming the file and the el
 
   // the URDF: missing, unparsable, a missing mesh, a mimic of a missing joint, a loop
   CheckMessage(error(replace(jaw, "slide_jaw.urdf", "absent.urdf")),
-               {bad, "urdf (line 3)", "absent.urdf: file not found"});
+               {bad, "urdf (line 3)", "URDF file", "absent.urdf' does not exist"});
   dir.Write("broken.urdf", "<robot name=\"r\"><link name=\"a\">\n</robot>\n");
   CheckMessage(error(replace(jaw, "slide_jaw.urdf", "broken.urdf")),
                {bad, "urdf", "broken.urdf:2", "XML error"});

@@ -1,5 +1,7 @@
 #include "io/masses_file.h"
 
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 
 #include "io/input_error.h"
@@ -51,7 +53,14 @@ TEST_CASE("ReadMassesFile: bad lines are rejected naming the file and line") {
   CHECK(error("a,1\na,2\n") == f + ":2: 'a' is listed twice");
   CHECK(error("name,kg\n# none\n") == "masses file '" + f + "': it lists no mass");
   CHECK(error("x,kg\n") == f + ":1: mass 'kg' of 'x' is not a positive number of kg");
-  CHECK_THROWS_WITH(ReadMassesFile(dir.path("missing.csv")), Catch::Contains("cannot read it"));
+  CHECK_THROWS_WITH(ReadMassesFile(dir.path("missing.csv")), Catch::Contains("does not exist"));
+  // a FIFO blocked the read, /dev/zero read until memory ran out (issue 25)
+  const std::string fifo = dir.path("fifo.csv");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(
+      ReadMassesFile(fifo),
+      "masses file '" + fifo + "' is not a regular file (a FIFO, a device or a socket)");
+  CHECK_THROWS_WITH(ReadMassesFile("/dev/zero"), Catch::Contains("is not a regular file"));
 }
 
 TEST_CASE("data/ycb_masses.csv: every YCB mesh of ../shared has its published mass") {

@@ -1,5 +1,7 @@
 #include "io/mesh_list.h"
 
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -76,6 +78,23 @@ TEST_CASE("extensions are parsed case-insensitively, with or without dots") {
   CHECK(ParseExtensions("obj, .STL,ply", "--ext") == std::vector<std::string>{"obj", "stl", "ply"});
   CHECK_THROWS_WITH(ParseExtensions("obj,,stl", "--ext"), Catch::Contains("--ext"));
   CHECK_THROWS_AS(ParseExtensions("", "--ext"), InputError);
+}
+
+}  // namespace
+}  // namespace grasp::io
+
+namespace grasp::io {
+namespace {
+
+TEST_CASE("a list that is a FIFO or a device is refused, not read forever", "[hostile]") {
+  apps::testing::Scratch scratch;
+  const std::string fifo = scratch.in("list.txt");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(
+      ListMeshes(fifo, {"obj"}, "--meshes"),
+      "mesh list '" + fifo + "' is not a regular file (a FIFO, a device or a socket)");
+  CHECK_THROWS_WITH(ListMeshes("/dev/zero", {"obj"}, "--meshes"),
+                    Catch::Contains("is not a regular file"));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "io/staged_outputs.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -211,6 +213,25 @@ TEST_CASE("CheckOutputPath rejects unusable paths, naming the option and path", 
     const std::string file = dir.Write("file", "x");
     CHECK_THAT(InputErrorOf([&] { CheckOutputPath(file + "/r.json", "--json"); }),
                Contains("--json '" + file + "/r.json'") && Contains("does not exist"));
+  }
+  SECTION("a directory nobody may write in, found before the work (issue 25, item 9)") {
+    // /proc refuses new files even to root
+    CHECK_THAT(InputErrorOf([] { CheckOutputPath("/proc/r.json", "--out"); }),
+               Contains("--out '/proc/r.json': cannot write in directory '/proc' ("));
+    if (::geteuid() != 0) {
+      std::filesystem::permissions(dir.root(), std::filesystem::perms::owner_write,
+                                   std::filesystem::perm_options::remove);
+      CHECK_THAT(InputErrorOf([&] { CheckOutputPath(dir.path("r.json"), "--out"); }),
+                 Contains("cannot write in directory") && Contains("Permission denied"));
+      std::filesystem::permissions(dir.root(), std::filesystem::perms::owner_write,
+                                   std::filesystem::perm_options::add);
+    }
+  }
+  SECTION("a writable directory is left as it was") {
+    dir.Write("old.json", "x");
+    CheckOutputPath(dir.path("r.json"), "--out");
+    CheckOutputPath(dir.path("old.json"), "--out");
+    CHECK(dir.Names() == std::vector<std::string>{"old.json"});
   }
 }
 

@@ -1,6 +1,7 @@
 #include "io/urdf.h"
 
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -722,10 +723,109 @@ TEST_CASE("bad URDFs: one line naming the file and the element, nothing printed"
   }
 
   // the file itself
-  CHECK(ReadQuietly(d + "/absent.urdf").error == d + "/absent.urdf: file not found");
-  CHECK(ReadQuietly(d + "/meshes").error == d + "/meshes: is a directory, not a URDF file");
+  CHECK(ReadQuietly(d + "/absent.urdf").error ==
+        "URDF file '" + d + "/absent.urdf' does not exist");
+  CHECK(ReadQuietly(d + "/meshes").error == "URDF file '" + d + "/meshes' is a directory");
   // a good file still reads after all that (urdfdom's logger was restored each time)
   CHECK(ReadQuietly(dir.Write("good.urdf", TwoLinks())).tree);
+}
+
+/// A third link `c` on a prismatic joint `k` after TwoLinks' `j`, with `joint_extra` in `k`.
+std::string ThreeLinks(const std::string& joint_extra) {
+  return TwoLinks("",
+                  "  <link name=\"c\"/>\n  <joint name=\"k\" type=\"prismatic\">\n"
+                  "    <parent link=\"b\"/>\n    <child link=\"c\"/>\n"
+                  "    <limit lower=\"0\" upper=\"0.1\" effort=\"1\" velocity=\"1\"/>\n" +
+                      joint_extra + "  </joint>\n");
+}
+
+TEST_CASE("hostile URDFs: deep nesting and huge numbers are one line, before any parser or ray",
+          "[urdf][hostile]") {
+  TempDir dir;
+  const std::string d = dir.path();
+  struct Case {
+    const char* name;
+    std::string text;
+    std::string expected;  ///< part of the message after "PATH"
+  };
+  // 50,000 nested elements (150 KB) overflowed the stack in tinyxml: SIGSEGV
+  std::string deep = "<robot name=\"r\">\n<link name=\"a\"/>\n";
+  for (int i = 0; i < 50000; ++i) deep += "<g>";
+  for (int i = 0; i < 50000; ++i) deep += "</g>";
+  deep += "\n</robot>\n";
+  // quoted '>', comments and CDATA do not count; a URDF of 100 levels still parses
+  std::string nested = "<robot name=\"r\" a=\"x>y\">\n<!-- <g><g> -->\n<link name=\"a\"/>";
+  for (int i = 0; i < kMaxUrdfDepth - 1; ++i) nested += "<g b='>'>";
+  nested += "<![CDATA[<g><g>]]>";
+  for (int i = 0; i < kMaxUrdfDepth - 1; ++i) nested += "</g>";
+  nested += "\n</robot>\n";
+  CHECK(ReadQuietly(dir.Write("nested.urdf", nested)).tree);
+  std::string one_more = nested;
+  one_more.insert(one_more.find("<![CDATA["), "<g/><g>x</g><g>");
+  one_more.insert(one_more.find("\n</robot>"), "</g>");
+
+  const std::vector<Case> cases = {
+      {"50,000 nested elements", deep, ":3: XML elements nest deeper than 100 levels"},
+      {"101 nested elements", one_more, ":3: XML elements nest deeper than 100 levels"},
+      // 1e20 aborted inside Embree (ray.valid())
+      {"joint origin 1e20",
+       Replace(TwoLinks(), "<parent", "<origin xyz=\"1e20 0 0.0584\"/>\n    <parent"),
+       ":5: joint 'j': its origin 1e+20 0 0.0584 is too far (at most 1000 m in magnitude)"},
+      {"geometry origin 1e5",
+       OneLink("<box size=\"1 1 1\"/></geometry><origin xyz=\"0 1e5 0\"/><geometry>"),
+       "collision box origin 0 100000 0 is too far"},
+      {"box 1e4 m", OneLink("<box size=\"1 1e4 1\"/>"), "collision box size 10000 m is too large"},
+      {"limits 1e20", Replace(TwoLinks(), "upper=\"1\"", "upper=\"1e20\""),
+       ":5: joint 'j': limits [0, 1e+20] are too large (at most 1000 rad in magnitude)"},
+      {"mimic multiplier 1e40", ThreeLinks("    <mimic joint=\"j\" multiplier=\"1e40\"/>\n"),
+       ":11: joint 'k': its mimic multiplier 1e+40 or offset 0 is too large (at most 1000000 and "
+       "1000 in magnitude)"},
+      {"mimic offset -1e4", ThreeLinks("    <mimic joint=\"j\" offset=\"-1e4\"/>\n"),
+       ":11: joint 'k': its mimic multiplier 1 or offset -10000 is too large"},
+      {"mimic travel 1e6 m", ThreeLinks("    <mimic joint=\"j\" multiplier=\"1e6\"/>\n"),
+       ":11: joint 'k': its mimic moves it up to 1000000 m (at most 1000 m in magnitude)"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    const std::string path = dir.Write("bad.urdf", c.text);
+    const Attempt attempt = ReadQuietly(path);
+    CHECK_FALSE(attempt.tree);
+    CHECK_THAT(attempt.error, StartsWith(path) && Contains(c.expected));
+    CHECK(attempt.error.find('\n') == std::string::npos);
+  }
+  // a millimetre mesh without its scale times 1000
+  dir.Write("tri.dae", Collada("1", "Y_UP", "0 0 0 85 0 0 0 85 0"));
+  const std::string scaled =
+      dir.Write("scaled.urdf", OneLink("<mesh filename=\"tri.dae\" scale=\"1000 1000 1000\"/>"));
+  CHECK_THAT(ReadQuietly(scaled).error,
+             Contains("collision mesh '" + d + "/tri.dae' has a vertex 85000 m from its origin"));
+  CHECK(ReadQuietly(dir.Write("unscaled.urdf", OneLink("<mesh filename=\"tri.dae\"/>"))).tree);
+}
+
+TEST_CASE("hostile URDFs: FIFOs, devices and directories are refused without reading them",
+          "[urdf][hostile]") {
+  TempDir dir;
+  const std::string d = dir.path();
+  const std::string fifo = d + "/fifo";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  // a FIFO hung forever, /dev/zero read until memory ran out
+  CHECK(ReadQuietly(fifo).error ==
+        "URDF file '" + fifo + "' is not a regular file (a FIFO, a device or a socket)");
+  CHECK(ReadQuietly("/dev/zero").error ==
+        "URDF file '/dev/zero' is not a regular file (a FIFO, a device or a socket)");
+  // a URDF over 16 MiB
+  const std::string big = dir.Write("big.urdf", TwoLinks() + std::string(kMaxUrdfBytes, ' '));
+  CHECK(ReadQuietly(big).error == "URDF file '" + big + "' is larger than 16 MiB");
+  // meshes: a FIFO, a device and a directory were "file not found" or read forever
+  dir.Write("meshes/x.txt", "");
+  for (const std::string& mesh : {fifo, std::string("/dev/zero"), d + "/meshes"}) {
+    INFO(mesh);
+    const std::string path = dir.Write("m.urdf", OneLink("<mesh filename=\"" + mesh + "\"/>"));
+    const std::string problem =
+        mesh == d + "/meshes" ? "' is a directory" : "' is not a regular file";
+    CHECK_THAT(ReadQuietly(path).error, StartsWith(path + ":3: link 'body': collision mesh '" +
+                                                   mesh + "': mesh file '" + mesh + problem));
+  }
 }
 
 TEST_CASE("names the URDF lacks are errors naming the file and the element", "[urdf]") {

@@ -55,5 +55,41 @@ TEST_CASE("yaml: repeated keys, odd keys and bad syntax are errors with their li
   CHECK(ParseYaml("", "e.yaml").root.is_null());
 }
 
+/// A YAML of nested anchors: level i is a list of ten aliases of level i - 1, so the last
+/// expands to 10^levels nodes in some 40 bytes a level.
+std::string AliasBomb(int levels) {
+  std::string text = "a0: &a0 [x]\n";
+  for (int i = 1; i <= levels; ++i) {
+    const std::string prev = "*a" + std::to_string(i - 1);
+    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) text += (k ? ", " : "") + prev;
+    text += "]\n";
+  }
+  return text;
+}
+
+TEST_CASE("yaml: alias bombs, deep nesting and huge texts are refused in bounded work",
+          "[hostile]") {
+  // 8 levels: 10^8 nodes (a 330-byte document of this kind ended in std::bad_alloc)
+  const std::string bomb = AliasBomb(8);
+  CHECK(bomb.size() < 600);
+  CheckMessage(InputErrorOf([&] { ParseYaml(bomb, "bomb.yaml"); }),
+               {"bomb.yaml: more than 100000 YAML nodes (aliases counted at each use), at a"});
+  // aliases within the budget still expand: 10^4 nodes
+  const YamlDocument small = ParseYaml(AliasBomb(4), "small.yaml");
+  CHECK(small.root["a4"][9][9][9][9] == Json::array({"x"}));
+  // nesting: 64 levels read, 65 do not
+  const auto nest = [](int levels) {
+    return std::string(levels, '[') + "1" + std::string(levels, ']') + "\n";
+  };
+  CHECK(ParseYaml(nest(kMaxYamlDepth), "deep.yaml").root.is_array());
+  CheckMessage(InputErrorOf([&] { ParseYaml(nest(kMaxYamlDepth + 1), "deep.yaml"); }),
+               {"deep.yaml: ", "YAML nested deeper than 64 levels"});
+  // a text over 16 MiB, before the parser sees it
+  CheckMessage(
+      InputErrorOf([] { ParseYaml("a: 1\n" + std::string(kMaxYamlBytes, '#'), "big.yaml"); }),
+      {"big.yaml: YAML text of", "more than 16 MiB"});
+}
+
 }  // namespace
 }  // namespace grasp::io

@@ -1,0 +1,83 @@
+"""Hostile input through Python (issue 25): each once took the interpreter down or ran out of
+memory; each must now raise ValueError with one line."""
+
+import os
+import shutil
+
+import pytest
+
+import grasp
+
+
+def alias_bomb(levels):
+    """YAML of nested anchors: level i lists ten aliases of level i - 1 (10^levels nodes)."""
+    lines = ["name: bomb", "a0: &a0 [x]"]
+    for i in range(1, levels + 1):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.mark.parametrize("threads", [-1, 1025, 100000, 2**40, 1.5, "2", True])
+def test_evaluate_many_threads_out_of_range(box_path, box_contacts, threads):
+    # threads=100000 segfaulted the interpreter, threads=-1 was accepted
+    mesh = grasp.Mesh.load(box_path)
+    with pytest.raises(ValueError, match=r"threads must be .*0\.\.\.1024"):
+        grasp.evaluate_many(mesh, [box_contacts], threads=threads)
+
+
+def test_evaluate_many_threads_in_range(box_path, box_contacts):
+    mesh = grasp.Mesh.load(box_path)
+    one = grasp.evaluate_many(mesh, [box_contacts] * 3, threads=1)
+    many = grasp.evaluate_many(mesh, [box_contacts] * 3, threads=1024)
+    assert [r.epsilon for r in one] == [r.epsilon for r in many]
+
+
+def test_gripper_yaml_alias_bomb():
+    # 387M nodes from 330 bytes ended in std::bad_alloc
+    text = alias_bomb(8)
+    assert len(text) < 600
+    with pytest.raises(ValueError, match="more than 100000 YAML nodes"):
+        grasp.Gripper.load(text)
+
+
+def test_deep_urdf(tmp_path):
+    # 50,000 nested elements crashed tinyxml (SIGSEGV) and the interpreter with it
+    urdf = tmp_path / "deep.urdf"
+    urdf.write_text('<robot name="r"><link name="a"/>' + "<g>" * 50000 + "</g>" * 50000 +
+                    "</robot>\n")
+    text = f"name: deep\ntype: parallel_jaw\nurdf: {urdf}\ntcp: {{link: a, xyz: [0, 0, 0]}}\n"
+    with pytest.raises(ValueError, match="XML elements nest deeper than 100 levels"):
+        grasp.Gripper.load(text)
+
+
+def test_urdf_fifo(tmp_path):
+    # a FIFO as the URDF hung forever
+    fifo = tmp_path / "fifo.urdf"
+    os.mkfifo(fifo)
+    text = f"name: f\ntype: parallel_jaw\nurdf: {fifo}\ntcp: {{link: a, xyz: [0, 0, 0]}}\n"
+    with pytest.raises(ValueError, match="is not a regular file"):
+        grasp.Gripper.load(text)
+
+
+def test_wrong_types_are_value_errors(box_path, box_contacts, tmp_path):
+    # AttributeError '_mesh', KeyError, TypeError (pybind11's "incompatible function
+    # arguments") and a truthy 'no' before
+    mesh = grasp.Mesh.load(box_path)
+    with pytest.raises(ValueError, match="mesh must be a grasp.Mesh or a path, got NoneType"):
+        grasp.plan(None)
+    with pytest.raises(ValueError, match="mesh must be a grasp.Mesh or a path, got int"):
+        grasp.evaluate(3, *box_contacts)
+    with pytest.raises(ValueError, match="gripper must be a grasp.Gripper, a name or a path"):
+        grasp.plan(mesh, gripper=7)
+    positions, _ = box_contacts
+    with pytest.raises(ValueError, match=r"needs 'positions' and 'normals' \(missing: normals\)"):
+        grasp.evaluate_many(mesh, [{"positions": positions}])
+    with pytest.raises(ValueError, match="prune must be True or False, got 'no'"):
+        grasp.plan(mesh, samples=10, prune="no")
+    objects = tmp_path / "objects"
+    objects.mkdir()
+    shutil.copy(box_path.parent / "can.obj", objects / "can.obj")
+    db = tmp_path / "g.sqlite"
+    grasp.build_database(objects, db, "panda", samples=20, top=1, threads=1)
+    with pytest.raises(ValueError, match="run must be a run id"):
+        grasp.Database(db).results(run="one")
