@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <unordered_map>
 #include <vector>
 
@@ -84,6 +85,12 @@ void CleanRawMesh(const RawMesh& raw, const std::string& path, const MeshLoadPar
   for (std::size_t i = 0; i < raw.positions.size(); ++i) {
     if (referenced[i] && !raw.positions[i].allFinite()) {
       throw MeshError(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    if (referenced[i] && raw.positions[i].cwiseAbs().maxCoeff() > kMaxMeshCoordinate) {
+      std::ostringstream value;
+      value << raw.positions[i].cwiseAbs().maxCoeff();
+      throw MeshError(path + ": vertex " + std::to_string(i) + " has a coordinate of magnitude " +
+                      value.str() + ", beyond 1e9 (areas and volumes would overflow)");
     }
   }
 

@@ -89,15 +89,21 @@ struct LoadedMesh {
 /// @throws MeshError if the file is missing, not a regular file or unreadable, assimp fails, an
 ///         OFF or PLY header declares more elements than the file can hold, a polygon has more
 ///         than max_polygon_vertices corners, no triangle is left, or a coordinate of a triangle
-///         is not finite. Does not check closedness or volume: see mesh_check.h.
+///         is not finite or beyond kMaxMeshCoordinate. Does not check closedness or volume: see
+///         mesh_check.h.
 LoadedMesh LoadMesh(const std::string& path, const MeshLoadParams& params = {});
+
+/// Largest magnitude of a mesh coordinate (in the file's units): beyond it areas, volumes and
+/// inertias overflow (1e308 read as "zero area").
+constexpr double kMaxMeshCoordinate = 1e9;
 
 /// Cleans a mesh given as arrays (V x 3 positions, F x 3 vertex indices) the way LoadMesh
 /// cleans a file's: merges duplicate vertices, drops zero-area triangles and unused vertices,
 /// orients the triangles outward. `name` names the mesh in errors; the report's input counts
 /// are V and F.
 /// @throws MeshError "NAME: ..." for a vertex index out of range, no faces, a non-finite
-///         coordinate of a triangle's vertex, or no triangle of non-zero area.
+///         coordinate of a triangle's vertex or one beyond kMaxMeshCoordinate, or no triangle
+///         of non-zero area.
 LoadedMesh CleanMesh(const Points3& vertices, const Triangles& triangles, const std::string& name,
                      const MeshLoadParams& params = {});
 

@@ -18,7 +18,7 @@ std::string Row(const Eigen::Matrix4d& X, int i) {
   return text;
 }
 
-/// Checks a joint vector against the tree's limits.
+/// Checks a joint vector's actuated joints against the tree's limits.
 void CheckJoints(const gripper::KinematicTree& tree, const Eigen::VectorXd& q,
                  const std::string& field, const std::string& where) {
   if (q.size() == 0) return;
@@ -28,7 +28,9 @@ void CheckJoints(const gripper::KinematicTree& tree, const Eigen::VectorXd& q,
   }
   for (int j = 0; j < tree.num_joints(); ++j) {
     const gripper::Joint& joint = tree.joints[j];
-    if (joint.type == gripper::JointType::kFixed) continue;
+    // mimics follow their joints whatever their own URDF limits say (the Robotiq's inner
+    // fingers turn by -q of finger_joint against [0, 0.8757])
+    if (joint.type == gripper::JointType::kFixed || joint.mimic) continue;
     const bool inside = std::isfinite(q(j)) && q(j) >= joint.lower - kPlanJointTolerance &&
                         q(j) <= joint.upper + kPlanJointTolerance;
     if (!inside) {

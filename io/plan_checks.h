@@ -26,7 +26,8 @@ constexpr double kPlanJointTolerance = 1e-6;
 void CheckRigidPose(const Eigen::Isometry3d& X, const std::string& where);
 
 /// Checks one grasp of a plan before it is simulated: its poses rigid (CheckRigidPose), its
-/// joint values (URDF grippers) within the limits of `gripper`'s tree, its min_radius scores
+/// actuated joint values (URDF grippers) within the limits of `gripper`'s tree (mimic joints
+/// follow them and are not checked), its min_radius scores
 /// not negative nor NaN. `where` names the grasp ("plan.json: grasps[3]").
 /// @throws InputError naming the grasp and the field.
 void CheckPlannedGrasp(const planner::PlannedGrasp& grasp, const gripper::Gripper& gripper,

@@ -113,6 +113,7 @@ grasp_add_suite(io_tests
     io/masses_file_test.cc
     io/mesh_list_test.cc
     io/object_loader_test.cc
+    io/plan_checks_test.cc
     io/plan_config_test.cc
     io/plan_document_test.cc
     io/ply_writer_test.cc

@@ -81,3 +81,12 @@ def test_wrong_types_are_value_errors(box_path, box_contacts, tmp_path):
     grasp.build_database(objects, db, "panda", samples=20, top=1, threads=1)
     with pytest.raises(ValueError, match="run must be a run id"):
         grasp.Database(db).results(run="one")
+
+
+def test_mesh_with_huge_coordinates():
+    # 1e308 said "zero area": the area overflowed
+    import numpy as np
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1e308]], dtype=float)
+    faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    with pytest.raises(ValueError, match="beyond 1e9"):
+        grasp.Mesh(vertices, faces)

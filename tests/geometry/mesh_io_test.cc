@@ -634,6 +634,16 @@ TEST_CASE("CleanMesh refuses bad arrays, naming the mesh", "[mesh_io]") {
   Triangles flat = box.triangles;
   flat.col(2) = flat.col(1);
   CHECK_THROWS_WITH(CleanMesh(box.vertices, flat, "arrays"), StartsWith("arrays: no triangles"));
+  // 1e308 overflowed the area and was reported as "zero area" (issue 25)
+  Points3 huge = box.vertices;
+  huge(5, 0) = 1e308;
+  CHECK_THROWS_WITH(CleanMesh(huge, box.triangles, "arrays"),
+                    "arrays: vertex 5 has a coordinate of magnitude 1e+308, beyond 1e9 (areas and "
+                    "volumes would overflow)");
+  // 1e9 itself is fine
+  CHECK(
+      CleanMesh(box.vertices * kMaxMeshCoordinate, box.triangles, "arrays").mesh.num_triangles() ==
+      12);
 }
 
 }  // namespace
