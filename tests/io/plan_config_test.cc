@@ -78,6 +78,11 @@ TEST_CASE("plan config: the params block lists every documented key in order") {
                                          "rotation_weight",
                                          "pose_symmetry",
                                          "set_contacts",
+                                         "robust_samples",
+                                         "robust_sigma_translation",
+                                         "robust_sigma_rotation",
+                                         "robust_sigma_mu",
+                                         "robust_quantile",
                                          "config"});
 }
 

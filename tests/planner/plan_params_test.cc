@@ -52,7 +52,7 @@ TEST_CASE("plan params: every field has a unique key and help") {
   for (const auto* list : {&keys.options, &keys.outputs, &keys.internal, &keys.derived}) {
     for (const std::string& key : *list) CHECK(all.insert(key).second);
   }
-  CHECK(keys.options.size() == 32);
+  CHECK(keys.options.size() == 37);
   CHECK(keys.outputs == std::vector<std::string>{"pose_symmetry"});
   CHECK(keys.derived == std::vector<std::string>{"total_offset_wrench", "torque_origin"});
   // the option fields explain themselves
