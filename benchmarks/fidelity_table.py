@@ -1,0 +1,372 @@
+#!/usr/bin/env python3
+"""Fidelity of the scores over stratified candidates (benchmarks/README.md, "Fidelity over
+stratified candidates"; issue 21, item 6).
+
+Per object and configuration: `grasp plan --samples N --top 200`, then about C force-closure
+grasps spread evenly over the plan's score range (the score's quantiles: evenly spaced ranks,
+the best and the worst included) plus the plan's top 5, written as a plan document with only
+those grasps (their original ranks kept), and `grasp validate` on it with the published masses
+and the object's CoACD pieces. Measures, per object and pooled over the objects:
+
+- for each score (min_radius_exact, volume, epsilon; robust.min_radius and robust.epsilon when
+  the plan's grasps carry a `robust` object): the Spearman correlation (average ranks for ties)
+  with the breaking force, and the AUC of the score predicting hold_success (Mann-Whitney, ties
+  count one half), over the stratified picks whose simulation status is `ok`. A grasp that did
+  not slip up to the largest push is censored: it enters at that push, max_push x grip_force, a
+  lower bound of its breaking force;
+- the median [quartiles] of measured / predicted breaking force over the same grasps (censored
+  ones at their lower bound, max push / predicted);
+- top-5 hold: how many of the plan's 5 best-ranked grasps held (a non-ok status counts as not
+  held).
+
+Configurations: each contact model of --contact-model (comma list) with the weight on
+(--weight: `grasp plan --mass KG` from the masses file) or off, or both (--weight both). Every
+configuration prints one markdown table, then one summary table has a row per configuration.
+The plans and validations are kept under --work DIR; a rerun with the same DIR reuses the
+validations already there (so a table can be re-printed, or an interrupted run resumed).
+
+Usage: python3 benchmarks/fidelity_table.py GRASP_BINARY YCB_DIR [--objects A,B,...]
+           [--gripper NAME_OR_YAML] [--samples N] [--candidates C] [--contact-model patch,corners]
+           [--weight [on|off|both]] [--masses FILE.csv] [--threads N] [--work DIR]
+"""
+import glob
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from validate_table import fmt, quartiles  # noqa: E402
+
+TOP_PLAN = 200  # grasps kept by the plan: the population the candidates are drawn from
+TOP_HOLD = 5    # the plan's best-ranked grasps whose hold is reported
+
+# (column name, how to read the score from a plan grasp)
+SCORES = [
+    ("min_radius", lambda g: g["metrics"].get("min_radius_exact")),
+    ("volume", lambda g: g["metrics"].get("volume")),
+    ("epsilon", lambda g: g["metrics"].get("epsilon")),
+    ("robust min_radius", lambda g: (g.get("robust") or {}).get("min_radius")),
+    ("robust epsilon", lambda g: (g.get("robust") or {}).get("epsilon")),
+]
+
+
+def fail(message):
+    print(f"fidelity_table.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def run(command):
+    """Runs a grasp command; its failure is one line and exit code 2 (its own message went to
+    standard error already)."""
+    result = subprocess.run(command)
+    if result.returncode != 0:
+        fail(f"'{' '.join(command[:2])}' failed with exit code {result.returncode}")
+
+
+def progress(message):
+    print(f"[{time.strftime('%H:%M:%S')}] {message}", file=sys.stderr, flush=True)
+
+
+def ranks(values):
+    """1-based ranks, ties given the average of their ranks."""
+    order = sorted(range(len(values)), key=lambda i: values[i])
+    out = [0.0] * len(values)
+    i = 0
+    while i < len(order):
+        j = i
+        while j + 1 < len(order) and values[order[j + 1]] == values[order[i]]:
+            j += 1
+        for k in range(i, j + 1):
+            out[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    return out
+
+
+def spearman(x, y):
+    """Spearman's rho (Pearson of average ranks); None for fewer than 3 pairs or a constant
+    column."""
+    if len(x) < 3:
+        return None
+    rx, ry = ranks(x), ranks(y)
+    mx, my = statistics.mean(rx), statistics.mean(ry)
+    sxy = sum((a - mx) * (b - my) for a, b in zip(rx, ry))
+    sxx = sum((a - mx) ** 2 for a in rx)
+    syy = sum((b - my) ** 2 for b in ry)
+    if sxx == 0 or syy == 0:
+        return None
+    return sxy / (sxx * syy) ** 0.5
+
+
+def auc(scores, labels):
+    """Probability that a held grasp scores above one that did not (ties one half); None
+    without both classes."""
+    pos = [s for s, held in zip(scores, labels) if held]
+    neg = [s for s, held in zip(scores, labels) if not held]
+    if not pos or not neg:
+        return None
+    wins = sum(1.0 if p > n else 0.5 if p == n else 0.0 for p in pos for n in neg)
+    return wins / (len(pos) * len(neg))
+
+
+def stratified(grasps, count):
+    """About count force-closure grasps spread evenly over the ranks (score quantiles), best
+    and worst included; all of them when there are no more than count."""
+    closure = sorted((g for g in grasps if g["metrics"].get("force_closure")),
+                     key=lambda g: g["rank"])
+    if len(closure) <= count:
+        return closure
+    if count == 1:
+        return closure[:1]
+    picks = sorted({round(i * (len(closure) - 1) / (count - 1)) for i in range(count)})
+    return [closure[i] for i in picks]
+
+
+def parse(argv):
+    options = {"--objects": None, "--gripper": "panda", "--samples": "2000",
+               "--candidates": "40", "--contact-model": "patch", "--weight": "off",
+               "--masses": None, "--threads": "2", "--work": None}
+    args = list(argv)
+    positional = []
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a in ("-h", "--help"):
+            print(__doc__)
+            sys.exit(0)
+        if a == "--weight" and (i + 1 == len(args) or args[i + 1] not in ("on", "off", "both")):
+            options["--weight"] = "on"
+            i += 1
+        elif a in options:
+            if i + 1 == len(args):
+                fail(f"{a} needs a value")
+            options[a] = args[i + 1]
+            i += 2
+        elif a.startswith("--"):
+            fail(f"unknown option {a}")
+        else:
+            positional.append(a)
+            i += 1
+    if len(positional) != 2:
+        fail("expected GRASP_BINARY YCB_DIR (see --help)")
+    if options["--weight"] not in ("on", "off", "both"):
+        fail(f"--weight must be on, off or both, not {options['--weight']}")
+    models = options["--contact-model"].split(",")
+    for m in models:
+        if m not in ("patch", "corners"):
+            fail(f"--contact-model must be patch or corners, not {m}")
+    for key in ("--samples", "--candidates", "--threads"):
+        if not options[key].isdigit() or int(options[key]) < (0 if key == "--threads" else 1):
+            fail(f"{key} must be a positive integer, not {options[key]}")
+    return positional, options, models
+
+
+def read_masses(path):
+    masses = {}
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line or line.startswith("#") or line == "name,kg":
+                continue
+            name, kg = line.split(",")
+            masses[name.strip()] = float(kg)
+    return masses
+
+
+def run_object(binary, ycb, name, config, options, masses, work):
+    """Plans and validates one object in one configuration; returns the rows for the table
+    (None when the plan kept no force-closure grasp)."""
+    model, weight = config
+    tag = f"{name}_{model}_{'w' if weight else 'nw'}"
+    mesh = os.path.join(ycb, name, "textured.obj")
+    parts = sorted(glob.glob(os.path.join(ycb, name, "textured_coacd_*.stl")))
+    if not os.path.isfile(mesh):
+        fail(f"no mesh {mesh}")
+    if not parts:
+        fail(f"no CoACD pieces {os.path.join(ycb, name, 'textured_coacd_*.stl')}")
+    plan_path = os.path.join(work, tag + "_plan.json")
+    subset_path = os.path.join(work, tag + "_subset.json")
+    out_path = os.path.join(work, tag + "_validate.json")
+    if not os.path.isfile(out_path):
+        command = [binary, "plan", "--mesh", mesh, "--gripper", options["--gripper"],
+                   "--samples", options["--samples"], "--top", str(TOP_PLAN),
+                   "--contact-model", model, "--threads", options["--threads"], "--quiet",
+                   "--out", plan_path]
+        if weight:
+            command += ["--mass", str(masses[name])]
+        start = time.time()
+        run(command)
+        plan = json.load(open(plan_path))
+        picks = stratified(plan["grasps"], int(options["--candidates"]))
+        if not picks:
+            progress(f"{tag}: the plan kept no force-closure grasp")
+            return None
+        chosen = {g["rank"] for g in picks} | {g["rank"] for g in plan["grasps"][:TOP_HOLD]}
+        subset = dict(plan)
+        subset["grasps"] = [g for g in plan["grasps"] if g["rank"] in chosen]
+        with open(subset_path, "w") as f:
+            json.dump(subset, f)
+        progress(f"{tag}: plan kept {len(plan['grasps'])} in {time.time() - start:.1f} s; "
+                 f"validating {len(subset['grasps'])}")
+        start = time.time()
+        run([binary, "validate", "--plan", subset_path, "--masses",
+                        options["--masses"], "--threads", options["--threads"], "--top", "0",
+                        "--quiet", "--out", out_path[:-len(".json")] + ".tmp.json", "--object-parts", *parts])
+        os.replace(out_path[:-len(".json")] + ".tmp.json", out_path)
+        progress(f"{tag}: validated in {time.time() - start:.1f} s")
+    else:
+        progress(f"{tag}: reusing {out_path}")
+    plan = json.load(open(plan_path))
+    subset = json.load(open(subset_path))
+    doc = json.load(open(out_path))
+    obj = doc["objects"][0]
+    max_push = obj["params"]["max_push"] * obj["grip_force"]
+    by_rank = {g["rank"]: g for g in subset["grasps"]}
+    strat = {g["rank"] for g in stratified(plan["grasps"], int(options["--candidates"]))}
+    rows = []
+    for v in doc["validations"]:
+        g = by_rank[v["rank"]]
+        censored = v["status"] == "ok" and v["breaking_force"] is None
+        force = max_push if censored else v["breaking_force"]
+        ratio = (force / v["predicted_force"]
+                 if force is not None and v["predicted_force"] else None)
+        rows.append({"rank": v["rank"], "status": v["status"], "held": v["hold_success"],
+                     "force": force, "censored": censored, "ratio": ratio,
+                     "stratified": v["rank"] in strat, "top": v["rank"] < TOP_HOLD,
+                     "scores": {s: read(g) for s, read in SCORES},
+                     "wall": v["wall_seconds"]})
+    return {"kept": len(plan["grasps"]), "rows": rows}
+
+
+def measures(rows, present):
+    """Spearman and AUC per score, the ratio's quartiles, over the stratified ok rows."""
+    use = [r for r in rows if r["stratified"] and r["status"] == "ok" and r["force"] is not None]
+    out = {"n": len(use), "censored": sum(1 for r in use if r["censored"]),
+           "held": sum(1 for r in use if r["held"]),
+           "ratio": quartiles([r["ratio"] for r in use if r["ratio"] is not None])}
+    for s in present:
+        have = [r for r in use if r["scores"][s] is not None]
+        x = [r["scores"][s] for r in have]
+        out[s] = (spearman(x, [r["force"] for r in have]), auc(x, [r["held"] for r in have]))
+    return out
+
+
+def table(name, results, present):
+    """Prints one configuration's table; returns its summary."""
+    head = ["object", "plan kept", "stratified ok", "censored", "held", "top-5 held",
+            "ratio median [q1, q3]"]
+    for s in present:
+        head += [f"spearman {s}", f"AUC {s}"]
+    print(f"\n**{name}**\n")
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    pooled, per_object, top = [], [], [0, 0]
+    for obj, res in results:
+        if res is None:
+            print(f"| {obj} | 0 (no force-closure grasp) |" + " |" * (len(head) - 2))
+            continue
+        rows = res["rows"]
+        m = measures(rows, present)
+        tops = [r for r in rows if r["top"]]
+        held5 = sum(1 for r in tops if r["held"])
+        top[0] += held5
+        top[1] += len(tops)
+        pooled += rows
+        per_object.append(m)
+        q1, med, q3 = m["ratio"]
+        cells = [obj, str(res["kept"]), str(m["n"]), str(m["censored"]), f"{m['held']}/{m['n']}",
+                 f"{held5}/{len(tops)}", f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
+        for s in present:
+            cells += [fmt(m[s][0]), fmt(m[s][1])]
+        print("| " + " | ".join(cells) + " |")
+    if not per_object:
+        return None
+    m = measures(pooled, present)
+    q1, med, q3 = m["ratio"]
+    cells = ["pooled", "", str(m["n"]), str(m["censored"]), f"{m['held']}/{m['n']}",
+             f"{top[0]}/{top[1]}", f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
+    means = {}
+    for s in present:
+        cells += [fmt(m[s][0]), fmt(m[s][1])]
+        sp = [o[s][0] for o in per_object if o[s][0] is not None]
+        au = [o[s][1] for o in per_object if o[s][1] is not None]
+        means[s] = (statistics.mean(sp) if sp else None, statistics.mean(au) if au else None)
+    print("| " + " | ".join(cells) + " |")
+    cells = ["mean over objects", "", "", "", "", "", ""]
+    for s in present:
+        cells += [fmt(means[s][0]), fmt(means[s][1])]
+    print("| " + " | ".join(cells) + " |")
+    meds = [o["ratio"][1] for o in per_object if o["ratio"][1] is not None]
+    in_band = sum(1 for r in meds if 0.8 <= r <= 1.25)
+    both = [o for o in per_object
+            if o["min_radius"][0] is not None and o["epsilon"][0] is not None]
+    ahead = sum(1 for o in both if o["min_radius"][0] > o["epsilon"][0])
+    wall = [r["wall"] for r in pooled]
+    print(f"\nObjects with a ratio median in [0.8, 1.25]: {in_band}/{len(meds)}; min_radius's "
+          f"Spearman above epsilon's on {ahead}/{len(both)} objects; "
+          f"mean wall time per grasp {statistics.mean(wall):.1f} s.")
+    return {"objects": len(per_object), "means": means, "pooled": m, "top": top,
+            "in_band": (in_band, len(meds)), "ahead": (ahead, len(both))}
+
+
+def main():
+    (binary, ycb), options, models = parse(sys.argv[1:])
+    here = os.path.dirname(os.path.abspath(__file__))
+    options["--masses"] = options["--masses"] or os.path.join(here, "..", "data",
+                                                             "ycb_masses.csv")
+    if not os.path.isfile(options["--masses"]):
+        fail(f"no masses file {options['--masses']}")
+    if not os.path.isdir(ycb):
+        fail(f"no YCB folder {ycb}")
+    masses = read_masses(options["--masses"])
+    if options["--objects"]:
+        objects = options["--objects"].split(",")
+    else:
+        objects = sorted(d for d in os.listdir(ycb) if os.path.isdir(os.path.join(ycb, d)))
+    for name in objects:
+        if name not in masses:
+            fail(f"object {name} is not in the masses file {options['--masses']}")
+    work = options["--work"] or os.path.join(os.getcwd(), "fidelity_work")
+    os.makedirs(work, exist_ok=True)
+    weights = {"on": [True], "off": [False], "both": [True, False]}[options["--weight"]]
+    configs = [(m, w) for m in models for w in weights]
+    gripper = os.path.splitext(os.path.basename(options["--gripper"]))[0]
+    summaries = []
+    for config in configs:
+        results = [(name, run_object(binary, ycb, name, config, options, masses, work))
+                   for name in objects]
+        present = [s for s, _ in SCORES
+                   if any(r["scores"][s] is not None
+                          for _, res in results if res for r in res["rows"])]
+        label = (f"{gripper}, contact model {config[0]}, weight {'on' if config[1] else 'off'}"
+                 f", {options['--samples']} draws, {options['--candidates']} candidates")
+        summaries.append((label, table(label, results, present), present))
+    print("\n**Summary** (mean over objects of the per-object Spearman / AUC; ratio: pooled "
+          "median)\n")
+    present = [s for s, _ in SCORES if any(s in p for _, _, p in summaries)]
+    head = ["configuration", "objects"]
+    for s in present:
+        head += [f"spearman {s}", f"AUC {s}"]
+    head += ["ratio median", "objects ratio in [0.8, 1.25]", "min_radius ahead of epsilon",
+             "top-5 held"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for label, s, p in summaries:
+        if s is None:
+            print(f"| {label} | 0 |" + " |" * (len(head) - 2))
+            continue
+        cells = [label, str(s["objects"])]
+        for name in present:
+            mean = s["means"].get(name, (None, None))
+            cells += [fmt(mean[0]), fmt(mean[1])]
+        top = s["top"]
+        cells += [fmt(s["pooled"]["ratio"][1]), f"{s['in_band'][0]}/{s['in_band'][1]}",
+                  f"{s['ahead'][0]}/{s['ahead'][1]}",
+                  f"{top[0]}/{top[1]} ({100 * top[0] / top[1]:.0f} %)"]
+        print("| " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
