@@ -28,6 +28,12 @@ validations already there (so a table can be re-printed, or an interrupted run r
 Usage: python3 benchmarks/fidelity_table.py GRASP_BINARY YCB_DIR [--objects A,B,...]
            [--gripper NAME_OR_YAML] [--samples N] [--candidates C] [--contact-model patch,corners]
            [--weight [on|off|both]] [--masses FILE.csv] [--threads N] [--work DIR]
+           [--tabulate-only]
+       python3 benchmarks/fidelity_table.py --self-test
+
+--tabulate-only runs nothing: it tabulates the validations already under --work DIR and lists
+the other objects as not run. --self-test checks the statistics (Spearman, AUC, the
+stratified picks) against independent references.
 """
 import glob
 import json
@@ -124,10 +130,51 @@ def stratified(grasps, count):
     return [closure[i] for i in picks]
 
 
+def self_test():
+    """Checks the statistics against independent references; exit code 1 on a mismatch."""
+    problems = []
+    # Without ties: 1 - 6 sum d^2 / (n (n^2 - 1)); x against y of ranks 2 1 4 3 5: d^2 sums to 4.
+    rho = spearman([1, 2, 3, 4, 5], [20, 10, 40, 30, 50])
+    if abs(rho - (1 - 6 * 4 / (5 * 24))) > 1e-12:
+        problems.append(f"spearman without ties {rho}")
+    # With ties (y's 7 twice, average ranks 3.5): Pearson of the ranks, worked by hand:
+    # rx 1..5, ry 1 2 3.5 5 3.5; sxy 8, sxx 10, syy 9.5.
+    rho = spearman([1, 2, 3, 4, 5], [5, 6, 7, 8, 7])
+    if abs(rho - 8 / (10 * 9.5) ** 0.5) > 1e-12:
+        problems.append(f"spearman with ties {rho}")
+    if spearman([1, 2, 3], [4, 4, 4]) is not None or spearman([1, 2], [1, 2]) is not None:
+        problems.append("spearman of a constant column or two pairs is not None")
+    # AUC against the Mann-Whitney U from the rank sum of the held grasps.
+    scores = [0.3, 0.1, 0.4, 0.4, 0.2, 0.9, 0.5, 0.1]
+    held = [True, False, True, False, False, True, True, True]
+    r = ranks(scores)
+    n_pos, n_neg = sum(held), len(held) - sum(held)
+    u = sum(x for x, h in zip(r, held) if h) - n_pos * (n_pos + 1) / 2
+    if abs(auc(scores, held) - u / (n_pos * n_neg)) > 1e-12:
+        problems.append(f"auc {auc(scores, held)} against {u / (n_pos * n_neg)}")
+    if auc([1, 2], [True, True]) is not None:
+        problems.append("auc of one class is not None")
+    # Stratified picks: evenly spaced ranks over the force-closure grasps, ends included.
+    grasps = [{"rank": k, "metrics": {"force_closure": k % 10 != 3}} for k in range(200)]
+    picks = [g["rank"] for g in stratified(grasps, 40)]
+    closure = [k for k in range(200) if k % 10 != 3]
+    position = [closure.index(k) if k in closure else None for k in picks]
+    gaps = {b - a for a, b in zip(position, position[1:]) if a is not None and b is not None}
+    if len(picks) != 40 or picks[0] != 0 or picks[-1] != 199 or not gaps <= {4, 5} \
+            or None in position:
+        problems.append(f"stratified picks {picks}")
+    if [g["rank"] for g in stratified(grasps[:5], 40)] != [0, 1, 2, 4]:
+        problems.append("stratified with fewer grasps than asked does not keep them all")
+    for p in problems:
+        print(f"self-test failed: {p}", file=sys.stderr)
+    print("self-test " + ("failed" if problems else "passed"), file=sys.stderr)
+    sys.exit(1 if problems else 0)
+
+
 def parse(argv):
     options = {"--objects": None, "--gripper": "panda", "--samples": "2000",
                "--candidates": "40", "--contact-model": "patch", "--weight": "off",
-               "--masses": None, "--threads": "2", "--work": None}
+               "--masses": None, "--threads": "2", "--work": None, "--tabulate-only": False}
     args = list(argv)
     positional = []
     i = 0
@@ -136,7 +183,12 @@ def parse(argv):
         if a in ("-h", "--help"):
             print(__doc__)
             sys.exit(0)
-        if a == "--weight" and (i + 1 == len(args) or args[i + 1] not in ("on", "off", "both")):
+        if a == "--self-test":
+            self_test()
+        if a == "--tabulate-only":
+            options[a] = True
+            i += 1
+        elif a == "--weight" and (i + 1 == len(args) or args[i + 1] not in ("on", "off", "both")):
             options["--weight"] = "on"
             i += 1
         elif a in options:
@@ -189,6 +241,9 @@ def run_object(binary, ycb, name, config, options, masses, work):
     plan_path = os.path.join(work, tag + "_plan.json")
     subset_path = os.path.join(work, tag + "_subset.json")
     out_path = os.path.join(work, tag + "_validate.json")
+    if not os.path.isfile(out_path) and options["--tabulate-only"]:
+        progress(f"{tag}: not run (no {out_path})")
+        return "not run"
     if not os.path.isfile(out_path):
         command = [binary, "plan", "--mesh", mesh, "--gripper", options["--gripper"],
                    "--samples", options["--samples"], "--top", str(TOP_PLAN),
@@ -264,8 +319,9 @@ def table(name, results, present):
     print("|" + "---|" * len(head))
     pooled, per_object, top = [], [], [0, 0]
     for obj, res in results:
-        if res is None:
-            print(f"| {obj} | 0 (no force-closure grasp) |" + " |" * (len(head) - 2))
+        if res is None or res == "not run":
+            what = "0 (no force-closure grasp)" if res is None else "not run"
+            print(f"| {obj} | {what} |" + " |" * (len(head) - 2))
             continue
         rows = res["rows"]
         m = measures(rows, present)
@@ -339,7 +395,8 @@ def main():
                    for name in objects]
         present = [s for s, _ in SCORES
                    if any(r["scores"][s] is not None
-                          for _, res in results if res for r in res["rows"])]
+                          for _, res in results if isinstance(res, dict)
+                          for r in res["rows"])]
         label = (f"{gripper}, contact model {config[0]}, weight {'on' if config[1] else 'off'}"
                  f", {options['--samples']} draws, {options['--candidates']} candidates")
         summaries.append((label, table(label, results, present), present))
