@@ -17,7 +17,7 @@ and the object's CoACD pieces. Measures, per object and pooled over the objects:
 - the median [quartiles] of measured / predicted breaking force over the same grasps (censored
   ones at their lower bound, max push / predicted);
 - top-5 hold: how many of the plan's 5 best-ranked grasps held (a non-ok status counts as not
-  held).
+  held), and their median measured / predicted.
 
 Configurations: each contact model of --contact-model (comma list) with the weight on
 (--weight: `grasp plan --mass KG` from the masses file) or off, or both (--weight both). Every
@@ -308,10 +308,17 @@ def measures(rows, present):
     return out
 
 
+def top_ratio_median(tops):
+    """Median measured / predicted over the plan's best-ranked grasps (censored at their
+    lower bound)."""
+    ratios = [r["ratio"] for r in tops if r["status"] == "ok" and r["ratio"] is not None]
+    return statistics.median(ratios) if ratios else None
+
+
 def table(name, results, present):
     """Prints one configuration's table; returns its summary."""
     head = ["object", "plan kept", "stratified ok", "censored", "held", "top-5 held",
-            "ratio median [q1, q3]"]
+            "top-5 ratio median", "ratio median [q1, q3]"]
     for s in present:
         head += [f"spearman {s}", f"AUC {s}"]
     print(f"\n**{name}**\n")
@@ -327,13 +334,14 @@ def table(name, results, present):
         m = measures(rows, present)
         tops = [r for r in rows if r["top"]]
         held5 = sum(1 for r in tops if r["held"])
+        top_ratio = top_ratio_median(tops)
         top[0] += held5
         top[1] += len(tops)
         pooled += rows
         per_object.append(m)
         q1, med, q3 = m["ratio"]
         cells = [obj, str(res["kept"]), str(m["n"]), str(m["censored"]), f"{m['held']}/{m['n']}",
-                 f"{held5}/{len(tops)}", f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
+                 f"{held5}/{len(tops)}", fmt(top_ratio), f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
         for s in present:
             cells += [fmt(m[s][0]), fmt(m[s][1])]
         print("| " + " | ".join(cells) + " |")
@@ -342,7 +350,8 @@ def table(name, results, present):
     m = measures(pooled, present)
     q1, med, q3 = m["ratio"]
     cells = ["pooled", "", str(m["n"]), str(m["censored"]), f"{m['held']}/{m['n']}",
-             f"{top[0]}/{top[1]}", f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
+             f"{top[0]}/{top[1]}", fmt(top_ratio_median([r for r in pooled if r["top"]])),
+             f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
     means = {}
     for s in present:
         cells += [fmt(m[s][0]), fmt(m[s][1])]
@@ -350,7 +359,7 @@ def table(name, results, present):
         au = [o[s][1] for o in per_object if o[s][1] is not None]
         means[s] = (statistics.mean(sp) if sp else None, statistics.mean(au) if au else None)
     print("| " + " | ".join(cells) + " |")
-    cells = ["mean over objects", "", "", "", "", "", ""]
+    cells = ["mean over objects", "", "", "", "", "", "", ""]
     for s in present:
         cells += [fmt(means[s][0]), fmt(means[s][1])]
     print("| " + " | ".join(cells) + " |")
@@ -364,6 +373,7 @@ def table(name, results, present):
           f"Spearman above epsilon's on {ahead}/{len(both)} objects; "
           f"mean wall time per grasp {statistics.mean(wall):.1f} s.")
     return {"objects": len(per_object), "means": means, "pooled": m, "top": top,
+            "top_ratio": top_ratio_median([r for r in pooled if r["top"]]),
             "in_band": (in_band, len(meds)), "ahead": (ahead, len(both))}
 
 
@@ -400,13 +410,13 @@ def main():
         label = (f"{gripper}, contact model {config[0]}, weight {'on' if config[1] else 'off'}"
                  f", {options['--samples']} draws, {options['--candidates']} candidates")
         summaries.append((label, table(label, results, present), present))
-    print("\n**Summary** (mean over objects of the per-object Spearman / AUC; ratio: pooled "
-          "median)\n")
+    print("\n**Summary** (mean over objects of the per-object Spearman / AUC; ratios: pooled "
+          "medians; the band counts objects by their stratified median)\n")
     present = [s for s, _ in SCORES if any(s in p for _, _, p in summaries)]
     head = ["configuration", "objects"]
     for s in present:
         head += [f"spearman {s}", f"AUC {s}"]
-    head += ["ratio median", "objects ratio in [0.8, 1.25]", "min_radius ahead of epsilon",
+    head += ["ratio median", "top-5 ratio median", "objects ratio in [0.8, 1.25]", "min_radius ahead of epsilon",
              "top-5 held"]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
@@ -419,7 +429,8 @@ def main():
             mean = s["means"].get(name, (None, None))
             cells += [fmt(mean[0]), fmt(mean[1])]
         top = s["top"]
-        cells += [fmt(s["pooled"]["ratio"][1]), f"{s['in_band'][0]}/{s['in_band'][1]}",
+        cells += [fmt(s["pooled"]["ratio"][1]), fmt(s["top_ratio"]),
+                  f"{s['in_band'][0]}/{s['in_band'][1]}",
                   f"{s['ahead'][0]}/{s['ahead'][1]}",
                   f"{top[0]}/{top[1]} ({100 * top[0] / top[1]:.0f} %)"]
         print("| " + " | ".join(cells) + " |")
