@@ -48,6 +48,7 @@ from validate_table import fmt, quartiles  # noqa: E402
 
 TOP_PLAN = 200  # grasps kept by the plan: the population the candidates are drawn from
 TOP_HOLD = 5    # the plan's best-ranked grasps whose hold is reported
+MIN_GRASPS = 10  # objects with fewer stratified grasps than this are left out of the second mean
 
 # (column name, how to read the score from a plan grasp)
 SCORES = [
@@ -352,17 +353,27 @@ def table(name, results, present):
     cells = ["pooled", "", str(m["n"]), str(m["censored"]), f"{m['held']}/{m['n']}",
              f"{top[0]}/{top[1]}", fmt(top_ratio_median([r for r in pooled if r["top"]])),
              f"{fmt(med)} [{fmt(q1)}, {fmt(q3)}]"]
-    means = {}
     for s in present:
         cells += [fmt(m[s][0]), fmt(m[s][1])]
-        sp = [o[s][0] for o in per_object if o[s][0] is not None]
-        au = [o[s][1] for o in per_object if o[s][1] is not None]
-        means[s] = (statistics.mean(sp) if sp else None, statistics.mean(au) if au else None)
     print("| " + " | ".join(cells) + " |")
-    cells = ["mean over objects", "", "", "", "", "", "", ""]
-    for s in present:
-        cells += [fmt(means[s][0]), fmt(means[s][1])]
-    print("| " + " | ".join(cells) + " |")
+
+    def mean_of(objects):
+        out = {}
+        for s in present:
+            sp = [o[s][0] for o in objects if o[s][0] is not None]
+            au = [o[s][1] for o in objects if o[s][1] is not None]
+            out[s] = (statistics.mean(sp) if sp else None, statistics.mean(au) if au else None)
+        return out
+    means = mean_of(per_object)
+    large = [o for o in per_object if o["n"] >= MIN_GRASPS]
+    means_large = mean_of(large)
+    for label, values in (("mean over objects", means),
+                          (f"mean over the {len(large)} objects with >= {MIN_GRASPS} grasps",
+                           means_large)):
+        cells = [label, "", "", "", "", "", "", ""]
+        for s in present:
+            cells += [fmt(values[s][0]), fmt(values[s][1])]
+        print("| " + " | ".join(cells) + " |")
     meds = [o["ratio"][1] for o in per_object if o["ratio"][1] is not None]
     in_band = sum(1 for r in meds if 0.8 <= r <= 1.25)
     both = [o for o in per_object
@@ -371,8 +382,9 @@ def table(name, results, present):
     wall = [r["wall"] for r in pooled]
     print(f"\nObjects with a ratio median in [0.8, 1.25]: {in_band}/{len(meds)}; min_radius's "
           f"Spearman above epsilon's on {ahead}/{len(both)} objects; "
-          f"mean wall time per grasp {statistics.mean(wall):.1f} s.")
-    return {"objects": len(per_object), "means": means, "pooled": m, "top": top,
+          f"mean wall_seconds per grasp {statistics.mean(wall):.1f} s (--threads grasps at once).")
+    return {"objects": len(per_object), "means": means, "means_large": means_large,
+            "large": len(large), "pooled": m, "top": top,
             "top_ratio": top_ratio_median([r for r in pooled if r["top"]]),
             "in_band": (in_band, len(meds)), "ahead": (ahead, len(both))}
 
@@ -416,6 +428,7 @@ def main():
     head = ["configuration", "objects"]
     for s in present:
         head += [f"spearman {s}", f"AUC {s}"]
+    head += [f"spearman min_radius / epsilon, objects with >= {MIN_GRASPS}"]
     head += ["ratio median", "top-5 ratio median", "objects ratio in [0.8, 1.25]", "min_radius ahead of epsilon",
              "top-5 held"]
     print("| " + " | ".join(head) + " |")
@@ -428,6 +441,9 @@ def main():
         for name in present:
             mean = s["means"].get(name, (None, None))
             cells += [fmt(mean[0]), fmt(mean[1])]
+        large = s["means_large"]
+        cells += [f"{fmt(large['min_radius'][0])} / {fmt(large['epsilon'][0])} "
+                  f"({s['large']} objects)"]
         top = s["top"]
         cells += [fmt(s["pooled"]["ratio"][1]), fmt(s["top_ratio"]),
                   f"{s['in_band'][0]}/{s['in_band'][1]}",
