@@ -22,13 +22,14 @@ and the object's CoACD pieces. Measures, per object and pooled over the objects:
 Configurations: each contact model of --contact-model (comma list) with the weight on
 (--weight: `grasp plan --mass KG` from the masses file) or off, or both (--weight both). Every
 configuration prints one markdown table, then one summary table has a row per configuration.
+--configs lists the configurations instead, e.g. patch:on,patch:off,corners:on.
 The plans and validations are kept under --work DIR; a rerun with the same DIR reuses the
 validations already there (so a table can be re-printed, or an interrupted run resumed).
 
 Usage: python3 benchmarks/fidelity_table.py GRASP_BINARY YCB_DIR [--objects A,B,...]
            [--gripper NAME_OR_YAML] [--samples N] [--candidates C] [--contact-model patch,corners]
            [--weight [on|off|both]] [--masses FILE.csv] [--threads N] [--work DIR]
-           [--tabulate-only]
+           [--configs MODEL:on|off,...] [--tabulate-only]
        python3 benchmarks/fidelity_table.py --self-test
 
 --tabulate-only runs nothing: it tabulates the validations already under --work DIR and lists
@@ -175,7 +176,8 @@ def self_test():
 def parse(argv):
     options = {"--objects": None, "--gripper": "panda", "--samples": "2000",
                "--candidates": "40", "--contact-model": "patch", "--weight": "off",
-               "--masses": None, "--threads": "2", "--work": None, "--tabulate-only": False}
+               "--masses": None, "--threads": "2", "--work": None, "--tabulate-only": False,
+               "--configs": None}
     args = list(argv)
     positional = []
     i = 0
@@ -213,7 +215,16 @@ def parse(argv):
     for key in ("--samples", "--candidates", "--threads"):
         if not options[key].isdigit() or int(options[key]) < (0 if key == "--threads" else 1):
             fail(f"{key} must be a positive integer, not {options[key]}")
-    return positional, options, models
+    weights = {"on": [True], "off": [False], "both": [True, False]}[options["--weight"]]
+    configs = [(m, w) for m in models for w in weights]
+    if options["--configs"]:
+        configs = []
+        for item in options["--configs"].split(","):
+            model, _, weight = item.partition(":")
+            if model not in ("patch", "corners") or weight not in ("on", "off"):
+                fail(f"--configs takes MODEL:on|off items (MODEL patch or corners), not {item}")
+            configs.append((model, weight == "on"))
+    return positional, options, configs
 
 
 def read_masses(path):
@@ -390,7 +401,7 @@ def table(name, results, present):
 
 
 def main():
-    (binary, ycb), options, models = parse(sys.argv[1:])
+    (binary, ycb), options, configs = parse(sys.argv[1:])
     here = os.path.dirname(os.path.abspath(__file__))
     options["--masses"] = options["--masses"] or os.path.join(here, "..", "data",
                                                              "ycb_masses.csv")
@@ -408,8 +419,6 @@ def main():
             fail(f"object {name} is not in the masses file {options['--masses']}")
     work = options["--work"] or os.path.join(os.getcwd(), "fidelity_work")
     os.makedirs(work, exist_ok=True)
-    weights = {"on": [True], "off": [False], "both": [True, False]}[options["--weight"]]
-    configs = [(m, w) for m in models for w in weights]
     gripper = os.path.splitext(os.path.basename(options["--gripper"]))[0]
     summaries = []
     for config in configs:
