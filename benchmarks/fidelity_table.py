@@ -44,6 +44,7 @@ import subprocess
 import sys
 import time
 
+sys.dont_write_bytecode = True  # importing validate_table leaves no __pycache__ in benchmarks/
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from validate_table import fmt, quartiles  # noqa: E402
 

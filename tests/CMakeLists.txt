@@ -220,3 +220,8 @@ add_test(NAME compare_databases
   COMMAND ${GRASP_CLUSTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cluster/compare_databases_test.py
           $<TARGET_FILE:grasp> ${PROJECT_SOURCE_DIR})
 set_tests_properties(compare_databases PROPERTIES LABELS cluster TIMEOUT 300)
+# benchmarks/fidelity_table.py's statistics (Spearman, AUC, the stratified picks) against
+# independent references; Python's standard library only, no grasp run.
+add_test(NAME fidelity_table_self_test
+  COMMAND ${GRASP_CLUSTER_PYTHON} ${PROJECT_SOURCE_DIR}/benchmarks/fidelity_table.py --self-test)
+set_tests_properties(fidelity_table_self_test PROPERTIES TIMEOUT 60)
