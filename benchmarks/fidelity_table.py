@@ -29,10 +29,11 @@ validations already there (so a table can be re-printed, or an interrupted run r
 Usage: python3 benchmarks/fidelity_table.py GRASP_BINARY YCB_DIR [--objects A,B,...]
            [--gripper NAME_OR_YAML] [--samples N] [--candidates C] [--contact-model patch,corners]
            [--weight [on|off|both]] [--masses FILE.csv] [--threads N] [--work DIR]
-           [--configs MODEL:on|off,...] [--tabulate-only]
+           [--configs MODEL:on|off,...] [--robust N] [--tabulate-only]
        python3 benchmarks/fidelity_table.py --self-test
 
---tabulate-only runs nothing: it tabulates the validations already under --work DIR and lists
+--robust N plans with `--robust-samples N` (the robust scores' columns; the runs are kept apart
+from those without). --tabulate-only runs nothing: it tabulates the validations already under --work DIR and lists
 the other objects as not run. --self-test checks the statistics (Spearman, AUC, the
 stratified picks) against independent references.
 """
@@ -178,7 +179,7 @@ def parse(argv):
     options = {"--objects": None, "--gripper": "panda", "--samples": "2000",
                "--candidates": "40", "--contact-model": "patch", "--weight": "off",
                "--masses": None, "--threads": "2", "--work": None, "--tabulate-only": False,
-               "--configs": None}
+               "--configs": None, "--robust": "0"}
     args = list(argv)
     positional = []
     i = 0
@@ -213,8 +214,9 @@ def parse(argv):
     for m in models:
         if m not in ("patch", "corners"):
             fail(f"--contact-model must be patch or corners, not {m}")
-    for key in ("--samples", "--candidates", "--threads"):
-        if not options[key].isdigit() or int(options[key]) < (0 if key == "--threads" else 1):
+    for key in ("--samples", "--candidates", "--threads", "--robust"):
+        if not options[key].isdigit() or int(options[key]) < (
+                0 if key in ("--threads", "--robust") else 1):
             fail(f"{key} must be a positive integer, not {options[key]}")
     weights = {"on": [True], "off": [False], "both": [True, False]}[options["--weight"]]
     configs = [(m, w) for m in models for w in weights]
@@ -245,6 +247,8 @@ def run_object(binary, ycb, name, config, options, masses, work):
     (None when the plan kept no force-closure grasp)."""
     model, weight = config
     tag = f"{name}_{model}_{'w' if weight else 'nw'}"
+    if options["--robust"] != "0":
+        tag += "_r" + options["--robust"]
     mesh = os.path.join(ycb, name, "textured.obj")
     parts = sorted(glob.glob(os.path.join(ycb, name, "textured_coacd_*.stl")))
     if not os.path.isfile(mesh):
@@ -264,6 +268,8 @@ def run_object(binary, ycb, name, config, options, masses, work):
                    "--out", plan_path]
         if weight:
             command += ["--mass", str(masses[name])]
+        if options["--robust"] != "0":
+            command += ["--robust-samples", options["--robust"]]
         start = time.time()
         run(command)
         plan = json.load(open(plan_path))
@@ -430,7 +436,9 @@ def main():
                           for _, res in results if isinstance(res, dict)
                           for r in res["rows"])]
         label = (f"{gripper}, contact model {config[0]}, weight {'on' if config[1] else 'off'}"
-                 f", {options['--samples']} draws, {options['--candidates']} candidates")
+                 f", {options['--samples']} draws, {options['--candidates']} candidates"
+                 + (f", robust {options['--robust']} samples" if options["--robust"] != "0"
+                    else ""))
         summaries.append((label, table(label, results, present), present))
     print("\n**Summary** (mean over objects of the per-object Spearman / AUC; ratios: pooled "
           "medians; the band counts objects by their stratified median)\n")
