@@ -150,6 +150,37 @@ TEST_CASE("PadContacts: shares follow the foundation, and a stiffer pad concentr
   CHECK(stiff[0].share == Approx(0.5).epsilon(kTol));
 }
 
+TEST_CASE("PadContacts: a Panda pad on a cylinder presses the closed-form strip, with half the "
+          "grip force") {
+  // Winkler strip: p(x) = k (delta - x^2 / 2R) over |x| <= b, so N = 2 w k b^3 / (3 R)
+  const gripper::Gripper panda = gripper::MakePandaHand();
+  const double squeeze = 35.0;  // N per pad: the Panda's 70 N continuous force over two fingers
+  const double load = PadLoad(panda);
+  CHECK(load == Approx(squeeze));
+  const double R = 0.03, w = panda.jaw.pad_width, h = 5e-5;
+  PadContactParams params;
+  const double k = params.material.foundation();
+  const double b = std::cbrt(3.0 * R * squeeze / (2.0 * w * k));
+  std::vector<PatchHit> hits;
+  for (double x = -0.008; x <= 0.008 + 1e-12; x += h) {
+    PatchHit hit;
+    hit.contact.p_OC = Eigen::Vector3d(x, 0.0, 0.0);
+    hit.contact.n_C = Eigen::Vector3d::UnitZ();
+    hit.gap = x * x / (2.0 * R);
+    hit.area = h * w;
+    hits.push_back(hit);
+  }
+  const std::vector<evaluator::Contact> pressed = PadContacts(hits, params, load, 0, CornerParams{});
+  double half_width = 0.0, total = 0.0;
+  for (const evaluator::Contact& c : pressed) {
+    half_width = std::max(half_width, std::abs(c.p_OC.x()));
+    total += c.share;
+  }
+  INFO("b " << b << " m, pressed to " << half_width << " m");
+  CHECK(std::abs(half_width - b) <= h);
+  CHECK(total == Approx(1.0).epsilon(1e-9));
+}
+
 TEST_CASE("WeightOffset: the weight along -z of O in grip-force units") {
   gripper::Gripper panda = gripper::MakePandaHand();
   REQUIRE(panda.grip_force > 0.0);
