@@ -51,21 +51,20 @@ double Quantile(std::vector<double> values, double q) {
 
 std::optional<GraspCandidate> RecloseAt(const PlannerModel& model, const PlanParams& params,
                                         const GraspCandidate& nominal,
-                                        const Eigen::Isometry3d& X_OG, double mu) {
+                                        const Eigen::Isometry3d& X_OG) {
   const gripper::GripperModel& gripper = model.gripper();
   const bool kinematic = gripper.gripper.kinematic != nullptr;
   switch (params.sampler) {
     case SamplerKind::kAntipodal: {
       if (!kinematic) {
-        return ClosePads(model, params.antipodal, mu, X_OG, nominal.opening).candidate;
+        return ClosePads(model, params.antipodal, params.eval.friction.mu, X_OG, nominal.opening)
+            .candidate;
       }
       const gripper::KinematicGripper& g = *gripper.gripper.kinematic;
       KinematicScratch scratch;
       const double s_open = gripper::SolvePadGap(g, nominal.opening, &scratch.fk);
       const double s_guess = gripper::SolvePadGap(g, nominal.width, &scratch.fk);
-      PlanParams with_mu = params;
-      with_mu.eval.friction.mu = mu;
-      return CloseKinematicPads(model, with_mu, X_OG, s_open, s_guess, &scratch).candidate;
+      return CloseKinematicPads(model, params, X_OG, s_open, s_guess, &scratch).candidate;
     }
     case SamplerKind::kMultiFinger: {
       if (!kinematic) {
@@ -95,7 +94,9 @@ RobustScores ComputeRobustScores(const PlannerModel& model, const RobustRequest&
   std::mt19937_64 rng =
       DrawEngine(params.seed ^ kRobustSalt, (static_cast<std::uint64_t>(grasp.draw) << 8) ^
                                                 static_cast<std::uint64_t>(grasp.variant));
-  evaluator::EvalParams eval = params.eval;
+  // one copy per grasp whose friction each sample draws: the closing and the evaluation use it
+  PlanParams drawn = params;
+  evaluator::EvalParams& eval = drawn.eval;
   eval.compute_exact = true;
   eval.compute_surface = eval.compute_volume = eval.compute_gws_volume = false;
 
@@ -107,12 +108,12 @@ RobustScores ComputeRobustScores(const PlannerModel& model, const RobustRequest&
     Eigen::Vector3d t_G, w_G;
     for (int i = 0; i < 3; ++i) t_G(i) = robust.sigma_translation * Normal01(rng);
     for (int i = 0; i < 3; ++i) w_G(i) = robust.sigma_rotation * Normal01(rng);
-    const double mu = std::max(0.0, params.eval.friction.mu + robust.sigma_mu * Normal01(rng));
+    eval.friction.mu = std::max(0.0, params.eval.friction.mu + robust.sigma_mu * Normal01(rng));
     Eigen::Isometry3d X_GGp = Eigen::Isometry3d::Identity();  // the perturbed G in G
     if (w_G.norm() > 0.0) X_GGp.linear() = Eigen::AngleAxisd(w_G.norm(), w_G.normalized()).matrix();
     X_GGp.translation() = t_G;
     double radius = 0.0, epsilon = 0.0;
-    if (const auto moved = RecloseAt(model, params, grasp, grasp.X_OG * X_GGp, mu)) {
+    if (const auto moved = RecloseAt(model, drawn, grasp, grasp.X_OG * X_GGp)) {
       ++out.touched;
       evaluator::EvalRequest eval_request;
       eval_request.contacts = moved->contacts;
@@ -120,7 +121,6 @@ RobustScores ComputeRobustScores(const PlannerModel& model, const RobustRequest&
       eval_request.direction_cache =
           request.cache != nullptr && !request.cache->empty() ? request.cache : nullptr;
       eval_request.params = eval;
-      eval_request.params.friction.mu = mu;
       const evaluator::EvalResult r =
           evaluator::Evaluate(model.object(), *request.set, workspace, eval_request);
       if (r.force_closure && r.status == evaluator::EvalStatus::kOk) {

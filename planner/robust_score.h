@@ -81,7 +81,8 @@ struct RobustScores {
 /// @pre values non-empty, 0 <= q <= 1.
 double Quantile(std::vector<double> values, double q);
 
-/// The gripper of `nominal` closed onto the object again from pose X_OG with friction `mu`, by
+/// The gripper of `nominal` closed onto the object again from pose X_OG (with the friction of
+/// params.eval, which a jaw's squeeze check uses), by
 /// the sampler that proposed it (box jaw: ClosePads from nominal.opening; URDF jaw:
 /// CloseKinematicPads from nominal.opening; hands: CloseFingers / CloseKinematicFingers). A
 /// contact set, which has no gripper, keeps its contacts moved with the pose and found again by
@@ -90,7 +91,7 @@ double Quantile(std::vector<double> values, double q);
 /// @returns the candidate, or nullopt when the closing touches too little.
 std::optional<GraspCandidate> RecloseAt(const PlannerModel& model, const PlanParams& params,
                                         const GraspCandidate& nominal,
-                                        const Eigen::Isometry3d& X_OG, double mu);
+                                        const Eigen::Isometry3d& X_OG);
 
 /// What ComputeRobustScores needs besides the grasp.
 struct RobustRequest {
