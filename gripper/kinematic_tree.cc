@@ -310,6 +310,17 @@ void OrderJoints(KinematicTree* tree) {
                tree->links[tree->root].name + "': the joints form a loop in the kinematic tree");
     }
   }
+  // chain length: joints between the root and each link (joint_order is breadth first)
+  std::vector<int> depth(tree->links.size(), 0);
+  for (int j : tree->joint_order) {
+    const Joint& joint = tree->joints[j];
+    depth[joint.child] = depth[joint.parent] + 1;
+    if (depth[joint.child] > kMaxTreeDepth) {
+      Fail(*tree, joint.line, "joint", joint.name,
+           "link '" + joint.child_link + "' is more than " + std::to_string(kMaxTreeDepth) +
+               " joints from the root link");
+    }
+  }
 }
 
 /// Mimics: an existing, moving joint other than itself, finite coefficients; the actuated
@@ -407,6 +418,11 @@ void OrderMimics(KinematicTree* tree) {
 KinematicTree BuildKinematicTree(KinematicTree tree) {
   const std::string where = WhereInSource(tree, 0);
   if (tree.links.empty()) throw std::invalid_argument(where + ": the tree has no links");
+  if (tree.links.size() > static_cast<std::size_t>(kMaxTreeLinks)) {
+    throw std::invalid_argument(where + ": the tree has " + std::to_string(tree.links.size()) +
+                                " links; at most " + std::to_string(kMaxTreeLinks) +
+                                " are accepted");
+  }
   std::map<std::string, int> link_index, joint_index;
   CheckNames(tree, &link_index, &joint_index);
   ConnectJoints(link_index, &tree);

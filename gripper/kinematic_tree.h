@@ -117,6 +117,12 @@ struct KinematicTree {
 constexpr double kMaxTreeLength = 1e3;
 /// Largest magnitude of a mimic multiplier.
 constexpr double kMaxMimicMultiplier = 1e6;
+/// Most links in a tree (and so joints): a hand has tens. One bound for `gripper check`, `plan`
+/// and `validate` (a 20,000-link tree planned slowly, then overflowed MuJoCo's compiler).
+constexpr int kMaxTreeLinks = 256;
+/// Most joints between the root and any link (a hand's finger has a few; MuJoCo's XML reader
+/// refuses bodies nested about 100 deep).
+constexpr int kMaxTreeDepth = 64;
 
 /// Validates `tree` and fills its derived fields (link and joint indices, root, orders, the
 /// actuated joints), normalises the joint axes and sets the limits of continuous (-inf, +inf)
@@ -128,7 +134,8 @@ constexpr double kMaxMimicMultiplier = 1e6;
 /// revolute and prismatic joints; a mimic follows an existing, non-fixed joint other than
 /// itself, with finite multiplier and offset, without a cycle of mimics, and is not fixed
 /// itself; positive, finite geometry sizes; collision meshes present with triangles; the
-/// magnitudes kMaxTreeLength and kMaxMimicMultiplier.
+/// magnitudes kMaxTreeLength and kMaxMimicMultiplier; at most kMaxTreeLinks links, none more than
+/// kMaxTreeDepth joints from the root.
 /// @throws std::invalid_argument with a one-line message "SOURCE[:LINE]: joint 'NAME': ..."
 ///         naming the source file (KinematicTree::source) and the element.
 KinematicTree BuildKinematicTree(KinematicTree tree);

@@ -29,13 +29,25 @@ void DocumentNode::Fail(const std::string& problem) const {
   throw InputError(Where() + ": " + problem);
 }
 
+namespace {
+
+/// A scalar as quoted in a message: its first line, at most 40 characters (a whole file read as
+/// one scalar must not become the message).
+std::string Abbreviate(const std::string& text) {
+  constexpr std::size_t kMaxQuoted = 40;
+  const std::size_t end = std::min(text.find('\n'), kMaxQuoted);
+  return end < text.size() ? text.substr(0, end) + "..." : text;
+}
+
+}  // namespace
+
 std::string DocumentNode::Describe() const {
   // YAML values as YAML names them: the scalar as written, a list, a map
   if (source_ != nullptr) {
     if (value_->is_array()) return "a list";
     if (value_->is_object()) return "a map";
     const auto text = source_->scalars.find(path_);
-    if (text != source_->scalars.end()) return "'" + text->second + "'";
+    if (text != source_->scalars.end()) return "'" + Abbreviate(text->second) + "'";
   }
   return io::Describe(*value_);
 }

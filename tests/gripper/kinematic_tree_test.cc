@@ -229,6 +229,48 @@ TEST_CASE("BuildKinematicTree rejects bad trees with one line naming the element
   }
 }
 
+TEST_CASE("a tree of more than kMaxTreeLinks links is refused; kMaxTreeLinks is accepted",
+          "[kinematic_tree]") {
+  // a palm with fixed children: 20,000 of them once planned for seconds, then overflowed MuJoCo
+  const auto fan = [](int links) {
+    KinematicTree tree = PlanarArm();
+    const int start = tree.num_links();
+    for (int i = start; i < links; ++i) {
+      const std::string name = "extra" + std::to_string(i);
+      tree.links.push_back(MakeLink(name));
+      tree.joints.push_back(MakeJoint("fix" + std::to_string(i), JointType::kFixed,
+                                      tree.links[0].name, name));
+    }
+    return tree;
+  };
+  CHECK(BuildKinematicTree(fan(kMaxTreeLinks)).num_links() == kMaxTreeLinks);
+  const std::string error = BuildError(fan(kMaxTreeLinks + 1));
+  CHECK_THAT(error, StartsWith("arm.urdf"));
+  CHECK_THAT(error, Contains("257 links; at most 256"));
+}
+
+TEST_CASE("a chain deeper than kMaxTreeDepth joints is refused; kMaxTreeDepth is accepted",
+          "[kinematic_tree]") {
+  // 250 nested links compiled in neither MuJoCo nor, as XML, anything that bounds depth
+  const auto chain = [](int joints) {
+    KinematicTree tree;
+    tree.name = "chain";
+    tree.source = "chain.urdf";
+    tree.links.push_back(MakeLink("l0"));
+    for (int i = 1; i <= joints; ++i) {
+      tree.links.push_back(MakeLink("l" + std::to_string(i)));
+      tree.joints.push_back(MakeJoint("j" + std::to_string(i), JointType::kRevolute,
+                                      "l" + std::to_string(i - 1), "l" + std::to_string(i)));
+    }
+    return tree;
+  };
+  CHECK(BuildKinematicTree(chain(kMaxTreeDepth)).num_joints() == kMaxTreeDepth);
+  const std::string error = BuildError(chain(kMaxTreeDepth + 1));
+  CHECK_THAT(error, StartsWith("chain.urdf"));
+  CHECK_THAT(error, Contains("joint 'j65'"));
+  CHECK_THAT(error, Contains("link 'l65' is more than 64 joints from the root"));
+}
+
 TEST_CASE("messages carry the element's line and the source", "[kinematic_tree]") {
   KinematicTree tree = PlanarArm();
   tree.joints[1].line = 42;

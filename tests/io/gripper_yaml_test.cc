@@ -252,6 +252,20 @@ TEST_CASE("gripper config: wrong types name the key") {
                {"bad.yaml", "fingers[0].open", "list of 3 numbers"});
 }
 
+TEST_CASE("gripper config: a file that is one long scalar is quoted by its start, not whole") {
+  // a URDF given as the gripper YAML parses as one multi-line scalar: the message once quoted
+  // all of it (4 MB for a large URDF)
+  std::string urdf = "<robot name=\"r\">\n";
+  for (int i = 0; i < 2000; ++i) urdf += "  <link name=\"l" + std::to_string(i) + "\"/>\n";
+  urdf += "</robot>\n";
+  const std::string message = YamlError(urdf);
+  CheckMessage(message, {"bad.yaml", "expected a map of gripper keys", "'<robot name=\"r\">"});
+  CHECK(message.size() < 200);
+  CHECK(message.find('\n') == std::string::npos);
+  CheckMessage(YamlError(std::string(kJawHead) + "pad_width: " + std::string(100, 'w') + "\n"),
+               {"bad.yaml", "pad_width", "must be a number", "'" + std::string(40, 'w') + "...'"});
+}
+
 TEST_CASE("gripper config: missing required keys") {
   CheckMessage(YamlError("type: parallel_jaw\npad_width: 0.02\n"),
                {"bad.yaml", "'name'", "missing"});
