@@ -124,7 +124,7 @@ grasp_add_suite(io_tests
     io/yaml_test.cc
     fuzz/fuzz_regression_test.cc
     fuzz/fuzz_targets.cc
-  LIBS grasp::io yaml-cpp PkgConfig::GRASP_HDF5)
+  LIBS grasp::io grasp::validate yaml-cpp PkgConfig::GRASP_HDF5)
 
 grasp_add_suite(report_tests
   SOURCES

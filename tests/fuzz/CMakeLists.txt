@@ -3,7 +3,7 @@
 # them for a bounded time on the seed corpora.
 add_library(grasp_fuzz_targets STATIC fuzz_targets.cc)
 target_include_directories(grasp_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(grasp_fuzz_targets PUBLIC grasp::io)
+target_link_libraries(grasp_fuzz_targets PUBLIC grasp::io grasp::validate)
 
 set(GRASP_FUZZ_TARGETS mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config
                        plan_document)

@@ -6,10 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "database/grasp_database.h"
 #include "geometry/mesh_io.h"
+#include "geometry/shapes.h"
 #include "io/contacts_file.h"
 #include "io/document_reader.h"
 #include "io/gripper_yaml.h"
@@ -17,8 +19,10 @@
 #include "io/json.h"
 #include "io/object_loader.h"
 #include "io/plan_config.h"
+#include "io/plan_checks.h"
 #include "io/plan_document.h"
 #include "io/urdf.h"
+#include "validate/validate.h"
 
 namespace grasp::fuzz {
 namespace {
@@ -91,16 +95,33 @@ void FuzzPlanConfig(const std::uint8_t* data, std::size_t size) {
 }
 
 void FuzzPlanDocument(const std::uint8_t* data, std::size_t size) {
+  // as `grasp validate` reads a plan: its params, its gripper, then each grasp against that
+  // gripper, checked and turned into a simulation of a box (the trials themselves are not run)
   const std::string text(reinterpret_cast<const char*>(data), size);
+  static const geometry::TriangleMesh box = geometry::MakeBox(Eigen::Vector3d(0.05, 0.05, 0.1));
   Expect("plan_document", [&] {
-    const io::Json doc = io::ParseJson(text, "plan 'fuzz.json'");
-    const io::DocumentNode top(doc, "plan 'fuzz.json'");
+    const std::string where = "plan 'fuzz.json'";
+    const io::Json doc = io::ParseJson(text, where);
+    const io::DocumentNode top(doc, where);
     if (const auto params = top.Find("params")) {
-      io::PlanSetupFromJson(params->json(), "plan 'fuzz.json': params");
+      io::PlanSetupFromJson(params->json(), where + ": params");
+    }
+    std::optional<gripper::Gripper> hand;
+    if (const auto gripper = top.Find("gripper")) {
+      if (const auto yaml = gripper->Find("yaml")) {
+        hand = io::ParseGripperYaml(yaml->String(), where + ": gripper.yaml", "");
+      }
     }
     if (const auto grasps = top.Find("grasps")) {
       for (std::size_t i = 0; i < grasps->Size(); ++i) {
-        io::PlannedGraspFromJson(grasps->At(i), static_cast<int>(i));
+        const int rank = static_cast<int>(i);
+        if (!hand) {
+          io::PlannedGraspFromJson(grasps->At(i), rank);
+          continue;
+        }
+        const planner::PlannedGrasp g = io::PlannedGraspFromJson(grasps->At(i), rank, &*hand);
+        io::CheckPlannedGrasp(g, *hand, where + ": grasps[" + std::to_string(i) + "]");
+        validate::SimGraspFromPlanned(g, box);
       }
     }
   });

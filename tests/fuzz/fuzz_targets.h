@@ -31,7 +31,7 @@ void FuzzPlanConfig(const std::uint8_t* data, std::size_t size);
 void FuzzPlanDocument(const std::uint8_t* data, std::size_t size);
 
 /// Runs the target named `target` ("mesh_obj", "contacts", "gripper_yaml", "urdf",
-/// "plan_config", "plan_document") on `data`.
+/// "plan_config", "plan_document": a plan as `grasp validate` reads it) on `data`.
 /// @returns false for an unknown target name.
 bool RunTarget(const std::string& target, const std::uint8_t* data, std::size_t size);
 
