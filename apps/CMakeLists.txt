@@ -11,6 +11,7 @@ add_library(grasp_apps STATIC
   gripper_command.cc
   help_formatter.cc
   help_markdown.cc
+  interrupt.cc
   plan_command.cc
   report_command.cc
   validate_command.cc

@@ -2,14 +2,13 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "apps/command_runner.h"
+#include "apps/interrupt.h"
 #include "batch/build_database.h"
 #include "io/plan_config.h"
 
@@ -21,41 +20,6 @@ namespace grasp::apps {
 namespace {
 
 constexpr const char* kCommand = "grasp db build";
-
-// the first SIGINT or SIGTERM; the handler then resets itself, so a second one kills the process
-// (the database keeps every committed object). The build stops at g_cancel.
-std::atomic<int> g_signal{0};
-std::atomic<bool> g_cancel{false};
-
-extern "C" void OnSignal(int signal) {
-  g_signal.store(signal);
-  g_cancel.store(true);
-}
-
-/// Installs OnSignal for SIGINT and SIGTERM while alive.
-class SignalGuard {
- public:
-  SignalGuard() {
-    struct sigaction action {};
-    action.sa_handler = OnSignal;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-    g_signal.store(0);
-    g_cancel.store(false);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 /// Seconds as "12.3 s", or "H:MM:SS" from a minute on.
 std::string Seconds(double seconds) {
@@ -119,18 +83,17 @@ void Run(DbBuildOptions& o, int* exit_code) {
     request.on_start = PrintStart;
     request.on_object = [tty](const batch::ObjectProgress& p) { PrintObject(p, tty); };
   }
-  SignalGuard signals;
-  request.cancel = &g_cancel;
+  const InterruptGuard interrupt;
+  request.cancel = interrupt.cancel();
   const batch::BuildResult result = batch::BuildDatabase(request);
   if (tty && !o.quiet && result.done + result.failed < result.to_plan) std::cerr << "\n";
   if (!o.quiet) PrintSummary(o.db, result);
-  const int signal = g_signal.load();
-  if (signal != 0) {
-    std::cerr << kCommand << ": interrupted by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+  if (interrupt.signal() != 0) {
+    std::cerr << kCommand << ": interrupted by " << interrupt.signal_name()
               << ": every finished object is saved, the ones in flight are dropped; run the same "
                  "command again to resume"
               << std::endl;
-    *exit_code = 128 + signal;
+    *exit_code = 128 + interrupt.signal();
   }
 }
 

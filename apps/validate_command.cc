@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include <sstream>
 
 #include "apps/command_runner.h"
+#include "apps/interrupt.h"
 #include "common/format.h"
 #include "database/grasp_database.h"
 #include "evaluator/disturbance.h"
@@ -141,7 +143,7 @@ Json ValidationJson(const validate::GraspValidation& v, const validate::SimGrasp
 /// Validates the grasps of one plan document; returns its `objects[]` entry.
 Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOptions& o,
                   const std::vector<std::string>& part_files, const io::MassTable* masses,
-                  std::vector<std::string>* warnings) {
+                  const std::atomic<bool>* cancel, std::vector<std::string>* warnings) {
   if (!plan.is_object()) throw InputError(where + ": a plan document must be a JSON object");
   const io::DocumentNode doc(plan, where);
   const std::string name = doc.Get("object").Get("name").String();
@@ -225,6 +227,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   request.gripper = gripper;
   request.params = params;
   request.params.threads = io::ThreadsToUse(request.params.threads);
+  request.cancel = cancel;
   const int count = static_cast<int>(grasps.Size());
   const int n = o.top > 0 ? std::min(o.top, count) : count;
   for (int i = 0; i < n; ++i) {
@@ -264,11 +267,13 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   out["grip_force"] = io::Number(result.grip_force);
   out["params"] = io::ParamsToJson(params);
   Json validations = Json::array();
-  for (std::size_t i = 0; i < result.validations.size(); ++i) {
+  for (std::size_t k = 0; k < result.validations.size(); ++k) {
+    const int i = result.indices[k];
     validations.push_back(
-        ValidationJson(result.validations[i], request.grasps[i], push_vertices[i]));
+        ValidationJson(result.validations[k], request.grasps[i], push_vertices[i]));
   }
   out["validations"] = validations;
+  out["interrupted"] = result.cancelled;
   Json spearman;
   spearman["min_radius"] = Optional(result.spearman_min_radius);
   spearman["epsilon"] = Optional(result.spearman_epsilon);
@@ -291,6 +296,7 @@ std::vector<std::pair<int, database::ValidationRecord>> ValidationRecords(const 
   setup.erase("validations");
   setup.erase("spearman");
   setup.erase("hold_success_rate");
+  setup.erase("interrupted");
   const std::string setup_json = setup.dump();
   std::vector<std::pair<int, database::ValidationRecord>> out;
   for (const Json& v : entry["validations"]) {
@@ -394,7 +400,8 @@ std::vector<std::pair<Json, std::string>> ReadPlans(const ValidateCommandOptions
   return plans;
 }
 
-void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
+void Run(ValidateCommandOptions& o, int* exit_code, std::vector<std::string>* warnings) {
+  const InterruptGuard interrupt;
   CheckOptions(o);
   const std::vector<std::string> part_files = PartFiles(o.object_parts);
   std::optional<io::MassTable> masses;
@@ -427,11 +434,14 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
   // simulate, then the document
   Json objects = Json::array();
   int grasps = 0, held = 0;
-  for (std::size_t i = 0; i < plans.size(); ++i) {
+  int stored = 0;
+  for (std::size_t i = 0; i < plans.size() && interrupt.signal() == 0; ++i) {
     const auto& [plan, where] = plans[i];
-    objects.push_back(
-        ValidatePlan(plan, where, o, part_files, masses ? &*masses : nullptr, warnings));
-    if (store) {
+    objects.push_back(ValidatePlan(plan, where, o, part_files, masses ? &*masses : nullptr,
+                                   interrupt.cancel(), warnings));
+    // an object cut short would replace a whole earlier simulation with a part of one
+    if (store && !objects.back()["interrupted"].get<bool>()) {
+      ++stored;
       const StoredSource& source = sources[i];
       store->WriteValidations(source.run_id, source.name, source.content_hash,
                               ValidationRecords(objects.back()));
@@ -451,7 +461,21 @@ void Run(ValidateCommandOptions& o, std::vector<std::string>* warnings) {
     doc["spearman"] = objects[0]["spearman"];
   }
   doc["hold_success_rate"] = io::Number(grasps > 0 ? static_cast<double>(held) / grasps : 0.0);
+  doc["interrupted"] = interrupt.signal() != 0;
   io::WriteTextOutput(o.out, io::DumpJson(doc));
+  if (interrupt.signal() != 0) {
+    std::cerr << kCommand << ": interrupted by " << interrupt.signal_name() << ": kept the "
+              << grasps << " grasp" << (grasps == 1 ? "" : "s") << " simulated (of "
+              << objects.size() << " object"
+              << (objects.size() == 1 ? "" : "s") << ") in "
+              << (o.out.empty() ? std::string("the output") : "'" + o.out + "'")
+              << (store ? "; stored the " + std::to_string(stored) +
+                              " objects finished in " + o.db
+                        : std::string())
+              << std::endl;
+    *exit_code = 128 + interrupt.signal();
+    return;
+  }
   if (!o.out.empty() && !o.quiet) {
     std::cout << grasps << " grasps of " << objects.size() << " object"
               << (objects.size() == 1 ? "" : "s") << " validated; " << held << " held\nwrote "
@@ -513,16 +537,22 @@ CLI::App* AddValidateCommand(CLI::App& app, ValidateCommandOptions* o) {
   cmd->footer(
       "The output is written to a temporary file and renamed into place only when the run "
       "succeeded.\n"
+      "Ctrl-C or SIGTERM: the grasps in flight finish (a second or two), the ones simulated are "
+      "written with \"interrupted\": true and the command exits with 128 + the signal number "
+      "(--db: an object cut short is not stored).\n"
       "Exit codes: 0 success, 2 bad input or option (also a scene MuJoCo rejects), 1 internal "
-      "error.\n"
+      "error, 130/143 interrupted.\n"
       "Example: grasp validate --plan can_grasps.json --top 5 --out can_validation.json");
   return cmd;
 }
 
 int RunValidate(ValidateCommandOptions& options) {
-  return RunCommand(
-      kCommand, options.quiet, [&](std::vector<std::string>* warnings) { Run(options, warnings); },
+  int exit_code = 0;
+  const int code = RunCommand(
+      kCommand, options.quiet,
+      [&](std::vector<std::string>* warnings) { Run(options, &exit_code, warnings); },
       "fewer grasps (--top)?");
+  return code != 0 ? code : exit_code;
 }
 
 }  // namespace grasp::apps

@@ -701,10 +701,12 @@ ValidateResult Validate(const ValidateRequest& request) {
   const int n = static_cast<int>(request.grasps.size());
   result.validations.resize(n);
   std::vector<std::string> errors(n);
+  std::vector<char> simulated(n, 0);
   std::atomic<int> done{0};
   const int threads = request.params.threads > 0 ? request.params.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < n; ++i) {
+    if (request.cancel != nullptr && request.cancel->load()) continue;
     try {
       SceneInput grasp_scene = scene;
       const SimGrasp& g = request.grasps[i];
@@ -729,6 +731,7 @@ ValidateResult Validate(const ValidateRequest& request) {
       }
       grasp_scene.squeeze = gripper.grip_force / std::max(closing, 1);
       result.validations[i] = SimulateGrasp(grasp_scene, g, gripper.grip_force);
+      simulated[i] = 1;
     } catch (const std::exception& e) {
       errors[i] = e.what();
     }
@@ -738,21 +741,32 @@ ValidateResult Validate(const ValidateRequest& request) {
   for (const std::string& error : errors) {
     if (!error.empty()) throw std::runtime_error(error);
   }
-  if (request.progress) request.progress(n, n);
+  // a cancelled run keeps the grasps it finished
+  std::vector<GraspValidation> finished;
+  for (int i = 0; i < n; ++i) {
+    if (!simulated[i]) continue;
+    finished.push_back(std::move(result.validations[i]));
+    result.indices.push_back(i);
+  }
+  result.validations = std::move(finished);
+  result.cancelled = static_cast<int>(result.indices.size()) < n;
+  if (request.progress && !result.cancelled) request.progress(n, n);
 
   // run summaries: hold rate, rank correlations with the breaking force
   std::vector<double> breaking, min_radius, epsilon, volume;
   int held = 0;
-  for (int i = 0; i < n; ++i) {
-    const GraspValidation& v = result.validations[i];
+  for (std::size_t k = 0; k < result.validations.size(); ++k) {
+    const GraspValidation& v = result.validations[k];
+    const SimGrasp& g = request.grasps[result.indices[k]];
     held += v.hold_success ? 1 : 0;
     if (!v.breaking_force) continue;
     breaking.push_back(*v.breaking_force);
-    min_radius.push_back(request.grasps[i].min_radius);
-    epsilon.push_back(request.grasps[i].epsilon);
-    volume.push_back(request.grasps[i].volume);
+    min_radius.push_back(g.min_radius);
+    epsilon.push_back(g.epsilon);
+    volume.push_back(g.volume);
   }
-  result.hold_success_rate = n > 0 ? static_cast<double>(held) / n : 0.0;
+  const std::size_t count = result.validations.size();
+  result.hold_success_rate = count > 0 ? static_cast<double>(held) / count : 0.0;
   result.spearman_min_radius = SpearmanCorrelation(min_radius, breaking);
   result.spearman_epsilon = SpearmanCorrelation(epsilon, breaking);
   result.spearman_volume = SpearmanCorrelation(volume, breaking);

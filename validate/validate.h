@@ -5,6 +5,7 @@
 /// from 0 at the evaluator's worst vertex along its worst direction until the object slips).
 /// MuJoCo stays inside the .cc files (README.md, "Physics validation").
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -146,11 +147,17 @@ struct ValidateRequest {
   ValidateParams params;
   /// Called from one thread with (grasps done, grasps in all); may be empty.
   std::function<void(int, int)> progress;
+  /// Not owned; may be null. Once true, grasps not yet started are not simulated (the ones in
+  /// flight finish: a second or two) and the result holds the finished ones.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// What a run produces.
 struct ValidateResult {
   std::vector<GraspValidation> validations;  ///< in the request's order
+  /// The request's index of each validation: every grasp's, unless cancelled.
+  std::vector<int> indices;
+  bool cancelled = false;  ///< the cancel flag stopped the run: `validations` is a part
   std::string collision;    ///< "convex_hull" or "parts": the object's collision geometry
   double mass = 0.0;        ///< kg, object mass simulated
   double grip_force = 0.0;  ///< N, total normal force (split evenly over the closing fingers)

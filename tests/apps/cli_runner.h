@@ -2,17 +2,20 @@
 /// @file
 /// Running the real `grasp` binary from the end-to-end tests.
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace grasp::apps::testing {
@@ -92,6 +95,37 @@ inline Run RunGrasp(const Scratch& scratch, const std::string& args) {
   run.out = ReadFile(out);
   run.err = ReadFile(err);
   return run;
+}
+
+/// Starts the `grasp` binary with `args` in the background, its stderr to the file `err` and
+/// its stdout to /dev/null; returns its pid (for kill and waitpid).
+inline pid_t Spawn(const std::vector<std::string>& args, const std::string& err) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    std::vector<char*> argv;
+    std::string binary = GRASP_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Waits until `file` contains `text` (or 120 s pass).
+inline bool WaitFor(const std::string& file, const std::string& text) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
+    if (ReadFile(file).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 /// Checks a rejected run: exit code 2 and exactly one stderr line, starting with `prefix`

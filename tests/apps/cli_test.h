@@ -15,4 +15,6 @@ using grasp::apps::testing::ReadFile;
 using grasp::apps::testing::Run;
 using grasp::apps::testing::RunGrasp;
 using grasp::apps::testing::Scratch;
+using grasp::apps::testing::Spawn;
+using grasp::apps::testing::WaitFor;
 using nlohmann::json;

@@ -100,36 +100,6 @@ std::map<std::string, std::string> Statuses(const json& stats) {
   return out;
 }
 
-/// Starts `grasp ARGS` with stderr into `err`; returns its pid.
-pid_t Spawn(const std::vector<std::string>& args, const std::string& err) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, STDERR_FILENO);
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    std::vector<char*> argv;
-    std::string binary = GRASP_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(binary.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-/// Waits until `file` contains `text` (or 120 s pass).
-bool WaitFor(const std::string& file, const std::string& text) {
-  const auto start = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
-    if (ReadFile(file).find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
-
 /// SQLite's own check of the file.
 std::string IntegrityCheck(const std::string& path) {
   sqlite3* db = nullptr;

@@ -4,12 +4,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <thread>
 #include <string>
 
 #include "apps/cli_test.h"
@@ -191,6 +194,56 @@ TEST_CASE("grasp validate: the same plan gives the same numbers with 1 and 2 thr
       CHECK(runs[0]["validations"][i][key] == runs[1]["validations"][i][key]);
     }
   }
+}
+
+TEST_CASE("grasp validate: Ctrl-C keeps the grasps simulated and exits 130 (issue 25)",
+          "[apps][validate]") {
+  Scratch scratch;
+  const std::string plan = scratch.in("plan.json");
+  REQUIRE(RunGrasp(scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) +
+                                " --samples 300 --top 12 --threads 1 --quiet --out " +
+                                Quote(plan))
+              .code == 0);
+  const std::string quick = "--plan " + Quote(plan) + " --shake-cycles 0 --push-rate 40 " +
+                            "--threads 1 --quiet --out ";
+  const Run whole = RunGrasp(scratch, "validate " + quick + Quote(scratch.out("whole.json")));
+  REQUIRE(whole.code == 0);
+  const json all = json::parse(ReadFile(scratch.out("whole.json")));
+  REQUIRE(all["validations"].size() == 12);
+  CHECK(all["interrupted"] == false);
+
+  // interrupted after a while: longer waits under load, until some but not all are kept
+  std::size_t kept = 0;
+  for (const int ms : {1500, 4000, 10000}) {
+    const std::string out = scratch.out("cut.json"), err = scratch.root("err.txt");
+    const pid_t pid = Spawn({"validate", "--plan", plan, "--shake-cycles", "0", "--push-rate",
+                             "40", "--threads", "1", "--quiet", "--out", out},
+                            err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    INFO("waited " << ms << " ms; stderr: " << ReadFile(err));
+    REQUIRE(WIFEXITED(status));
+    if (WEXITSTATUS(status) == 0) break;  // finished before the signal: nothing to check
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK(ReadFile(err).find("interrupted by SIGINT: kept the") != std::string::npos);
+    const json cut = json::parse(ReadFile(out));
+    CHECK(cut["interrupted"] == true);
+    CHECK(cut["objects"][0]["interrupted"] == true);
+    kept = cut["validations"].size();
+    CHECK(kept < 12);
+    // each kept grasp is simulated as in the whole run
+    for (const json& v : cut["validations"]) {
+      const json& same = all["validations"][v["rank"].get<int>()];
+      for (const char* key : {"rank", "hold_success", "hold_distance", "breaking_force",
+                              "max_penetration", "sim_seconds"}) {
+        CHECK(v[key] == same[key]);
+      }
+    }
+    if (kept > 0) break;
+  }
+  CHECK(kept > 0);
 }
 
 TEST_CASE("grasp validate: every completed object of a database", "[apps][validate]") {
