@@ -237,9 +237,8 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     s.push_under_gravity = plan_mass > 0.0;
     push_vertices.emplace_back();
     if (push_directions) {
-      s.pushes =
-          validate::FurtherPushes(object.model, *push_set, push_eval, *push_directions,
-                                  g.candidate.contacts, &push_vertices.back());
+      s.pushes = validate::FurtherPushes(object.model, *push_set, push_eval, *push_directions,
+                                         g.candidate.contacts, &push_vertices.back());
     }
     request.grasps.push_back(s);
   }
@@ -466,11 +465,9 @@ void Run(ValidateCommandOptions& o, int* exit_code, std::vector<std::string>* wa
   if (interrupt.signal() != 0) {
     std::cerr << kCommand << ": interrupted by " << interrupt.signal_name() << ": kept the "
               << grasps << " grasp" << (grasps == 1 ? "" : "s") << " simulated (of "
-              << objects.size() << " object"
-              << (objects.size() == 1 ? "" : "s") << ") in "
+              << objects.size() << " object" << (objects.size() == 1 ? "" : "s") << ") in "
               << (o.out.empty() ? std::string("the output") : "'" + o.out + "'")
-              << (store ? "; stored the " + std::to_string(stored) +
-                              " objects finished in " + o.db
+              << (store ? "; stored the " + std::to_string(stored) + " objects finished in " + o.db
                         : std::string())
               << std::endl;
     *exit_code = 128 + interrupt.signal();

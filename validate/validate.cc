@@ -377,7 +377,8 @@ void SetPadStiffness(const Scene& scene, const ValidateParams& p, Sim* sim) {
     const int g = mj_name2id(sim->m, mjOBJ_GEOM, e.geom.c_str());
     if (g < 0) throw std::runtime_error("MuJoCo: the scene lost pad element " + e.geom);
     const int body = sim->m->geom_bodyid[g];
-    const double tran = sim->m->body_invweight0[2 * sim->object] + sim->m->body_invweight0[2 * body];
+    const double tran =
+        sim->m->body_invweight0[2 * sim->object] + sim->m->body_invweight0[2 * body];
     const double stiffness = k * e.area * (1.0 - d) * tran;
     sim->m->geom_solref[mjNREF * g] = -stiffness;
     sim->m->geom_solref[mjNREF * g + 1] = -2.0 * std::sqrt(stiffness);
@@ -550,6 +551,55 @@ void ValidateValidateParams(const ValidateParams& params) {
   }
 }
 
+TrialSteps EstimateTrialSteps(const ValidateParams& p, double grip_force, double hold_time) {
+  // the close stops at settle_time; the hold lifts, then shakes six axes
+  const double hold_seconds =
+      2.0 * p.settle_time + p.lift_time + 6.0 * p.shake_cycles / p.shake_frequency;
+  // a ramp to max_push grip forces (a couple's rate and limit scale alike), then the bisection
+  const double push_seconds =
+      p.max_push * grip_force / p.push_rate + p.push_bisections * (kPushRise + p.push_hold);
+  TrialSteps steps;
+  steps.hold = hold_seconds / p.timestep;
+  steps.push = push_seconds / p.timestep;
+  steps.held_push = (kPushRise + hold_time) / p.timestep;
+  return steps;
+}
+
+namespace {
+
+/// Refuses trials longer than kMaxTrialSteps, naming the options that set them.
+void CheckTrialLength(const ValidateParams& p, double grip_force,
+                      const std::vector<SimGrasp>& grasps) {
+  double hold_time = 0.0;
+  for (const SimGrasp& g : grasps) {
+    for (const SimPush& push : g.pushes) hold_time = std::max(hold_time, push.hold_time);
+  }
+  const TrialSteps steps = EstimateTrialSteps(p, grip_force, hold_time);
+  const auto refuse = [&](const std::string& trial, double count, const std::string& options) {
+    const auto whole = [](double x) { return std::to_string(static_cast<long long>(x)); };
+    throw std::invalid_argument(trial + " would take up to " + whole(std::ceil(count)) +
+                                " steps of " + FormatNumber(p.timestep) + " s; at most " +
+                                whole(kMaxTrialSteps) + ": " + options);
+  };
+  if (steps.hold > kMaxTrialSteps) {
+    refuse("the close, settle and hold trial", steps.hold,
+           "shorten --settle-time, --lift-time or --shake-cycles, or raise --shake-frequency or "
+           "--timestep");
+  }
+  if (steps.push > kMaxTrialSteps) {
+    refuse("a push (to --max-push " + FormatNumber(p.max_push) + " x " + FormatNumber(grip_force) +
+               " N at --push-rate " + FormatNumber(p.push_rate) + " N/s, then --push-bisections)",
+           steps.push,
+           "raise --push-rate or --timestep, or lower --max-push, --push-bisections or "
+           "--push-hold");
+  }
+  if (steps.held_push > kMaxTrialSteps) {
+    refuse("a held push", steps.held_push, "hold it shorter, or raise --timestep");
+  }
+}
+
+}  // namespace
+
 SimGrasp SimGraspFromPlanned(const planner::PlannedGrasp& grasp,
                              const geometry::TriangleMesh& mesh) {
   const planner::GraspCandidate& c = grasp.candidate;
@@ -638,6 +688,7 @@ ValidateResult Validate(const ValidateRequest& request) {
                                 "' has no grip_force: give --grip-force N (the total grip "
                                 "normal force) to simulate its squeeze");
   }
+  CheckTrialLength(request.params, gripper.grip_force, request.grasps);
   InstallMujocoHandlers();
   ValidateResult result;
   result.grip_force = gripper.grip_force;

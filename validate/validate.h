@@ -170,6 +170,21 @@ struct ValidateResult {
   std::vector<std::string> warnings;  ///< e.g. a non-convex object collided as its hull
 };
 
+/// Most MuJoCo steps one trial may take: the close, settle and hold of a grasp, or one push
+/// with its bisection. The defaults take about 17,000 and 46,000 (70 N grip); legal options
+/// could ask for hours of simulation per grasp.
+constexpr double kMaxTrialSteps = 1e6;
+
+/// Upper bounds of the steps of a grasp's trials under `params` with the total grip force
+/// `grip_force` (N): the close, settle and hold; a ramped push that never slips, with its
+/// bisection; a constant push held `hold_time` s.
+struct TrialSteps {
+  double hold = 0.0;
+  double push = 0.0;
+  double held_push = 0.0;
+};
+TrialSteps EstimateTrialSteps(const ValidateParams& params, double grip_force, double hold_time);
+
 /// Validates every grasp: builds a MuJoCo model per grasp (MJCF in memory, README.md
 /// "Physics validation") and runs the three trials. Deterministic: the same request gives the
 /// same numbers for any thread count. Never prints.
@@ -177,7 +192,8 @@ struct ValidateResult {
 ///         without a grip force, a URDF grasp without its joint vectors (or a
 ///         URDF hand's without its contacts' links), a hand grasp whose fingertips do not
 ///         match the hand's fingers, an object with no volume, or a part
-///         with fewer than 4 non-coplanar points; std::runtime_error for a MuJoCo error (one
+///         with fewer than 4 non-coplanar points, or trials longer than kMaxTrialSteps
+///         (naming the options to change); std::runtime_error for a MuJoCo error (one
 ///         line, "MuJoCo: ...").
 ValidateResult Validate(const ValidateRequest& request);
 

@@ -12,8 +12,8 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "apps/cli_test.h"
 #include "io/urdf_fixtures.h"
@@ -201,11 +201,10 @@ TEST_CASE("grasp validate: Ctrl-C keeps the grasps simulated and exits 130 (issu
   Scratch scratch;
   const std::string plan = scratch.in("plan.json");
   REQUIRE(RunGrasp(scratch, "plan --mesh " + Quote(grasp::testing::SourceFile("data/can.obj")) +
-                                " --samples 300 --top 12 --threads 1 --quiet --out " +
-                                Quote(plan))
+                                " --samples 300 --top 12 --threads 1 --quiet --out " + Quote(plan))
               .code == 0);
-  const std::string quick = "--plan " + Quote(plan) + " --shake-cycles 0 --push-rate 40 " +
-                            "--threads 1 --quiet --out ";
+  const std::string quick =
+      "--plan " + Quote(plan) + " --shake-cycles 0 --push-rate 40 " + "--threads 1 --quiet --out ";
   const Run whole = RunGrasp(scratch, "validate " + quick + Quote(scratch.out("whole.json")));
   REQUIRE(whole.code == 0);
   const json all = json::parse(ReadFile(scratch.out("whole.json")));
@@ -216,8 +215,8 @@ TEST_CASE("grasp validate: Ctrl-C keeps the grasps simulated and exits 130 (issu
   std::size_t kept = 0;
   for (const int ms : {1500, 4000, 10000}) {
     const std::string out = scratch.out("cut.json"), err = scratch.root("err.txt");
-    const pid_t pid = Spawn({"validate", "--plan", plan, "--shake-cycles", "0", "--push-rate",
-                             "40", "--threads", "1", "--quiet", "--out", out},
+    const pid_t pid = Spawn({"validate", "--plan", plan, "--shake-cycles", "0", "--push-rate", "40",
+                             "--threads", "1", "--quiet", "--out", out},
                             err);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     kill(pid, SIGINT);
@@ -440,6 +439,10 @@ TEST_CASE("grasp validate: bad input is one line, exit code 2 and no output", "[
                 "lists no mass for 'box_2x2x5'");
   CheckRejected(scratch, "--plan " + Quote(plan) + " --mass 1 --masses " + Quote(other),
                 "give --mass or --masses, not both");
+  // legal options that would simulate for hours (issue 25): refused before any trial
+  CheckRejected(scratch,
+                "--plan " + Quote(plan) + " --grip-force 100 --push-rate 0.01 --max-push 100",
+                "steps of 5e-04 s; at most 1000000: raise --push-rate");
 }
 
 TEST_CASE("grasp validate: edited or stale plans are refused before simulating (issue 25)",
@@ -528,10 +531,10 @@ TEST_CASE("grasp validate --masses: the object's mass comes from the file", "[ap
   Scratch scratch;
   const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm");
   const std::string masses = scratch.Write("m.csv", "# test\nbox_2x2x5,0.0123\n");
-  const Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + " --masses " +
-                                        Quote(masses) + " --top 1 --shake-cycles 0 " +
-                                        "--push-bisections 0 --quiet --out " +
-                                        Quote(scratch.out("v.json")));
+  const Run run =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + " --masses " + Quote(masses) +
+                            " --top 1 --shake-cycles 0 " + "--push-bisections 0 --quiet --out " +
+                            Quote(scratch.out("v.json")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   const json doc = json::parse(ReadFile(scratch.out("v.json")));
@@ -539,13 +542,15 @@ TEST_CASE("grasp validate --masses: the object's mass comes from the file", "[ap
   CHECK(doc["objects"][0]["params"]["mass"].get<double>() == 0.0123);
 }
 
-TEST_CASE("grasp validate: a plan ranked with a mass simulates that mass, and says when told "
-          "another",
-          "[apps][validate]") {
+TEST_CASE(
+    "grasp validate: a plan ranked with a mass simulates that mass, and says when told "
+    "another",
+    "[apps][validate]") {
   Scratch scratch;
   const std::string plan = PlanOf(scratch, "data/box_2x2x5.obj", "--units cm --mass 0.2");
   const std::string quick = " --top 1 --shake-cycles 0 --push-bisections 0 --out ";
-  Run run = RunGrasp(scratch, "validate --plan " + Quote(plan) + quick + Quote(scratch.out("a.json")));
+  Run run =
+      RunGrasp(scratch, "validate --plan " + Quote(plan) + quick + Quote(scratch.out("a.json")));
   INFO("stderr: " << run.err);
   REQUIRE(run.code == 0);
   CHECK(run.err.find("warning") == std::string::npos);

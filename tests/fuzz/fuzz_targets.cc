@@ -18,8 +18,8 @@
 #include "io/input_error.h"
 #include "io/json.h"
 #include "io/object_loader.h"
-#include "io/plan_config.h"
 #include "io/plan_checks.h"
+#include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/urdf.h"
 #include "validate/validate.h"
@@ -32,8 +32,7 @@ namespace fs = std::filesystem;
 /// A private scratch directory of this process (created once, empty of meshes).
 const fs::path& ScratchDirectory() {
   static const fs::path directory = [] {
-    const fs::path dir =
-        fs::temp_directory_path() / ("grasp_fuzz_" + std::to_string(::getpid()));
+    const fs::path dir = fs::temp_directory_path() / ("grasp_fuzz_" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir;
   }();

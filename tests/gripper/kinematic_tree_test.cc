@@ -238,8 +238,8 @@ TEST_CASE("a tree of more than kMaxTreeLinks links is refused; kMaxTreeLinks is 
     for (int i = start; i < links; ++i) {
       const std::string name = "extra" + std::to_string(i);
       tree.links.push_back(MakeLink(name));
-      tree.joints.push_back(MakeJoint("fix" + std::to_string(i), JointType::kFixed,
-                                      tree.links[0].name, name));
+      tree.joints.push_back(
+          MakeJoint("fix" + std::to_string(i), JointType::kFixed, tree.links[0].name, name));
     }
     return tree;
   };

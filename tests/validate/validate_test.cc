@@ -12,7 +12,6 @@
 #include "io/object_loader.h"
 #include "io/urdf_fixtures.h"
 #include "planner/antipodal_sampler.h"
-#include "gripper/kinematic_gripper.h"
 #include "planner/plan.h"
 #include "planner/plan_params.h"
 #include "planner/planner_model.h"
@@ -267,6 +266,41 @@ TEST_CASE("Validate: bad parameters and grippers are rejected with the field nam
   g.contacts.resize(1);
   request.grasps = {g};
   CHECK_THROWS_WITH(grasp::validate::Validate(request), Catch::Contains("link of every contact"));
+}
+
+TEST_CASE("Validate: the trial length is bounded by its estimate, and longer trials are refused",
+          "[validate][physics]") {
+  SimObject object;
+  object.mesh = PaperBox().model.mesh;
+  ValidateParams p = QuickParams();
+  p.max_push = 0.2;  // below mu = 0.3 grip forces: the ramp runs to its end without slip
+  const grasp::validate::TrialSteps steps = grasp::validate::EstimateTrialSteps(p, 70.0, 0.0);
+  // by hand: 2 x 1 s settle + 0.5 s lift + 6 axes x 1 cycle / 2 Hz; 0.2 x 70 N / 20 N/s ramp
+  // + 6 x (0.02 + 0.3) s bisection; at 0.5 ms steps
+  CHECK(steps.hold == Approx((2.0 + 0.5 + 3.0) / 0.0005));
+  CHECK(steps.push == Approx((0.7 + 6 * 0.32) / 0.0005));
+  const ValidateResult result = RunOne(object, TopGrasp(), p);
+  REQUIRE(result.validations.size() == 1);
+  const GraspValidation& v = result.validations[0];
+  REQUIRE(!v.breaking_force);
+  // the simulated time: at most the estimate; at least it less the close (up to settle_time)
+  // and the bisection, which a push without slip skips
+  const double bound = (steps.hold + steps.push) * p.timestep;
+  CHECK(v.sim_seconds <= bound + 1e-9);
+  CHECK(v.sim_seconds >= bound - p.settle_time - 6 * 0.32 - 0.01);
+
+  // 1,400,000,000 steps of push, or 120,000,000 of shaking: refused before any simulation
+  p = ValidateParams();
+  p.push_rate = 0.01;
+  p.max_push = 100.0;
+  CHECK_THROWS_WITH(RunOne(object, TopGrasp(), p), Catch::Contains("a push") &&
+                                                       Catch::Contains("at most 1000000") &&
+                                                       Catch::Contains("--push-rate"));
+  p = ValidateParams();
+  p.shake_cycles = 20;
+  p.shake_frequency = 0.1;
+  CHECK_THROWS_WITH(RunOne(object, TopGrasp(), p),
+                    Catch::Contains("hold trial") && Catch::Contains("--shake-cycles"));
 }
 
 TEST_CASE("SpearmanCorrelation: monotone pairs are +-1, ties share ranks", "[validate]") {
