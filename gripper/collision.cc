@@ -4,9 +4,11 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <streambuf>
@@ -212,7 +214,94 @@ struct CollisionMesh::Impl {
   geometry::TriangleMesh mesh;
   fcl::BVHModel<fcl::OBBRSSd> bvh;
   double touch_distance = 0.0;  // m: centre distances up to this are rounding, i.e. touching
+  // what inside/outside needs (Contains): set when the mesh is closed
+  bool closed = false;   // every edge shared by two triangles, consistently oriented
+  double outward = 1.0;  // +1 when the normals point out (positive volume), -1 when in
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero(), upper = Eigen::Vector3d::Zero();  // box
+  // angle-weighted pseudo-normals (Baerentzen and Aanaes 2005): per face, per vertex, and per
+  // edge of each face (k: from corner k to corner k + 1)
+  std::vector<Eigen::Vector3d> face_normals, vertex_normals;
+  std::vector<std::array<Eigen::Vector3d, 3>> edge_normals;
+  std::vector<int> component_vertices;  // one vertex of each connected piece
 };
+
+namespace {
+
+/// Fills the inside test's data of `impl` (closedness, orientation, pseudo-normals, pieces).
+void PrepareContainment(CollisionMesh::Impl* impl) {
+  const geometry::TriangleMesh& mesh = impl->mesh;
+  const int nf = mesh.num_triangles(), nv = mesh.num_vertices();
+  impl->lower = mesh.vertices.colwise().minCoeff().transpose();
+  impl->upper = mesh.vertices.colwise().maxCoeff().transpose();
+
+  // pieces: vertices joined by triangles (union-find)
+  std::vector<int> parent(nv);
+  for (int v = 0; v < nv; ++v) parent[v] = v;
+  const auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 1; k < 3; ++k) parent[find(mesh.triangles(f, k))] = find(mesh.triangles(f, 0));
+  }
+  std::vector<char> used(nv, 0), seen(nv, 0);
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) used[mesh.triangles(f, k)] = 1;
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (used[v] && !seen[find(v)]) {
+      seen[find(v)] = 1;
+      impl->component_vertices.push_back(v);
+    }
+  }
+
+  // closed and consistently oriented: each directed edge once, with its reverse
+  std::map<std::pair<int, int>, int> directed;  // (from, to) -> face
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const std::pair<int, int> edge(mesh.triangles(f, k), mesh.triangles(f, (k + 1) % 3));
+      if (!directed.emplace(edge, f).second) return;
+    }
+  }
+  for (const auto& [edge, f] : directed) {
+    if (directed.count({edge.second, edge.first}) == 0) return;
+  }
+
+  // normals and the signed volume
+  impl->face_normals.resize(nf);
+  impl->vertex_normals.assign(nv, Eigen::Vector3d::Zero());
+  double volume = 0.0;
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)).transpose();
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, 1)).transpose();
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(f, 2)).transpose();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    volume += a.dot(b.cross(c)) / 6.0;
+    impl->face_normals[f] = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n;
+    const std::array<Eigen::Vector3d, 3> corner = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d u = corner[(k + 1) % 3] - corner[k];
+      const Eigen::Vector3d w = corner[(k + 2) % 3] - corner[k];
+      const double nu = u.norm(), nw = w.norm();
+      if (!(nu > 0.0) || !(nw > 0.0)) continue;
+      const double angle = std::acos(std::clamp(u.dot(w) / (nu * nw), -1.0, 1.0));
+      impl->vertex_normals[mesh.triangles(f, k)] += angle * impl->face_normals[f];
+    }
+  }
+  if (!(std::abs(volume) > 0.0)) return;
+  impl->edge_normals.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int from = mesh.triangles(f, k), to = mesh.triangles(f, (k + 1) % 3);
+      const int other = directed.at({to, from});
+      impl->edge_normals[f][k] = impl->face_normals[f] + impl->face_normals[other];
+    }
+  }
+  impl->outward = volume > 0.0 ? 1.0 : -1.0;
+  impl->closed = true;
+}
+
+}  // namespace
 
 CollisionMesh::CollisionMesh(const geometry::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   SilenceFclNoise();
@@ -234,11 +323,56 @@ CollisionMesh::CollisionMesh(const geometry::TriangleMesh& mesh) : impl_(std::ma
       bvh.addSubModel(vertices, triangles) != fcl::BVH_OK || bvh.endModel() != fcl::BVH_OK) {
     throw std::runtime_error("CollisionMesh: FCL failed to build the BVH");
   }
+  PrepareContainment(impl_.get());
 }
 
 CollisionMesh::~CollisionMesh() = default;
 
 const geometry::TriangleMesh& CollisionMesh::mesh() const { return impl_->mesh; }
+
+bool CollisionMesh::closed() const { return impl_->closed; }
+
+bool CollisionMesh::Contains(const Eigen::Vector3d& p) const {
+  const Impl& m = *impl_;
+  if (!m.closed || (p.array() < m.lower.array()).any() || (p.array() > m.upper.array()).any()) {
+    return false;
+  }
+  Nearest nearest;
+  NearestBelow(m.bvh, m.mesh, 0, p, &nearest);
+  if (nearest.triangle < 0 || !(nearest.distance > m.touch_distance)) return false;
+  // the pseudo-normal of the feature the nearest point lies on: a corner, an edge or the face
+  const int f = nearest.triangle;
+  const Eigen::Vector3d a = m.mesh.vertices.row(m.mesh.triangles(f, 0)).transpose();
+  const Eigen::Vector3d b = m.mesh.vertices.row(m.mesh.triangles(f, 1)).transpose();
+  const Eigen::Vector3d c = m.mesh.vertices.row(m.mesh.triangles(f, 2)).transpose();
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area2 = n.squaredNorm();
+  Eigen::Vector3d normal = m.face_normals[f];
+  if (area2 > 0.0) {
+    // barycentric weights of the nearest point; a weight near 0 puts it on the opposite edge
+    const Eigen::Vector3d q = nearest.point;
+    const std::array<double, 3> w = {n.dot((b - q).cross(c - q)) / area2,
+                                     n.dot((c - q).cross(a - q)) / area2,
+                                     n.dot((a - q).cross(b - q)) / area2};
+    constexpr double kOnFeature = 1e-9;
+    int zeros = 0;
+    for (double x : w) zeros += x <= kOnFeature ? 1 : 0;
+    if (zeros >= 2) {
+      int corner = 0;  // the corner whose weight is not near 0
+      for (int k = 0; k < 3; ++k) {
+        if (w[k] > w[corner]) corner = k;
+      }
+      normal = m.vertex_normals[m.mesh.triangles(f, corner)];
+    } else if (zeros == 1) {
+      int opposite = 0;  // the corner facing the edge: edge k runs from k + 1 to k + 2
+      for (int k = 0; k < 3; ++k) {
+        if (w[k] <= kOnFeature) opposite = k;
+      }
+      normal = m.edge_normals[f][(opposite + 1) % 3];
+    }
+  }
+  return m.outward * (p - nearest.point).dot(normal) < 0.0;
+}
 
 CollisionShape BoxShape(const Eigen::Vector3d& size, const Eigen::Vector3d& p_GC, int label) {
   CollisionShape shape;
@@ -288,53 +422,78 @@ ObjectCollider::~ObjectCollider() = default;
 
 int ObjectCollider::FirstCollision(const std::vector<CollisionShape>& shapes,
                                    const Eigen::Isometry3d& X_OG) const {
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    RequireMesh(shapes[i], i, "FirstCollision");
+    const Eigen::Isometry3d X_OS = X_OG * shapes[i].X_GS;
+    if (MeetsSurface(shapes[i], X_OS) || Encloses(shapes[i], X_OS)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool ObjectCollider::Encloses(const CollisionShape& shape, const Eigen::Isometry3d& X_OS) const {
+  // the shape inside the object: one point of each of its pieces
+  if (mesh_.closed()) {
+    if (shape.kind != ShapeKind::kMesh) {
+      if (mesh_.Contains(X_OS.translation())) return true;
+    } else {
+      const Points3& vertices = shape.mesh->mesh().vertices;
+      for (int v : shape.mesh->impl().component_vertices) {
+        if (mesh_.Contains(X_OS * Eigen::Vector3d(vertices.row(v).transpose()))) return true;
+      }
+    }
+  }
+  // the object inside a mesh shape (FCL's primitives are solid: it found those)
+  if (shape.kind == ShapeKind::kMesh && shape.mesh->closed()) {
+    const Eigen::Isometry3d X_SO = X_OS.inverse();
+    const Points3& vertices = mesh_.mesh().vertices;
+    for (int v : mesh_.impl().component_vertices) {
+      if (shape.mesh->Contains(X_SO * Eigen::Vector3d(vertices.row(v).transpose()))) return true;
+    }
+  }
+  return false;
+}
+
+bool ObjectCollider::MeetsSurface(const CollisionShape& shape,
+                                  const Eigen::Isometry3d& X_OS) const {
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
   const fcl::Transform3d X_OO = fcl::Transform3d::Identity();
   // boolean query: stop at the first intersecting triangle pair
   fcl::CollisionRequestd request(1, false);
   request.gjk_solver_type = kSolver;
   fcl::CollisionResultd result;
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    const CollisionShape& shape = shapes[i];
-    RequireMesh(shape, i, "FirstCollision");
-    const fcl::Transform3d X_OS = X_OG * shape.X_GS;
-    result.clear();
-
-    // primitives live on the stack; the object BVH is always the first geometry
-    switch (shape.kind) {
-      case ShapeKind::kBox: {
-        const fcl::Boxd box(shape.size);
-        fcl::collide(&object, X_OO, &box, X_OS, request, result);
-        break;
-      }
-      case ShapeKind::kSphere: {
+  // primitives live on the stack; the object BVH is always the first geometry
+  switch (shape.kind) {
+    case ShapeKind::kBox: {
+      const fcl::Boxd box(shape.size);
+      fcl::collide(&object, X_OO, &box, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kSphere: {
+      const fcl::Sphered sphere(shape.size.x());
+      fcl::collide(&object, X_OO, &sphere, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kCapsule: {
+      // a zero-length capsule is the sphere, which FCL tests exactly
+      if (shape.size.y() > 0.0) {
+        const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
+        fcl::collide(&object, X_OO, &capsule, X_OS, request, result);
+      } else {
         const fcl::Sphered sphere(shape.size.x());
         fcl::collide(&object, X_OO, &sphere, X_OS, request, result);
-        break;
       }
-      case ShapeKind::kCapsule: {
-        // a zero-length capsule is the sphere, which FCL tests exactly
-        if (shape.size.y() > 0.0) {
-          const fcl::Capsuled capsule(shape.size.x(), shape.size.y());
-          fcl::collide(&object, X_OO, &capsule, X_OS, request, result);
-        } else {
-          const fcl::Sphered sphere(shape.size.x());
-          fcl::collide(&object, X_OO, &sphere, X_OS, request, result);
-        }
-        break;
-      }
-      case ShapeKind::kCylinder: {
-        const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
-        fcl::collide(&object, X_OO, &cylinder, X_OS, request, result);
-        break;
-      }
-      case ShapeKind::kMesh:
-        fcl::collide(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
-        break;
+      break;
     }
-    if (result.isCollision()) return static_cast<int>(i);
+    case ShapeKind::kCylinder: {
+      const fcl::Cylinderd cylinder(shape.size.x(), shape.size.y());
+      fcl::collide(&object, X_OO, &cylinder, X_OS, request, result);
+      break;
+    }
+    case ShapeKind::kMesh:
+      fcl::collide(&object, X_OO, &shape.mesh->impl().bvh, X_OS, request, result);
+      break;
   }
-  return -1;
+  return result.isCollision();
 }
 
 ObjectCollider::SphereDistance ObjectCollider::DistanceToSphere(const Eigen::Vector3d& p_OC,
@@ -402,7 +561,7 @@ ObjectCollider::ShapeDistance ObjectCollider::DistanceToShape(const CollisionSha
   }
 
   // FCL leaves the distance of intersecting geometry undefined: a boolean query first
-  if (FirstCollision({shape}, X_OG) >= 0) return answer;
+  if (MeetsSurface(shape, X_OS)) return answer;
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
   fcl::DistanceRequestd request(true);
   request.gjk_solver_type = kDistanceSolver;
@@ -427,7 +586,7 @@ double ObjectCollider::DistanceLowerBound(const CollisionShape& shape,
     return std::max(0.0, DistanceToSphere(X_OS.translation(), shape.size.x()).distance);
   }
   // FCL leaves the distance of intersecting primitives undefined: a boolean query first
-  if (shape.kind != ShapeKind::kMesh && FirstCollision({shape}, X_OG) >= 0) return 0.0;
+  if (shape.kind != ShapeKind::kMesh && MeetsSurface(shape, X_OS)) return 0.0;
   const fcl::BVHModel<fcl::OBBRSSd>& object = mesh_.impl().bvh;
   // prune a pair of volumes at distance c when c (1 + rel_err) >= the best so far (the
   // absolute test, c >= best - abs_err, always passes)

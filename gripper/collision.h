@@ -27,6 +27,15 @@ class CollisionMesh {
 
   const geometry::TriangleMesh& mesh() const;
 
+  /// True when the mesh bounds a solid: every edge is shared by two triangles, each running it
+  /// once either way (consistently oriented), with non-zero volume. Inward normals are fine.
+  bool closed() const;
+  /// True when p (in the mesh's frame) is strictly inside the closed mesh: the sign of p's
+  /// offset from its nearest surface point along that point's angle-weighted pseudo-normal
+  /// (exact for a closed manifold). False for a mesh that is not closed and for points on
+  /// the surface (within its touching tolerance).
+  bool Contains(const Eigen::Vector3d& p) const;
+
   struct Impl;
   /// Internal: the FCL geometry (defined in collision.cc).
   const Impl& impl() const { return *impl_; }
@@ -79,9 +88,11 @@ class ObjectCollider {
   ObjectCollider(const ObjectCollider&) = delete;
   ObjectCollider& operator=(const ObjectCollider&) = delete;
 
-  /// Index of the first shape of `shapes`, posed by X_OG, that intersects the object's
-  /// surface (touching counts), or -1. A shape entirely inside a closed mesh does not touch its
-  /// surface and is not reported.
+  /// Index of the first shape of `shapes`, posed by X_OG, that meets the object (touching
+  /// counts), or -1. Solids meet: a shape that intersects the object's surface, or that lies
+  /// entirely inside a closed object (a point of each of its pieces inside), or a closed mesh
+  /// shape with the object entirely inside it (a point of each object piece inside; primitives
+  /// are solid to FCL already). An object that is not closed is a surface only.
   /// @throws std::invalid_argument for a kMesh shape without a mesh.
   int FirstCollision(const std::vector<CollisionShape>& shapes,
                      const Eigen::Isometry3d& X_OG) const;
@@ -124,6 +135,13 @@ class ObjectCollider {
   const geometry::TriangleMesh& mesh() const;
 
  private:
+  /// True when `shape` at X_OS meets the object's surface (a shape inside the object, or
+  /// around it, does not).
+  bool MeetsSurface(const CollisionShape& shape, const Eigen::Isometry3d& X_OS) const;
+  /// True when `shape` at X_OS lies inside the object or the object inside it (a closed mesh
+  /// shape), given that their surfaces do not meet.
+  bool Encloses(const CollisionShape& shape, const Eigen::Isometry3d& X_OS) const;
+
   CollisionMesh mesh_;
 };
 

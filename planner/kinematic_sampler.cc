@@ -131,14 +131,8 @@ bool OpenHandTouches(const PlannerModel& model, const gripper::KinematicGripper&
       for (int i : g.link_shapes[link]) moving.push_back(scratch.shapes_G[i]);
     }
   }
-  if (model.collider().FirstCollision(moving, X_OG) >= 0) return true;
-  if (!model.solid()) return false;
-  for (const gripper::CollisionShape& shape : moving) {
-    if (shape.kind != gripper::ShapeKind::kMesh && model.Inside(X_OG * shape.X_GS.translation())) {
-      return true;
-    }
-  }
-  return false;
+  // (FirstCollision takes the shapes as solids: inside the closed object counts)
+  return model.collider().FirstCollision(moving, X_OG) >= 0;
 }
 
 /// A finger's conservative advancement: where it is on its path and, per moving link, a lower

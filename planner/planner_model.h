@@ -28,8 +28,8 @@ class PlannerModel {
   const RayCaster& rays() const { return rays_; }
   const gripper::ObjectCollider& collider() const { return collider_; }
   const SurfaceSampler& surface() const { return surface_; }
-  /// True when the mesh is closed (inside/outside is defined): the planner then also rejects
-  /// gripper parts entirely inside the object.
+  /// True when the mesh is closed (inside/outside is defined): the collider then also rejects
+  /// gripper parts entirely inside the object (gripper::ObjectCollider::FirstCollision).
   bool solid() const { return solid_; }
 
   /// Whether `p_OP` is inside the closed mesh (ray parity); false when not solid().

@@ -5,21 +5,6 @@
 #include <vector>
 
 namespace grasp::planner {
-namespace {
-
-/// A representative point of each box shape (its centre), for the inside test.
-bool AnyBoxCentreInside(const PlannerModel& model,
-                        const std::vector<gripper::CollisionShape>& shapes,
-                        const Eigen::Isometry3d& X_OG) {
-  if (!model.solid()) return false;
-  for (const gripper::CollisionShape& shape : shapes) {
-    if (shape.kind == gripper::ShapeKind::kMesh) continue;
-    if (model.Inside(X_OG * shape.X_GS.translation())) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 std::optional<Rejection> CheckShapes(const PlannerModel& model,
                                      const std::vector<gripper::CollisionShape>& shapes,
@@ -28,8 +13,8 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
   if (params.table && gripper::FirstBelowPlane(shapes, X_OG, *params.table) >= 0) {
     return Rejection::kTable;
   }
+  // solids: a shape inside the object, or the object inside a closed mesh shape, collides too
   if (model.collider().FirstCollision(shapes, X_OG) >= 0) return reason;
-  if (AnyBoxCentreInside(model, shapes, X_OG)) return reason;
   return std::nullopt;
 }
 

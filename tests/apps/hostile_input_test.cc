@@ -374,3 +374,33 @@ TEST_CASE("hostile: an --out nobody may write is refused before the work (issue 
                "--plan " + Quote(scratch.in("plan.json")) + " --out /proc/v.json",
                "--out '/proc/v.json': cannot write in directory '/proc'");
 }
+
+TEST_CASE("hostile: a palm mesh 100 times too large encloses the object and collides "
+          "(issue 25, item 6)",
+          "[apps][hostile]") {
+  Scratch scratch;
+  // a palm mesh in centimetres (a 0.4 cm cube), with its scale, then without it: a 0.4 m cube
+  // (inside the 10 m bound on gripper sizes)
+  const grasp::geometry::TriangleMesh palm =
+      grasp::geometry::MakeBox(Eigen::Vector3d(0.4, 0.4, 0.4));
+  scratch.Write("palm.obj", Obj(palm));
+  const auto gripper = [&](double scale) {
+    std::ostringstream yaml;
+    yaml << "name: scaled\ntype: parallel_jaw\nmeshes:\n  - part: palm\n    file: palm.obj\n"
+         << "    scale: " << scale << "\n    xyz: [0, 0, -0.06]\n";
+    return scratch.Write("scaled_" + std::to_string(static_cast<int>(100 * scale)) + ".yaml",
+                         yaml.str());
+  };
+  const auto collision_free = [&](double scale) {
+    const Run run = RunGrasp(scratch, "plan --mesh " + Source("data/can.obj") + " --gripper " +
+                                          Quote(gripper(scale)) +
+                                          " --samples 100 --top 5 --threads 1 --quiet");
+    INFO("stderr: " << run.err);
+    REQUIRE(run.code == 0);
+    return json::parse(run.out)["stats"]["collision_free"].get<int>();
+  };
+  // a small palm behind the fingers leaves grasps free; one around the can leaves none (its
+  // surface crosses no triangle of the can: it is the solid that collides)
+  CHECK(collision_free(0.01) > 20);
+  CHECK(collision_free(1.0) == 0);
+}

@@ -157,22 +157,120 @@ TEST_CASE("FirstCollision returns the index of the first colliding shape", "[col
   CHECK(object.FirstCollision({overlapping, apart}, Eigen::Isometry3d::Identity()) == 0);
 }
 
-TEST_CASE("collision is with the surface: a shape inside the object is not reported",
+TEST_CASE("solids meet: a shape inside the closed object, or around it, collides (issue 25)",
           "[collision]") {
   const ObjectCollider object(ObjectBox());
-  // every kind, strictly inside the closed box
-  CHECK_FALSE(Collides(object, BoxShape(Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Zero())));
-  CHECK_FALSE(Collides(object, SphereShape(0.04, Eigen::Vector3d(0.0, 0.0, 0.05))));
-  CHECK_FALSE(Collides(object, CapsuleShape(0.03, Eigen::Vector3d(-0.05, 0.0, -0.1),
-                                            Eigen::Vector3d(0.05, 0.0, 0.1))));
+  // every kind, strictly inside the closed box: no surface meets, the solids do
+  CHECK(Collides(object, BoxShape(Eigen::Vector3d::Constant(0.05), Eigen::Vector3d::Zero())));
+  CHECK(Collides(object, SphereShape(0.04, Eigen::Vector3d(0.0, 0.0, 0.05))));
+  CHECK(Collides(object, CapsuleShape(0.03, Eigen::Vector3d(-0.05, 0.0, -0.1),
+                                      Eigen::Vector3d(0.05, 0.0, 0.1))));
+  CHECK(Collides(object, CylinderShape(0.02, 0.1, Eigen::Isometry3d::Identity())));
   const CollisionMesh small(geometry::MakeBox(Eigen::Vector3d::Constant(0.05)));
   CollisionShape mesh_shape;
   mesh_shape.kind = ShapeKind::kMesh;
   mesh_shape.mesh = &small;
+  CHECK(Collides(object, mesh_shape));
+  // the same shapes beside the box are apart
+  const Eigen::Vector3d beside(0.3, 0.0, 0.0);
+  CHECK_FALSE(Collides(object, BoxShape(Eigen::Vector3d::Constant(0.05), beside)));
+  mesh_shape.X_GS.translation() = beside;
   CHECK_FALSE(Collides(object, mesh_shape));
-  // a solid primitive that encloses the whole object does contain its triangles
+  // a solid primitive that encloses the whole object contains its triangles
   CHECK(Collides(object, BoxShape(Eigen::Vector3d::Constant(1.0), Eigen::Vector3d::Zero())));
   CHECK(Collides(object, SphereShape(1.0, Eigen::Vector3d::Zero())));
+  // and so does a closed mesh around it (a palm mesh 1000 times too large), either orientation
+  geometry::TriangleMesh big = geometry::MakeBox(Eigen::Vector3d::Constant(1.0));
+  const CollisionMesh outward(big);
+  big.triangles.col(1).swap(big.triangles.col(2));
+  const CollisionMesh inward(big);
+  REQUIRE(outward.closed());
+  REQUIRE(inward.closed());
+  for (const CollisionMesh* around : {&outward, &inward}) {
+    CollisionShape palm;
+    palm.kind = ShapeKind::kMesh;
+    palm.mesh = around;
+    CHECK(Collides(object, palm));
+    palm.X_GS.translation() = Eigen::Vector3d(2.0, 0.0, 0.0);
+    CHECK_FALSE(Collides(object, palm));
+  }
+  // an open mesh bounds nothing: only its surface collides
+  geometry::TriangleMesh open = geometry::MakeBox(Eigen::Vector3d::Constant(1.0));
+  open.triangles.conservativeResize(open.num_triangles() - 1, 3);
+  const CollisionMesh shell(open);
+  CHECK_FALSE(shell.closed());
+  CollisionShape shell_shape;
+  shell_shape.kind = ShapeKind::kMesh;
+  shell_shape.mesh = &shell;
+  CHECK_FALSE(Collides(object, shell_shape));
+}
+
+/// Whether p is inside the closed `mesh`, by the parity of the crossings of a ray from p in a
+/// fixed irrational direction (Moeller-Trumbore for each triangle): independent of the
+/// library's pseudo-normals.
+bool NaiveInside(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = Eigen::Vector3d(0.5772156649, 0.3183098862, 0.7071067812).normalized();
+  int crossings = 0;
+  for (int f = 0; f < mesh.num_triangles(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)).transpose();
+    const Eigen::Vector3d e1 = mesh.vertices.row(mesh.triangles(f, 1)).transpose() - a;
+    const Eigen::Vector3d e2 = mesh.vertices.row(mesh.triangles(f, 2)).transpose() - a;
+    const Eigen::Vector3d h = d.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-300) continue;
+    const Eigen::Vector3d s = p - a;
+    const double u = s.dot(h) / det;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = d.dot(q) / det;
+    const double t = e2.dot(q) / det;
+    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 0.0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+TEST_CASE("CollisionMesh::Contains agrees with ray parity, near corners and edges too",
+          "[collision]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 1 << 30);
+  // a non-convex L (sharp concave and convex edges), a cylinder, and a YCB scan when present
+  std::vector<std::pair<std::string, geometry::TriangleMesh>> meshes = {
+      {"lshape", geometry::LoadMesh(grasp::testing::SourceFile("data/lshape.obj")).mesh},
+      {"can", geometry::LoadMesh(grasp::testing::SourceFile("data/can.obj")).mesh}};
+  for (auto& [name, mesh] : meshes) {
+    INFO(name);
+    const CollisionMesh collision(mesh);
+    REQUIRE(collision.closed());
+    const Eigen::Vector3d lower = mesh.vertices.colwise().minCoeff().transpose();
+    const Eigen::Vector3d upper = mesh.vertices.colwise().maxCoeff().transpose();
+    const double size = (upper - lower).norm();
+    int inside = 0, checked = 0;
+    for (int i = 0; i < 3000; ++i) {
+      // points near a random vertex, near a random edge's midpoint, and anywhere in the box
+      const int f = pick(rng) % mesh.num_triangles(), k = pick(rng) % 3;
+      const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, k)).transpose();
+      const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(f, (k + 1) % 3)).transpose();
+      const Eigen::Vector3d jitter =
+          Eigen::Vector3d(normal(rng), normal(rng), normal(rng)) * 0.01 * size;
+      Eigen::Vector3d p;
+      if (i % 3 == 0) p = a + jitter;
+      if (i % 3 == 1) p = 0.5 * (a + b) + jitter;
+      if (i % 3 == 2) {
+        for (int c = 0; c < 3; ++c) {
+          p[c] = lower[c] + (upper[c] - lower[c]) * (pick(rng) / double(1 << 30));
+        }
+      }
+      if (NaiveSurfaceDistance(mesh, p) < 1e-9 * size) continue;  // on the surface: either
+      const bool expected = NaiveInside(mesh, p);
+      INFO("point " << p.transpose());
+      CHECK(collision.Contains(p) == expected);
+      inside += expected ? 1 : 0;
+      ++checked;
+    }
+    CHECK(checked > 2900);
+    CHECK(inside > 300);  // both answers are exercised
+    CHECK(checked - inside > 300);
+  }
 }
 
 TEST_CASE("spheres collide with a box object by their distance to it", "[collision]") {
@@ -664,7 +762,8 @@ TEST_CASE("collision queries print nothing and agree across threads", "[collisio
                    std::vector<double>* distances) {
     for (size_t i = first; i < centres.size(); i += stride) {
       (*hits)[i] = object.FirstCollision(
-          {BoxShape(size, centres[i]), CapsuleShape(0.005, centres[i], -centres[i])},
+          {BoxShape(size, centres[i]),
+           CapsuleShape(0.005, centres[i], centres[i] + Eigen::Vector3d(0.05, 0.0, 0.0))},
           Eigen::Isometry3d::Identity());
       (*distances)[i] = object.DistanceToSphere(centres[i], 0.01).distance;
     }
