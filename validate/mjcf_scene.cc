@@ -310,110 +310,42 @@ std::vector<Drive> UrdfDrives(const SceneInput& in, std::vector<int>* finger_of_
   return drives;
 }
 
-/// A URDF gripper as its links and joints: the root link fixed on the palm, every other link a
-/// body at its joint; the joints that close (the drives' and the mimic joints following them)
-/// simulated, the others fixed at the grasp's values. The drives' lead joints get the motors
-/// (ctrl: the squeeze through the contact points' normal speed), the other drive joints follow
-/// them by equality, mimic joints by their multiplier and offset. A jaw's pads get a grid of
-/// small boxes on their faces. Writes the palm's bodies, the assets, the equalities and the
-/// motors, and fills `scene`'s ctrl, start values and fingers.
-void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostringstream& assets,
-                 std::ostringstream& equalities, std::ostringstream& motors, Scene* scene) {
-  const gripper::KinematicGripper& k = *in.gripper.kinematic;
-  const gripper::KinematicTree& tree = k.tree();
+/// N m or N: a drive's lead torque, which does the work of the squeeze at every contact point
+/// (a jaw's pads each press with it, a finger's contacts share it).
+double DriveTorque(const gripper::KinematicGripper& k, const Drive& d, int lead, double squeeze,
+                   bool jaw) {
+  const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
+  return squeeze * per_joint * (jaw ? 1.0 : 1.0 / d.points);
+}
+
+/// A pad face's grid of pad_grid x pad_grid small boxes, pad_depth thick, in its link's body.
+void PadCells(std::ostringstream& bodies, const SceneInput& in, const gripper::PadFace& face,
+              Scene* scene) {
   const ValidateParams& p = in.params;
-  const bool jaw = in.gripper.kind == gripper::GripperKind::kParallelJaw;
-  std::vector<int> finger_of_drive;
-  const std::vector<Drive> drives = UrdfDrives(in, &finger_of_drive);
-
-  // the start: the plan's joints, each drive backed off along its path
-  Eigen::VectorXd q_a = ActuatedOf(tree, in.q);
-  if (jaw && !drives.empty()) q_a = gripper::ActuatedAlongPath(k, drives[0].s_start);
-  for (std::size_t i = 0; i < drives.size(); ++i) {
-    if (!jaw) gripper::SetFingerAlongPath(k, finger_of_drive[i], drives[i].s_start, &q_a);
+  const int n = p.pad_grid;
+  const Eigen::Vector3d cell(2.0 * face.half_size.x() / n, p.pad_depth,
+                             2.0 * face.half_size.y() / n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      Eigen::Isometry3d X_LB = face.X_LF;
+      X_LB.translate(Eigen::Vector3d(-face.half_size.x() + (i + 0.5) * cell.x(), 0.5 * p.pad_depth,
+                                     -face.half_size.y() + (j + 0.5) * cell.z()));
+      PadCell(bodies, in, cell,
+              "pos=\"" + Vec(X_LB.translation()) + "\" quat=\"" + Quat(X_LB.linear()) + "\"",
+              scene);
+    }
   }
-  const Eigen::VectorXd q = gripper::JointValuesFromActuated(tree, q_a);
-  std::vector<char> simulated(tree.num_joints(), 0);
-  for (const Drive& d : drives) {
-    for (int a : d.actuated) simulated[tree.actuated[a]] = 1;
-  }
-  for (int j : tree.mimic_order) simulated[j] = simulated[tree.joints[j].mimic->index];
+}
 
-  // the bodies, each link after its parent: a stack of open bodies
-  const std::vector<Eigen::Isometry3d> X_RL = gripper::ComputeLinkPoses(tree, q);
-  std::vector<gripper::CollisionShape> shapes;
-  gripper::PoseCollisionShapes(k.collision, X_RL, k.X_GR, &shapes);
-  std::vector<std::vector<int>> children(tree.num_links());
-  for (int j = 0; j < tree.num_joints(); ++j) children[tree.joints[j].parent].push_back(j);
-  // the lead's torque (N m or N) does the work of the squeeze at every contact point: a jaw's
-  // pads each press with it, a finger's contacts share it
-  auto torque_of = [&](const Drive& d, int lead) {
-    const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
-    return in.squeeze * per_joint * (jaw ? 1.0 : 1.0 / d.points);
-  };
-  int meshes = 0;
-  const double damping_scale = 1.0 / p.finger_speed;
-  std::function<void(int, const Eigen::Isometry3d&, int)> emit = [&](int link,
-                                                                     const Eigen::Isometry3d& X_PB,
-                                                                     int joint) {
-    bodies << "      <body name=\"" << LinkBody(link) << "\" pos=\"" << Vec(X_PB.translation())
-           << "\" quat=\"" << Quat(X_PB.linear()) << "\">\n";
-    if (joint >= 0) {
-      const gripper::Joint& J = tree.joints[joint];
-      bodies << "        <joint name=\"" << JointName(joint) << "\" type=\""
-             << (J.type == gripper::JointType::kPrismatic ? "slide" : "hinge") << "\" axis=\""
-             << Vec(J.axis_J) << "\"";
-      for (const Drive& d : drives) {
-        const int lead = d.actuated.front();
-        if (tree.actuated[lead] != joint) continue;
-        // the path's ends bound the lead; its damping sets the closing speed finger_speed
-        const double lo = std::min(k.q_open(lead), k.q_closed(lead));
-        const double hi = std::max(k.q_open(lead), k.q_closed(lead));
-        const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
-        bodies << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\" damping=\""
-               << Num(torque_of(d, lead) * per_joint / d.points * damping_scale) << "\"";
-      }
-      bodies << "/>\n";
-    }
-    bodies << "        <inertial pos=\"0 0 0\" mass=\"" << Num(kFingerMass)
-           << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
-    // the link's collision shapes, in its body frame
-    const Eigen::Isometry3d X_LG = (k.X_GR * X_RL[link]).inverse();
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      if (k.collision.shapes[i].link != link) continue;
-      gripper::CollisionShape shape = shapes[i];
-      shape.X_GS = X_LG * shape.X_GS;
-      // a hand's shapes touch in one point each, as the planner's contacts on them are
-      ShapeGeom(bodies, assets, &meshes, shape, k.is_contact_link[link] ? "pad" : "hand");
-    }
-    for (int pad = 0; jaw && pad < 2; ++pad) {
-      if (k.pads[pad].link != link) continue;
-      const gripper::PadFace& face = k.pads[pad];
-      const int n = p.pad_grid;
-      const Eigen::Vector3d cell(2.0 * face.half_size.x() / n, p.pad_depth,
-                                 2.0 * face.half_size.y() / n);
-      for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < n; ++j) {
-          Eigen::Isometry3d X_LB = face.X_LF;
-          X_LB.translate(Eigen::Vector3d(-face.half_size.x() + (i + 0.5) * cell.x(),
-                                         0.5 * p.pad_depth,
-                                         -face.half_size.y() + (j + 0.5) * cell.z()));
-          PadCell(bodies, in, cell,
-                  "pos=\"" + Vec(X_LB.translation()) + "\" quat=\"" + Quat(X_LB.linear()) + "\"",
-                  scene);
-        }
-      }
-    }
-    for (int c : children[link]) {
-      const gripper::Joint& J = tree.joints[c];
-      // a simulated joint's body sits at the joint's zero, the others at their value
-      const Eigen::Isometry3d X_PC = simulated[c] ? J.X_PJ : J.X_PJ * gripper::JointMotion(J, q(c));
-      emit(J.child, X_PC, simulated[c] ? c : -1);
-    }
-    bodies << "      </body>\n";
-  };
-  emit(tree.root, k.X_GR, -1);
-
+/// A URDF gripper's couplings and motors: the simulated mimic joints by their multiplier and
+/// offset, a hand's fingers synchronised once they touch (Scene::couplings, off at first), each
+/// drive's other joints following its lead along the path, and a motor on each lead with its
+/// squeeze torque (scene->ctrl).
+void UrdfCouplings(const gripper::KinematicGripper& k, const std::vector<Drive>& drives,
+                   const std::vector<char>& simulated, double squeeze, bool jaw,
+                   std::ostringstream& equalities, std::ostringstream& motors, Scene* scene) {
+  const gripper::KinematicTree& tree = k.tree();
+  auto torque_of = [&](const Drive& d, int lead) { return DriveTorque(k, d, lead, squeeze, jaw); };
   // the couplings: mimics, and each drive's joints following its lead along the path
   const std::string stiff = "solref=\"0.004 1\" solimp=\"0.99 0.999 0.001 0.5 2\"";
   for (int j : tree.mimic_order) {
@@ -457,6 +389,95 @@ void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostrings
            << JointName(tree.actuated[lead]) << "\"/>\n";
     scene->ctrl.push_back(sign * torque_of(d, lead));
   }
+}
+
+/// A URDF gripper as its links and joints: the root link fixed on the palm, every other link a
+/// body at its joint; the joints that close (the drives' and the mimic joints following them)
+/// simulated, the others fixed at the grasp's values. The drives' lead joints get the motors
+/// (ctrl: the squeeze through the contact points' normal speed), the other drive joints follow
+/// them by equality, mimic joints by their multiplier and offset. A jaw's pads get a grid of
+/// small boxes on their faces. Writes the palm's bodies, the assets, the equalities and the
+/// motors, and fills `scene`'s ctrl, start values and fingers.
+void UrdfGripper(const SceneInput& in, std::ostringstream& bodies, std::ostringstream& assets,
+                 std::ostringstream& equalities, std::ostringstream& motors, Scene* scene) {
+  const gripper::KinematicGripper& k = *in.gripper.kinematic;
+  const gripper::KinematicTree& tree = k.tree();
+  const ValidateParams& p = in.params;
+  const bool jaw = in.gripper.kind == gripper::GripperKind::kParallelJaw;
+  std::vector<int> finger_of_drive;
+  const std::vector<Drive> drives = UrdfDrives(in, &finger_of_drive);
+
+  // the start: the plan's joints, each drive backed off along its path
+  Eigen::VectorXd q_a = ActuatedOf(tree, in.q);
+  if (jaw && !drives.empty()) q_a = gripper::ActuatedAlongPath(k, drives[0].s_start);
+  for (std::size_t i = 0; i < drives.size(); ++i) {
+    if (!jaw) gripper::SetFingerAlongPath(k, finger_of_drive[i], drives[i].s_start, &q_a);
+  }
+  const Eigen::VectorXd q = gripper::JointValuesFromActuated(tree, q_a);
+  std::vector<char> simulated(tree.num_joints(), 0);
+  for (const Drive& d : drives) {
+    for (int a : d.actuated) simulated[tree.actuated[a]] = 1;
+  }
+  for (int j : tree.mimic_order) simulated[j] = simulated[tree.joints[j].mimic->index];
+
+  // the bodies, each link after its parent: a stack of open bodies
+  const std::vector<Eigen::Isometry3d> X_RL = gripper::ComputeLinkPoses(tree, q);
+  std::vector<gripper::CollisionShape> shapes;
+  gripper::PoseCollisionShapes(k.collision, X_RL, k.X_GR, &shapes);
+  std::vector<std::vector<int>> children(tree.num_links());
+  for (int j = 0; j < tree.num_joints(); ++j) children[tree.joints[j].parent].push_back(j);
+  auto torque_of = [&](const Drive& d, int lead) {
+    return DriveTorque(k, d, lead, in.squeeze, jaw);
+  };
+  int meshes = 0;
+  const double damping_scale = 1.0 / p.finger_speed;
+  std::function<void(int, const Eigen::Isometry3d&, int)> emit = [&](int link,
+                                                                     const Eigen::Isometry3d& X_PB,
+                                                                     int joint) {
+    bodies << "      <body name=\"" << LinkBody(link) << "\" pos=\"" << Vec(X_PB.translation())
+           << "\" quat=\"" << Quat(X_PB.linear()) << "\">\n";
+    if (joint >= 0) {
+      const gripper::Joint& J = tree.joints[joint];
+      bodies << "        <joint name=\"" << JointName(joint) << "\" type=\""
+             << (J.type == gripper::JointType::kPrismatic ? "slide" : "hinge") << "\" axis=\""
+             << Vec(J.axis_J) << "\"";
+      for (const Drive& d : drives) {
+        const int lead = d.actuated.front();
+        if (tree.actuated[lead] != joint) continue;
+        // the path's ends bound the lead; its damping sets the closing speed finger_speed
+        const double lo = std::min(k.q_open(lead), k.q_closed(lead));
+        const double hi = std::max(k.q_open(lead), k.q_closed(lead));
+        const double per_joint = d.normal_speed / std::abs(k.q_closed(lead) - k.q_open(lead));
+        bodies << " limited=\"true\" range=\"" << Num(lo) << " " << Num(hi) << "\" damping=\""
+               << Num(torque_of(d, lead) * per_joint / d.points * damping_scale) << "\"";
+      }
+      bodies << "/>\n";
+    }
+    bodies << "        <inertial pos=\"0 0 0\" mass=\"" << Num(kFingerMass)
+           << "\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n";
+    // the link's collision shapes, in its body frame
+    const Eigen::Isometry3d X_LG = (k.X_GR * X_RL[link]).inverse();
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (k.collision.shapes[i].link != link) continue;
+      gripper::CollisionShape shape = shapes[i];
+      shape.X_GS = X_LG * shape.X_GS;
+      // a hand's shapes touch in one point each, as the planner's contacts on them are
+      ShapeGeom(bodies, assets, &meshes, shape, k.is_contact_link[link] ? "pad" : "hand");
+    }
+    for (int pad = 0; jaw && pad < 2; ++pad) {
+      if (k.pads[pad].link == link) PadCells(bodies, in, k.pads[pad], scene);
+    }
+    for (int c : children[link]) {
+      const gripper::Joint& J = tree.joints[c];
+      // a simulated joint's body sits at the joint's zero, the others at their value
+      const Eigen::Isometry3d X_PC = simulated[c] ? J.X_PJ : J.X_PJ * gripper::JointMotion(J, q(c));
+      emit(J.child, X_PC, simulated[c] ? c : -1);
+    }
+    bodies << "      </body>\n";
+  };
+  emit(tree.root, k.X_GR, -1);
+
+  UrdfCouplings(k, drives, simulated, in.squeeze, jaw, equalities, motors, scene);
   for (int j = 0; j < tree.num_joints(); ++j) {
     if (simulated[j]) scene->start.emplace_back(JointName(j), q(j));
   }

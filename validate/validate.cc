@@ -385,6 +385,72 @@ void SetPadStiffness(const Scene& scene, const ValidateParams& p, Sim* sim) {
   }
 }
 
+/// Trial 1, no gravity: the fingers close with the squeeze while the object is held in place
+/// (the support it rests on) until every closing finger has touched for kCloseDwell (at most
+/// settle_time); then a hand's fingers are coupled, the object is released and the grasp
+/// settles for settle_time. Returns the seconds simulated.
+double CloseAndSettle(const Scene& built, const ValidateParams& p, Sim* sim,
+                      double* max_penetration) {
+  Sim& s = *sim;
+  mj_forward(s.m, s.d);
+  const int settle_steps = static_cast<int>(std::ceil(p.settle_time / p.timestep));
+  const int dwell_steps = static_cast<int>(std::ceil(kCloseDwell / p.timestep));
+  auto all_touch = [&] {
+    const ContactSummary c = Contacts(s);
+    for (int f = 0; f < s.num_fingers; ++f) {
+      if (built.finger_closes[f] && c.per_finger[f] == 0) return false;
+    }
+    return true;
+  };
+  int close_steps = 0;
+  for (int touching = 0; close_steps < settle_steps && touching < dwell_steps; ++close_steps) {
+    Step(s, max_penetration);
+    touching = all_touch() ? touching + 1 : 0;
+  }
+  for (const Scene::Coupling& c : built.couplings) {
+    const int eq = mj_name2id(s.m, mjOBJ_EQUALITY, c.equality.c_str());
+    const double q1 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint1.c_str())]];
+    const double q2 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint2.c_str())]];
+    mjtNum* data = s.m->eq_data + mjNEQDATA * eq;
+    std::fill(data, data + mjNEQDATA, 0.0);
+    data[0] = q1 - c.ratio * q2;
+    data[1] = c.ratio;
+    s.m->eq_active[eq] = 1;
+  }
+  s.m->eq_active[mj_name2id(s.m, mjOBJ_EQUALITY, kHoldWeld)] = 0;
+  for (int i = 0; i < settle_steps; ++i) Step(s, max_penetration);
+  return (close_steps + settle_steps) * p.timestep;
+}
+
+/// Trial 2, gravity on: the hand lifts and shakes from where it settled (X_WG_settled) while
+/// the object's motion in the hand (from X_GO_settled) is tracked; stops at the first slip past
+/// hold_distance or hold_angle, or an unstable step. Fills v's hold fields.
+void HoldTrial(const ValidateParams& p, const Eigen::Isometry3d& X_WG_settled,
+               const Eigen::Isometry3d& X_GO_settled, const Eigen::Vector3d& p_OCm, Sim* sim,
+               GraspValidation* v, double* sim_time) {
+  Sim& s = *sim;
+  s.m->opt.gravity[2] = -kGravity;
+  v->hold_success = true;
+  const double t0 = s.d->time;
+  // the target starts where the palm settled (the weld has held it there)
+  Eigen::Isometry3d X_WG;
+  while (HoldTarget(p, X_WG_settled, s.d->time - t0, &X_WG)) {
+    SetTarget(s, X_WG);
+    CompensateHand(s);
+    Step(s, &v->max_penetration);
+    *sim_time += p.timestep;
+    const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
+    v->hold_distance = std::max(v->hold_distance, motion.distance);
+    v->hold_angle = std::max(v->hold_angle, motion.angle);
+    v->hand_lag =
+        std::max(v->hand_lag, (BodyPose(s.d, s.palm).translation() - X_WG.translation()).norm());
+    if (motion.distance >= p.hold_distance || motion.angle >= p.hold_angle || Unstable(s)) {
+      v->hold_success = false;
+      break;
+    }
+  }
+}
+
 /// The three trials of one grasp.
 GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, double grip_force) {
   const auto start = std::chrono::steady_clock::now();
@@ -408,37 +474,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
     return v;
   };
 
-  // trial 1, no gravity: the fingers close with the squeeze while the object is held in place
-  // (the support it rests on) until every closing finger has touched for kCloseDwell; then a
-  // hand's fingers are coupled, the object is released and the grasp settles
-  mj_forward(s.m, s.d);
-  const int settle_steps = static_cast<int>(std::ceil(p.settle_time / p.timestep));
-  const int dwell_steps = static_cast<int>(std::ceil(kCloseDwell / p.timestep));
-  auto all_touch = [&] {
-    const ContactSummary c = Contacts(s);
-    for (int f = 0; f < s.num_fingers; ++f) {
-      if (built.finger_closes[f] && c.per_finger[f] == 0) return false;
-    }
-    return true;
-  };
-  int close_steps = 0;
-  for (int touching = 0; close_steps < settle_steps && touching < dwell_steps; ++close_steps) {
-    Step(s, &v.max_penetration);
-    touching = all_touch() ? touching + 1 : 0;
-  }
-  for (const Scene::Coupling& c : built.couplings) {
-    const int eq = mj_name2id(s.m, mjOBJ_EQUALITY, c.equality.c_str());
-    const double q1 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint1.c_str())]];
-    const double q2 = s.d->qpos[s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, c.joint2.c_str())]];
-    mjtNum* data = s.m->eq_data + mjNEQDATA * eq;
-    std::fill(data, data + mjNEQDATA, 0.0);
-    data[0] = q1 - c.ratio * q2;
-    data[1] = c.ratio;
-    s.m->eq_active[eq] = 1;
-  }
-  s.m->eq_active[mj_name2id(s.m, mjOBJ_EQUALITY, kHoldWeld)] = 0;
-  for (int i = 0; i < settle_steps; ++i) Step(s, &v.max_penetration);
-  sim_time += (close_steps + settle_steps) * p.timestep;
+  // trial 1, no gravity: close, couple, release, settle
+  sim_time += CloseAndSettle(built, p, &s, &v.max_penetration);
   if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
   const ContactSummary settled = Contacts(s, /*forces=*/true);
   v.settle_contacts = settled.total;
@@ -464,29 +501,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   std::unique_ptr<mjData, DataDeleter> settled_owner(settled_data);
 
   // trial 2: hold, gravity on, lift and shake
-  s.m->opt.gravity[2] = -kGravity;
-  v.hold_success = true;
-  {
-    const double t0 = s.d->time;
-    // the target starts where the palm settled (the weld has held it there)
-    Eigen::Isometry3d X_WG;
-    while (HoldTarget(p, X_WG_settled, s.d->time - t0, &X_WG)) {
-      SetTarget(s, X_WG);
-      CompensateHand(s);
-      Step(s, &v.max_penetration);
-      sim_time += p.timestep;
-      const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
-      v.hold_distance = std::max(v.hold_distance, motion.distance);
-      v.hold_angle = std::max(v.hold_angle, motion.angle);
-      v.hand_lag =
-          std::max(v.hand_lag, (BodyPose(s.d, s.palm).translation() - X_WG.translation()).norm());
-      if (motion.distance >= p.hold_distance || motion.angle >= p.hold_angle || Unstable(s)) {
-        v.hold_success = false;
-        break;
-      }
-    }
-    if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
-  }
+  HoldTrial(p, X_WG_settled, X_GO_settled, p_OCm, &s, &v, &sim_time);
+  if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
 
   // trial 3: from the settled grasp, no gravity (or under gravity, when the prediction is the
   // margin beyond the weight), push at the worst vertex along u (then the further pushes,
@@ -657,13 +673,13 @@ std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
   return sxy / std::sqrt(sxx * syy);
 }
 
-ValidateResult Validate(const ValidateRequest& request) {
-  ValidateValidateParams(request.params);
-  if (request.object == nullptr) throw std::invalid_argument("validate: no object");
-  gripper::Gripper gripper = request.gripper;
-  if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
+namespace {
+
+/// Checks that each grasp carries what `gripper` needs: a URDF gripper's joint vectors (and a
+/// URDF hand's contact links), a built-in hand's fingertips one per finger.
+void CheckGrasps(const gripper::Gripper& gripper, const std::vector<SimGrasp>& grasps) {
   const bool hand = gripper.kind == gripper::GripperKind::kMultiFinger;
-  for (const SimGrasp& g : request.grasps) {
+  for (const SimGrasp& g : grasps) {
     const int joints = gripper.kinematic ? gripper.kinematic->tree().num_joints() : 0;
     if (gripper.kinematic && (g.q.size() != joints || g.q_open.size() != joints)) {
       throw std::invalid_argument("grasp " + std::to_string(g.rank) +
@@ -675,7 +691,7 @@ ValidateResult Validate(const ValidateRequest& request) {
                                   ": the URDF hand needs the link of every contact");
     }
   }
-  for (const SimGrasp& g : request.grasps) {
+  for (const SimGrasp& g : grasps) {
     if (hand && !gripper.kinematic && !g.p_GTips.empty() &&
         g.p_GTips.size() != gripper.hand.fingers.size()) {
       throw std::invalid_argument("grasp " + std::to_string(g.rank) + ": " +
@@ -683,6 +699,89 @@ ValidateResult Validate(const ValidateRequest& request) {
                                   std::to_string(gripper.hand.fingers.size()) + " fingers");
     }
   }
+}
+
+/// The object's collision pieces in `scene`: its convex hull, or its parts' hulls (with a
+/// warning when they do not make up its volume); `result` gets which, and the warnings.
+void AddCollisionPieces(const SimObject& object, SceneInput* scene, ValidateResult* result) {
+  if (object.parts.empty()) {
+    result->collision = "convex_hull";
+    const std::optional<geometry::ConvexHull3> hull =
+        geometry::ComputeConvexHull(object.mesh.vertices);
+    if (!hull || !(hull->volume > 0.0)) {
+      throw std::invalid_argument("the object's convex hull is flat: it cannot be simulated");
+    }
+    Points3 points(hull->vertex_indices.size(), 3);
+    for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
+      points.row(i) = object.mesh.vertices.row(hull->vertex_indices[i]);
+    }
+    scene->parts.push_back(points);
+    if (scene->inertia.volume < kConvexSlack * hull->volume) {
+      result->warnings.push_back(
+          "the object is not convex (" +
+          FormatNumber(std::round(1000 * scene->inertia.volume / hull->volume) / 10) +
+          " % of its convex hull): MuJoCo collides it as its hull; give --object-parts for a "
+          "convex decomposition");
+    }
+  } else {
+    result->collision = "parts";
+    double parts_volume = 0.0;
+    for (std::size_t k = 0; k < object.parts.size(); ++k) {
+      const std::optional<geometry::ConvexHull3> hull =
+          geometry::ComputeConvexHull(object.parts[k].vertices);
+      if (!hull || !(hull->volume > 0.0)) {
+        throw std::invalid_argument("object part " + std::to_string(k + 1) +
+                                    " is flat (fewer than 4 non-coplanar points): not a convex "
+                                    "piece");
+      }
+      Points3 points(hull->vertex_indices.size(), 3);
+      for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
+        points.row(i) = object.parts[k].vertices.row(hull->vertex_indices[i]);
+      }
+      scene->parts.push_back(points);
+      parts_volume += hull->volume;
+    }
+    // pieces of another object, or in other units, would make a different object
+    const double ratio = parts_volume / scene->inertia.volume;
+    if (ratio < kPartsSlack || ratio > 1.0 / kPartsSlack) {
+      result->warnings.push_back("the object parts' hulls hold " +
+                                 FormatNumber(std::round(1000 * ratio) / 10) +
+                                 " % of the object's volume: are they pieces of this object, in "
+                                 "its units?");
+    }
+  }
+}
+
+/// The run's hold rate and each score's rank correlation with the breaking force.
+void Summarize(const std::vector<SimGrasp>& grasps, ValidateResult* result) {
+  std::vector<double> breaking, min_radius, epsilon, volume;
+  int held = 0;
+  for (std::size_t k = 0; k < result->validations.size(); ++k) {
+    const GraspValidation& v = result->validations[k];
+    const SimGrasp& g = grasps[result->indices[k]];
+    held += v.hold_success ? 1 : 0;
+    if (!v.breaking_force) continue;
+    breaking.push_back(*v.breaking_force);
+    min_radius.push_back(g.min_radius);
+    epsilon.push_back(g.epsilon);
+    volume.push_back(g.volume);
+  }
+  const std::size_t count = result->validations.size();
+  result->hold_success_rate = count > 0 ? static_cast<double>(held) / count : 0.0;
+  result->spearman_min_radius = SpearmanCorrelation(min_radius, breaking);
+  result->spearman_epsilon = SpearmanCorrelation(epsilon, breaking);
+  result->spearman_volume = SpearmanCorrelation(volume, breaking);
+}
+
+}  // namespace
+
+ValidateResult Validate(const ValidateRequest& request) {
+  ValidateValidateParams(request.params);
+  if (request.object == nullptr) throw std::invalid_argument("validate: no object");
+  gripper::Gripper gripper = request.gripper;
+  if (request.params.grip_force > 0.0) gripper.grip_force = request.params.grip_force;
+  const bool hand = gripper.kind == gripper::GripperKind::kMultiFinger;
+  CheckGrasps(gripper, request.grasps);
   if (!(gripper.grip_force > 0.0)) {
     throw std::invalid_argument("gripper '" + gripper.name() +
                                 "' has no grip_force: give --grip-force N (the total grip "
@@ -701,52 +800,7 @@ ValidateResult Validate(const ValidateRequest& request) {
   const SimObject& object = *request.object;
   scene.inertia = ComputeRigidInertia(object.mesh, request.params.density, request.params.mass);
   result.mass = scene.inertia.mass;
-  if (object.parts.empty()) {
-    result.collision = "convex_hull";
-    const std::optional<geometry::ConvexHull3> hull =
-        geometry::ComputeConvexHull(object.mesh.vertices);
-    if (!hull || !(hull->volume > 0.0)) {
-      throw std::invalid_argument("the object's convex hull is flat: it cannot be simulated");
-    }
-    Points3 points(hull->vertex_indices.size(), 3);
-    for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
-      points.row(i) = object.mesh.vertices.row(hull->vertex_indices[i]);
-    }
-    scene.parts.push_back(points);
-    if (scene.inertia.volume < kConvexSlack * hull->volume) {
-      result.warnings.push_back(
-          "the object is not convex (" +
-          FormatNumber(std::round(1000 * scene.inertia.volume / hull->volume) / 10) +
-          " % of its convex hull): MuJoCo collides it as its hull; give --object-parts for a "
-          "convex decomposition");
-    }
-  } else {
-    result.collision = "parts";
-    double parts_volume = 0.0;
-    for (std::size_t k = 0; k < object.parts.size(); ++k) {
-      const std::optional<geometry::ConvexHull3> hull =
-          geometry::ComputeConvexHull(object.parts[k].vertices);
-      if (!hull || !(hull->volume > 0.0)) {
-        throw std::invalid_argument("object part " + std::to_string(k + 1) +
-                                    " is flat (fewer than 4 non-coplanar points): not a convex "
-                                    "piece");
-      }
-      Points3 points(hull->vertex_indices.size(), 3);
-      for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
-        points.row(i) = object.parts[k].vertices.row(hull->vertex_indices[i]);
-      }
-      scene.parts.push_back(points);
-      parts_volume += hull->volume;
-    }
-    // pieces of another object, or in other units, would make a different object
-    const double ratio = parts_volume / scene.inertia.volume;
-    if (ratio < kPartsSlack || ratio > 1.0 / kPartsSlack) {
-      result.warnings.push_back("the object parts' hulls hold " +
-                                FormatNumber(std::round(1000 * ratio) / 10) +
-                                " % of the object's volume: are they pieces of this object, in "
-                                "its units?");
-    }
-  }
+  AddCollisionPieces(object, &scene, &result);
 
   // one model and data per grasp, each grasp on one thread
   const int n = static_cast<int>(request.grasps.size());
@@ -803,24 +857,7 @@ ValidateResult Validate(const ValidateRequest& request) {
   result.cancelled = static_cast<int>(result.indices.size()) < n;
   if (request.progress && !result.cancelled) request.progress(n, n);
 
-  // run summaries: hold rate, rank correlations with the breaking force
-  std::vector<double> breaking, min_radius, epsilon, volume;
-  int held = 0;
-  for (std::size_t k = 0; k < result.validations.size(); ++k) {
-    const GraspValidation& v = result.validations[k];
-    const SimGrasp& g = request.grasps[result.indices[k]];
-    held += v.hold_success ? 1 : 0;
-    if (!v.breaking_force) continue;
-    breaking.push_back(*v.breaking_force);
-    min_radius.push_back(g.min_radius);
-    epsilon.push_back(g.epsilon);
-    volume.push_back(g.volume);
-  }
-  const std::size_t count = result.validations.size();
-  result.hold_success_rate = count > 0 ? static_cast<double>(held) / count : 0.0;
-  result.spearman_min_radius = SpearmanCorrelation(min_radius, breaking);
-  result.spearman_epsilon = SpearmanCorrelation(epsilon, breaking);
-  result.spearman_volume = SpearmanCorrelation(volume, breaking);
+  Summarize(request.grasps, &result);
   return result;
 }
 
