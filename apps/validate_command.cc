@@ -140,6 +140,60 @@ Json ValidationJson(const validate::GraspValidation& v, const validate::SimGrasp
   return j;
 }
 
+/// The object to simulate: the plan's mesh as loaded, and the --object-parts files as its
+/// collision pieces, in the plan's units.
+validate::SimObject SimObjectOf(const io::LoadedObject& object,
+                                const std::vector<std::string>& part_files, io::LengthUnit units) {
+  validate::SimObject sim_object;
+  sim_object.mesh = object.model.mesh;
+  for (const std::string& file : part_files) {
+    geometry::LoadedMesh part;
+    try {
+      io::CheckInputFile(file, "object part");
+      part = geometry::LoadMesh(file);
+    } catch (const std::exception& e) {
+      throw InputError("--object-parts '" + file + "': " + e.what());
+    }
+    part.mesh.vertices /= io::UnitsPerMeter(units);
+    sim_object.parts.push_back(std::move(part.mesh));
+  }
+  return sim_object;
+}
+
+/// An object's `objects[]` entry: its setup, each validation (in the request's order, the
+/// ones simulated), the rank correlations and the hold rate.
+Json ObjectEntry(const std::string& name, const std::string& mesh_path,
+                 const std::vector<std::string>& part_files, const std::string& gripper_name,
+                 const validate::ValidateParams& params, const validate::ValidateRequest& request,
+                 const validate::ValidateResult& result,
+                 const std::vector<std::vector<int>>& push_vertices) {
+  // the object's entry
+  Json out;
+  out["name"] = name;
+  out["mesh"] = mesh_path;
+  out["collision"] = result.collision;
+  out["parts"] = part_files;
+  out["mass"] = io::Number(result.mass);
+  out["gripper"] = gripper_name;
+  out["grip_force"] = io::Number(result.grip_force);
+  out["params"] = io::ParamsToJson(params);
+  Json validations = Json::array();
+  for (std::size_t k = 0; k < result.validations.size(); ++k) {
+    const int i = result.indices[k];
+    validations.push_back(
+        ValidationJson(result.validations[k], request.grasps[i], push_vertices[i]));
+  }
+  out["validations"] = validations;
+  out["interrupted"] = result.cancelled;
+  Json spearman;
+  spearman["min_radius"] = Optional(result.spearman_min_radius);
+  spearman["epsilon"] = Optional(result.spearman_epsilon);
+  spearman["volume"] = Optional(result.spearman_volume);
+  out["spearman"] = spearman;
+  out["hold_success_rate"] = io::Number(result.hold_success_rate);
+  return out;
+}
+
 /// Validates the grasps of one plan document; returns its `objects[]` entry.
 Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOptions& o,
                   const std::vector<std::string>& part_files, const io::MassTable* masses,
@@ -196,19 +250,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
     throw InputError(where + ": cannot read mesh '" + mesh_path + "': " + e.what());
   }
   io::CheckPlanObject(doc.Get("object").Get("mesh").json(), object, where);
-  validate::SimObject sim_object;
-  sim_object.mesh = object.model.mesh;
-  for (const std::string& file : part_files) {
-    geometry::LoadedMesh part;
-    try {
-      io::CheckInputFile(file, "object part");
-      part = geometry::LoadMesh(file);
-    } catch (const std::exception& e) {
-      throw InputError("--object-parts '" + file + "': " + e.what());
-    }
-    part.mesh.vertices /= io::UnitsPerMeter(setup.units);
-    sim_object.parts.push_back(std::move(part.mesh));
-  }
+  const validate::SimObject sim_object = SimObjectOf(object, part_files, setup.units);
 
   // further pushes: the object as the evaluator sees it, with the plan's parameters
   std::optional<geometry::DirectionSet> push_directions;
@@ -255,31 +297,8 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   }
   for (const std::string& w : result.warnings) warnings->push_back(name + ": " + w);
 
-  // the object's entry
-  Json out;
-  out["name"] = name;
-  out["mesh"] = mesh_path;
-  out["collision"] = result.collision;
-  out["parts"] = part_files;
-  out["mass"] = io::Number(result.mass);
-  out["gripper"] = gripper.name();
-  out["grip_force"] = io::Number(result.grip_force);
-  out["params"] = io::ParamsToJson(params);
-  Json validations = Json::array();
-  for (std::size_t k = 0; k < result.validations.size(); ++k) {
-    const int i = result.indices[k];
-    validations.push_back(
-        ValidationJson(result.validations[k], request.grasps[i], push_vertices[i]));
-  }
-  out["validations"] = validations;
-  out["interrupted"] = result.cancelled;
-  Json spearman;
-  spearman["min_radius"] = Optional(result.spearman_min_radius);
-  spearman["epsilon"] = Optional(result.spearman_epsilon);
-  spearman["volume"] = Optional(result.spearman_volume);
-  out["spearman"] = spearman;
-  out["hold_success_rate"] = io::Number(result.hold_success_rate);
-  return out;
+  return ObjectEntry(name, mesh_path, part_files, gripper.name(), params, request, result,
+                     push_vertices);
 }
 
 /// A plan read from a database: the result it belongs to.

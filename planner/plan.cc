@@ -313,6 +313,28 @@ void ScoreRobustly(const PlannerModel& model, const PlanParams& params,
   }
 }
 
+/// Steps 4 to 6: the best distinct candidates of `all`, evaluated in full (and scored
+/// robustly when asked); none when cancelled. Builds the direction cache when the search did
+/// not and S is computed the fast way.
+std::vector<PlannedGrasp> EvaluateBest(const PlannerModel& model,
+                                       const evaluator::DisturbanceSet& set,
+                                       std::vector<Scored>* all, const PlanParams& params,
+                                       const geometry::DirectionSet* directions, bool fast_surface,
+                                       int threads, const std::atomic<bool>* cancel,
+                                       evaluator::DirectionCache* cache, long* duplicates) {
+  const std::vector<const Scored*> kept = SelectDistinct(all, params, duplicates);
+  if (cancel != nullptr && cancel->load()) return {};
+  if (cache->empty() && kept.size() > 1 && fast_surface) {
+    *cache = evaluator::BuildDirectionCache(set, directions->directions);
+  }
+  std::vector<PlannedGrasp> grasps =
+      EvaluateKept(model.object(), set, kept, params, directions, cache, threads, cancel);
+  if (params.robust.samples > 0) {
+    ScoreRobustly(model, params, set, directions, cache, threads, cancel, &grasps);
+  }
+  return grasps;
+}
+
 /// The evaluator params of ranking: only what the score needs.
 evaluator::EvalParams RankParams(const PlanParams& params, const evaluator::DisturbanceSet& set) {
   evaluator::EvalParams rank_params = params.eval;
@@ -493,19 +515,9 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
 
   // the best distinct candidates, evaluated in full
   auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
-  const std::vector<const Scored*> kept = SelectDistinct(&all, params, &stats.duplicates);
   const auto final_start = Clock::now();
-  if (!cancelled()) {
-    if (cache.empty() && kept.size() > 1 && fast_surface) {
-      cache = evaluator::BuildDirectionCache(set, directions->directions);
-    }
-    result.grasps =
-        EvaluateKept(object, set, kept, params, directions, &cache, threads, request.cancel);
-    if (params.robust.samples > 0) {
-      ScoreRobustly(model, params, set, directions, &cache, threads, request.cancel,
-                    &result.grasps);
-    }
-  }
+  result.grasps = EvaluateBest(model, set, &all, params, directions, fast_surface, threads,
+                               request.cancel, &cache, &stats.duplicates);
   stats.final_seconds = SecondsSince(final_start);
   stats.seconds = SecondsSince(start);
   result.cancelled = cancelled();

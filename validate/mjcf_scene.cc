@@ -550,15 +550,12 @@ RigidInertia ComputeRigidInertia(const geometry::TriangleMesh& mesh, double dens
   return r;
 }
 
-Scene BuildScene(const SceneInput& in) {
-  Scene scene;
-  const ValidateParams& p = in.params;
-  const gripper::ParallelJawParams& jaw = in.gripper.jaw;
-  std::ostringstream out;
-  // contacts other than the pad elements: solref time constant contact_time, critical damping;
-  // solimp from 0.99 at contact to 0.999 at 1 mm penetration. The pad elements: constant
-  // impedance kPadImpedance, a direct solref set after compiling (the Winkler springs). Elliptic
-  // cones and a high impratio against creep (docs/simulation-model.md)
+/// The model's head: compiler, options and the contact defaults. Contacts other than the pad
+/// elements: solref time constant contact_time, critical damping; solimp from 0.99 at contact to
+/// 0.999 at 1 mm penetration. The pad elements: constant impedance kPadImpedance, a direct
+/// solref set after compiling (the Winkler springs). Elliptic cones and a high impratio against
+/// creep (docs/simulation-model.md).
+void SceneHeader(std::ostringstream& out, const ValidateParams& p) {
   const std::string d = Num(kPadImpedance);
   out << "<mujoco model=\"grasp_validate\">\n"
       << "  <compiler angle=\"radian\" inertiafromgeom=\"false\" boundmass=\"0\" "
@@ -578,6 +575,29 @@ Scene BuildScene(const SceneInput& in) {
          "condim=\"4\" solref=\"-1 -1\" solimp=\""
       << d << " " << d << " 0.001 0.5 2\"/></default>\n"
       << "  </default>\n";
+}
+
+/// The object: a free body whose frame is O, with its inertia and its convex pieces.
+void ObjectBody(std::ostringstream& out, const SceneInput& in) {
+  const RigidInertia& m = in.inertia;
+  out << "    <body name=\"" << kObjectBody << "\">\n"
+      << "      <freejoint name=\"object\"/>\n"
+      << "      <inertial pos=\"" << Vec(m.p_OCm) << "\" mass=\"" << Num(m.mass)
+      << "\" fullinertia=\"" << Num(m.I_Cm(0, 0)) << " " << Num(m.I_Cm(1, 1)) << " "
+      << Num(m.I_Cm(2, 2)) << " " << Num(m.I_Cm(0, 1)) << " " << Num(m.I_Cm(0, 2)) << " "
+      << Num(m.I_Cm(1, 2)) << "\"/>\n";
+  for (std::size_t k = 0; k < in.parts.size(); ++k) {
+    out << "      <geom class=\"object\" type=\"mesh\" mesh=\"part" << k << "\"/>\n";
+  }
+  out << "    </body>\n";
+}
+
+Scene BuildScene(const SceneInput& in) {
+  Scene scene;
+  const ValidateParams& p = in.params;
+  const gripper::ParallelJawParams& jaw = in.gripper.jaw;
+  std::ostringstream out;
+  SceneHeader(out, p);
 
   // the object's pieces as meshes of points (MuJoCo takes their convex hulls)
   out << "  <asset>\n";
@@ -597,17 +617,7 @@ Scene BuildScene(const SceneInput& in) {
   out << "  </asset>\n  <worldbody>\n";
 
   // the object: a free body whose frame is O
-  const RigidInertia& m = in.inertia;
-  out << "    <body name=\"" << kObjectBody << "\">\n"
-      << "      <freejoint name=\"object\"/>\n"
-      << "      <inertial pos=\"" << Vec(m.p_OCm) << "\" mass=\"" << Num(m.mass)
-      << "\" fullinertia=\"" << Num(m.I_Cm(0, 0)) << " " << Num(m.I_Cm(1, 1)) << " "
-      << Num(m.I_Cm(2, 2)) << " " << Num(m.I_Cm(0, 1)) << " " << Num(m.I_Cm(0, 2)) << " "
-      << Num(m.I_Cm(1, 2)) << "\"/>\n";
-  for (std::size_t k = 0; k < in.parts.size(); ++k) {
-    out << "      <geom class=\"object\" type=\"mesh\" mesh=\"part" << k << "\"/>\n";
-  }
-  out << "    </body>\n";
+  ObjectBody(out, in);
 
   // the hand: a mocap target and the palm welded to it, both at X_OG
   const std::string pose =
