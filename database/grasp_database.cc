@@ -48,6 +48,10 @@ GraspDatabase::GraspDatabase(const std::string& path, OpenMode mode)
   if (exists && std::filesystem::is_directory(path, ec)) {
     throw DatabaseError(where + "is a directory");
   }
+  // SQLite's read of a FIFO blocks forever (issue 25); a device is no database either
+  if (exists && !std::filesystem::is_regular_file(path, ec)) {
+    throw DatabaseError(where + "is not a regular file (a FIFO, a device or a socket)");
+  }
   // a database in a directory this process cannot write is opened immutable: WAL readers
   // otherwise need to create its -shm file (and so is one whose -shm cannot be opened)
   const std::string absolute = std::filesystem::absolute(path, ec).string();

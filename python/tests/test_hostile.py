@@ -90,3 +90,12 @@ def test_mesh_with_huge_coordinates():
     faces = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
     with pytest.raises(ValueError, match="beyond 1e9"):
         grasp.Mesh(vertices, faces)
+
+
+def test_database_fifo(tmp_path):
+    # a FIFO as the database hung forever in SQLite's first read (found by test_fuzz_types.py)
+    fifo = tmp_path / "fifo.sqlite"
+    os.mkfifo(fifo)
+    for path in (fifo, "/dev/zero"):
+        with pytest.raises(ValueError, match=r"is not a regular file \(a FIFO"):
+            grasp.Database(path)

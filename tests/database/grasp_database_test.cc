@@ -1,6 +1,7 @@
 #include "database/grasp_database.h"
 
 #include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -270,6 +271,16 @@ TEST_CASE("files that are not grasp databases are refused with their name") {
     sqlite3_close(raw);
     CHECK_THROWS_WITH(GraspDatabase(temp.path(), OpenMode::kReadOnly),
                       Catch::Contains("schema version 99"));
+  }
+  SECTION("a FIFO and a device (the FIFO's read blocked forever)") {
+    REQUIRE(mkfifo(temp.path().c_str(), 0600) == 0);
+    for (const std::string& special : {temp.path(), std::string("/dev/zero")}) {
+      for (const OpenMode mode : {OpenMode::kReadOnly, OpenMode::kCreate}) {
+        CHECK_THROWS_WITH(GraspDatabase(special, mode),
+                          Catch::Contains("database '" + special + "': is not a regular file"));
+      }
+    }
+    fs::remove(temp.path());
   }
   SECTION("a directory") {
     fs::create_directories(temp.path());
