@@ -329,6 +329,7 @@ BuildResult BuildDatabase(const BuildRequest& request) {
   }
   const std::vector<io::MeshEntry> meshes =
       io::ListMeshes(request.meshes, io::ParseExtensions(params.ext, "--ext"), "--meshes");
+  if (request.db.empty()) throw InputError("--db '': an empty path (give the database file)");
   const fs::path db_dir = fs::absolute(request.db).parent_path();
   std::error_code ec;
   if (!fs::is_directory(db_dir, ec)) {

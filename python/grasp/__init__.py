@@ -12,6 +12,7 @@ one-line message. Warnings (an open mesh, a contact off the surface, ...) go thr
 ``warnings`` module as GraspWarning.
 """
 
+import collections.abc
 import math
 import numbers
 import os
@@ -49,8 +50,9 @@ def _emit(messages):
         _warnings.warn(message, GraspWarning, stacklevel=3)
 
 
-def _text(value):
-    """A value as the command line writes it: numbers exactly (repr), sequences comma-separated."""
+def _text(value, key="value"):
+    """A value as the command line writes it: numbers exactly (repr), paths as text, sequences
+    comma-separated; ValueError naming ``key`` for anything else (a dict, bytes, a complex)."""
     if isinstance(value, str):
         return value
     if isinstance(value, (bool, np.bool_)):
@@ -59,15 +61,50 @@ def _text(value):
         return str(int(value))
     if isinstance(value, (float, np.floating)):
         return repr(float(value))
-    try:
-        items = list(np.asarray(value, dtype=object).ravel())
-    except TypeError:
-        return str(value)
-    return ",".join(_text(item) for item in items)
+    if isinstance(value, os.PathLike):
+        return _path(value, key)
+    if isinstance(value, np.ndarray) or (isinstance(value, collections.abc.Sequence) and
+                                         not isinstance(value, (bytes, bytearray))):
+        return ",".join(_text(item, key) for item in np.asarray(value, dtype=object).ravel())
+    raise ValueError(f"{key}: must be a number, a string or a sequence of numbers, not "
+                     f"{type(value).__name__}")
 
 
 def _options(**values):
-    return {key: _text(value) for key, value in values.items() if value is not None}
+    return {key: _text(value, key) for key, value in values.items() if value is not None}
+
+
+def _path(value, what):
+    """``value`` (a str or an os.PathLike) as a str, else ValueError naming ``what``."""
+    path = os.fspath(value) if isinstance(value, os.PathLike) else value
+    if not isinstance(path, str):
+        raise ValueError(f"{what} must be a path (a str or os.PathLike), got "
+                         f"{type(value).__name__}")
+    return path
+
+
+def _real(value, what):
+    """``value`` (a real number, not a bool) as a float, else ValueError naming ``what``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{what} must be a number, got {_shown(value)}")
+    return float(value)
+
+
+def _tolerance(value):
+    """``contact_tolerance`` as ``grasp eval --contact-tolerance`` takes it: finite, > 0."""
+    tolerance = _real(value, "contact_tolerance")
+    if not (math.isfinite(tolerance) and tolerance > 0):
+        raise ValueError(f"contact_tolerance {tolerance!r}: must be a finite number > 0")
+    return tolerance
+
+
+def _integer(value, what, low, high):
+    """``value`` as an int in low..high, else ValueError naming ``what``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{what} must be an integer in {low}...{high}, got {_shown(value)}")
+    if not low <= value <= high:
+        raise ValueError(f"{what} must be in {low}...{high}, got {value}")
+    return int(value)
 
 
 def _mesh_of(mesh):
@@ -79,17 +116,29 @@ def _mesh_of(mesh):
     return mesh
 
 
+def _shown(value):
+    """``value`` for a one-line message: the repr of a short scalar, else its type."""
+    if value is None or isinstance(value, (str, numbers.Number)):
+        text = repr(value)
+        if len(text) <= 60 and "\n" not in text:
+            return text
+    if isinstance(value, np.ndarray):
+        return f"an array of shape {value.shape} and dtype {value.dtype}"
+    return f"a {type(value).__name__}"
+
+
 def _flag(value, name):
     """``value`` as a bool: True or False (numpy's too), not a string or a number."""
     if isinstance(value, (bool, np.bool_)):
         return bool(value)
-    raise ValueError(f"{name} must be True or False, got {value!r}")
+    raise ValueError(f"{name} must be True or False, got {_shown(value)}")
 
 
 def _thread_count(threads):
     """``threads`` as an int in 0..1024, else ValueError."""
     if isinstance(threads, bool) or not isinstance(threads, numbers.Integral):
-        raise ValueError(f"threads must be an integer in 0...1024 (0: every core), got {threads!r}")
+        raise ValueError(f"threads must be an integer in 0...1024 (0: every core), got "
+                         f"{_shown(threads)}")
     if not 0 <= threads <= 1024:
         raise ValueError(f"threads must be in 0...1024 (0: every core), got {threads}")
     return int(threads)
@@ -137,7 +186,7 @@ class Mesh:
                     ".vertices and .faces (a trimesh mesh)")
             vertices, faces = vertices.vertices, vertices.faces
         try:
-            v = np.asarray(vertices, dtype=np.float64)
+            v = _real_array(vertices)
         except (TypeError, ValueError) as e:
             raise ValueError(f"vertices must be a float (N, 3) array ({e})") from None
         f = np.asarray(faces)
@@ -151,7 +200,7 @@ class Mesh:
         """Loads a mesh file. ``units`` ("auto", "m", "cm", "mm", as ``grasp plan --units``)
         divides the coordinates by 1, 100 or 1000 so that planning works in meters."""
         mesh = cls.__new__(cls)
-        mesh._mesh = _grasp.Mesh.load(os.fspath(path), _options(units=units))
+        mesh._mesh = _grasp.Mesh.load(_path(path, "path"), _options(units=units))
         _emit(mesh._mesh.warnings)
         return mesh
 
@@ -250,9 +299,18 @@ class EvalResult:
                 f"epsilon={self.epsilon!r})")
 
 
+def _real_array(value):
+    """``value`` as a float64 array; TypeError for complex numbers (whose imaginary parts a
+    conversion would drop), TypeError or ValueError for what is no number."""
+    array = np.asarray(value)
+    if array.dtype.kind == "c":
+        raise TypeError(f"complex numbers ({array.dtype})")
+    return np.asarray(array, dtype=np.float64)
+
+
 def _float_array(value, what):
     try:
-        return np.asarray(value, dtype=np.float64)
+        return _real_array(value)
     except (TypeError, ValueError) as e:
         raise ValueError(f"{what} must be a float (K, 3) array ({e})") from None
 
@@ -273,7 +331,11 @@ def _grasp_arrays(grasp):
         items = (grasp["positions"], grasp["normals"], grasp.get("tangents"))
         patches, shares = grasp.get("patches"), grasp.get("shares")
     else:
-        items = tuple(grasp)
+        try:
+            items = tuple(grasp)
+        except TypeError:
+            raise ValueError(f"a grasp is (positions, normals[, tangents]), a dict, Contacts or a "
+                             f"PlannedGrasp, not {type(grasp).__name__}") from None
         if len(items) == 2:
             items = items + (None,)
         if len(items) != 3:
@@ -308,13 +370,15 @@ def evaluate_many(mesh, grasps, *, mu=0.3, edges=8, mu_disturbance=1.5, gravity=
     """
     mesh = _mesh_of(mesh)
     threads = _thread_count(threads)
+    if isinstance(grasps, (str, bytes, dict)) or not isinstance(grasps, collections.abc.Iterable):
+        raise ValueError(f"grasps must be a sequence of grasps, got {type(grasps).__name__}")
     arrays = [_grasp_arrays(g) for g in grasps]
     results, messages = _grasp.evaluate_many(
         mesh._mesh, arrays,
         _options(mu=mu, edges=edges, mu_disturbance=mu_disturbance, gravity=gravity,
                  offset_wrench=offset_wrench, directions=directions, task_region=task_region,
                  algorithm=algorithm, buckets=buckets),
-        int(threads), float(contact_tolerance), bool(strict))
+        threads, _tolerance(contact_tolerance), _flag(strict, "strict"))
     _emit(messages)
     return [EvalResult(r) for r in results]
 
@@ -348,13 +412,15 @@ class Gripper:
     __slots__ = ("_gripper",)
 
     def __init__(self, loaded):
+        if not isinstance(loaded, _grasp.Gripper):
+            raise ValueError("Gripper(...) takes a loaded gripper: use Gripper.load(name_or_yaml)")
         self._gripper = loaded
 
     @classmethod
     def load(cls, name_or_yaml):
         """Loads a gripper as ``grasp plan --gripper`` does; text with a line break is read
         as YAML. Raises ValueError (FileNotFoundError for a missing file)."""
-        return cls(_grasp.Gripper.load(os.fspath(name_or_yaml)))
+        return cls(_grasp.Gripper.load(_path(name_or_yaml, "gripper")))
 
     @staticmethod
     def builtin():
@@ -486,7 +552,7 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
         if not isinstance(gripper, (str, os.PathLike)):
             raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
                              f"{type(gripper).__name__}")
-        gripper = Gripper.load(os.fspath(gripper))
+        gripper = Gripper.load(gripper)
     document, messages = _grasp.plan(
         mesh._mesh, gripper._gripper,
         _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
@@ -505,7 +571,7 @@ class Database:
     is not a grasp database."""
 
     def __init__(self, path):
-        self.path = os.fspath(path)
+        self.path = _path(path, "database")
         _grasp.db_runs(self.path)  # checks that it opens
 
     def runs(self):
@@ -519,12 +585,17 @@ class Database:
         finished and grasps (at most ``top`` per object, 0 = all, scoring at least
         ``min_score``), each with its columns, ``grasp``, the grasp as ``grasp plan`` wrote
         it, and ``validation``, its simulation by ``grasp validate --db`` (None if none)."""
-        if run is not None and (isinstance(run, bool) or not isinstance(run, numbers.Integral)):
-            raise ValueError(f"run must be a run id (an integer) or None, got {run!r}")
+        if run is not None and (isinstance(run, (bool, np.bool_)) or
+                                not isinstance(run, numbers.Integral) or
+                                not -2**63 <= run < 2**63):
+            raise ValueError(f"run must be a run id (an integer) or None, got {_shown(run)}")
         if object is not None and not isinstance(object, str):
-            raise ValueError(f"object must be an object name (a str) or None, got {object!r}")
-        return _grasp.db_results(self.path, object, None if run is None else int(run), int(top),
-                                 min_score, _flag(include_failed, "include_failed"))
+            raise ValueError(f"object must be an object name (a str) or None, got "
+                             f"{_shown(object)}")
+        return _grasp.db_results(self.path, object, None if run is None else int(run),
+                                 _integer(top, "top (0: all)", 0, 2**31 - 1),
+                                 None if min_score is None else _real(min_score, "min_score"),
+                                 _flag(include_failed, "include_failed"))
 
     def objects(self):
         """The objects with a stored result (done or failed), one dict each as in results()."""
@@ -612,7 +683,8 @@ def build_database(meshes, db, gripper="panda", *, config=None, ext="obj,stl,ply
     (FileNotFoundError for missing meshes). Read the result with Database.
     """
     return _grasp.build_database(
-        os.fspath(meshes), os.fspath(db), "" if config is None else os.fspath(config),
+        _path(meshes, "meshes"), _path(db, "db"),
+        "" if config is None else _path(config, "config"),
         _options(gripper=gripper, **options),
         _options(ext=ext, shard=shard, resume=resume, retry_failed=retry_failed,
                  require_closed=require_closed, jobs=jobs))

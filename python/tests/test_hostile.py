@@ -7,6 +7,7 @@ import shutil
 import pytest
 
 import grasp
+from conftest import DATA
 
 
 def alias_bomb(levels):
@@ -99,3 +100,69 @@ def test_database_fifo(tmp_path):
     for path in (fifo, "/dev/zero"):
         with pytest.raises(ValueError, match=r"is not a regular file \(a FIFO"):
             grasp.Database(path)
+
+
+def test_build_database_empty_db_path(tmp_path):
+    # an empty path was a RuntimeError (std::filesystem's "cannot make absolute path")
+    objects = tmp_path / "objects"
+    objects.mkdir()
+    shutil.copy(DATA / "can.obj", objects / "can.obj")
+    with pytest.raises(ValueError, match=r"^--db '': an empty path \(give the database file\)$"):
+        grasp.build_database(objects, "", samples=10)
+
+
+def test_wrong_types_found_by_the_fuzz(box_path, box_contacts, tmp_path):
+    # each was a RecursionError, a TypeError or silently accepted (test_fuzz_types.py)
+    import numpy as np
+    mesh = grasp.Mesh.load(box_path)
+    positions, normals = box_contacts
+    cases = [
+        # RecursionError: an option value that is no number, string or sequence
+        (lambda: grasp.evaluate(mesh, *box_contacts, gravity=object()),
+         "gravity: must be a number, a string or a sequence of numbers, not object"),
+        (lambda: grasp.plan(mesh, samples={"a": 1}), "samples: must be a number"),
+        # TypeError: float(None), os.fspath(None), iterating None, int(None) in pybind11
+        (lambda: grasp.evaluate(mesh, *box_contacts, contact_tolerance=None),
+         "contact_tolerance must be a number, got None"),
+        (lambda: grasp.Mesh.load(None), "path must be a path"),
+        (lambda: grasp.Gripper.load(3), "gripper must be a path"),
+        (lambda: grasp.Database(b"x"), "database must be a path"),
+        (lambda: grasp.build_database(None, tmp_path / "g.sqlite"), "meshes must be a path"),
+        (lambda: grasp.evaluate_many(mesh, None), "grasps must be a sequence"),
+        (lambda: grasp.evaluate_many(mesh, [5]), "a grasp is"),
+        (lambda: grasp.Gripper(None), r"use Gripper.load"),
+        # accepted: a NaN or negative tolerance, a complex array, a truthy strict
+        (lambda: grasp.evaluate(mesh, *box_contacts, contact_tolerance=float("nan")),
+         "contact_tolerance nan: must be a finite number > 0"),
+        (lambda: grasp.evaluate(mesh, *box_contacts, contact_tolerance=-1),
+         "contact_tolerance -1.0: must be a finite number > 0"),
+        (lambda: grasp.evaluate(mesh, positions + 1j, normals), r"complex numbers \(complex128\)"),
+        (lambda: grasp.Mesh(mesh.vertices + 0j, mesh.faces), "complex numbers"),
+        (lambda: grasp.evaluate(mesh, *box_contacts, strict="no"),
+         "strict must be True or False, got 'no'"),
+        # a multi-line message (an array's repr)
+        (lambda: grasp.evaluate_many(mesh, [box_contacts], threads=np.ones((3, 3))),
+         r"got an array of shape \(3, 3\) and dtype float64$"),
+    ]
+    for call, message in cases:
+        with pytest.raises(ValueError, match=message) as e:
+            call()
+        assert "\n" not in str(e.value)
+
+
+def test_database_queries_found_by_the_fuzz(tmp_path):
+    # top=2**63 and min_score="x" were pybind11's "incompatible function arguments"
+    objects = tmp_path / "objects"
+    objects.mkdir()
+    shutil.copy(DATA / "can.obj", objects / "can.obj")
+    db = tmp_path / "g.sqlite"
+    grasp.build_database(objects, db, "panda", samples=20, top=1, threads=1)
+    for kwargs, message in (({"top": 2**63}, r"top \(0: all\) must be in 0...2147483647"),
+                            ({"top": -1}, "top .* must be in 0"),
+                            ({"top": None}, "top .* must be an integer"),
+                            ({"run": 2**63}, "run must be a run id"),
+                            ({"min_score": "x"}, "min_score must be a number, got 'x'")):
+        with pytest.raises(ValueError, match=message):
+            grasp.Database(db).results(**kwargs)
+        with pytest.raises(ValueError, match=message):
+            grasp.Database(db).grasps(**kwargs)

@@ -203,6 +203,10 @@ TEST_CASE("bad build input is an InputError before a database is made", "[batch]
   request.params.ext = "obj";
   request.db = objects.db("missing/x.sqlite");
   CHECK_THROWS_WITH(BuildDatabase(request), Catch::Contains("does not exist"));
+  // an empty path was an internal error (std::filesystem's, found by test_fuzz_types.py)
+  request.db = "";
+  CHECK_THROWS_AS(BuildDatabase(request), io::InputError);
+  CHECK_THROWS_WITH(BuildDatabase(request), "--db '': an empty path (give the database file)");
   CHECK_FALSE(fs::exists(objects.db("bad.sqlite")));
 }
 
