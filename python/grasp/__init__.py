@@ -54,6 +54,8 @@ def _text(value, key="value"):
     """A value as the command line writes it: numbers exactly (repr), paths as text, sequences
     comma-separated; ValueError naming ``key`` for anything else (a dict, bytes, a complex)."""
     if isinstance(value, str):
+        if "\0" in value:  # C++ messages would end at it
+            raise ValueError(f"{key} {value!r}: holds a NUL character")
         return value
     if isinstance(value, (bool, np.bool_)):
         return "true" if value else "false"
@@ -80,6 +82,8 @@ def _path(value, what):
     if not isinstance(path, str):
         raise ValueError(f"{what} must be a path (a str or os.PathLike), got "
                          f"{type(value).__name__}")
+    if "\0" in path:  # the file opened would be the part before it
+        raise ValueError(f"{what} {path!r}: a path cannot hold a NUL character")
     return path
 
 

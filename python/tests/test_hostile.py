@@ -140,6 +140,10 @@ def test_wrong_types_found_by_the_fuzz(box_path, box_contacts, tmp_path):
         (lambda: grasp.Mesh(mesh.vertices + 0j, mesh.faces), "complex numbers"),
         (lambda: grasp.evaluate(mesh, *box_contacts, strict="no"),
          "strict must be True or False, got 'no'"),
+        # a NUL ended the message, or the path opened ('can.obj\0x' loaded can.obj)
+        (lambda: grasp.evaluate(mesh, *box_contacts, algorithm="fa\0st"),
+         r"algorithm 'fa\\x00st': holds a NUL character"),
+        (lambda: grasp.Mesh.load(DATA / "can.obj\0x"), "a path cannot hold a NUL character"),
         # a multi-line message (an array's repr)
         (lambda: grasp.evaluate_many(mesh, [box_contacts], threads=np.ones((3, 3))),
          r"got an array of shape \(3, 3\) and dtype float64$"),
