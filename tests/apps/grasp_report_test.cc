@@ -1,6 +1,7 @@
 // End-to-end tests of `grasp report`: the real binary on a plan of the can and on bad inputs,
 // and the pages in headless Chromium (tests/report/browser_check.py).
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -324,12 +325,50 @@ TEST_CASE("grasp report: the browser check reports a page whose script throws",
   const json& page = browser.pages.at(broken);
   INFO(page.dump());
   CHECK(page["ready"] == false);
+  // not waited for: the error in the console ends the wait
+  CHECK(page["error"] == "not ready: the page logged an error");
   bool severe = false;
   for (const json& entry : page["console"]) {
     severe = severe || (entry["level"] == "SEVERE" &&
                         entry["message"].get<std::string>().find("TypeError") != std::string::npos);
   }
   CHECK(severe);
+}
+
+TEST_CASE("grasp report: the browser check bounds each page and goes on after one that hangs",
+          "[apps][report][browser]") {
+  GRASP_REQUIRE_BROWSER();
+  Scratch scratch;
+  auto page = [&](const std::string& name, const std::string& script) {
+    return scratch.Write(name,
+                         "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><link rel=\"icon\" "
+                         "href=\"data:,\"><title>" + name + "</title></head><body><script>" +
+                         script + "</script></body></html>");
+  };
+  // a script that never ends (the page never loads), one that gets ready a second after loading
+  // (the wait is for the page's signal, not a fixed time), one ready at once
+  const std::string hang = page("hang.html", "while (true) {}");
+  const std::string late = page("late.html",
+                                "setTimeout(function () { document.body.dataset.ready = '1'; }, "
+                                "1000);");
+  const std::string ready = page("ready.html", "document.body.dataset.ready = '1';");
+  const BrowserRun browser = CheckInBrowser(scratch, {hang, late, ready}, "--timeout 3");
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 1);
+  REQUIRE(browser.pages.size() == 3);
+  CHECK(browser.pages.at(hang)["ready"] == false);
+  CHECK(browser.pages.at(hang)["error"] == "not loaded within 3 s");
+  // named on stderr too
+  const std::string err = ReadFile(scratch.root("browser_err.txt"));
+  INFO("stderr: " << err);
+  CHECK(err.rfind("browser_check: " + hang + ": not loaded within 3 s (", 0) == 0);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  for (const std::string& path : {late, ready}) {
+    INFO(browser.pages.at(path).dump());
+    CHECK(browser.pages.at(path)["ready"] == true);
+    CHECK(browser.pages.at(path)["error"].is_null());
+    CHECK(browser.pages.at(path)["console"].empty());
+  }
 }
 
 TEST_CASE("grasp report: a YCB banana (16k triangles) draws every triangle",
@@ -473,7 +512,7 @@ TEST_CASE("every YCB object: database, report, and every page drawn in headless 
   for (const json& doc : docs)
     triangles_expected.insert(doc["object"]["mesh"]["triangles"].get<int>());
   for (const auto& [path, page] : browser.pages) {
-    INFO(path);
+    INFO(path << ": " << page["error"] << ", " << page["seconds"] << " s");
     CHECK(page["ready"] == true);
     for (const json& entry : page["console"]) CHECK(entry["level"] != "SEVERE");
     if (fs::path(path).filename() == "index.html") {

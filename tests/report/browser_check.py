@@ -2,15 +2,24 @@
 """Opens `grasp report` pages in headless Chromium (through chromedriver, W3C WebDriver) and
 prints one JSON object per page, one per line:
 
-  {"page": PATH, "ready": bool, "console": [{"level": ..., "message": ...}, ...],
+  {"page": PATH, "ready": bool, "seconds": S, "error": null or why not ready,
+   "console": [{"level": ..., "message": ...}, ...],
    "elements": [{"tag": ..., "id": ..., "class": ..., <data-* attributes>}, ...]}
 
-`ready` is whether the page set document.body.dataset.ready = "1" within the timeout;
-`elements` lists every canvas, svg and table with its data-* attributes (what the page script
-recorded it drew). With --drag, every canvas of class "rotatable" is first dragged with the
-mouse (W3C actions), and "dragged" lists their ids. With --click SELECTOR (repeatable), the
-first element matching each CSS selector is clicked (W3C element click) before the report, in
-order; "clicked" lists the selectors that matched.
+`ready` is whether the page set document.body.dataset.ready = "1" within --timeout seconds of
+the start of its loading: the bound is per page and covers the loading (the session's page-load
+timeout) and the wait for the flag, which is a MutationObserver in the page (no polling, no
+fixed sleeps). A page that logs a SEVERE console entry before getting ready is not waited for.
+`error` says why a page is not ready (also printed to stderr with the page's name); after a
+page that did not finish loading, the browser is started again for the next page, which is
+otherwise loaded in the same browser session as the others. `seconds` is the page's time from
+the start of its loading to the report. `elements` lists every canvas, svg and table with its
+data-* attributes (what the page script recorded it drew). With --drag, every canvas of class
+"rotatable" is first dragged with the mouse (W3C actions), and "dragged" lists their ids. With
+--click SELECTOR (repeatable), the first element matching each CSS selector is clicked (W3C
+element click) before the report, in order; "clicked" lists the selectors that matched. After
+the drags and the clicks the check waits for two animation frames of the page (its redraws are
+requested for the next frame).
 
 Exit code 0 when every page got ready without SEVERE or WARNING console entries, 1 otherwise,
 2 for bad usage; when Chromium or chromedriver is missing it prints "SKIPPED: ..." and exits 0.
@@ -21,6 +30,7 @@ import argparse
 import json
 import os
 import pathlib
+import signal
 import socket
 import subprocess
 import sys
@@ -39,6 +49,34 @@ return Array.from(document.querySelectorAll('canvas, svg, table')).map(function 
 """
 
 
+# resolves true when the page has set its ready flag, false after arguments[0] ms
+WAIT_READY_SCRIPT = """
+var limit = arguments[0], done = arguments[arguments.length - 1];
+function ready() { return !!document.body && document.body.dataset.ready === '1'; }
+if (ready()) { done(true); return; }
+var observer = new MutationObserver(function () {
+  if (ready()) { observer.disconnect(); done(true); }
+});
+observer.observe(document.documentElement, {attributes: true, childList: true, subtree: true,
+                                            attributeFilter: ['data-ready']});
+setTimeout(function () { observer.disconnect(); done(ready()); }, limit);
+"""
+
+# resolves after two animation frames: a redraw requested for the next frame has run
+WAIT_FRAMES_SCRIPT = """
+var done = arguments[arguments.length - 1];
+requestAnimationFrame(function () { requestAnimationFrame(function () { done(true); }); });
+"""
+
+
+class DriverError(RuntimeError):
+    """A WebDriver command's error: `code` is its W3C error code ("timeout", ...)."""
+
+    def __init__(self, code, message):
+        RuntimeError.__init__(self, message)
+        self.code = code
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -48,55 +86,99 @@ def free_port():
 class Driver:
     """A chromedriver process and one browser session."""
 
-    def __init__(self, chromedriver, chromium, timeout):
-        self.port = free_port()
-        self.process = subprocess.Popen([chromedriver, "--port=%d" % self.port],
-                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        self.base = "http://127.0.0.1:%d" % self.port
+    def __init__(self, chromedriver, chromium, page_timeout, start_timeout=60):
+        # the page-load and script timeouts of the session bound each command; an HTTP
+        # request waits a little longer, so that the driver's own timeout answers first
+        self.http_timeout = page_timeout + 30
         self.session = None
-        # wait for the driver to listen
-        deadline = time.monotonic() + timeout
-        while True:
-            try:
-                if self.request("GET", "/status").get("ready"):
-                    break
-            except (urllib.error.URLError, ConnectionError, OSError):
-                pass
-            if time.monotonic() > deadline or self.process.poll() is not None:
-                self.close()
-                raise RuntimeError("chromedriver did not start")
-            time.sleep(0.1)
+        self.browser_pid = None
+        self.process = None
+        # a port taken between free_port() and chromedriver's bind: try another
+        for attempt in range(3):
+            self.port = free_port()
+            self.base = "http://127.0.0.1:%d" % self.port
+            self.process = subprocess.Popen([chromedriver, "--port=%d" % self.port],
+                                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            if self.wait_listening(start_timeout):
+                break
+            self.close()
+        else:
+            raise RuntimeError("chromedriver did not start")
+        timeouts_ms = {"pageLoad": int(page_timeout * 1000), "script": int(page_timeout * 1000)}
         capabilities = {
             "browserName": "chrome",
             "goog:chromeOptions": {"binary": chromium, "args": CHROME_ARGS},
             "goog:loggingPrefs": {"browser": "ALL"},
+            "timeouts": timeouts_ms,
         }
-        value = self.request("POST", "/session", {"capabilities": {"alwaysMatch": capabilities}})
+        try:
+            value = self.request("POST", "/session",
+                                 {"capabilities": {"alwaysMatch": capabilities}},
+                                 timeout=start_timeout + 30)
+        except Exception:
+            self.close()
+            raise
         self.session = value["sessionId"]
+        self.browser_pid = value.get("capabilities", {}).get("goog:processID")
 
-    def request(self, method, path, body=None):
+    def wait_listening(self, timeout):
+        """Whether this driver process answers /status as ready within `timeout` seconds."""
+        deadline = time.monotonic() + timeout
+        while self.process.poll() is None and time.monotonic() < deadline:
+            try:
+                if self.request("GET", "/status", timeout=5).get("ready"):
+                    return self.process.poll() is None  # ours, not another one on the port
+            except (urllib.error.URLError, ConnectionError, OSError, DriverError):
+                pass
+            time.sleep(0.1)
+        return False
+
+    def request(self, method, path, body=None, timeout=None):
         data = None if body is None else json.dumps(body).encode()
         request = urllib.request.Request(self.base + path, data=data, method=method,
                                          headers={"Content-Type": "application/json"})
         try:
-            with urllib.request.urlopen(request, timeout=120) as response:
+            with urllib.request.urlopen(request, timeout=timeout or self.http_timeout) as response:
                 return json.loads(response.read().decode()).get("value")
         except urllib.error.HTTPError as e:
             detail = e.read().decode(errors="replace")
-            raise RuntimeError("%s %s: HTTP %d: %s" % (method, path, e.code, detail[:500]))
+            try:
+                code = json.loads(detail)["value"]["error"]
+            except (ValueError, KeyError, TypeError):
+                code = "unknown error"
+            raise DriverError(code, "%s %s: HTTP %d: %s" % (method, path, e.code, detail[:500]))
 
-    def command(self, method, path, body=None):
-        return self.request(method, "/session/%s%s" % (self.session, path), body)
+    def command(self, method, path, body=None, timeout=None):
+        return self.request(method, "/session/%s%s" % (self.session, path), body, timeout)
 
     def execute(self, script):
         return self.command("POST", "/execute/sync", {"script": script, "args": []})
 
+    def execute_async(self, script, *args):
+        return self.command("POST", "/execute/async", {"script": script, "args": list(args)})
+
+    def console(self):
+        """The browser's console entries since the last call."""
+        return [{"level": entry.get("level"), "message": entry.get("message")}
+                for entry in self.command("POST", "/se/log", {"type": "browser"}) or []]
+
     def close(self):
+        """Ends the session and the driver; a browser that did not quit is killed (it would go
+        on running a page's script, loading the machine)."""
         try:
             if self.session:
-                self.command("DELETE", "")
+                self.command("DELETE", "", timeout=10)
+                self.browser_pid = None
         except (RuntimeError, urllib.error.URLError, OSError):
             pass
+        if self.browser_pid:
+            try:
+                os.kill(self.browser_pid, signal.SIGKILL)
+            except OSError:
+                pass
+        self.session = self.browser_pid = None
+        if self.process is None:
+            return
         self.process.terminate()
         try:
             self.process.wait(timeout=10)
@@ -128,7 +210,7 @@ def drag_rotatables(driver):
             {"type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
              "actions": mouse}]})
     # the redraws wait for an animation frame
-    time.sleep(0.5)
+    driver.execute_async(WAIT_FRAMES_SCRIPT)
     return ids
 
 
@@ -142,35 +224,58 @@ def click_all(driver, selectors):
         driver.command("POST", "/element/%s/click" % found[0][ELEMENT], {})
         clicked.append(selector)
     # redraws may wait for an animation frame
-    time.sleep(0.3)
+    driver.execute_async(WAIT_FRAMES_SCRIPT)
     return clicked
 
 
+def wait_ready(driver, deadline, timeout, console):
+    """Waits until the loaded page sets its ready flag or `deadline` (time.monotonic()) passes;
+    returns None when ready, else why not. Console entries read meanwhile go to `console`."""
+    if driver.execute("return !!document.body && document.body.dataset.ready === '1'"):
+        return None
+    # a script that threw will not set the flag
+    console.extend(driver.console())
+    if any(entry["level"] == "SEVERE" for entry in console):
+        return "not ready: the page logged an error"
+    remaining = deadline - time.monotonic()
+    if remaining > 0 and driver.execute_async(WAIT_READY_SCRIPT, int(remaining * 1000)):
+        return None
+    return "not ready within %g s" % timeout
+
+
 def check_page(driver, page, timeout, drag=False, clicks=()):
-    """Loads one page and reports what it drew."""
+    """Loads one page and reports what it drew; "error" says why a page is not ready, and
+    "loaded" (not printed) whether it finished loading."""
     url = pathlib.Path(page).resolve().as_uri()
-    driver.command("POST", "/url", {"url": url})
-    ready = False
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if driver.execute("return document.body ? document.body.dataset.ready || null : null") == "1":
-            ready = True
-            break
-        time.sleep(0.1)
-    clicked = click_all(driver, clicks) if clicks and ready else []
-    dragged = drag_rotatables(driver) if drag and ready else []
-    console = [{"level": entry.get("level"), "message": entry.get("message")}
-               for entry in driver.command("POST", "/se/log", {"type": "browser"}) or []]
-    return {"page": page, "ready": ready, "console": console, "dragged": dragged,
-            "clicked": clicked,
-            "elements": driver.execute(COLLECT_SCRIPT)}
+    start = time.monotonic()
+    deadline = start + timeout
+    console, clicked, dragged, elements = [], [], [], []
+    loaded = True
+    try:
+        # returns when the page has loaded (its inline scripts have run), or fails with the
+        # session's page-load timeout
+        driver.command("POST", "/url", {"url": url})
+        error = wait_ready(driver, deadline, timeout, console)
+    except DriverError as e:
+        loaded = e.code not in ("timeout", "script timeout")
+        error = ("not loaded within %g s" % timeout if e.code == "timeout" else
+                 "not ready within %g s" % timeout if e.code == "script timeout" else str(e))
+    if error is None:
+        clicked = click_all(driver, clicks) if clicks else []
+        dragged = drag_rotatables(driver) if drag else []
+    if loaded:
+        console.extend(driver.console())
+        elements = driver.execute(COLLECT_SCRIPT)
+    return {"page": page, "ready": error is None, "seconds": round(time.monotonic() - start, 2),
+            "error": error, "console": console, "dragged": dragged, "clicked": clicked,
+            "elements": elements, "loaded": loaded}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("pages", nargs="+", help="HTML files to open")
     parser.add_argument("--timeout", type=float, default=60.0,
-                        help="seconds to wait for a page to set its ready flag (default 60)")
+                        help="seconds for each page to load and set its ready flag (default 60)")
     parser.add_argument("--drag", action="store_true",
                         help="drag the mouse across every rotatable canvas before reporting")
     parser.add_argument("--click", action="append", default=[], metavar="SELECTOR",
@@ -187,13 +292,24 @@ def main():
             print("browser_check: error: no such page '%s'" % page, file=sys.stderr)
             return 2
 
-    driver = Driver(args.chromedriver, args.chromium, timeout=30)
+    if not args.timeout > 0:
+        print("browser_check: error: --timeout must be > 0", file=sys.stderr)
+        return 2
+
+    driver = Driver(args.chromedriver, args.chromium, args.timeout)
     ok = True
     try:
         for page in args.pages:
             result = check_page(driver, page, args.timeout, args.drag, args.click)
             bad = [e for e in result["console"] if e["level"] in ("SEVERE", "WARNING")]
             ok = ok and result["ready"] and not bad
+            if result["error"]:
+                print("browser_check: %s: %s (%.1f s)" % (page, result["error"], result["seconds"]),
+                      file=sys.stderr, flush=True)
+            if not result.pop("loaded"):
+                # the renderer may still be busy with it: the next page gets a new browser
+                driver.close()
+                driver = Driver(args.chromedriver, args.chromium, args.timeout)
             print(json.dumps(result), flush=True)
     finally:
         driver.close()
