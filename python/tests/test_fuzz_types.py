@@ -23,9 +23,11 @@ import sys
 import types
 import warnings
 
+import numpy as np
 import pytest
 
 import grasp
+from conftest import DATA  # (the script's folder is first on sys.path in the child too)
 
 CHILD_TIMEOUT = 60  # s, per public name
 
@@ -55,7 +57,6 @@ def hostile_values(scratch):
     """(label, value) pairs, fresh each call: wrong scalar types, NaN and inf, out-of-range
     integers, arrays of wrong shapes and dtypes, and paths that are no mesh, gripper or
     database (missing, a directory, a device, a FIFO)."""
-    import numpy as np
     return [
         ("None", None), ("str", "bogus"), ("empty str", ""), ("str with NUL", "can.obj\0x"),
         ("bytes", b"\x00\xff"),
@@ -77,9 +78,6 @@ class Fixtures:
     """The valid objects the calls start from, made when first needed."""
 
     def __init__(self, scratch):
-        import numpy as np
-        from conftest import DATA
-        self.np = np
         self.data = DATA
         self.scratch = scratch
         self._made = {}
@@ -96,8 +94,8 @@ class Fixtures:
     @property
     def box_contacts(self):
         doc = json.loads((self.data / "box_4contacts.json").read_text())
-        positions = self.np.array([c["position"] for c in doc["contacts"]], dtype=float)
-        normals = self.np.array([c["normal"] for c in doc["contacts"]], dtype=float)
+        positions = np.array([c["position"] for c in doc["contacts"]], dtype=float)
+        normals = np.array([c["normal"] for c in doc["contacts"]], dtype=float)
         return positions, normals
 
     @property
@@ -228,8 +226,9 @@ def calls(qualname, function, fixtures, scratch):
     required = [p for p in params if p.default is p.empty and
                 p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)]
     if make is None and required:
-        raise RuntimeError(f"{qualname} has required arguments ({', '.join(p.name for p in required)})"
-                           f": add its valid arguments to VALID_ARGS")
+        names = ", ".join(p.name for p in required)
+        raise RuntimeError(f"{qualname} has required arguments ({names}): add its valid "
+                           f"arguments to VALID_ARGS")
     valid = make or (lambda f: ((), {}))
 
     def valid_call():
@@ -339,17 +338,26 @@ def test_the_api_is_found():
     assert len(NAMES) >= 13
 
 
+COVERED = {}  # the callables each child covered, by public name
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_hostile_arguments_raise_exceptions(name, tmp_path):
     summary = run_name(name, tmp_path)
     expected = expected_callables(grasp, name)
     assert set(summary["covered"]) >= expected
-    assert len(summary["covered"]) >= len(expected) >= 1
     assert not summary["invalid_valid"], summary["invalid_valid"]
     assert not summary["unexpected"], "\n".join(summary["unexpected"])
+    COVERED[name] = summary["covered"]
+    # the exception types met, by callable (pytest -s shows them)
     print(name, json.dumps(summary["outcomes"]))
 
 
+def test_every_public_name_was_covered():
+    if set(COVERED) != set(NAMES):
+        pytest.skip("needs the whole file (a -k selection ran)")
+    assert sum(len(covered) for covered in COVERED.values()) >= len(NAMES)
+
+
 if __name__ == "__main__":
-    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
     run_child(sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4])

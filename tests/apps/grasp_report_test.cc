@@ -342,8 +342,9 @@ TEST_CASE("grasp report: the browser check bounds each page and goes on after on
   auto page = [&](const std::string& name, const std::string& script) {
     return scratch.Write(name,
                          "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><link rel=\"icon\" "
-                         "href=\"data:,\"><title>" + name + "</title></head><body><script>" +
-                         script + "</script></body></html>");
+                         "href=\"data:,\"><title>" +
+                             name + "</title></head><body><script>" + script +
+                             "</script></body></html>");
   };
   // a script that never ends (the page never loads), one that gets ready a second after loading
   // (the wait is for the page's signal, not a fixed time), one ready at once
