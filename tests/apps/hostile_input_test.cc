@@ -131,6 +131,14 @@ TEST_CASE("hostile: special files are refused instead of read forever", "[apps][
                "--mesh " + Source("data/can.obj") + " --config /dev/zero --out " +
                    Quote(scratch.out("p.json")),
                "not a regular file");
+  // a FIFO as the database blocked SQLite's first read forever
+  const std::string fifo_db = "database '" + fifo + "': is not a regular file";
+  CheckRefused(scratch, "db query", "--db " + Quote(fifo), fifo_db);
+  CheckRefused(scratch, "db build",
+               "--meshes " + Source("data/can.obj") + " --samples 10 --db " + Quote(fifo), fifo_db);
+  // an empty --db was an internal error (std::filesystem's)
+  CheckRefused(scratch, "db build", "--meshes " + Source("data/can.obj") + " --db ''",
+               "--db '': an empty path (give the database file)");
 }
 
 TEST_CASE("hostile: a polygon of 100,000 corners and a grasp of 1,000 contacts are refused",
