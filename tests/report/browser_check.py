@@ -143,10 +143,12 @@ class Driver:
         except urllib.error.HTTPError as e:
             detail = e.read().decode(errors="replace")
             try:
-                code = json.loads(detail)["value"]["error"]
+                value = json.loads(detail)["value"]
+                code, detail = value["error"], value.get("message", detail)
             except (ValueError, KeyError, TypeError):
                 code = "unknown error"
-            raise DriverError(code, "%s %s: HTTP %d: %s" % (method, path, e.code, detail[:500]))
+            raise DriverError(code, "%s %s: HTTP %d: %s" % (method, path, e.code,
+                                                            detail.splitlines()[0][:300]))
 
     def command(self, method, path, body=None, timeout=None):
         return self.request(method, "/session/%s%s" % (self.session, path), body, timeout)
@@ -271,6 +273,17 @@ def check_page(driver, page, timeout, drag=False, clicks=()):
             "elements": elements, "loaded": loaded}
 
 
+def start_driver(args):
+    """A driver and browser session; a browser that fails to start (its start is what load
+    slows most) is tried once more."""
+    try:
+        return Driver(args.chromedriver, args.chromium, args.timeout)
+    except (RuntimeError, urllib.error.URLError, OSError) as e:
+        print("browser_check: the browser did not start (%s); trying again" % str(e)[:200],
+              file=sys.stderr, flush=True)
+        return Driver(args.chromedriver, args.chromium, args.timeout)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("pages", nargs="+", help="HTML files to open")
@@ -296,7 +309,11 @@ def main():
         print("browser_check: error: --timeout must be > 0", file=sys.stderr)
         return 2
 
-    driver = Driver(args.chromedriver, args.chromium, args.timeout)
+    try:
+        driver = start_driver(args)
+    except (RuntimeError, urllib.error.URLError, OSError) as e:
+        print("browser_check: error: the browser did not start: %s" % e, file=sys.stderr)
+        return 1
     ok = True
     try:
         for page in args.pages:
@@ -309,7 +326,7 @@ def main():
             if not result.pop("loaded"):
                 # the renderer may still be busy with it: the next page gets a new browser
                 driver.close()
-                driver = Driver(args.chromedriver, args.chromium, args.timeout)
+                driver = start_driver(args)
             print(json.dumps(result), flush=True)
     finally:
         driver.close()
