@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <Eigen/Geometry>
@@ -16,9 +17,13 @@ constexpr double kPi = 3.14159265358979323846;
 /// A slip speed below this fraction of the twist's largest element speed counts as none.
 constexpr double kStill = 1e-12;
 
+/// Elements within this fraction of the patch's size of its farthest one along a direction
+/// make its edge row (a ray grid's row: equal up to rounding).
+constexpr double kEdgeRow = 1e-6;
+
 }  // namespace
 
-int PatchGeneratorCount(int edges) { return edges + 2 * ((edges + 1) / 2) + 2; }
+int PatchGeneratorCount(int edges) { return edges + 2 * ((edges + 1) / 2) + 2 + edges; }
 
 Wrenches ComputePatchGenerators(const std::vector<Contact>& elements, double mu, int edges,
                                 const Eigen::Vector3d& p_OR) {
@@ -67,9 +72,9 @@ Wrenches ComputePatchGenerators(const std::vector<Contact>& elements, double mu,
   for (const double spin : {1.0, -1.0}) {
     twists.push_back({Eigen::Vector3d::Zero(), radius > 0.0 ? spin / radius : 0.0});
   }
-  GRASP_ASSERT(static_cast<int>(twists.size()) == PatchGeneratorCount(edges));
+  GRASP_ASSERT(static_cast<int>(twists.size()) + edges == PatchGeneratorCount(edges));
 
-  Wrenches out(static_cast<Eigen::Index>(twists.size()), 6);
+  Wrenches out(static_cast<Eigen::Index>(PatchGeneratorCount(edges)), 6);
   for (std::size_t k = 0; k < twists.size(); ++k) {
     const auto& [v, w] = twists[k];
     Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
@@ -87,6 +92,33 @@ Wrenches ComputePatchGenerators(const std::vector<Contact>& elements, double mu,
     }
     out.block<1, 3>(static_cast<Eigen::Index>(k), 0) = f.transpose();
     out.block<1, 3>(static_cast<Eigen::Index>(k), 3) = tau.transpose();
+  }
+
+  // the pressure centre shifted to the patch's edge along u (the pad tilted on the object):
+  // the whole normal force on the elements farthest along u, shared as before among them; no
+  // friction (mixed with the generators above, friction at most mu times each element's load)
+  double size = 0.0;
+  for (const Contact& c : elements) size = std::max(size, (c.p_OC - p_OP).norm());
+  for (int j = 0; j < edges; ++j) {
+    const double th = 2.0 * kPi * j / edges;
+    const Eigen::Vector3d u = std::cos(th) * t1 + std::sin(th) * t2;
+    double reach = -std::numeric_limits<double>::infinity();
+    for (const Contact& c : elements) reach = std::max(reach, (c.p_OC - p_OP).dot(u));
+    const auto on_edge = [&](const Contact& c) {
+      return (c.p_OC - p_OP).dot(u) >= reach - kEdgeRow * size;
+    };
+    double total = 0.0;
+    for (const Contact& c : elements) total += on_edge(c) ? c.share : 0.0;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), tau = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!on_edge(elements[i])) continue;
+      const Eigen::Vector3d f_i = elements[i].share / total * normals[i];
+      f += f_i;
+      tau += (elements[i].p_OC - p_OR).cross(f_i);
+    }
+    const Eigen::Index k = static_cast<Eigen::Index>(twists.size()) + j;
+    out.block<1, 3>(k, 0) = f.transpose();
+    out.block<1, 3>(k, 3) = tau.transpose();
   }
   return out;
 }

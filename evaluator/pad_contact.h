@@ -18,8 +18,8 @@
 namespace grasp::evaluator {
 
 /// Generators per patch for `edges` friction-pyramid edges: `edges` translations, ceil(edges / 2)
-/// twists turning each way about centres one patch radius off, and the two pure spins
-/// (8 edges: 18).
+/// twists turning each way about centres one patch radius off, the two pure spins, and `edges`
+/// pressure-centre shifts (8 edges: 26).
 int PatchGeneratorCount(int edges);
 
 /// The wrench generators of one patch, rows [f ; (p_OC - p_OR) x f], f the patch's total
@@ -30,6 +30,12 @@ int PatchGeneratorCount(int edges);
 /// The twists are about the share-weighted centre, in the plane of the mean normal, their
 /// spin scaled by the patch's radius of gyration; the first tangent is the first element's
 /// t_C (ComputeContactTangents when it has none).
+/// The last `edges` rows shift the pressure centre: a compliant pad tilted on the object loads
+/// one edge more, up to the whole normal force on the elements farthest along u (u the
+/// translations' directions), so the patch resists a moment about its in-plane axes of up to
+/// N times the distance to that edge (the rigid limit; a thin layer of the default stiffness
+/// concentrates within a millimetre or two of it). These rows carry no friction: a hull point
+/// mixing them with the rows above keeps every element's friction within mu times its load.
 /// @pre `elements` non-empty, shares positive and summing to 1; mu >= 0; edges >= 3.
 Wrenches ComputePatchGenerators(const std::vector<Contact>& elements, double mu, int edges,
                                 const Eigen::Vector3d& p_OR);

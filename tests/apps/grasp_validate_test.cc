@@ -85,7 +85,11 @@ TEST_CASE("grasp validate: URDF jaws (Robotiq 2F-85, Franka hand) hold the can",
     CHECK(v["status"] == "ok");
     CHECK(v["hold_success"] == true);
     CHECK(v["settle_contacts"].get<int>() >= 3);
-    CHECK(v["max_penetration"].get<double>() < 0.001);
+    // the pads are a compliant layer: they may compress up to its thickness (a push at the
+    // can's rim that turns it loads one edge of a pad: 1.4 mm of the Franka's), no further
+    const json params = json::parse(ReadFile(scratch.out("v.json")))["objects"][0]["params"];
+    CHECK(v["settle_penetration"].get<double>() < 0.001);
+    CHECK(v["max_penetration"].get<double>() < params["pad_thickness"].get<double>());
     CHECK(v["breaking_force"].is_number());
     // the motor's torque through the linkage (the Robotiq's four-bar) presses with grip_force;
     // within 10 %: the planned Robotiq grasp's object turns 15 degrees on its compliant pads

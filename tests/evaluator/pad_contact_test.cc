@@ -112,7 +112,7 @@ TEST_CASE("Patch generators of a uniformly pressed flat pad: force mu N, torsion
   const std::vector<Contact> pad = UniformPad(w, h, 80);
   const Wrenches g = ComputePatchGenerators(pad, mu, 8, Eigen::Vector3d::Zero());
   REQUIRE(g.rows() == PatchGeneratorCount(8));
-  REQUIRE(g.rows() == 18);
+  REQUIRE(g.rows() == 26);
   double torsion = 0.0, tangential = 0.0;
   for (int k = 0; k < g.rows(); ++k) {
     // every generator presses with the patch's unit normal force
@@ -126,6 +126,43 @@ TEST_CASE("Patch generators of a uniformly pressed flat pad: force mu N, torsion
   // the first translation is along t_C and has no moment about the centre
   CHECK(g(0, 0) == Approx(mu).epsilon(kTol));
   CHECK(std::abs(g(0, 5)) < 1e-12);
+}
+
+TEST_CASE("Patch generators: the pressure centre shifts to the pad's edges, N times the half "
+          "extent of moment, without friction") {
+  // a uniformly pressed w x h pad in the z = 0 plane, normal +z, centred at the origin
+  const double w = 0.02, h = 0.01, mu = 0.4;
+  const int grid = 41;
+  const std::vector<Contact> pad = UniformPad(w, h, grid);
+  const Wrenches g = ComputePatchGenerators(pad, mu, 8, Eigen::Vector3d::Zero());
+  // the hull's reach in a pure moment about y (the normal force at x = +-w/2) and about x
+  // (at y = -+h/2): the largest over the generators of a linear function is at one of them
+  double about_y = 0.0, about_x = 0.0;
+  for (int k = 0; k < g.rows(); ++k) {
+    CHECK(g(k, 2) == Approx(1.0).epsilon(kTol));  // every generator presses with N = 1
+    about_x = std::max(about_x, std::abs(g(k, 3)));
+    about_y = std::max(about_y, std::abs(g(k, 4)));
+  }
+  // by hand: the whole force on the edge row, the grid's outer cell centres, at the half extent
+  // less half a cell (the rigid-pad limit)
+  const double edge = 1.0 - 1.0 / grid;
+  CHECK(about_y == Approx(edge * w / 2).epsilon(1e-9));
+  CHECK(about_x == Approx(edge * h / 2).epsilon(1e-9));
+  // the shift rows: no tangential force, moment N times the edge row's lever, the row's centre
+  // on the pad's axis for the directions along its sides
+  const int first = PatchGeneratorCount(8) - 8;
+  for (int j = 0; j < 8; ++j) {
+    INFO("shift " << j);
+    CHECK(std::hypot(g(first + j, 0), g(first + j, 1)) < 1e-12);
+    CHECK(std::abs(g(first + j, 5)) < 1e-12);
+  }
+  CHECK(g(first, 4) == Approx(-edge * w / 2).epsilon(1e-9));  // along +x (t_C): r x n = -x y
+  CHECK(std::abs(g(first, 3)) < 1e-12);
+  // a uniform pad's other rows keep their moments about the centre within the pad's torsion
+  for (int k = 0; k < first; ++k) {
+    CHECK(std::abs(g(k, 3)) < 1e-12);
+    CHECK(std::abs(g(k, 4)) < 1e-12);
+  }
 }
 
 TEST_CASE("Patch generators turn and move with the patch (rigid motion)") {
@@ -170,15 +207,15 @@ TEST_CASE("ComputePrimitiveWrenches: point rows first, then each patch's generat
   FrictionParams friction;
   friction.mu = 0.3;
   friction.edges = 8;
-  REQUIRE(PrimitiveWrenchCount(contacts, friction) == 8 + 18);
+  REQUIRE(PrimitiveWrenchCount(contacts, friction) == 8 + 26);
   REQUIRE(HasPatches(contacts));
   const Wrenches w = ComputePrimitiveWrenches(contacts, friction, Eigen::Vector3d::Zero());
-  REQUIRE(w.rows() == 26);
+  REQUIRE(w.rows() == 34);
   const Wrenches point_rows = ComputePrimitiveWrenches({point}, friction, Eigen::Vector3d::Zero());
   CHECK_ALL_CLOSE(Wrenches(w.topRows(8)), point_rows, kTol);
   std::vector<Contact> pad(contacts);
   pad.erase(pad.begin() + 2);
-  CHECK_ALL_CLOSE(Wrenches(w.bottomRows(18)),
+  CHECK_ALL_CLOSE(Wrenches(w.bottomRows(26)),
                   ComputePatchGenerators(pad, 0.3, 8, Eigen::Vector3d::Zero()), kTol);
   ValidateContacts(contacts, friction);
 }
