@@ -18,7 +18,7 @@ seconds=${GRASP_FUZZ_SECONDS:-}
 # 2-core VM, a few seconds for the rest
 declare -A runs=([mesh_obj]=600 [mesh_stl]=3000 [mesh_ply]=20000 [mesh_off]=20000
                  [contacts]=50000 [gripper_yaml]=20000 [urdf]=10000 [plan_config]=10000
-                 [plan_document]=20000)
+                 [plan_document]=20000 [masses]=20000)
 shared=${GRASP_SHARED_DIR:-$PWD/../shared}
 
 # the build: every library, the unit suites, the fuzz targets and the benchmarks (compiled
@@ -30,7 +30,8 @@ CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   { cat "$build.configure.log"; exit 1; }
 suites=(common_tests geometry_tests database_tests evaluator_tests gripper_tests planner_tests
         io_tests report_tests bench_tests validate_tests apps_tests)
-targets=(mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config plan_document)
+targets=(mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config plan_document
+         masses)
 fuzzers=()
 for t in "${targets[@]}"; do fuzzers+=("fuzz_$t"); done
 # (apps_tests runs the `grasp` command it is built with)
@@ -76,6 +77,7 @@ seed gripper_yaml configs/grippers/*.yaml
 seed urdf "$shared"/grippers/*/*.urdf
 seed plan_config configs/bench/*.yaml
 seed plan_document tests/fuzz/seeds/plan_document/*.json
+seed masses data/*.csv
 for t in "${targets[@]}"; do
   seed "$t" tests/fuzz/regressions/"$t"/* 2>/dev/null
   if [ -n "$seconds" ]; then budget=(-max_total_time="$seconds"); what="$seconds s"

@@ -6,7 +6,7 @@ target_include_directories(grasp_fuzz_targets PUBLIC ${PROJECT_SOURCE_DIR}/tests
 target_link_libraries(grasp_fuzz_targets PUBLIC grasp::io grasp::validate)
 
 set(GRASP_FUZZ_TARGETS mesh_obj mesh_stl mesh_ply mesh_off contacts gripper_yaml urdf plan_config
-                       plan_document)
+                       plan_document masses)
 foreach(target ${GRASP_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzzer.cc)
   target_compile_definitions(fuzz_${target} PRIVATE GRASP_FUZZ_TARGET="${target}")

@@ -17,6 +17,7 @@
 #include "io/gripper_yaml.h"
 #include "io/input_error.h"
 #include "io/json.h"
+#include "io/masses_file.h"
 #include "io/object_loader.h"
 #include "io/plan_checks.h"
 #include "io/plan_config.h"
@@ -126,6 +127,16 @@ void FuzzPlanDocument(const std::uint8_t* data, std::size_t size) {
   });
 }
 
+void FuzzMasses(const std::uint8_t* data, std::size_t size) {
+  // as `db build --masses` and `validate --masses` read it, then looked up as they look up
+  const std::string path = WriteScratch(data, size, "masses.csv");
+  Expect("masses", [&] {
+    const io::MassTable table = io::ReadMassesFile(path);
+    for (const auto& [name, kg] : table.masses) table.Find(name, "objects/" + name + "/x.obj");
+    table.Find("absent", "objects/textured.obj");
+  });
+}
+
 bool RunTarget(const std::string& target, const std::uint8_t* data, std::size_t size) {
   if (target.rfind("mesh_", 0) == 0) {
     FuzzMesh(data, size, target.substr(5));
@@ -139,6 +150,8 @@ bool RunTarget(const std::string& target, const std::uint8_t* data, std::size_t 
     FuzzPlanConfig(data, size);
   } else if (target == "plan_document") {
     FuzzPlanDocument(data, size);
+  } else if (target == "masses") {
+    FuzzMasses(data, size);
   } else {
     return false;
   }

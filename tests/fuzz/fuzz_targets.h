@@ -27,11 +27,16 @@ void FuzzUrdf(const std::uint8_t* data, std::size_t size);
 /// A planning config (YAML).
 void FuzzPlanConfig(const std::uint8_t* data, std::size_t size);
 
-/// A plan document (JSON): its params and every grasp read back.
+/// A plan document (JSON) as `grasp validate` reads it: its params, its gripper YAML, every
+/// grasp read against that gripper and checked.
 void FuzzPlanDocument(const std::uint8_t* data, std::size_t size);
 
+/// A masses file (CSV), read and looked up.
+void FuzzMasses(const std::uint8_t* data, std::size_t size);
+
 /// Runs the target named `target` ("mesh_obj", "contacts", "gripper_yaml", "urdf",
-/// "plan_config", "plan_document": a plan as `grasp validate` reads it) on `data`.
+/// "plan_config", "plan_document": a plan as `grasp validate` reads it, "masses": a masses CSV)
+/// on `data`.
 /// @returns false for an unknown target name.
 bool RunTarget(const std::string& target, const std::uint8_t* data, std::size_t size);
 
