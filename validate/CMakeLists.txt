@@ -1,6 +1,7 @@
 # Physics validation of planned grasps in MuJoCo (MuJoCo stays inside the .cc files).
 add_library(grasp_validate
   further_pushes.cc
+  grasp_trials.cc
   mjcf_scene.cc
   validate.cc
 )
