@@ -134,6 +134,11 @@ class ObjectCollider {
 
   const geometry::TriangleMesh& mesh() const;
 
+  /// True when the object bounds a solid (CollisionMesh::closed).
+  bool closed() const { return mesh_.closed(); }
+  /// True when p_O is strictly inside the closed object (CollisionMesh::Contains).
+  bool Contains(const Eigen::Vector3d& p_O) const { return mesh_.Contains(p_O); }
+
  private:
   /// True when `shape` at X_OS meets the object's surface (a shape inside the object, or
   /// around it, does not).

@@ -32,7 +32,8 @@ class PlannerModel {
   /// gripper parts entirely inside the object (gripper::ObjectCollider::FirstCollision).
   bool solid() const { return solid_; }
 
-  /// Whether `p_OP` is inside the closed mesh (ray parity); false when not solid().
+  /// Whether `p_OP` is inside the closed mesh (the collider's pseudo-normal test); false when
+  /// not solid().
   bool Inside(const Eigen::Vector3d& p_OP) const;
 
  private:

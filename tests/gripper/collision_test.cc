@@ -236,7 +236,10 @@ TEST_CASE("CollisionMesh::Contains agrees with ray parity, near corners and edge
   // a non-convex L (sharp concave and convex edges), a cylinder, and a YCB scan when present
   std::vector<std::pair<std::string, geometry::TriangleMesh>> meshes = {
       {"lshape", geometry::LoadMesh(grasp::testing::SourceFile("data/lshape.obj")).mesh},
-      {"can", geometry::LoadMesh(grasp::testing::SourceFile("data/can.obj")).mesh}};
+      {"can", geometry::LoadMesh(grasp::testing::SourceFile("data/can.obj")).mesh},
+      // a triangular prism: 60 degree edges, where the nearest face's normal alone misjudges
+      // points beyond the edge
+      {"prism", geometry::MakeCylinder(0.05, 0.1, 3)}};
   for (auto& [name, mesh] : meshes) {
     INFO(name);
     const CollisionMesh collision(mesh);
@@ -266,6 +269,17 @@ TEST_CASE("CollisionMesh::Contains agrees with ray parity, near corners and edge
       CHECK(collision.Contains(p) == expected);
       inside += expected ? 1 : 0;
       ++checked;
+    }
+    if (name == "prism") {
+      // just beyond its edge at (r, 0): the nearest point is on the edge, shared by faces whose
+      // normals are at +-60 degrees; at +-50 degrees one face's normal alone says "inside"
+      for (const double degrees : {-50.0, -30.0, 30.0, 50.0}) {
+        const double a = degrees * M_PI / 180.0;
+        const Eigen::Vector3d p(0.05 + 0.005 * std::cos(a), 0.005 * std::sin(a), 0.01);
+        INFO("beyond the edge at " << degrees << " degrees");
+        CHECK_FALSE(NaiveInside(mesh, p));
+        CHECK_FALSE(collision.Contains(p));
+      }
     }
     CHECK(checked > 2900);
     CHECK(inside > 300);  // both answers are exercised
