@@ -29,6 +29,7 @@ nav:
       - Contacts file: formats/contacts.md
       - Eval JSON: formats/eval-json.md
       - Plan JSON: formats/plan-json.md
+      - Poses files: formats/poses.md
       - Validate JSON: formats/validate-json.md
       - PLY files: formats/ply.md
       - CSV files: formats/csv.md

@@ -8,6 +8,7 @@ add_library(grasp_apps STATIC
   db_build_command.cc
   db_command.cc
   eval_command.cc
+  eval_poses.cc
   gripper_command.cc
   help_formatter.cc
   help_markdown.cc

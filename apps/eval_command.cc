@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/command_runner.h"
+#include "apps/eval_poses.h"
 #include "evaluator/disturbance.h"
 #include "evaluator/evaluate.h"
 #include "geometry/sphere_directions.h"
@@ -139,6 +140,11 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
   ValidateFields(params);
   EvalRunParams run;
   o.run.Apply(&run);
+  if (!o.poses.empty()) {
+    RunEvalPoses(o, o.run.Given("threads") ? run.threads : -1, warnings);
+    return;
+  }
+  if (o.contacts.empty()) throw InputError("one of --contacts and --poses is required");
   const std::vector<std::pair<std::string, std::string>> inputs = {{o.mesh, "--mesh"},
                                                                    {o.contacts, "--contacts"}};
   const std::pair<const std::string*, const char*> files[] = {
@@ -261,13 +267,38 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
                    "the object frame O; lengths are in its units.")
       ->type_name("FILE")
       ->required();
-  eval->add_option("--contacts", o->contacts,
-                   "Contacts JSON: {\"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z]}, "
-                   "...]} or {\"grasps\": [{\"contacts\": [...]}, ...]}; positions in O, "
-                   "normals pointing into the object; an optional \"tangent\": [x,y,z] sets the "
-                   "first friction-pyramid edge.")
-      ->type_name("FILE")
-      ->required();
+  CLI::Option* contacts =
+      eval->add_option("--contacts", o->contacts,
+                       "Contacts JSON: {\"contacts\": [{\"position\": [x,y,z], \"normal\": "
+                       "[x,y,z]}, ...]} or {\"grasps\": [{\"contacts\": [...]}, ...]}; positions "
+                       "in O, normals pointing into the object; an optional \"tangent\": [x,y,z] "
+                       "sets the first friction-pyramid edge.")
+          ->type_name("FILE");
+  CLI::Option* poses =
+      eval->add_option("--poses", o->poses,
+                       "Instead of contacts, gripper poses X_OG (another planner's or a "
+                       "dataset's): JSON {\"poses\": [4x4, ...]} or a plan document, an "
+                       "ACRONYM-layout HDF5 (grasps/transforms), or a .npy (N, 4, 4). Each is "
+                       "closed onto the object as `grasp plan` closes its own, checked for "
+                       "collision and scored; the output is a plan document in the file's order "
+                       "(docs/formats/poses.md). The mesh is in meters, as for plan.")
+          ->type_name("FILE")
+          ->excludes(contacts);
+  eval->add_option("--pose-frame", o->pose_frame,
+                   "With --poses: the frame the transforms place, grasp (our G) or acronym "
+                   "(ACRONYM's hand frame H). Default: acronym for HDF5, grasp for the others.")
+      ->type_name("grasp|acronym")
+      ->needs(poses);
+  eval->add_option("--gripper", o->gripper,
+                   "With --poses: a built-in gripper (generic, panda, hand3, hand4, hand5) or a "
+                   "gripper YAML file. Default: the config's, else panda.")
+      ->type_name("NAME|FILE.yaml")
+      ->needs(poses);
+  eval->add_option("--config", o->config,
+                   "With --poses: a planning config (YAML, the keys of `grasp plan`'s options) "
+                   "for the closing, collision and score parameters; options given here win.")
+      ->type_name("FILE.yaml")
+      ->needs(poses);
   o->eval.Add(eval, evaluator::EvalParams{});
   o->run.Add(eval, EvalRunParams{});
   eval->add_option("--json", o->json_out,

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// `grasp eval`: evaluates one or many grasps of one object and writes JSON and PLY files.
+/// `grasp eval`: evaluates one or many grasps of one object, given by their contacts or by
+/// gripper poses (apps/eval_poses.h), and writes JSON and PLY files.
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -12,7 +13,11 @@ namespace grasp::apps {
 /// The options of `grasp eval` as given on the command line.
 struct EvalOptions {
   std::string mesh;         ///< object mesh file
-  std::string contacts;     ///< contacts JSON file
+  std::string contacts;     ///< contacts JSON file ("" with --poses)
+  std::string poses;        ///< gripper poses file (JSON, ACRONYM HDF5, .npy); "" = contacts
+  std::string pose_frame;   ///< "grasp", "acronym" or "" (the file format's own)
+  std::string gripper;      ///< with --poses: built-in name or gripper YAML ("" = the config's)
+  std::string config;       ///< with --poses: planning config (YAML) for closing and collision
   CliParams eval;           ///< evaluator::EvalParams' fields
   CliParams run;            ///< threads
   std::string json_out;     ///< "" = standard output

@@ -24,6 +24,7 @@ add_library(grasp_io
   plan_checks.cc
   plan_csv.cc
   plan_document.cc
+  pose_file.cc
   ply_writer.cc
   scores.cc
   staged_outputs.cc

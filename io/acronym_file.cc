@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "gripper/kinematic_gripper.h"
 #include "io/database_records.h"
 #include "io/input_error.h"
 #include "io/json.h"
@@ -160,6 +161,11 @@ Eigen::Isometry3d PoseOfRows(const Json& rows, const std::string& where) {
 
 double AcronymTcpOffset(const std::string& gripper_name) {
   return gripper_name == "panda" ? kPandaTcpOffset : 0.0;
+}
+
+double AcronymTcpOffset(const gripper::Gripper& gripper) {
+  if (gripper.kinematic) return -gripper.kinematic->X_GRoot.translation().z();
+  return AcronymTcpOffset(gripper.name());
 }
 
 Eigen::Isometry3d AcronymRootFrame(double tcp_offset) {

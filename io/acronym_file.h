@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 
 #include "database/grasp_database.h"
+#include "gripper/gripper.h"
 
 namespace grasp::io {
 
@@ -27,6 +28,10 @@ constexpr double kPandaTcpOffset = 0.1034;
 
 /// m, the distance from H's origin to the TCP along z_H for the gripper named `gripper_name`.
 double AcronymTcpOffset(const std::string& gripper_name);
+
+/// m, the same for a gripper: a URDF gripper's root link distance behind G along z_G, else by
+/// name.
+double AcronymTcpOffset(const gripper::Gripper& gripper);
 
 /// X_GH: the ACRONYM root frame H in the gripper frame G for a gripper with this TCP offset.
 Eigen::Isometry3d AcronymRootFrame(double tcp_offset);

@@ -29,19 +29,6 @@ Json MatrixRows(const Eigen::Isometry3d& X) {
   return matrix;
 }
 
-/// A pose read from 4 rows of 4 numbers.
-Eigen::Isometry3d MatrixFromRows(const DocumentNode& matrix) {
-  if (matrix.Size("4 rows") != 4) matrix.Fail("must be 4 rows");
-  Eigen::Matrix4d X;
-  for (int i = 0; i < 4; ++i) {
-    const std::vector<double> row = matrix.At(i).Numbers(4);
-    for (int j = 0; j < 4; ++j) X(i, j) = row[j];
-  }
-  Eigen::Isometry3d pose;
-  pose.matrix() = X;
-  return pose;
-}
-
 /// The non-fixed joints of q by name.
 Json JointsByName(const gripper::KinematicTree& tree, const Eigen::VectorXd& q) {
   Json joints = Json::object();
@@ -89,6 +76,18 @@ planner::RobustScores RobustFromJson(const DocumentNode& node) {
 }
 
 }  // namespace
+
+Eigen::Isometry3d MatrixFromRows(const DocumentNode& matrix) {
+  if (matrix.Size("4 rows") != 4) matrix.Fail("must be 4 rows");
+  Eigen::Matrix4d X;
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<double> row = matrix.At(i).Numbers(4);
+    for (int j = 0; j < 4; ++j) X(i, j) = row[j];
+  }
+  Eigen::Isometry3d pose;
+  pose.matrix() = X;
+  return pose;
+}
 
 Json PlannedGraspToJson(const planner::PlannedGrasp& grasp, const gripper::Gripper* gripper) {
   const planner::GraspCandidate& c = grasp.candidate;
@@ -194,6 +193,42 @@ Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& pla
     grasps.push_back(PlannedGraspToJson(g, &gripper));
   }
   doc["grasps"] = grasps;
+  return doc;
+}
+
+Json PoseDocument(const PlanDocumentInput& input, const PoseSource& source,
+                  const planner::PoseResult& poses) {
+  planner::PlanResult plan;
+  plan.stats = poses.stats;
+  std::vector<const planner::PoseGrasp*> rejected;
+  for (const planner::PoseGrasp& g : poses.grasps) {
+    if (g.evaluated()) {
+      plan.grasps.push_back(g.grasp);
+    } else {
+      rejected.push_back(&g);
+    }
+  }
+  Json doc = PlanDocument(input, plan);
+  Json source_json;
+  source_json["poses"] = source.path;
+  source_json["format"] = source.format;
+  source_json["frame"] = source.frame;
+  source_json["tcp_offset"] = source.tcp_offset;
+  doc["source"] = source_json;
+  std::size_t k = 0;
+  for (const planner::PoseGrasp& g : poses.grasps) {
+    if (!g.evaluated()) continue;
+    doc["grasps"][k++]["status"] = g.rejection ? planner::ToString(*g.rejection) : "ok";
+  }
+  Json rejected_json = Json::array();
+  for (const planner::PoseGrasp* g : rejected) {
+    Json entry;
+    entry["rank"] = g->grasp.rank;
+    entry["status"] = planner::ToString(*g->rejection);
+    entry["pose"] = PlannedGraspToJson(g->grasp)["pose"];
+    rejected_json.push_back(std::move(entry));
+  }
+  doc["rejected_poses"] = std::move(rejected_json);
   return doc;
 }
 

@@ -13,6 +13,7 @@
 #include "io/json.h"
 #include "io/plan_config.h"
 #include "planner/plan.h"
+#include "planner/pose_grasps.h"
 
 namespace grasp::io {
 
@@ -28,6 +29,10 @@ Eigen::Vector4d QuaternionWxyz(const Eigen::Isometry3d& X_OG);
 /// contact's link.
 Json PlannedGraspToJson(const planner::PlannedGrasp& grasp,
                         const gripper::Gripper* gripper = nullptr);
+
+/// A pose read from 4 rows of 4 numbers (not checked for rigidity: CheckRigidPose).
+/// @throws InputError naming the field when it is not 4 rows of 4 numbers.
+Eigen::Isometry3d MatrixFromRows(const DocumentNode& matrix);
 
 /// The `stats` block: counters, rejections by reason, wall and CPU seconds.
 Json PlanStatsToJson(const planner::PlanStats& stats);
@@ -45,6 +50,23 @@ struct PlanDocumentInput {
 /// The document: grasp_version, object {name, mesh}, gripper {name, type, source, max_span,
 /// grip_force, yaml}, params, stats and grasps.
 Json PlanDocument(const PlanDocumentInput& input, const planner::PlanResult& plan);
+
+/// Where the poses of a pose document came from (`grasp eval --poses`).
+struct PoseSource {
+  std::string path;         ///< the poses file
+  std::string format;       ///< io::PoseFile::format
+  std::string frame;        ///< "grasp" or "acronym"
+  double tcp_offset = 0.0;  ///< m, H behind G along z_G (acronym frame)
+};
+
+/// A plan document of given poses: the blocks of PlanDocument, then `source` {poses, format,
+/// frame, tcp_offset}; `grasps`: the poses that closed onto the object without collision, in
+/// the file's order, rank = the pose's index, each with `status` ("ok", "not_force_closure",
+/// "offset_not_resistible" or "evaluation_failed"); `rejected_poses`: the others, each
+/// {rank, status (the rejection: "pad_inside", "too_few_contacts", "table",
+/// "collision_grasp", "collision_approach"), pose}.
+Json PoseDocument(const PlanDocumentInput& input, const PoseSource& source,
+                  const planner::PoseResult& poses);
 
 /// Reads a plan document file.
 /// @throws InputError naming the file for a missing or unreadable file, malformed JSON or a

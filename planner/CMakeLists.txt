@@ -12,6 +12,7 @@ add_library(grasp_planner
   multi_finger_sampler.cc
   plan.cc
   plan_params.cc
+  pose_grasps.cc
   robust_score.cc
   planner_model.cc
   pose_distance.cc

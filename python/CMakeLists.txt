@@ -33,8 +33,8 @@ if(GRASP_BUILD_TESTS)
             "tests need: bash scripts/install_deps.sh, or -DGRASP_BUILD_TESTS=OFF or "
             "-DGRASP_BUILD_PYTHON=OFF")
   else()
-    foreach(suite mesh evaluate plan errors threads database build_database version hostile
-                  fuzz_types)
+    foreach(suite mesh evaluate evaluate_poses plan errors threads database build_database version
+                  hostile fuzz_types)
       add_test(NAME python_${suite}
                COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                        ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

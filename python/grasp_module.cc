@@ -24,6 +24,7 @@
 #include "batch/build_database.h"
 #include "database/grasp_database.h"
 #include "geometry/mesh_io.h"
+#include "io/acronym_file.h"
 #include "io/database_records.h"
 #include "io/eval_batch.h"
 #include "io/eval_json.h"
@@ -31,11 +32,14 @@
 #include "io/input_error.h"
 #include "io/object_loader.h"
 #include "io/params_io.h"
+#include "io/plan_checks.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
+#include "io/pose_file.h"
 #include "io/scores.h"
 #include "io/threads.h"
 #include "planner/planner_model.h"
+#include "planner/pose_grasps.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -344,6 +348,72 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
   return py::make_tuple(ToPython(document), warnings);
 }
 
+/// (document, warnings): the pose document (`grasp eval --poses`) of poses X_OG, (N, 4, 4),
+/// or of the poses file `path` when poses is empty.
+py::tuple EvaluatePosesPy(
+    const io::LoadedObject& object, const LoadedGripper& gripper,
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& poses,
+    const std::string& path, const std::string& frame, const Options& options) {
+  io::PlanSetup setup;
+  setup.gripper = gripper.source;
+  setup.units = object.units;
+  ApplyOptions(options, &setup.params);
+  io::PoseFileRequest read;
+  read.path = path;
+  if (!frame.empty()) read.frame = io::PoseFrameFromString(frame, "frame");
+  read.tcp_offset = io::AcronymTcpOffset(gripper.gripper);
+  io::PoseSource source{path, "array", frame.empty() ? "grasp" : frame, read.tcp_offset};
+  std::vector<Eigen::Isometry3d> X_OG;
+  if (path.empty()) {
+    if (poses.ndim() != 3 || poses.shape(1) != 4 || poses.shape(2) != 4 || poses.shape(0) == 0) {
+      throw io::InputError("poses must have the shape (N, 4, 4) with N >= 1");
+    }
+    const io::PoseFrame pose_frame = read.frame.value_or(io::PoseFrame::kGrasp);
+    const Eigen::Isometry3d X_HG = io::AcronymRootFrame(read.tcp_offset).inverse();
+    for (py::ssize_t i = 0; i < poses.shape(0); ++i) {
+      Eigen::Isometry3d X;
+      for (int r = 0; r < 4; ++r) {
+        for (int k = 0; k < 4; ++k) X.matrix()(r, k) = poses.at(i, r, k);
+      }
+      io::CheckRigidPose(X, "poses[" + std::to_string(i) + "]");
+      X_OG.push_back(pose_frame == io::PoseFrame::kAcronym ? X * X_HG : X);
+    }
+    source.path = "";
+  }
+  std::vector<std::string> warnings;
+  io::Json document;
+  {
+    py::gil_scoped_release release;
+    if (!path.empty()) {
+      io::PoseFile file = io::ReadPoseFile(read);
+      X_OG = std::move(file.X_OG);
+      source = io::PoseSource{path, file.format, io::ToString(file.frame), file.tcp_offset};
+    }
+    const io::PlanSettings settings = io::ResolvePlanSetup(setup, gripper.gripper);
+    io::CheckObjectUnits(object, settings.gripper);
+    const std::string meters = io::MetersWarning(object);
+    if (!meters.empty()) warnings.push_back(meters);
+    const planner::PlannerModel model(object.model, settings.gripper);
+    planner::PoseRequest request;
+    request.params = settings.params;
+    request.params.threads = io::ThreadsToUse(request.params.threads);
+    request.directions = &settings.directions;
+    request.X_OG = std::move(X_OG);
+    const planner::PoseResult result = planner::EvaluatePoses(model, request);
+    io::PlanDocumentInput input;
+    input.version = GRASP_VERSION;
+    input.object_name = std::filesystem::path(object.path).stem().string();
+    input.mesh = io::MeshToJson(object);
+    input.gripper_source = setup.gripper;
+    input.gripper = &settings.gripper;
+    input.params = io::PlanParamsToJson(setup, settings);
+    input.params["mesh"] = object.path;
+    input.params["out"] = nullptr;
+    document = io::PoseDocument(input, source, result);
+  }
+  return py::make_tuple(ToPython(document), warnings);
+}
+
 /// A stored grasp: its columns and its `grasp plan` JSON.
 io::Json StoredGraspJson(const database::GraspRecord& g) {
   io::Json out;
@@ -547,6 +617,9 @@ PYBIND11_MODULE(_grasp, m) {
 
   m.def("plan", &PlanGrasps, py::arg("mesh"), py::arg("gripper"), py::arg("options"),
         py::arg("prune") = true);
+
+  m.def("evaluate_poses", &EvaluatePosesPy, py::arg("mesh"), py::arg("gripper"), py::arg("poses"),
+        py::arg("path"), py::arg("frame"), py::arg("options"));
 
   m.def("builtin_grippers", &gripper::BuiltinGripperNames);
 

@@ -85,6 +85,7 @@ grasp_add_suite(planner_tests
     planner/plan_lp_reference_test.cc
     planner/plan_params_test.cc
     planner/plan_test.cc
+    planner/pose_grasps_test.cc
     planner/planner_model_test.cc
     planner/pose_distance_test.cc
     planner/random_test.cc
@@ -117,6 +118,7 @@ grasp_add_suite(io_tests
     io/plan_checks_test.cc
     io/plan_config_test.cc
     io/plan_document_test.cc
+    io/pose_file_test.cc
     io/ply_writer_test.cc
     io/staged_outputs_test.cc
     io/text_values_test.cc
@@ -154,6 +156,7 @@ grasp_add_suite(apps_tests
     apps/cli_params_test.cc
     apps/grasp_bench_test.cc
     apps/grasp_db_test.cc
+    apps/grasp_eval_poses_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_gripper_test.cc
     apps/grasp_plan_test.cc

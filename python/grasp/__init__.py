@@ -37,6 +37,7 @@ __all__ = [
     "build_database",
     "evaluate",
     "evaluate_many",
+    "evaluate_poses",
     "plan",
 ]
 
@@ -480,7 +481,8 @@ class PlannedGrasp:
     and ``pregrasp_pose`` (4, 4) X_OG at the standoff; these are None for the other grippers.
     ``robust`` is the dict of robust scores (``samples``, ``touched``, ``force_closure``,
     ``min_radius``, ``epsilon``, ``min_radius_mean``, ``epsilon_mean``) when the plan had
-    ``robust_samples`` > 0, else None."""
+    ``robust_samples`` > 0, else None. ``status`` is the grasp's verdict in a pose document
+    (``evaluate_poses``: "ok", "not_force_closure", ...), None in a plan."""
 
     def __init__(self, fields):
         self._fields = fields
@@ -503,6 +505,7 @@ class PlannedGrasp:
         self.pregrasp_pose = (_rows(fields["pregrasp_pose"], 4)
                               if "pregrasp_pose" in fields else None)
         self.robust = dict(fields["robust"]) if fields.get("robust") else None
+        self.status = fields.get("status")
 
     def as_dict(self):
         """The grasp exactly as ``grasp plan`` writes it (JSON values)."""
@@ -515,10 +518,14 @@ class PlannedGrasp:
 class Plan:
     """The result of ``plan``: ``grasps`` (PlannedGrasps by rank), ``stats`` (the ``stats``
     block: counters, rejections, seconds), ``params`` (every value used) and ``document`` (the
-    whole ``grasp plan`` document as a dict). Iterating a Plan iterates its grasps."""
+    whole ``grasp plan`` document as a dict). Iterating a Plan iterates its grasps. A pose
+    document (``evaluate_poses``) also has ``rejected``: the poses that did not close or
+    collide, dicts {rank, status, pose}; empty for a plan."""
 
     def __init__(self, document):
         self.document = document
+        self.rejected = [dict(r, pose=_rows(r["pose"]["matrix"], 4))
+                         for r in document.get("rejected_poses", [])]
         self.grasps = [PlannedGrasp(g) for g in document["grasps"]]
         self.stats = document["stats"]
         self.params = document["params"]
@@ -561,6 +568,49 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
         mesh._mesh, gripper._gripper,
         _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
         _flag(prune, "prune"))
+    _emit(messages)
+    return Plan(document)
+
+
+def evaluate_poses(mesh, gripper="panda", poses=None, *, frame=None, threads=0, **options):
+    """Scores given gripper poses (another planner's grasps, a dataset's) as ``grasp eval
+    --poses`` does: each pose is closed onto the object as the planner closes its own, checked
+    for collision and, when free, evaluated in full.
+
+    ``poses`` is an array (N, 4, 4) or (4, 4) of X_OG, or the path of a poses file (JSON, an
+    ACRONYM HDF5, a .npy). ``frame`` is "grasp" (our gripper frame G) or "acronym" (ACRONYM's
+    hand frame H); None takes "grasp" for arrays and the file format's own for files. Further
+    keywords are ``grasp plan``'s options (``mu=0.5``, ``mass=0.3``, ...). Returns a Plan
+    whose grasps are the poses that closed without collision, in the given order (rank = the
+    pose's index, each with its ``status``), and whose ``rejected`` lists the others. Raises
+    ValueError with the command's message.
+    """
+    mesh = _mesh_of(mesh)
+    if not isinstance(gripper, Gripper):
+        if not isinstance(gripper, (str, os.PathLike)):
+            raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
+                             f"{type(gripper).__name__}")
+        gripper = Gripper.load(gripper)
+    if frame is not None:
+        frame = _text(frame, "frame")
+    if isinstance(poses, (str, os.PathLike)):
+        path, array = _path(poses, "poses"), np.zeros((0, 4, 4))
+    else:
+        if poses is None:
+            raise ValueError("poses: give an array (N, 4, 4) or a poses file")
+        try:
+            array = np.asarray(poses, dtype=np.float64)
+        except (TypeError, ValueError) as error:
+            raise ValueError(f"poses must be numbers of shape (N, 4, 4): {error}") from None
+        if array.shape == (4, 4):
+            array = array[np.newaxis]
+        if array.ndim != 3 or array.shape[1:] != (4, 4) or array.shape[0] == 0:
+            raise ValueError(f"poses must have the shape (N, 4, 4) with N >= 1, got "
+                             f"{array.shape}")
+        path = ""
+    document, messages = _grasp.evaluate_poses(
+        mesh._mesh, gripper._gripper, array, path, frame or "",
+        _options(threads=threads, **options))
     _emit(messages)
     return Plan(document)
 

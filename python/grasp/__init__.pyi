@@ -118,6 +118,8 @@ class PlannedGrasp:
     open_joints: Optional[Dict[str, float]]
     root_pose: Optional[npt.NDArray[np.float64]]
     pregrasp_pose: Optional[npt.NDArray[np.float64]]
+    robust: Optional[Dict[str, Any]]
+    status: Optional[str]
     def as_dict(self) -> Dict[str, Any]: ...
 
 class Plan:
@@ -125,6 +127,7 @@ class Plan:
     stats: Dict[str, Any]
     params: Dict[str, Any]
     document: Dict[str, Any]
+    rejected: List[Dict[str, Any]]
     def __iter__(self) -> Iterator[PlannedGrasp]: ...
     def __len__(self) -> int: ...
     def __getitem__(self, index: int) -> PlannedGrasp: ...
@@ -132,6 +135,10 @@ class Plan:
 def plan(mesh: Union[Mesh, _Path], gripper: Union[Gripper, _Path] = ..., *, samples: int = ...,
          top: int = ..., score: str = ..., seed: int = ..., threads: int = ...,
          **options: Any) -> Plan: ...
+
+def evaluate_poses(mesh: Union[Mesh, _Path], gripper: Union[Gripper, _Path] = ...,
+                   poses: Union[npt.ArrayLike, _Path, None] = ..., *, frame: Optional[str] = ...,
+                   threads: int = ..., **options: Any) -> Plan: ...
 
 class Database:
     path: str

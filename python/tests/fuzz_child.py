@@ -44,6 +44,7 @@ ALLOWED = {
 EXTRA_KEYWORDS = {
     "plan": ("mu", "gravity", "table", "sampler", "units", "robust_samples", "bogus_option"),
     "build_database": ("samples", "seed", "units", "bogus_option"),
+    "evaluate_poses": ("mu", "mass", "units", "bogus_option"),
 }
 
 
@@ -138,6 +139,7 @@ VALID_ARGS = {
     "evaluate": lambda f: ((f.box, *f.box_contacts), {}),
     "evaluate_many": lambda f: ((f.box, [f.box_contacts]), {"threads": 1}),
     "plan": lambda f: ((f.can, "panda"), {"samples": 10, "top": 1, "threads": 1}),
+    "evaluate_poses": lambda f: ((f.can, "panda", f.plan[0].pose), {"threads": 1}),
     "build_database": lambda f: ((f.objects, str(f.scratch / "built.sqlite"), "panda"),
                                  {"samples": 10, "top": 1, "threads": 1}),
     "Mesh": lambda f: ((f.box.vertices, f.box.faces), {}),
