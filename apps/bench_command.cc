@@ -65,6 +65,16 @@ void Run(BenchOptions& o, std::vector<std::string>* warnings) {
       }
     }
   }
+  for (const std::string& dir : o.poses) {
+    configs.push_back(bench::PosesBenchConfig(dir, configs.front()));
+    for (std::size_t i = 0; i + 1 < configs.size(); ++i) {
+      if (configs[i].info.name == configs.back().info.name) {
+        throw io::InputError("--poses '" + dir + "': another entry is also named '" +
+                             configs.back().info.name + "' (" + configs[i].info.file +
+                             "); names are file stems and folder names");
+      }
+    }
+  }
   const std::vector<io::MeshEntry> objects = io::ListMeshes(o.objects, extensions, "--objects");
 
   // every config on every object
@@ -117,6 +127,16 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchOptions* o) {
                    "each config to compare. Its name is the file's stem.")
       ->type_name("FILE.yaml")
       ->required();
+  bench
+      ->add_option("--poses", o->poses,
+                   "A folder of another planner's grasps (GraspGen's, Contact-GraspNet's, a "
+                   "dataset's), one poses file per object: NAME.json, NAME.h5 (ACRONYM layout) "
+                   "or NAME.npy, NAME as in the tables. Its poses are closed, collision-checked "
+                   "and scored with the first --config's gripper and parameters, as 'grasp eval "
+                   "--poses' does, and its best 'top' are compared with the configs' kept grasps; "
+                   "its speeds are those of the scoring. Repeat for each planner; named after "
+                   "the folder.")
+      ->type_name("DIR");
   bench
       ->add_option("--repeats", o->repeats,
                    "Runs per config and object, with seeds seed, seed+1, ...; the outputs give "

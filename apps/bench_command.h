@@ -13,6 +13,7 @@ namespace grasp::apps {
 struct BenchOptions {
   std::string objects;               ///< directory or list file
   std::vector<std::string> configs;  ///< planning config files (at least one)
+  std::vector<std::string> poses;    ///< folders of another planner's poses files, per object
   int repeats = 1;                   ///< runs per config and object, seeds seed, seed + 1, ...
   std::string ext = "obj,stl,ply,off";
   std::string json;  ///< output files ("" = none)

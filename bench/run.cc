@@ -11,9 +11,11 @@
 #include <thread>
 
 #include "geometry/mesh_io.h"
+#include "io/acronym_file.h"
 #include "io/input_error.h"
 #include "io/object_loader.h"
 #include "io/params_io.h"
+#include "io/pose_file.h"
 #include "io/threads.h"
 #include "planner/planner_model.h"
 
@@ -45,7 +47,77 @@ std::string OneLine(std::string text) {
   return text;
 }
 
+/// The poses file of `object` in `dir`: NAME.json, NAME.h5 or NAME.npy.
+/// @throws io::InputError when there is none, or more than one.
+std::string PosesFileOf(const std::string& dir, const std::string& object) {
+  std::vector<std::string> found;
+  for (const char* ext : {".json", ".h5", ".npy"}) {
+    const std::filesystem::path path = std::filesystem::path(dir) / (object + ext);
+    if (std::filesystem::is_regular_file(path)) found.push_back(path.string());
+  }
+  if (found.empty()) {
+    throw io::InputError("no poses file " + dir + "/" + object + ".json, .h5 or .npy");
+  }
+  if (found.size() > 1) {
+    throw io::InputError("two poses files for '" + object + "': " + found[0] + " and " +
+                         found[1]);
+  }
+  return found[0];
+}
+
+/// The runs of a poses entry on one object: the file's poses scored `repeats` times (the
+/// poses do not change with the seed; the repeats time the scoring).
+std::vector<RunStats> ScorePosesFile(const BenchConfig& c, const planner::PlannerModel& model,
+                                     const std::string& object, int repeats) {
+  io::PoseFileRequest read;
+  read.path = PosesFileOf(c.poses_dir, object);
+  read.tcp_offset = io::AcronymTcpOffset(c.settings.gripper);
+  const io::PoseFile file = io::ReadPoseFile(read);
+  std::vector<RunStats> runs;
+  for (int r = 0; r < repeats; ++r) {
+    planner::PoseRequest request;
+    request.params = c.settings.params;
+    request.params.threads = io::ThreadsToUse(request.params.threads);
+    request.directions = &c.settings.directions;
+    request.X_OG = file.X_OG;
+    runs.push_back(PoseRunStats(planner::EvaluatePoses(model, request), request.params));
+  }
+  return runs;
+}
+
 }  // namespace
+
+BenchConfig PosesBenchConfig(const std::string& dir, const BenchConfig& base) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw io::InputError("--poses '" + dir + "': not a directory");
+  }
+  BenchConfig c = base;
+  c.poses_dir = dir;
+  std::filesystem::path path(dir);
+  if (path.filename().empty()) path = path.parent_path();  // "dir/"
+  c.info.name = path.filename().string();
+  c.info.file = dir;
+  c.info.params["poses"] = dir;
+  c.info.params["config"] = base.info.file;
+  return c;
+}
+
+RunStats PoseRunStats(const planner::PoseResult& result, const planner::PlanParams& params) {
+  planner::PlanResult plan;
+  plan.stats = result.stats;
+  plan.stats.search_seconds = result.stats.seconds;
+  for (const planner::PoseGrasp& g : result.grasps) {
+    if (!g.rejection) plan.grasps.push_back(g.grasp);
+  }
+  // best first; ties by the pose's order
+  std::stable_sort(plan.grasps.begin(), plan.grasps.end(),
+                   [](const planner::PlannedGrasp& a, const planner::PlannedGrasp& b) {
+                     return a.score > b.score;
+                   });
+  if (static_cast<int>(plan.grasps.size()) > params.top) plan.grasps.resize(params.top);
+  for (std::size_t i = 0; i < plan.grasps.size(); ++i) plan.grasps[i].rank = static_cast<int>(i);
+  return ComputeRunStats(plan, params);
+}
 
 BenchConfig LoadBenchConfig(const std::string& path,
                             const std::map<std::string, std::string>& overrides) {
@@ -133,6 +205,12 @@ BenchReport RunBench(const std::vector<BenchConfig>& configs,
           io::CheckObjectUnits(object, c.settings.gripper);
         }
         const planner::PlannerModel model(object.model, c.settings.gripper);
+        if (!c.poses_dir.empty()) {
+          if (progress) progress(i, j, 0);
+          entry.runs = ScorePosesFile(c, model, item.name, repeats);
+          entry.ok = true;
+          continue;
+        }
         for (int r = 0; r < repeats; ++r) {
           if (progress) progress(i, j, r);
           planner::PlanRequest request;

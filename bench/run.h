@@ -10,6 +10,7 @@
 #include "bench/report.h"
 #include "io/mesh_list.h"
 #include "io/plan_config.h"
+#include "planner/pose_grasps.h"
 
 namespace grasp::bench {
 
@@ -18,7 +19,20 @@ struct BenchConfig {
   BenchConfigInfo info;
   io::LengthUnit units = io::LengthUnit::kAuto;  ///< the meshes' unit, as the config says
   io::PlanSettings settings;
+  /// Not empty: the grasps are not sampled but another planner's, read per object from
+  /// poses_dir/NAME.json, NAME.h5 or NAME.npy (io/pose_file.h) and scored with `settings`
+  /// (planner::EvaluatePoses); the kept grasps are the `top` best-scoring poses.
+  std::string poses_dir;
 };
+
+/// A bench entry of another planner's grasps: the poses files in `dir`, scored with the
+/// settings of `base` (its gripper and parameters). Named after the folder.
+/// @throws io::InputError if `dir` is not a directory.
+BenchConfig PosesBenchConfig(const std::string& dir, const BenchConfig& base);
+
+/// The statistics of scored poses, as of a plan run: the poses that scored, by score, at most
+/// params.top of them, are the kept grasps; the speeds are the scoring's.
+RunStats PoseRunStats(const planner::PoseResult& result, const planner::PlanParams& params);
 
 /// Reads and resolves the planning config `path`; `overrides` are option texts by key (e.g.
 /// {"threads": "2"}) applied after the file, as the command line would be.

@@ -135,6 +135,7 @@ grasp_add_suite(report_tests
 
 grasp_add_suite(bench_tests
   SOURCES
+    bench/pose_run_stats_test.cc
     bench/stats_test.cc
   LIBS grasp::bench)
 

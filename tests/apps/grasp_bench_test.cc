@@ -210,6 +210,59 @@ TEST_CASE("grasp bench: a mesh that fails to load is reported, the others run", 
   CHECK(run.out.find("failed: jaw / broken: ") != std::string::npos);
 }
 
+TEST_CASE("grasp bench --poses: another planner's grasps ranked beside the configs'",
+          "[apps][bench][poses]") {
+  Scratch scratch;
+  const TinyBench b = WriteTinyBench(scratch);
+  // "other": the jaw config's own plan of the can, read back as poses; no file for the bracket.
+  // The list names the objects "data/can" and "data/bracket", so the files are other/data/*.
+  fs::create_directories(scratch.in("other/data"));
+  const std::string can = grasp::testing::SourceFile("data/can.obj");
+  REQUIRE(RunGrasp(scratch, "plan --mesh " + Quote(can) + " --config " + Quote(b.jaw) +
+                                " --quiet --out " + Quote(scratch.in("other/data/can.json")))
+              .code == 0);
+  const json plan = json::parse(ReadFile(scratch.in("other/data/can.json")));
+  REQUIRE(plan["grasps"].size() >= 2);
+  const Run run = RunGrasp(scratch, "bench --objects " + Quote(b.list) + " --config " +
+                                        Quote(b.jaw) + " --poses " + Quote(scratch.in("other")) +
+                                        " --json " + Quote(scratch.out("b.json")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const json doc = json::parse(ReadFile(scratch.out("b.json")));
+  REQUIRE(doc["configs"].size() == 2);
+  CHECK(doc["configs"][1]["name"] == "other");
+  CHECK(doc["configs"][1]["params"]["poses"] == scratch.in("other"));
+  int checked = 0;
+  for (const json& r : doc["results"]) {
+    if (r["config"] != "other") continue;
+    if (r["object"] == "data/bracket") {
+      CHECK(r["status"] == "failed");
+      CHECK_THAT(r["error"].get<std::string>(), Catch::Contains("bracket.json"));
+      continue;
+    }
+    // the plan's grasps scored again: the same scores, best first, all in force closure
+    REQUIRE(r["status"] == "ok");
+    const json& run0 = r["runs"][0];
+    CHECK(run0["candidates"] == plan["grasps"].size());
+    CHECK(run0["force_closure_rate"] == 1.0);
+    REQUIRE(run0["scores"].size() == plan["grasps"].size());
+    for (std::size_t g = 0; g < plan["grasps"].size(); ++g) {
+      CHECK(run0["scores"][g].get<double>() ==
+            Approx(plan["grasps"][g]["score"].get<double>()).epsilon(1e-9));
+    }
+    CHECK(run0["best_min_radius"].get<double>() ==
+          Approx(plan["grasps"][0]["metrics"]["min_radius_exact"].get<double>()).epsilon(1e-9));
+    ++checked;
+  }
+  CHECK(checked == 1);
+  CHECK_THAT(run.err, Catch::Contains("no poses file"));
+  fs::remove(scratch.out("b.json"));
+  CheckRejected(scratch,
+                "--objects " + Quote(b.list) + " --config " + Quote(b.jaw) + " --poses " +
+                    Quote(scratch.in("nodir")),
+                "not a directory");
+}
+
 TEST_CASE("grasp bench: bad input is one line, exit code 2 and no output", "[apps][bench]") {
   Scratch scratch;
   const TinyBench b = WriteTinyBench(scratch);
