@@ -30,6 +30,7 @@ nav:
       - Eval JSON: formats/eval-json.md
       - Plan JSON: formats/plan-json.md
       - Poses files: formats/poses.md
+      - Scene files: formats/scene.md
       - Validate JSON: formats/validate-json.md
       - PLY files: formats/ply.md
       - CSV files: formats/csv.md

@@ -75,6 +75,7 @@ void Run(DbBuildOptions& o, int* exit_code) {
   request.meshes = o.meshes;
   request.db = o.db;
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &request.setup);
+  io::CheckNoScene(request.setup, "grasp db build");
   o.plan.Apply(&request.setup);
   o.build.Apply(&request.params);
   request.version = GRASP_VERSION;

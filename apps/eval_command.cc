@@ -45,16 +45,18 @@ struct EvalRunParams {
 
   template <typename Archive>
   void Serialize(Archive* a) {
-    a->Visit(FieldInfo("threads",
-                       "Grasps of a grasps file evaluated in parallel (OpenMP, one workspace per "
-                       "thread); 0 uses every core. The output does not depend on it")
-                 .In(Range::Between(0, 1024))
-                 .Placeholder("N"),
-             &threads);
+    a->Visit(
+        FieldInfo(
+            "threads",
+            "Grasps of a grasps file (or poses) evaluated in parallel (OpenMP, one workspace per "
+            "thread); 0 uses every core. The output does not depend on it")
+            .In(Range::Between(0, 1024))
+            .Placeholder("N"),
+        &threads);
     a->Visit(FieldInfo("contact_tolerance",
                        "A contact farther than this from the mesh surface, as a fraction of the "
                        "mesh's bounding-box diagonal, is warned about (an error with --strict), "
-                       "as is a normal pointing out of the object")
+                       "as is a normal pointing out of the object (--contacts only)")
                  .In(Range::Above(0.0))
                  .Placeholder("F"),
              &contact_tolerance);
@@ -302,22 +304,23 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
   o->eval.Add(eval, evaluator::EvalParams{});
   o->run.Add(eval, EvalRunParams{});
   eval->add_option("--json", o->json_out,
-                   "Write the results (JSON) to FILE instead of standard output, which then gets "
-                   "a one-line summary per grasp and the files written.")
+                   "Write the results (JSON; with --poses a plan document) to FILE instead of "
+                   "standard output, which then gets a one-line summary per grasp (with --poses, "
+                   "of the poses) and the files written.")
       ->type_name("FILE");
   eval->add_option("--surface-out", o->surface_out,
                    "Write S as an ascii PLY triangle mesh in force space: vertex radius(u)*u, "
                    "vertex property radius. Directions without an eligible vertex are left out. "
-                   "With several grasps: FILE_0.ply, FILE_1.ply, ...")
+                   "With several grasps: FILE_0.ply, FILE_1.ply, ... (--contacts only)")
       ->type_name("FILE.ply");
   eval->add_option("--scene-out", o->scene_out,
                    "Write the object mesh (grey) and the contacts (red arrows along the inward "
                    "normal, tip at the contact) as an ascii PLY in O. With several grasps: "
-                   "FILE_0.ply, FILE_1.ply, ...")
+                   "FILE_0.ply, FILE_1.ply, ... (--contacts only)")
       ->type_name("FILE.ply");
   eval->add_flag("--strict", o->strict,
                  "Refuse contacts off the mesh surface or with normals pointing out of the object "
-                 "(see --contact-tolerance) instead of warning about them.");
+                 "(see --contact-tolerance) instead of warning about them (--contacts only).");
   eval->add_flag("--quiet", o->quiet,
                  "Print no warnings (open or non-manifold mesh, open S) and, with --json FILE, no "
                  "summary on standard output.");
@@ -327,7 +330,9 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalOptions* o) {
       "Exit codes: 0 success (also when a grasp is not force closure), 2 bad input or option, 1 "
       "internal error.\n"
       "Example: grasp eval --mesh data/box_2x2x5.obj --contacts data/box_4contacts.json "
-      "--gravity 0,0,-0.1 --surface-out box_surface.ply --json box_result.json");
+      "--gravity 0,0,-0.1 --surface-out box_surface.ply --json box_result.json\n"
+      "Example with poses: grasp eval --mesh data/can.obj --gripper panda --poses "
+      "can_grasps.json --json can_poses.json");
   return eval;
 }
 

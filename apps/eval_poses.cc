@@ -41,8 +41,13 @@ void RunEvalPoses(const EvalOptions& o, int threads, std::vector<std::string>* w
        {std::pair{&o.surface_out, "--surface-out"}, std::pair{&o.scene_out, "--scene-out"}}) {
     if (!path->empty()) throw io::InputError(std::string(option) + " applies to --contacts only");
   }
+  if (o.strict) throw io::InputError("--strict applies to --contacts only");
+  if (o.run.Given("contact_tolerance")) {
+    throw io::InputError("--contact-tolerance applies to --contacts only");
+  }
   io::PlanSetup setup;
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
+  io::CheckNoScene(setup, "grasp eval");
   if (!o.gripper.empty()) setup.gripper = o.gripper;
   o.eval.Apply(&setup.params.eval);
   if (threads >= 0) setup.params.threads = threads;

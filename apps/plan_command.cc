@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "apps/command_runner.h"
@@ -17,6 +18,7 @@
 #include "io/plan_csv.h"
 #include "io/plan_document.h"
 #include "io/ply_writer.h"
+#include "io/scene_file.h"
 #include "io/staged_outputs.h"
 #include "io/threads.h"
 #include "planner/planner_model.h"
@@ -64,6 +66,33 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   io::PlanSetup setup;
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
   o.plan.Apply(&setup);
+  if (!o.scene.empty()) setup.scene = o.scene;
+  // the scene: the object's mesh and units, the support plane
+  std::optional<io::SceneFile> scene;
+  std::string mesh_path = o.mesh;
+  if (!setup.scene.empty()) {
+    scene = io::ReadSceneFile(setup.scene);
+    if (!o.mesh.empty()) {
+      throw io::InputError("--mesh and a scene's object are both given: the scene names the mesh");
+    }
+    mesh_path = scene->object_mesh;
+    if (scene->object_units) {
+      if (setup.units != io::LengthUnit::kAuto && setup.units != *scene->object_units) {
+        throw io::InputError("--units " + std::string(io::ToString(setup.units)) +
+                             " and the scene's object units " + io::ToString(*scene->object_units) +
+                             " differ");
+      }
+      setup.units = *scene->object_units;
+    }
+    if (scene->support_W) {
+      if (setup.params.collision.table) {
+        throw io::InputError("--table and the scene's support are both given: give one");
+      }
+      setup.params.collision.table = io::SupportInO(*scene);
+    }
+  } else if (o.mesh.empty()) {
+    throw io::InputError("--mesh is required (or --scene)");
+  }
   const io::PlanSettings settings = io::ResolvePlanSetup(setup);
   for (const std::string& warning : gripper::ModelWarnings(settings.gripper)) {
     warnings->push_back(warning);
@@ -72,7 +101,10 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   if (!o.out.empty()) {
     io::CheckOutputPath(o.out, "--out");
     io::CheckNotAnInput(o.out, "--out",
-                        {{o.mesh, "--mesh"}, {o.config, "--config"}, {setup.gripper, "--gripper"}});
+                        {{mesh_path, "--mesh"},
+                         {o.config, "--config"},
+                         {setup.gripper, "--gripper"},
+                         {setup.scene, "--scene"}});
     if (ext != ".json" && ext != ".csv") {
       throw io::InputError("--out '" + o.out + "': the name must end in .json or .csv");
     }
@@ -80,7 +112,10 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   if (!o.scene_out.empty()) {
     io::CheckOutputPath(o.scene_out, "--scene-out");
     io::CheckNotAnInput(o.scene_out, "--scene-out",
-                        {{o.mesh, "--mesh"}, {o.config, "--config"}, {setup.gripper, "--gripper"}});
+                        {{mesh_path, "--mesh"},
+                         {o.config, "--config"},
+                         {setup.gripper, "--gripper"},
+                         {setup.scene, "--scene"}});
     std::error_code error;
     if (!o.out.empty() && std::filesystem::weakly_canonical(o.out, error) ==
                               std::filesystem::weakly_canonical(o.scene_out, error)) {
@@ -92,13 +127,20 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   io::ObjectLoadParams load;
   load.meters = true;
   load.units = setup.units;
-  io::LoadedObject object = io::LoadObject(o.mesh, load);
+  io::LoadedObject object = io::LoadObject(mesh_path, load);
   if (settings.params.sampler != planner::SamplerKind::kContactSet) {
     io::CheckObjectUnits(object, settings.gripper);
   }
   for (const std::string& warning : object.warnings) warnings->push_back(warning);
+  std::vector<geometry::TriangleMesh> obstacles_O;
+  if (scene) obstacles_O = io::ObstaclesInO(*scene);
   const io::Json mesh_json = io::MeshToJson(object);
-  const planner::PlannerModel model(std::move(object.model), settings.gripper);
+  const planner::PlannerModel model(std::move(object.model), settings.gripper, obstacles_O);
+  if (scene) {
+    for (std::string& warning : io::SceneWarnings(*scene, model)) {
+      warnings->push_back(std::move(warning));
+    }
+  }
 
   // plan
   planner::PlanRequest request;
@@ -121,14 +163,16 @@ void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   } else {
     io::PlanDocumentInput input;
     input.version = GRASP_VERSION;
-    input.object_name = io::ObjectNameOf(o.mesh);
+    input.object_name = io::ObjectNameOf(mesh_path);
     input.mesh = mesh_json;
     input.gripper_source = setup.gripper;
     input.gripper = &settings.gripper;
     input.params = io::PlanParamsToJson(setup, settings);
-    input.params["mesh"] = o.mesh;
+    input.params["mesh"] = mesh_path;
     input.params["out"] = o.out.empty() ? io::Json(nullptr) : io::Json(o.out);
-    text = io::DumpJson(io::PlanDocument(input, plan));
+    io::Json doc = io::PlanDocument(input, plan);
+    if (scene) io::AddSceneToPlan(*scene, model, settings.params.collision, plan, &doc);
+    text = io::DumpJson(doc);
   }
   // the scene and the document written together, or neither
   io::StagedOutputs outputs;
@@ -155,9 +199,14 @@ CLI::App* AddPlanCommand(CLI::App& app, PlanCommandOptions* o) {
       "rest by disturbance-force rejection and keep the best distinct ones, ranked.");
   plan->add_option("--mesh", o->mesh,
                    "Object mesh (OBJ, STL, PLY, OFF, ...), in meters; its frame is the object "
-                   "frame O.")
-      ->type_name("FILE")
-      ->required();
+                   "frame O. Required unless a scene names it.")
+      ->type_name("FILE");
+  plan->add_option("--scene", o->scene,
+                   "A scene (YAML: the object placed in W, obstacles, a support plane; "
+                   "docs/formats/scene.md): every gripper pose is also checked against its "
+                   "obstacles and support, and the document adds X_WO, each grasp's X_WG and "
+                   "clearance. Also the config's 'scene' key.")
+      ->type_name("FILE.yaml");
   plan->add_option("--out", o->out,
                    "Write the ranked grasps to FILE.json (the full document) or FILE.csv (one "
                    "row per grasp) instead of JSON on standard output; standard output then "

@@ -11,7 +11,8 @@ namespace grasp::apps {
 
 /// The options of `grasp plan`.
 struct PlanCommandOptions {
-  std::string mesh;       ///< object mesh file (meters)
+  std::string mesh;       ///< object mesh file (meters); "" with a scene (its object's)
+  std::string scene;      ///< scene file (io/scene_file.h); "" = the config's, or none
   std::string out;        ///< FILE.json or FILE.csv; "" = JSON on standard output
   std::string config;     ///< planning config YAML ("" = none)
   std::string scene_out;  ///< the object and the grippers at their grasps, PLY ("" = none)

@@ -59,8 +59,7 @@ std::string PosesFileOf(const std::string& dir, const std::string& object) {
     throw io::InputError("no poses file " + dir + "/" + object + ".json, .h5 or .npy");
   }
   if (found.size() > 1) {
-    throw io::InputError("two poses files for '" + object + "': " + found[0] + " and " +
-                         found[1]);
+    throw io::InputError("two poses files for '" + object + "': " + found[0] + " and " + found[1]);
   }
   return found[0];
 }
@@ -124,6 +123,7 @@ BenchConfig LoadBenchConfig(const std::string& path,
   const std::string where = "config '" + path + "'";
   io::PlanSetup setup;
   io::ReadPlanConfig(path, &setup);
+  io::CheckNoScene(setup, "grasp bench");
   BenchConfig c;
   try {
     for (const auto& [key, text] : overrides) io::ApplyParamText(&setup, key, text, "--" + key);

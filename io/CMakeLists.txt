@@ -25,6 +25,7 @@ add_library(grasp_io
   plan_csv.cc
   plan_document.cc
   pose_file.cc
+  scene_file.cc
   ply_writer.cc
   scores.cc
   staged_outputs.cc

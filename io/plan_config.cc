@@ -25,7 +25,24 @@ void ReadPlanConfig(const std::string& path, PlanSetup* setup) {
   setup->config = path;
   if (top.IsNull()) return;
   if (!top.IsObject()) throw InputError(where + ": expected a mapping of option: value");
+  if (const auto scene = top.Find("scene")) {
+    const std::filesystem::path file(scene->String());
+    setup->scene =
+        file.is_absolute()
+            ? file.string()
+            : (std::filesystem::path(path).parent_path() / file).lexically_normal().string();
+    Json rest = yaml.root;
+    rest.erase("scene");
+    ReadParams(DocumentNode(rest, where, &yaml.source), setup, UnknownKeys::kReject);
+    return;
+  }
   ReadParams(top, setup, UnknownKeys::kReject);
+}
+
+void CheckNoScene(const PlanSetup& setup, const std::string& command) {
+  if (setup.scene.empty()) return;
+  throw InputError("config '" + setup.config + "': scene: only grasp plan reads a scene, not " +
+                   command);
 }
 
 PlanSettings ResolvePlanSetup(const PlanSetup& setup) {
@@ -46,6 +63,7 @@ Json PlanParamsToJson(const PlanSetup& setup, const PlanSettings& settings) {
   resolved.params = settings.params;
   Json params = ParamsToJson(resolved);
   params["config"] = setup.config.empty() ? Json(nullptr) : Json(setup.config);
+  if (!setup.scene.empty()) params["scene"] = setup.scene;
   return params;
 }
 

@@ -21,6 +21,10 @@ struct PlanSetup {
   LengthUnit units = LengthUnit::kAuto;  ///< the mesh files' length unit
   planner::PlanParams params;
   std::string config;  ///< the planning config file read ("" = none); not a config key
+  /// A scene file (io/scene_file.h): the config's `scene` key (relative to the config's
+  /// folder) or `grasp plan --scene`; "" = none. Not an option field: only `grasp plan` reads
+  /// a scene.
+  std::string scene;
 
   /// The fields, in the order of the `params` block (common/param_field.h).
   template <typename Archive>
@@ -40,11 +44,17 @@ struct PlanSetup {
 };
 
 /// Reads a planning config (YAML): a mapping whose keys are the option fields of PlanSetup
-/// (e.g. `samples: 2000`, `mu_disturbance: inf`, `gravity: [0, 0, -0.1]`) into `setup`, and
-/// sets setup->config. Values the command line gives are applied afterwards and win.
+/// (e.g. `samples: 2000`, `mu_disturbance: inf`, `gravity: [0, 0, -0.1]`) and `scene` (a scene
+/// file) into `setup`, and sets setup->config. Values the command line gives are applied afterwards
+/// and win.
 /// @throws InputError naming the file, key and line for a missing or malformed file, an
 ///         unknown or repeated key, or a value the field rejects.
 void ReadPlanConfig(const std::string& path, PlanSetup* setup);
+
+/// Checks that a config read for `command` (e.g. "grasp db build") names no scene: only
+/// `grasp plan` reads one.
+/// @throws InputError "config 'PATH': scene: only grasp plan reads a scene, not COMMAND".
+void CheckNoScene(const PlanSetup& setup, const std::string& command);
 
 /// What a setup resolves to.
 struct PlanSettings {

@@ -12,6 +12,7 @@ const char* ToString(Rejection rejection) {
                                                      "squeeze_not_held",
                                                      "collision_grasp",
                                                      "collision_approach",
+                                                     "collision_obstacle",
                                                      "table",
                                                      "not_force_closure",
                                                      "offset_not_resistible",

@@ -37,13 +37,14 @@ enum class Rejection {
   kSqueezeNotHeld,       ///< patch model: the jaw's squeeze itself would turn the object
   kCollisionGrasp,       ///< the gripper intersects the object at the grasp pose
   kCollisionApproach,    ///< ... on the straight approach from the standoff
+  kCollisionObstacle,    ///< the gripper meets a scene obstacle (at the grasp or approaching)
   kTable,                ///< the gripper goes below the support plane
   kNotForceClosure,      ///< the wrench set does not contain the origin in its interior
   kOffsetNotResistible,  ///< force closure, but the offset wrench (gravity) is not resisted
   kEvaluationFailed,     ///< the hull failed (degenerate contacts)
 };
 
-constexpr int kNumRejections = 13;
+constexpr int kNumRejections = 14;
 
 /// snake_case names: "no_opposite_surface", ..., "evaluation_failed" (JSON keys).
 const char* ToString(Rejection rejection);

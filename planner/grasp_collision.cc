@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "gripper/gripper_geometry.h"
@@ -56,6 +57,33 @@ std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCa
     }
   }
   return std::nullopt;
+}
+
+std::vector<gripper::CollisionShape> GraspShapes(const PlannerModel& model,
+                                                 const GraspCandidate& candidate,
+                                                 const CollisionParams& params) {
+  const gripper::GripperModel& gripper = model.gripper();
+  if (gripper.gripper.kinematic) return KinematicGraspShapes(model, candidate, params);
+  if (gripper.gripper.kind == gripper::GripperKind::kParallelJaw) {
+    const double open_width =
+        candidate.opening > 0.0 ? candidate.opening : gripper.gripper.jaw.max_opening;
+    return gripper::JawShapes(gripper,
+                              std::min(candidate.width + 2.0 * params.clearance, open_width));
+  }
+  if (candidate.p_GTips.empty()) return {};
+  return gripper::HandShapes(gripper.gripper.hand, candidate.p_GTips);
+}
+
+double ObstacleClearance(const PlannerModel& model, const GraspCandidate& candidate,
+                         const CollisionParams& params) {
+  double clearance = std::numeric_limits<double>::infinity();
+  if (model.obstacles().empty()) return clearance;
+  for (const gripper::CollisionShape& shape : GraspShapes(model, candidate, params)) {
+    for (const auto& obstacle : model.obstacles()) {
+      clearance = std::min(clearance, obstacle->DistanceToShape(shape, candidate.X_OG).distance);
+    }
+  }
+  return clearance;
 }
 
 }  // namespace grasp::planner

@@ -17,9 +17,22 @@ namespace grasp::planner {
 /// grippers the whole closing stroke), then the straight approach from params.standoff along
 /// -z_G with the gripper open (exact swept boxes, else steps of approach_step). A part
 /// touching the surface collides; for a closed mesh so does a box whose centre is inside.
-/// @returns nullopt when free, else kTable, kCollisionGrasp or kCollisionApproach.
+/// @returns nullopt when free, else kTable, kCollisionGrasp, kCollisionApproach or
+/// kCollisionObstacle.
 /// URDF grippers: CheckKinematicCollision.
 std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCandidate& candidate,
                                         const CollisionParams& params);
+
+/// The gripper's shapes in G at the grasp, as CheckCollision checks them there: a box jaw at
+/// the width plus twice the clearance (without its closing stroke), a hand with its touching
+/// fingertips backed off, a URDF gripper as KinematicGraspShapes.
+std::vector<gripper::CollisionShape> GraspShapes(const PlannerModel& model,
+                                                 const GraspCandidate& candidate,
+                                                 const CollisionParams& params);
+
+/// m, the least distance from the gripper at the grasp (GraspShapes) to the scene's obstacles
+/// (0 when touching); +inf when the model has none.
+double ObstacleClearance(const PlannerModel& model, const GraspCandidate& candidate,
+                         const CollisionParams& params);
 
 }  // namespace grasp::planner

@@ -28,7 +28,54 @@ std::optional<Rejection> CheckApproach(const PlannerModel& model, const Eigen::I
   return std::nullopt;
 }
 
+/// The jaw's path value at the grasp as checked: the pads backed off to the width plus twice
+/// the clearance (no farther open than the opening).
+double JawClearValue(const gripper::KinematicGripper& g, const GraspCandidate& candidate,
+                     const CollisionParams& params, KinematicScratch* scratch) {
+  const double s_open = gripper::SolvePadGap(g, candidate.opening, &scratch->fk);
+  return std::max(
+      s_open,
+      gripper::SolvePadGap(g, std::min(candidate.width + 2.0 * params.clearance, candidate.opening),
+                           &scratch->fk));
+}
+
+/// A hand's joints at the grasp as checked: touching fingers backed off by the clearance along
+/// their paths.
+Eigen::VectorXd HandClearJoints(const gripper::KinematicGripper& g, const GraspCandidate& candidate,
+                                const CollisionParams& params) {
+  Eigen::VectorXd q_a = g.q_open;
+  for (int f = 0; f < static_cast<int>(g.fingers.size()); ++f) {
+    const gripper::KinematicFinger& finger = g.fingers[f];
+    double s = FingerPathValue(g, f, candidate.q);
+    double slowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < finger.moving_links.size(); ++i) {
+      const int link = finger.moving_links[i];
+      const bool touches = std::find(candidate.contact_links.begin(), candidate.contact_links.end(),
+                                     link) != candidate.contact_links.end();
+      if (touches && finger.link_speed[i] > 0.0) slowest = std::min(slowest, finger.link_speed[i]);
+    }
+    if (std::isfinite(slowest)) s = std::max(0.0, s - params.clearance / slowest);
+    gripper::SetFingerAlongPath(g, f, s, &q_a);
+  }
+  return q_a;
+}
+
 }  // namespace
+
+std::vector<gripper::CollisionShape> KinematicGraspShapes(const PlannerModel& model,
+                                                          const GraspCandidate& candidate,
+                                                          const CollisionParams& params) {
+  GRASP_ASSERT(model.gripper().gripper.kinematic != nullptr);
+  const gripper::KinematicGripper& g = *model.gripper().gripper.kinematic;
+  KinematicScratch scratch;
+  if (g.kind == gripper::GripperKind::kParallelJaw) {
+    PoseGripper(g, gripper::ActuatedAlongPath(g, JawClearValue(g, candidate, params, &scratch)),
+                &scratch);
+  } else {
+    PoseGripper(g, HandClearJoints(g, candidate, params), &scratch);
+  }
+  return scratch.shapes_G;
+}
 
 std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
                                                  const GraspCandidate& candidate,
@@ -41,10 +88,7 @@ std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
   if (g.kind == gripper::GripperKind::kParallelJaw) {
     // the pads backed off to the width plus twice the clearance, then the open jaw's approach
     const double s_open = gripper::SolvePadGap(g, candidate.opening, &scratch.fk);
-    const double s_clear = std::max(
-        s_open,
-        gripper::SolvePadGap(
-            g, std::min(candidate.width + 2.0 * params.clearance, candidate.opening), &scratch.fk));
+    const double s_clear = JawClearValue(g, candidate, params, &scratch);
     PoseGripper(g, gripper::ActuatedAlongPath(g, s_clear), &scratch);
     if (auto r = CheckShapes(model, scratch.shapes_G, X_OG, params, Rejection::kCollisionGrasp)) {
       return r;
@@ -65,20 +109,7 @@ std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
   }
 
   // hands: touching fingers backed off by the clearance along their paths
-  Eigen::VectorXd q_a = g.q_open;
-  for (int f = 0; f < static_cast<int>(g.fingers.size()); ++f) {
-    const gripper::KinematicFinger& finger = g.fingers[f];
-    double s = FingerPathValue(g, f, candidate.q);
-    double slowest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < finger.moving_links.size(); ++i) {
-      const int link = finger.moving_links[i];
-      const bool touches = std::find(candidate.contact_links.begin(), candidate.contact_links.end(),
-                                     link) != candidate.contact_links.end();
-      if (touches && finger.link_speed[i] > 0.0) slowest = std::min(slowest, finger.link_speed[i]);
-    }
-    if (std::isfinite(slowest)) s = std::max(0.0, s - params.clearance / slowest);
-    gripper::SetFingerAlongPath(g, f, s, &q_a);
-  }
+  const Eigen::VectorXd q_a = HandClearJoints(g, candidate, params);
   PoseGripper(g, q_a, &scratch);
   if (auto r = CheckShapes(model, scratch.shapes_G, X_OG, params, Rejection::kCollisionGrasp)) {
     return r;

@@ -4,6 +4,7 @@
 /// along the joint path and the approach.
 
 #include <optional>
+#include <vector>
 
 #include "planner/grasp_candidate.h"
 #include "planner/plan_params.h"
@@ -22,10 +23,18 @@ namespace grasp::planner {
 ///   the pads from the open joints to the backed-off grasp, the other links on to the touch.
 ///   A hand's fingers were advanced the same way by the sampler, which rejects one whose
 ///   other links touch.
-/// @returns nullopt when free, else kTable, kCollisionGrasp or kCollisionApproach.
+/// @returns nullopt when free, else kTable, kCollisionGrasp, kCollisionApproach or
+/// kCollisionObstacle.
 /// @pre the model's gripper is a URDF gripper and the candidate one of its samplers'.
 std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
                                                  const GraspCandidate& candidate,
                                                  const CollisionParams& params);
+
+/// A URDF gripper's shapes in G at the grasp, as CheckKinematicCollision checks them: a jaw's
+/// pads backed off to the width plus twice the clearance, a hand's touching fingers backed off
+/// by the clearance along their paths.
+std::vector<gripper::CollisionShape> KinematicGraspShapes(const PlannerModel& model,
+                                                          const GraspCandidate& candidate,
+                                                          const CollisionParams& params);
 
 }  // namespace grasp::planner

@@ -2,7 +2,9 @@
 /// @file
 /// Everything the planner precomputes for one object and one gripper.
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "evaluator/disturbance.h"
 #include "evaluator/object_model.h"
@@ -17,9 +19,11 @@ namespace grasp::planner {
 /// built once and shared read-only by every thread.
 class PlannerModel {
  public:
-  /// Builds the BVHs of `object.mesh` and of the gripper's meshes.
+  /// Builds the BVHs of `object.mesh`, of the gripper's meshes and of the scene's obstacles
+  /// (closed meshes in O, io::ObstaclesInO), which every collision check also tests.
   /// @throws std::invalid_argument for an invalid gripper or a mesh without area.
-  PlannerModel(evaluator::ObjectModel object, gripper::Gripper gripper);
+  PlannerModel(evaluator::ObjectModel object, gripper::Gripper gripper,
+               const std::vector<geometry::TriangleMesh>& obstacles_O = {});
   PlannerModel(const PlannerModel&) = delete;
   PlannerModel& operator=(const PlannerModel&) = delete;
 
@@ -27,6 +31,10 @@ class PlannerModel {
   const gripper::GripperModel& gripper() const { return gripper_; }
   const RayCaster& rays() const { return rays_; }
   const gripper::ObjectCollider& collider() const { return collider_; }
+  /// One per scene obstacle, in O.
+  const std::vector<std::unique_ptr<gripper::ObjectCollider>>& obstacles() const {
+    return obstacles_;
+  }
   const SurfaceSampler& surface() const { return surface_; }
   /// True when the mesh is closed (inside/outside is defined): the collider then also rejects
   /// gripper parts entirely inside the object (gripper::ObjectCollider::FirstCollision).
@@ -41,6 +49,7 @@ class PlannerModel {
   gripper::GripperModel gripper_;
   RayCaster rays_;
   gripper::ObjectCollider collider_;
+  std::vector<std::unique_ptr<gripper::ObjectCollider>> obstacles_;
   SurfaceSampler surface_;
   bool solid_ = false;
 };

@@ -44,9 +44,9 @@ struct PoseRequest {
 /// One pose's outcome.
 struct PoseGrasp {
   /// nullopt: it closed, is collision-free, in force closure and resists the offset. Else why
-  /// not: kPadInside or kTooFewContacts (did not close), kTable, kCollisionGrasp or
-  /// kCollisionApproach (collides: not evaluated), kNotForceClosure, kOffsetNotResistible or
-  /// kEvaluationFailed (evaluated).
+  /// not: kPadInside or kTooFewContacts (did not close), kTable, kCollisionGrasp,
+  /// kCollisionApproach or kCollisionObstacle (collides: not evaluated), kNotForceClosure,
+  /// kOffsetNotResistible or kEvaluationFailed (evaluated).
   std::optional<Rejection> rejection;
   /// The grasp: rank = the pose's index; candidate.X_OG the pose as closed (a jaw re-centred
   /// between its touches); metrics set when evaluated (every compute_* flag on), score the

@@ -15,6 +15,9 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
   }
   // solids: a shape inside the object, or the object inside a closed mesh shape, collides too
   if (model.collider().FirstCollision(shapes, X_OG) >= 0) return reason;
+  for (const auto& obstacle : model.obstacles()) {
+    if (obstacle->FirstCollision(shapes, X_OG) >= 0) return Rejection::kCollisionObstacle;
+  }
   return std::nullopt;
 }
 

@@ -16,8 +16,9 @@
 
 namespace grasp::planner {
 
-/// Whether shapes posed by X_OG go below the table (kTable), or touch the object's surface or,
-/// for a closed mesh, have a box centre inside it (`reason`); nullopt when free.
+/// Whether shapes posed by X_OG go below the table (kTable), meet the object (`reason`: its
+/// surface, or inside a closed mesh) or a scene obstacle (kCollisionObstacle); nullopt when
+/// free.
 std::optional<Rejection> CheckShapes(const PlannerModel& model,
                                      const std::vector<gripper::CollisionShape>& shapes,
                                      const Eigen::Isometry3d& X_OG, const CollisionParams& params,

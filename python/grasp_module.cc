@@ -496,6 +496,7 @@ py::dict BuildDatabase(const std::string& meshes, const std::string& db, const s
   request.meshes = meshes;
   request.db = db;
   if (!config.empty()) io::ReadPlanConfig(config, &request.setup);
+  io::CheckNoScene(request.setup, "build_database");
   ApplyOptions(plan_options, &request.setup);
   ApplyOptions(build_options, &request.params);
   request.version = GRASP_VERSION;

@@ -119,6 +119,7 @@ grasp_add_suite(io_tests
     io/plan_config_test.cc
     io/plan_document_test.cc
     io/pose_file_test.cc
+    io/scene_file_test.cc
     io/ply_writer_test.cc
     io/staged_outputs_test.cc
     io/text_values_test.cc
@@ -160,6 +161,7 @@ grasp_add_suite(apps_tests
     apps/grasp_eval_poses_test.cc
     apps/grasp_eval_test.cc
     apps/grasp_gripper_test.cc
+    apps/grasp_plan_scene_test.cc
     apps/grasp_plan_test.cc
     apps/grasp_plan_urdf_test.cc
     apps/grasp_report_test.cc

@@ -167,6 +167,8 @@ TEST_CASE("grasp eval --poses: bad input is one line, exit 2, no output", "[apps
       {"--poses " + Quote(poses) + " --pose-frame hand", "--pose-frame 'hand'"},
       {"--poses " + Quote(poses) + " --surface-out " + Quote(scratch.out("s.ply")),
        "--surface-out"},
+      {"--poses " + Quote(poses) + " --strict", "--strict"},
+      {"--poses " + Quote(poses) + " --contact-tolerance 0.1", "--contact-tolerance"},
       {"--poses " + Quote(poses) + " --gripper nohand", "nohand"},
       {"--poses " + Quote(scratch.in("missing.npy")), "missing.npy"},
       {"--poses " + Quote(scratch.Write("bad.json",
