@@ -1,9 +1,23 @@
 # grasp report pages: the page data and writers; the pages' CSS, HTML and JavaScript are real
-# files under assets/, embedded into the library at build time.
+# files under assets/, embedded into the library at build time, with three.js and its
+# OrbitControls from Debian's libjs-three (no download when a page is opened).
+find_file(GRASP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(GRASP_THREE_ORBIT_JS OrbitControls.js
+          PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH)
+if(NOT GRASP_THREE_JS OR NOT GRASP_THREE_ORBIT_JS)
+  message(FATAL_ERROR "three.js not found (/usr/share/javascript/three/three.min.js and "
+                      "examples/js/controls/OrbitControls.js): install the Debian package libjs-three")
+endif()
+file(READ ${GRASP_THREE_JS} three_head LIMIT 200000)
+string(REGEX MATCH "REVISION=\"([0-9]+)\"" _ "${three_head}")
+set(GRASP_THREE_REVISION "${CMAKE_MATCH_1}")
 set(report_assets
+  kThreeScript=${GRASP_THREE_JS}
+  kOrbitControlsScript=${GRASP_THREE_ORBIT_JS}
+  kSvgLabelsScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/svg_labels.js
   kReportCss=${CMAKE_CURRENT_SOURCE_DIR}/assets/report.css
   kObjectPageBody=${CMAKE_CURRENT_SOURCE_DIR}/assets/object_page.html
-  kView3dScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/view3d.js
+  kScene3dScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/scene3d.js
   kObjectPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/object_page.js
   kIndexPageScript=${CMAKE_CURRENT_SOURCE_DIR}/assets/index_page.js
   kGripperPageBody=${CMAKE_CURRENT_SOURCE_DIR}/assets/gripper_page.html
@@ -26,6 +40,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(grasp_report
+  assets.cc
   gripper_page.cc
   page_data.cc
   pages.cc
@@ -36,3 +51,5 @@ target_include_directories(grasp_report PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(grasp_report PROPERTIES EXPORT_NAME report)
 target_link_libraries(grasp_report PUBLIC grasp::io)
+# the licence note the pages carry beside the embedded three.js
+target_compile_definitions(grasp_report PRIVATE GRASP_THREE_REVISION="${GRASP_THREE_REVISION}")

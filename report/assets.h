@@ -2,7 +2,14 @@
 /// @file
 /// The report pages' assets, embedded at build time from report/assets/ (embed_assets.cmake).
 
+#include <string>
+
 namespace grasp::report::assets {
+
+/// three.min.js and examples/js/controls/OrbitControls.js of Debian's libjs-three (the
+/// non-module builds: they define the globals THREE and THREE.OrbitControls).
+extern const char kThreeScript[];
+extern const char kOrbitControlsScript[];
 
 /// report.css: the style sheet of every page.
 extern const char kReportCss[];
@@ -11,9 +18,16 @@ extern const char kReportCss[];
 /// canvases, SVG holders, the grasp selector and the table.
 extern const char kObjectPageBody[];
 
-/// view3d.js: the 3-D views shared by the pages (GraspView: rotations, the painter's renderer,
-/// data-* records, drag to rotate, overlapping SVG labels).
-extern const char kView3dScript[];
+/// scene3d.js: the 3-D views shared by the pages (Scene3d: three.js WebGL views of meshes,
+/// spheres, arrows and lines; orbit, zoom and pan; picking; what a view drew as data-*).
+extern const char kScene3dScript[];
+
+/// svg_labels.js: SvgLabels.textOverlaps, the pairs of overlapping labels of an SVG.
+extern const char kSvgLabelsScript[];
+
+/// The <script> elements the 3-D pages share: three.js and OrbitControls (after a comment
+/// naming three.js, its version and its MIT licence), svg_labels.js and scene3d.js.
+std::string Scene3dScripts();
 
 /// object_page.js: reads the JSON in #report-data and draws the views, the cross-sections of S,
 /// the histograms and the table; records what it drew in data-* attributes (data-triangles,

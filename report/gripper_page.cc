@@ -94,7 +94,7 @@ std::string GripperPageHtml(const Json& data) {
   html += "<body>\n\n" + std::string(assets::kGripperPageBody);
   html +=
       "<script type=\"application/json\" id=\"gripper-data\">" + ScriptJson(data) + "</script>\n";
-  html += "<script>\n\n" + std::string(assets::kView3dScript) + "</script>\n";
+  html += assets::Scene3dScripts();
   html +=
       "<script>\n\n" + std::string(assets::kGripperPageScript) + "</script>\n</body>\n</html>\n";
   return html;

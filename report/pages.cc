@@ -66,7 +66,7 @@ std::string ObjectPageHtml(const Json& data) {
   html += "<body>\n\n" + std::string(assets::kObjectPageBody);
   html +=
       "<script type=\"application/json\" id=\"report-data\">" + ScriptJson(data) + "</script>\n";
-  html += "<script>\n\n" + std::string(assets::kView3dScript) + "</script>\n";
+  html += assets::Scene3dScripts();
   html += "<script>\n\n" + std::string(assets::kObjectPageScript) + "</script>\n</body>\n</html>\n";
   return html;
 }

@@ -1,51 +1,42 @@
 (function () {
   'use strict';
   var data = JSON.parse(document.getElementById('gripper-data').textContent);
-  var V = GraspView;
+  var S3 = Scene3d;
 
-  // the parts' triangles in G
-  var positions = [], indices = [], contact = [];
+  // the parts' meshes in G, contact links orange
+  var scene = S3.scene(), triangles = 0;
   data.parts.forEach(function (p) {
-    var m = data.meshes[p[0]], v = m.vertices, base = positions.length / 3;
+    var m = data.meshes[p[0]], v = m.vertices, positions = [];
     for (var k = 0; k < v.length; k += 3) {
       var x = v[k], y = v[k + 1], z = v[k + 2];
       positions.push(p[2] * x + p[3] * y + p[4] * z + p[5], p[6] * x + p[7] * y + p[8] * z + p[9],
                      p[10] * x + p[11] * y + p[12] * z + p[13]);
     }
-    for (var t = 0; t < m.triangles.length; t++) indices.push(base + m.triangles[t]);
-    for (var f = 0; f < m.triangles.length / 3; f++) contact.push(p[1]);
+    scene.add(S3.mesh(positions, m.triangles, p[1] ? 0xee963c : 0x606c88, 1));
+    triangles += m.triangles.length / 3;
   });
-  function color(f) { return contact[f] ? [238, 150, 60] : [96, 108, 136]; }
   var extent = data.extent || 0.1;
-
   // the axes of G at its origin
-  function axes(ctx, project) {
-    var o = project([0, 0, 0]), colors = ['#d62728', '#2ca02c', '#1f77b4'];
-    for (var k = 0; k < 3; k++) {
-      var p = [0, 0, 0];
-      p[k] = 0.35 * extent;
-      ctx.strokeStyle = colors[k];
-      ctx.lineWidth = 2;
-      V.arrow(ctx, o, project(p));
-    }
-    return {parts: data.parts.length};
-  }
-  function draw(canvas, R) {
-    V.record(canvas, V.render(canvas, R, data.centre, extent, positions, indices, color, axes));
-  }
-  var view = {yaw: -0.6, pitch: 0.45};
-  function rotation() { return V.mul(V.rotX(view.pitch), V.mul(V.FRONT, V.rotZ(view.yaw))); }
-  var main = document.getElementById('view-3d');
-  draw(main, rotation());
-  draw(document.getElementById('view-front'), V.FRONT);
-  draw(document.getElementById('view-side'), V.SIDE);
-  draw(document.getElementById('view-top'), V.TOP);
-  V.rotatable(main, view, function () { draw(main, rotation()); });
+  scene.add(S3.axes([0, 0, 0], 0.35 * extent));
+
+  var frame = {centre: data.centre, extent: extent};
+  var views = [
+    new S3.View(document.getElementById('view-3d'), scene, S3.ORBIT,
+                {centre: data.centre, extent: extent, orbit: true, fill: true}),
+    new S3.View(document.getElementById('view-front'), scene, S3.FRONT, frame),
+    new S3.View(document.getElementById('view-side'), scene, S3.SIDE, frame),
+    new S3.View(document.getElementById('view-top'), scene, S3.TOP, frame)];
+  views.forEach(function (view) {
+    view.onRender = function () {
+      S3.record(view.canvas, {triangles: triangles, parts: data.parts.length});
+    };
+    view.render();
+  });
 
   document.getElementById('title').textContent = data.name;
   document.getElementById('summary').textContent =
       data.kind + ' gripper, ' + data.configuration + '; ' + data.parts.length + ' parts, ' +
-      indices.length / 3 + ' triangles drawn.';
+      triangles + ' triangles drawn.';
   document.getElementById('notes').textContent = data.notes;
   document.body.dataset.ready = '1';
 })();

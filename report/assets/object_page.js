@@ -28,11 +28,8 @@
     return t;
   }
 
-  // ---- 3-D views (view3d.js)
-  var mul = GraspView.mul, rotX = GraspView.rotX, rotZ = GraspView.rotZ;
-  var FRONT = GraspView.FRONT, SIDE = GraspView.SIDE, TOP = GraspView.TOP;
-  var render = GraspView.render, record = GraspView.record, line = GraspView.line;
-  var arrow = GraspView.arrow, rotatable = GraspView.rotatable;
+  // ---- 3-D views (scene3d.js, three.js)
+  var S3 = Scene3d;
   function at(list, k) { return [list[3 * k], list[3 * k + 1], list[3 * k + 2]]; }
   function add(p, v, t) { return [p[0] + t * v[0], p[1] + t * v[1], p[2] + t * v[2]]; }
 
@@ -53,118 +50,152 @@
       extent = Math.max(extent, d);
     });
   });
-  // the highlighted grasp's gripper as triangles (its parts: [mesh, contact, X_OP 3 x 4]),
-  // painted with the object's
   var gripperMeshes = data.gripper_meshes || [];
   var objectTriangles = mesh.triangles.length / 3;
-  var scene = null;
-  function buildScene(g) {
-    var positions = mesh.vertices.slice(), indices = mesh.triangles.slice(), contact = [];
+  var COLORS = {object: 0xbec6d7, gripper: 0x606c88, contactLink: 0xee963c, outline: 0xd62728,
+                other: 0x8c8c8c, contact: 0x2ca02c, approach: 0x1f77b4, worst: 0x9467bd};
+
+  // a grasp's gripper: its parts' meshes ([mesh, contact, X_OP 3 x 4] each) in O
+  function gripperParts(g, faint) {
+    var group = new THREE.Group();
     (g.parts || []).forEach(function (p) {
-      var m = gripperMeshes[p[0]], v = m.vertices, base = positions.length / 3;
+      var m = gripperMeshes[p[0]], v = m.vertices, positions = [];
       for (var k = 0; k < v.length; k += 3) {
         var x = v[k], y = v[k + 1], z = v[k + 2];
         positions.push(p[2] * x + p[3] * y + p[4] * z + p[5], p[6] * x + p[7] * y + p[8] * z + p[9],
                        p[10] * x + p[11] * y + p[12] * z + p[13]);
       }
-      for (var t = 0; t < m.triangles.length; t++) indices.push(base + m.triangles[t]);
-      for (var f = 0; f < m.triangles.length / 3; f++) contact.push(p[1]);
+      var color = faint ? COLORS.other : p[1] ? COLORS.contactLink : COLORS.gripper;
+      group.add(S3.mesh(positions, m.triangles, color, faint ? 0.22 : 1));
     });
-    return {positions: positions, indices: indices, contact: contact};
+    return group;
   }
-  function sceneColor(f) {
-    if (f < objectTriangles) return [190, 198, 215];
-    return scene.contact[f - objectTriangles] ? [238, 150, 60] : [96, 108, 136];
+  // a grasp's gripper outline: box edges, segment axes, sphere rings
+  function gripperOutline(g, color, opacity) {
+    var pts = [];
+    g.outline.boxes.forEach(function (b) {
+      for (var a = 0; a < 8; a++)
+        for (var bit = 1; bit < 8; bit <<= 1)
+          if (!(a & bit)) pts.push(at(b, a), at(b, a | bit));
+    });
+    g.outline.segments.forEach(function (s) { pts.push(at(s, 0), at(s, 1)); });
+    g.outline.spheres.forEach(function (s) {
+      var c = at(s, 0), r = s[3];
+      for (var k = 0; k < 24; k++) {
+        for (var axis = 0; axis < 3; axis++) {
+          var t0 = 2 * Math.PI * k / 24, t1 = 2 * Math.PI * (k + 1) / 24;
+          var p0 = c.slice(), p1 = c.slice(), u = (axis + 1) % 3, w = (axis + 2) % 3;
+          p0[u] += r * Math.cos(t0); p0[w] += r * Math.sin(t0);
+          p1[u] += r * Math.cos(t1); p1[w] += r * Math.sin(t1);
+          pts.push(p0, p1);
+        }
+      }
+    });
+    return S3.lines(pts, color, opacity);
   }
   var showOthers = document.getElementById('show-others');
 
-  function drawOverlay(ctx, project, scale) {
-    var counts = {grasps: 0, contacts: 0, worst: 0};
-    // the other top grasps: faint outlines, on demand
+  // the scene of the object views: the object, then the grasps (rebuilt on a new choice)
+  var objectScene = S3.scene();
+  objectScene.add(S3.mesh(mesh.vertices, mesh.triangles, COLORS.object, 1));
+  var graspGroup = null, counts = null;
+  function buildGrasps() {
+    if (graspGroup) {
+      objectScene.remove(graspGroup);
+      S3.dispose(graspGroup);
+    }
+    graspGroup = new THREE.Group();
+    counts = {grasps: 0, contacts: 0, worst: 0, triangles: objectTriangles, gripperTriangles: 0};
+    // the other top grasps: faint, on demand
     data.grasps.forEach(function (g, i) {
       if (i === selected || !g.outline || !showOthers.checked) return;
-      drawGripper(ctx, project, scale, g, 'rgba(90, 90, 90, 0.22)', 1);
+      var other = g.parts && g.parts.length ? gripperParts(g, true) :
+                                               gripperOutline(g, COLORS.other, 0.35);
+      other.userData.pick = i;
+      graspGroup.add(other);
       counts.grasps++;
     });
     var g = data.grasps[selected];
+    var highlighted = new THREE.Group();
+    highlighted.userData.pick = selected;
+    graspGroup.add(highlighted);
     if (g.outline) {
-      // drawn solid when it has parts (with the triangles), else as its outline
-      if (!(g.parts && g.parts.length)) drawGripper(ctx, project, scale, g, '#d62728', 2);
+      // its meshes when it has parts, else its outline in red
+      if (g.parts && g.parts.length) {
+        var parts = gripperParts(g, false);
+        counts.gripperTriangles = S3.triangles(parts);
+        highlighted.add(parts);
+      } else {
+        highlighted.add(gripperOutline(g, COLORS.outline, 1));
+      }
       counts.grasps++;
-      ctx.strokeStyle = '#1f77b4';
-      ctx.lineWidth = 2;
-      arrow(ctx, project(g.arrow[0]), project(g.arrow[1]));
+      highlighted.add(S3.arrow(g.arrow[0], g.arrow[1], COLORS.approach, 0.12 * rMax));
     } else {
       counts.grasps = data.grasps.length;  // contact sets: the contacts are the grasp
     }
     // the highlighted grasp's contacts with their inward normals
     g.contacts.forEach(function (c) {
-      var p = project(c[0]);
-      ctx.strokeStyle = '#2ca02c';
-      ctx.lineWidth = 2;
-      arrow(ctx, p, project(add(c[0], c[1], 0.3 * rMax)));
-      ctx.fillStyle = '#2ca02c';
-      ctx.beginPath();
-      ctx.arc(p[0], p[1], 4, 0, 2 * Math.PI);
-      ctx.fill();
+      highlighted.add(S3.sphere(c[0], 0.035 * rMax, COLORS.contact));
+      highlighted.add(S3.arrow(c[0], add(c[0], c[1], 0.3 * rMax), COLORS.contact, 0.08 * rMax));
       counts.contacts++;
     });
     // the worst-case disturbance of the best grasp: a force along u pushing at the vertex
     if (data.worst) {
-      ctx.strokeStyle = '#9467bd';
-      ctx.lineWidth = 2.5;
-      var tip = project(data.worst.point);
-      arrow(ctx, project(add(data.worst.point, data.worst.direction, -0.7 * rMax)), tip);
-      ctx.fillStyle = '#9467bd';
-      ctx.fillText('S = ' + data.worst.text, tip[0] + 6, tip[1] - 6);
+      graspGroup.add(S3.arrow(add(data.worst.point, data.worst.direction, -0.7 * rMax),
+                              data.worst.point, COLORS.worst, 0.12 * rMax));
+      graspGroup.add(S3.sphere(data.worst.point, 0.025 * rMax, COLORS.worst));
       counts.worst = 1;
     }
-    return counts;
-  }
-  function drawGripper(ctx, project, scale, g, color, width) {
-    ctx.strokeStyle = color;
-    ctx.lineWidth = width;
-    g.outline.boxes.forEach(function (b) {
-      var p = [];
-      for (var k = 0; k < 8; k++) p.push(project(at(b, k)));
-      for (var a = 0; a < 8; a++)
-        for (var bit = 1; bit < 8; bit <<= 1)
-          if (!(a & bit)) line(ctx, p[a], p[a | bit]);
-    });
-    g.outline.segments.forEach(function (s) {
-      ctx.lineWidth = Math.max(width, 2 * s[6] * scale);
-      line(ctx, project(at(s, 0)), project(at(s, 1)));
-      ctx.lineWidth = width;
-    });
-    g.outline.spheres.forEach(function (s) {
-      var c = project(at(s, 0));
-      ctx.beginPath();
-      ctx.arc(c[0], c[1], Math.max(2, s[3] * scale), 0, 2 * Math.PI);
-      ctx.stroke();
-    });
+    objectScene.add(graspGroup);
   }
 
-  var mainView = {yaw: -0.6, pitch: 0.45};
-  function mainRotation() { return mul(rotX(mainView.pitch), mul(FRONT, rotZ(mainView.yaw))); }
-  var objectCanvases = [
-    [document.getElementById('view-3d'), mainRotation],
-    [document.getElementById('view-front'), function () { return FRONT; }],
-    [document.getElementById('view-side'), function () { return SIDE; }],
-    [document.getElementById('view-top'), function () { return TOP; }]];
-  // one view: the object and the highlighted gripper's triangles, then the overlay
-  function drawView(canvas, R) {
-    var counts = render(canvas, R, data.centroid, extent, scene.positions, scene.indices,
-                        sceneColor, drawOverlay);
-    counts.gripperTriangles = counts.triangles - objectTriangles;
-    counts.triangles = objectTriangles;
-    record(canvas, counts);
-  }
+  var frame = {centre: data.centroid, extent: extent};
+  var mainView = new S3.View(document.getElementById('view-3d'), objectScene, S3.ORBIT,
+                             {centre: data.centroid, extent: extent, orbit: true, fill: true});
+  var objectViews = [mainView,
+    new S3.View(document.getElementById('view-front'), objectScene, S3.FRONT, frame),
+    new S3.View(document.getElementById('view-side'), objectScene, S3.SIDE, frame),
+    new S3.View(document.getElementById('view-top'), objectScene, S3.TOP, frame)];
+  objectViews.forEach(function (view) {
+    view.onRender = function () { S3.record(view.canvas, counts); };
+  });
   function drawObjectViews() {
-    objectCanvases.forEach(function (entry) { drawView(entry[0], entry[1]()); });
+    buildGrasps();
+    objectViews.forEach(function (view) { view.render(); });
   }
-
-  rotatable(objectCanvases[0][0], mainView, function () {
-    drawView(objectCanvases[0][0], mainRotation());
+  // where a click on the main view selects another grasp (for tests: data-pick-grasp, -x, -y)
+  function recordPick() {
+    var d = mainView.canvas.dataset;
+    delete d.pickGrasp;
+    delete d.pickX;
+    delete d.pickY;
+    graspGroup.children.some(function (child) {
+      var i = child.userData.pick;
+      if (i === undefined || i === selected) return false;
+      var g = data.grasps[i], candidates = [];
+      (g.parts || []).forEach(function (p) { candidates.push([p[5], p[9], p[13]]); });
+      g.contacts.forEach(function (c) { candidates.push(c[0]); });
+      return candidates.some(function (p) {
+        var q = mainView.project(p);
+        if (q[0] < 2 || q[1] < 2 || q[0] > mainView.canvas.clientWidth - 2 ||
+            q[1] > mainView.canvas.clientHeight - 2 || mainView.pick(q[0], q[1], [graspGroup]) !== i) {
+          return false;
+        }
+        d.pickGrasp = i;
+        d.pickX = q[0];
+        d.pickY = q[1];
+        return true;
+      });
+    });
+  }
+  mainView.onRender = function () {
+    S3.record(mainView.canvas, counts);
+    recordPick();
+  };
+  // a click on a grasp's gripper or contacts highlights it
+  mainView.onClick(function (x, y) {
+    var i = mainView.pick(x, y, [graspGroup]);
+    if (i !== null && i !== selected) choose(i);
   });
   showOthers.addEventListener('change', drawObjectViews);
 
@@ -230,7 +261,6 @@
 
   function choose(i) {
     selected = i;
-    scene = buildScene(data.grasps[i]);
     select.value = String(i);
     for (var r = 0; r < body.rows.length; r++) body.rows[r].className = r === i ? 'selected' : '';
     var g = data.grasps[i];
@@ -303,7 +333,7 @@
     }
     svg.dataset.points = n;
     svg.dataset.open = open;
-    svg.dataset.overlaps = GraspView.textOverlaps(svg);
+    svg.dataset.overlaps = SvgLabels.textOverlaps(svg);
     svg.dataset.plane = sec.plane;
     svg.classList.add('section');
   });
@@ -311,7 +341,6 @@
   // ---- S over the direction set as a closed surface r(u) u (open directions clipped)
   var surface = data.surface;
   var surfaceCanvas = document.getElementById('surface-3d');
-  var sView = {yaw: -0.6, pitch: 0.45};
   var sPositions = [], sOpen = [], sMax = 0, sMin = Infinity, sMinIndex = -1, sOpenCount = 0;
   var nd = surface.radius.length;
   for (var d = 0; d < nd; d++) {
@@ -331,39 +360,31 @@
     for (var k2 = 0; k2 < 3; k2++) sPositions.push(re * surface.directions[3 * e + k2]);
   }
   var sTriangles = nd ? surface.triangles : [];
-  function surfaceColor(f) {
-    var a = sTriangles[3 * f], b = sTriangles[3 * f + 1], c = sTriangles[3 * f + 2];
-    if (sOpen[a] || sOpen[b] || sOpen[c]) return [200, 200, 200];
-    var t = (surface.radius[a] + surface.radius[b] + surface.radius[c]) / (3 * sMax);
-    return [Math.round(60 + 195 * t), Math.round(110 + 60 * (1 - Math.abs(2 * t - 1))), Math.round(255 - 195 * t)];
-  }
-  function surfaceOverlay(ctx, project) {
-    var o = project([0, 0, 0]);
-    var colors = ['#d62728', '#2ca02c', '#1f77b4'];
-    for (var k = 0; k < 3; k++) {
-      var p = [0, 0, 0];
-      p[k] = 1.1 * sClip;
-      ctx.strokeStyle = colors[k];
-      ctx.lineWidth = 1.5;
-      arrow(ctx, o, project(p));
+  // coloured by r(u) from blue (small) to red (large); open directions grey
+  var sColors = [];
+  for (var f = 0; f < nd; f++) {
+    if (sOpen[f]) {
+      sColors.push(0.78, 0.78, 0.78);
+    } else {
+      var t = surface.radius[f] / sMax;
+      sColors.push((60 + 195 * t) / 255, (110 + 60 * (1 - Math.abs(2 * t - 1))) / 255,
+                   (255 - 195 * t) / 255);
     }
-    if (sMinIndex >= 0) {
-      var m = project([sMin * surface.directions[3 * sMinIndex], sMin * surface.directions[3 * sMinIndex + 1],
-                       sMin * surface.directions[3 * sMinIndex + 2]]);
-      ctx.fillStyle = '#000';
-      ctx.beginPath();
-      ctx.arc(m[0], m[1], 4, 0, 2 * Math.PI);
-      ctx.fill();
-    }
-    return {open: sOpenCount};
   }
-  function drawSurface() {
-    var R = mul(rotX(sView.pitch), mul(FRONT, rotZ(sView.yaw)));
-    record(surfaceCanvas, render(surfaceCanvas, R, [0, 0, 0], 1.15 * sClip, sPositions,
-                                 sTriangles, surfaceColor, surfaceOverlay));
+  var surfaceScene = S3.scene();
+  if (sTriangles.length) surfaceScene.add(S3.coloredMesh(sPositions, sTriangles, sColors));
+  surfaceScene.add(S3.axes([0, 0, 0], 1.1 * sClip));
+  if (sMinIndex >= 0) {
+    surfaceScene.add(S3.sphere([sMin * surface.directions[3 * sMinIndex],
+                                sMin * surface.directions[3 * sMinIndex + 1],
+                                sMin * surface.directions[3 * sMinIndex + 2]], 0.04 * sClip, 0x000000));
   }
-  rotatable(surfaceCanvas, sView, drawSurface);
-  drawSurface();
+  var surfaceView = new S3.View(surfaceCanvas, surfaceScene, S3.ORBIT,
+                                {centre: [0, 0, 0], extent: 1.15 * sClip, orbit: true});
+  surfaceView.onRender = function () {
+    S3.record(surfaceCanvas, {triangles: sTriangles.length / 3, open: sOpenCount});
+  };
+  surfaceView.render();
   var sectionOpen = 0;
   sections.forEach(function (sec) { sec.radius.forEach(function (r) { if (r === null) sectionOpen++; }); });
   document.getElementById('surface-note').textContent =

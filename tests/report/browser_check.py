@@ -38,7 +38,9 @@ import time
 import urllib.error
 import urllib.request
 
-CHROME_ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage"]
+# WebGL through SwiftShader (software), which Chromium 12x and later enable only when asked
+CHROME_ARGS = ["--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--use-angle=swiftshader",
+               "--enable-unsafe-swiftshader", "--window-size=1200,900"]
 
 COLLECT_SCRIPT = """
 return Array.from(document.querySelectorAll('canvas, svg, table')).map(function (e) {

@@ -1,0 +1,235 @@
+// Shared by the report's 3-D pages: three.js WebGL views (lit, smooth-shaded meshes; orbit, zoom
+// and pan with OrbitControls), the shapes they draw, picking by ray casts, and what a view drew
+// as data-* attributes of its canvas.
+var Scene3d = (function () {
+  'use strict';
+  var BACKGROUND = 0xffffff;
+
+  function vec(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
+
+  // ---- shapes (in the scene's frame)
+  // a lit, smooth-shaded mesh of flat positions (x y z ...) and triangle indices
+  function mesh(positions, indices, color, opacity) {
+    var geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
+    geometry.setIndex(indices);
+    geometry.computeVertexNormals();
+    var material = new THREE.MeshPhongMaterial({color: color, side: THREE.DoubleSide,
+                                                shininess: 40, specular: 0x222222});
+    if (opacity < 1) {
+      material.transparent = true;
+      material.opacity = opacity;
+      material.depthWrite = false;
+    }
+    var m = new THREE.Mesh(geometry, material);
+    m.userData.triangles = indices.length / 3;
+    return m;
+  }
+  // a mesh coloured per vertex (colors: r g b in [0, 1] per vertex)
+  function coloredMesh(positions, indices, colors) {
+    var m = mesh(positions, indices, 0xffffff, 1);
+    m.geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
+    m.material.vertexColors = THREE.VertexColors;
+    return m;
+  }
+  function sphere(centre, radius, color) {
+    var m = new THREE.Mesh(new THREE.SphereBufferGeometry(radius, 16, 12),
+                           new THREE.MeshPhongMaterial({color: color}));
+    m.position.copy(vec(centre));
+    return m;
+  }
+  // an arrow from p to q, its head at q
+  function arrow(p, q, color, headLength) {
+    var d = vec(q).sub(vec(p)), length = d.length();
+    var head = Math.min(headLength, 0.5 * length);
+    return new THREE.ArrowHelper(d.normalize(), vec(p), length, color, head, 0.5 * head);
+  }
+  // line segments: pairs of points
+  function lines(points, color, opacity) {
+    var flat = [];
+    points.forEach(function (p) { flat.push(p[0], p[1], p[2]); });
+    var geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.Float32BufferAttribute(flat, 3));
+    var material = new THREE.LineBasicMaterial({color: color, transparent: opacity < 1,
+                                                opacity: opacity});
+    return new THREE.LineSegments(geometry, material);
+  }
+  // the x, y, z axes (red, green, blue) from `origin`
+  function axes(origin, length) {
+    var group = new THREE.Group(), colors = [0xd62728, 0x2ca02c, 0x1f77b4];
+    for (var k = 0; k < 3; k++) {
+      var q = origin.slice();
+      q[k] += length;
+      group.add(arrow(origin, q, colors[k], 0.15 * length));
+    }
+    return group;
+  }
+  // frees the GPU buffers of a group's shapes (every view's renderer drops them)
+  function dispose(object) {
+    object.traverse(function (o) {
+      if (o.geometry) o.geometry.dispose();
+      if (o.material) o.material.dispose();
+    });
+  }
+  // the triangles of the meshes under `object` made by mesh() and their number of meshes
+  function triangles(object) {
+    var n = 0;
+    object.traverse(function (o) { if (o.userData.triangles) n += o.userData.triangles; });
+    return n;
+  }
+
+  // ---- a scene with its lights: ambient and a head light moved to each view's camera
+  function scene() {
+    var s = new THREE.Scene();
+    s.background = new THREE.Color(BACKGROUND);
+    s.add(new THREE.HemisphereLight(0xffffff, 0x8890a0, 0.55));
+    var head = new THREE.DirectionalLight(0xffffff, 0.6);
+    s.add(head);
+    s.add(head.target);
+    s.userData.head = head;
+    return s;
+  }
+
+  // Directions toward the viewer and up, in the scene's frame: FRONT (x right, z up), SIDE
+  // (y right, z up), TOP (x right, y up) and the starting direction of an orbit view.
+  var FRONT = {eye: [0, -1, 0], up: [0, 0, 1]};
+  var SIDE = {eye: [1, 0, 0], up: [0, 0, 1]};
+  var TOP = {eye: [0, 0, 1], up: [0, 1, 0]};
+  var ORBIT = {eye: [0.55, -0.75, 0.45], up: [0, 0, 1]};
+
+  // A view of `s` on `canvas`: orthographic along `direction` (FRONT, SIDE, TOP), or with
+  // options.orbit a perspective camera the user orbits, zooms (wheel) and pans (right drag).
+  // options.centre and options.extent (a radius) frame it; options.fill makes the canvas as
+  // wide as its parent (and follows the window's size). Each render records on the canvas
+  // data-draws (renders so far), data-meshes, data-rendered-triangles (three.js's count),
+  // data-pixels and data-nonblank (pixels read back that differ from the background).
+  function View(canvas, s, direction, options) {
+    this.canvas = canvas;
+    this.scene = s;
+    this.options = options;
+    this.size = [canvas.width, canvas.height];
+    this.renderer = new THREE.WebGLRenderer({canvas: canvas, antialias: true,
+                                             preserveDrawingBuffer: true});
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    var centre = vec(options.centre), extent = options.extent;
+    var eye = vec(direction.eye).normalize();
+    if (options.orbit) {
+      this.camera = new THREE.PerspectiveCamera(35, 1, extent / 100, 100 * extent);
+      this.camera.position.copy(centre).addScaledVector(eye, 1.15 * extent / Math.sin(17.5 * Math.PI / 180));
+    } else {
+      this.half = 1.08 * extent;
+      this.camera = new THREE.OrthographicCamera(-1, 1, 1, -1, extent / 100, 100 * extent);
+      this.camera.position.copy(centre).addScaledVector(eye, 10 * extent);
+    }
+    this.camera.up.copy(vec(direction.up));
+    this.camera.lookAt(centre);
+    this.pending = false;
+    this.onRender = null;
+    var self = this;
+    this.fit();
+    if (options.orbit) {
+      this.controls = new THREE.OrbitControls(this.camera, canvas);
+      this.controls.target.copy(centre);
+      this.controls.update();
+      this.controls.addEventListener('change', function () { self.requestRender(); });
+    }
+    if (options.fill) {
+      window.addEventListener('resize', function () { self.fit(); self.requestRender(); });
+    }
+  }
+  // the canvas's size: its parent's width when filling, else its width and height attributes
+  View.prototype.fit = function () {
+    var w = this.size[0], h = this.size[1];
+    if (this.options.fill) {
+      w = Math.max(200, this.canvas.parentElement.clientWidth - 2);
+      h = Math.round(Math.min(Math.max(0.6 * w, 320), 720));
+    }
+    this.renderer.setSize(w, h);
+    var aspect = w / h, c = this.camera;
+    if (c.isPerspectiveCamera) {
+      c.aspect = aspect;
+    } else {
+      c.left = -this.half * Math.max(1, aspect);
+      c.right = this.half * Math.max(1, aspect);
+      c.top = this.half / Math.min(1, aspect);
+      c.bottom = -c.top;
+    }
+    c.updateProjectionMatrix();
+  };
+  View.prototype.render = function () {
+    var head = this.scene.userData.head;
+    head.position.copy(this.camera.position);
+    head.target.position.copy(this.controls ? this.controls.target : vec(this.options.centre));
+    head.target.updateMatrixWorld();
+    this.renderer.render(this.scene, this.camera);
+    var d = this.canvas.dataset, info = this.renderer.info.render;
+    d.draws = Number(d.draws || 0) + 1;
+    d.renderedTriangles = info.triangles;
+    var meshes = 0;
+    this.scene.traverseVisible(function (o) { if (o.isMesh) meshes++; });
+    d.meshes = meshes;
+    var counted = this.nonblank();
+    d.pixels = counted[1];
+    d.nonblank = counted[0];
+    if (this.onRender) this.onRender();
+  };
+  // redraws at most once per frame
+  View.prototype.requestRender = function () {
+    if (this.pending) return;
+    this.pending = true;
+    var self = this;
+    requestAnimationFrame(function () { self.pending = false; self.render(); });
+  };
+  // [pixels that differ from the white background, pixels] of the drawing buffer
+  View.prototype.nonblank = function () {
+    var gl = this.renderer.getContext();
+    var w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    var pixels = new Uint8Array(4 * w * h);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    var n = 0;
+    for (var i = 0; i < pixels.length; i += 4) {
+      if (765 - pixels[i] - pixels[i + 1] - pixels[i + 2] > 12) n++;
+    }
+    return [n, w * h];
+  };
+  // a point of the scene in CSS pixels from the canvas's top left corner
+  View.prototype.project = function (p) {
+    var q = vec(p).project(this.camera), w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    return [Math.round(0.5 * (q.x + 1) * w), Math.round(0.5 * (1 - q.y) * h), q.z];
+  };
+  // the first object under CSS pixel (x, y) of the canvas among `objects` (and their children)
+  // with a userData.pick; null when none
+  View.prototype.pick = function (x, y, objects) {
+    var ndc = new THREE.Vector2(2 * x / this.canvas.clientWidth - 1,
+                                1 - 2 * y / this.canvas.clientHeight);
+    var ray = new THREE.Raycaster();
+    ray.params.Line.threshold = 0.01 * this.options.extent;
+    ray.setFromCamera(ndc, this.camera);
+    var hits = ray.intersectObjects(objects, true);
+    for (var i = 0; i < hits.length; i++) {
+      for (var o = hits[i].object; o; o = o.parent) {
+        if (o.userData.pick !== undefined) return o.userData.pick;
+      }
+    }
+    return null;
+  };
+  // calls f(x, y) on a click of the canvas (not at the end of a drag), CSS pixels of the canvas
+  View.prototype.onClick = function (f) {
+    var canvas = this.canvas, down = null;
+    canvas.addEventListener('pointerdown', function (e) { down = [e.clientX, e.clientY]; });
+    canvas.addEventListener('click', function (e) {
+      if (down && Math.abs(e.clientX - down[0]) + Math.abs(e.clientY - down[1]) > 4) return;
+      var r = canvas.getBoundingClientRect();
+      f(e.clientX - r.left - canvas.clientLeft, e.clientY - r.top - canvas.clientTop);
+    });
+  };
+
+  // what a page drew on a canvas, as data-* attributes
+  function record(canvas, counts) {
+    Object.keys(counts).forEach(function (k) { canvas.dataset[k] = counts[k]; });
+  }
+
+  return {mesh: mesh, coloredMesh: coloredMesh, sphere: sphere, arrow: arrow, lines: lines,
+          axes: axes, dispose: dispose, triangles: triangles, scene: scene, View: View,
+          FRONT: FRONT, SIDE: SIDE, TOP: TOP, ORBIT: ORBIT, record: record};
+})();
