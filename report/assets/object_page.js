@@ -105,7 +105,8 @@
       S3.dispose(graspGroup);
     }
     graspGroup = new THREE.Group();
-    counts = {grasps: 0, contacts: 0, worst: 0, triangles: objectTriangles, gripperTriangles: 0};
+    counts = {grasps: 0, contacts: 0, worst: 0, triangles: objectTriangles, gripperTriangles: 0,
+              selected: selected};
     // the other top grasps: faint, on demand
     data.grasps.forEach(function (g, i) {
       if (i === selected || !g.outline || !showOthers.checked) return;
@@ -129,21 +130,22 @@
         highlighted.add(gripperOutline(g, COLORS.outline, 1));
       }
       counts.grasps++;
-      highlighted.add(S3.arrow(g.arrow[0], g.arrow[1], COLORS.approach, 0.12 * rMax));
+      highlighted.add(S3.onTop(S3.arrow(g.arrow[0], g.arrow[1], COLORS.approach, 0.15 * rMax)));
     } else {
       counts.grasps = data.grasps.length;  // contact sets: the contacts are the grasp
     }
     // the highlighted grasp's contacts with their inward normals
     g.contacts.forEach(function (c) {
-      highlighted.add(S3.sphere(c[0], 0.035 * rMax, COLORS.contact));
-      highlighted.add(S3.arrow(c[0], add(c[0], c[1], 0.3 * rMax), COLORS.contact, 0.08 * rMax));
+      highlighted.add(S3.onTop(S3.sphere(c[0], 0.05 * rMax, COLORS.contact)));
+      highlighted.add(S3.onTop(S3.arrow(c[0], add(c[0], c[1], 0.3 * rMax), COLORS.contact,
+                                        0.1 * rMax)));
       counts.contacts++;
     });
     // the worst-case disturbance of the best grasp: a force along u pushing at the vertex
     if (data.worst) {
-      graspGroup.add(S3.arrow(add(data.worst.point, data.worst.direction, -0.7 * rMax),
-                              data.worst.point, COLORS.worst, 0.12 * rMax));
-      graspGroup.add(S3.sphere(data.worst.point, 0.025 * rMax, COLORS.worst));
+      graspGroup.add(S3.onTop(S3.arrow(add(data.worst.point, data.worst.direction, -0.7 * rMax),
+                                       data.worst.point, COLORS.worst, 0.15 * rMax)));
+      graspGroup.add(S3.onTop(S3.sphere(data.worst.point, 0.04 * rMax, COLORS.worst)));
       counts.worst = 1;
     }
     objectScene.add(graspGroup);
@@ -262,6 +264,7 @@
   function choose(i) {
     selected = i;
     select.value = String(i);
+    table.dataset.selected = i;
     for (var r = 0; r < body.rows.length; r++) body.rows[r].className = r === i ? 'selected' : '';
     var g = data.grasps[i];
     document.getElementById('grasp-info').textContent =

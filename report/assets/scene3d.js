@@ -8,14 +8,73 @@ var Scene3d = (function () {
   function vec(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
 
   // ---- shapes (in the scene's frame)
-  // a lit, smooth-shaded mesh of flat positions (x y z ...) and triangle indices
-  function mesh(positions, indices, color, opacity) {
+  // Per-corner vertex normals: at each corner the mean of the normals of the faces around its
+  // vertex (vertices at one position are one) within CREASE of the corner's face, so that
+  // curved surfaces are smooth and edges (a box's) stay sharp.
+  var CREASE = Math.cos(40 * Math.PI / 180);
+  function cornerNormals(positions, indices) {
+    var nv = positions.length / 3, nt = indices.length / 3, key = {}, id = new Int32Array(nv);
+    for (var v = 0; v < nv; v++) {
+      var k = positions[3 * v].toFixed(6) + ' ' + positions[3 * v + 1].toFixed(6) + ' ' +
+              positions[3 * v + 2].toFixed(6);
+      id[v] = key[k] === undefined ? (key[k] = v) : key[k];
+    }
+    var faceNormal = new Float64Array(3 * nt), faces = {};
+    for (var t = 0; t < nt; t++) {
+      var a = 3 * indices[3 * t], b = 3 * indices[3 * t + 1], c = 3 * indices[3 * t + 2];
+      var ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1],
+          uz = positions[b + 2] - positions[a + 2];
+      var vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1],
+          vz = positions[c + 2] - positions[a + 2];
+      // (area-weighted: the cross product's length is twice the area)
+      faceNormal[3 * t] = uy * vz - uz * vy;
+      faceNormal[3 * t + 1] = uz * vx - ux * vz;
+      faceNormal[3 * t + 2] = ux * vy - uy * vx;
+      for (var j = 0; j < 3; j++) {
+        var vid = id[indices[3 * t + j]];
+        (faces[vid] = faces[vid] || []).push(t);
+      }
+    }
+    function unit(t) {
+      var x = faceNormal[3 * t], y = faceNormal[3 * t + 1], z = faceNormal[3 * t + 2];
+      var l = Math.sqrt(x * x + y * y + z * z) || 1;
+      return [x / l, y / l, z / l];
+    }
+    var normals = new Float32Array(9 * nt);
+    for (var f = 0; f < nt; f++) {
+      var own = unit(f);
+      for (var corner = 0; corner < 3; corner++) {
+        var sum = [0, 0, 0];
+        faces[id[indices[3 * f + corner]]].forEach(function (g) {
+          var n = unit(g);
+          if (n[0] * own[0] + n[1] * own[1] + n[2] * own[2] < CREASE) return;
+          for (var i = 0; i < 3; i++) sum[i] += faceNormal[3 * g + i];
+        });
+        var l = Math.sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) || 1;
+        for (var i = 0; i < 3; i++) normals[9 * f + 3 * corner + i] = sum[i] / l;
+      }
+    }
+    return normals;
+  }
+  // the per-vertex values (stride `size`) of `values` at each triangle corner
+  function corners(values, indices, size) {
+    var out = new Float32Array(size * indices.length);
+    for (var k = 0; k < indices.length; k++)
+      for (var i = 0; i < size; i++) out[size * k + i] = values[size * indices[k] + i];
+    return out;
+  }
+  // a lit, smooth-shaded mesh of flat positions (x y z ...) and triangle indices; with
+  // `colors` (r g b in [0, 1] per vertex) coloured per vertex
+  function mesh(positions, indices, color, opacity, colors) {
     var geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.Float32BufferAttribute(positions, 3));
-    geometry.setIndex(indices);
-    geometry.computeVertexNormals();
+    geometry.setAttribute('position', new THREE.BufferAttribute(corners(positions, indices, 3), 3));
+    geometry.setAttribute('normal', new THREE.BufferAttribute(cornerNormals(positions, indices), 3));
     var material = new THREE.MeshPhongMaterial({color: color, side: THREE.DoubleSide,
                                                 shininess: 40, specular: 0x222222});
+    if (colors) {
+      geometry.setAttribute('color', new THREE.BufferAttribute(corners(colors, indices, 3), 3));
+      material.vertexColors = THREE.VertexColors;
+    }
     if (opacity < 1) {
       material.transparent = true;
       material.opacity = opacity;
@@ -25,12 +84,8 @@ var Scene3d = (function () {
     m.userData.triangles = indices.length / 3;
     return m;
   }
-  // a mesh coloured per vertex (colors: r g b in [0, 1] per vertex)
   function coloredMesh(positions, indices, colors) {
-    var m = mesh(positions, indices, 0xffffff, 1);
-    m.geometry.setAttribute('color', new THREE.Float32BufferAttribute(colors, 3));
-    m.material.vertexColors = THREE.VertexColors;
-    return m;
+    return mesh(positions, indices, 0xffffff, 1, colors);
   }
   function sphere(centre, radius, color) {
     var m = new THREE.Mesh(new THREE.SphereBufferGeometry(radius, 16, 12),
@@ -63,6 +118,14 @@ var Scene3d = (function () {
       group.add(arrow(origin, q, colors[k], 0.15 * length));
     }
     return group;
+  }
+  // drawn over the meshes (no depth test, like an overlay): markers the object would hide
+  function onTop(object) {
+    object.traverse(function (o) {
+      o.renderOrder = 10;
+      if (o.material) o.material.depthTest = false;
+    });
+    return object;
   }
   // frees the GPU buffers of a group's shapes (every view's renderer drops them)
   function dispose(object) {
@@ -230,6 +293,6 @@ var Scene3d = (function () {
   }
 
   return {mesh: mesh, coloredMesh: coloredMesh, sphere: sphere, arrow: arrow, lines: lines,
-          axes: axes, dispose: dispose, triangles: triangles, scene: scene, View: View,
+          axes: axes, onTop: onTop, dispose: dispose, triangles: triangles, scene: scene, View: View,
           FRONT: FRONT, SIDE: SIDE, TOP: TOP, ORBIT: ORBIT, record: record};
 })();

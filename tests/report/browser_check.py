@@ -17,9 +17,15 @@ the start of its loading to the report. `elements` lists every canvas, svg and t
 data-* attributes (what the page script recorded it drew). With --drag, every canvas of class
 "rotatable" is first dragged with the mouse (W3C actions), and "dragged" lists their ids. With
 --click SELECTOR (repeatable), the first element matching each CSS selector is clicked (W3C
-element click) before the report, in order; "clicked" lists the selectors that matched. After
-the drags and the clicks the check waits for two animation frames of the page (its redraws are
-requested for the next frame).
+element click) before the report, in order; "clicked" lists the selectors that matched. With
+--click-pick CANVAS_ID (repeatable), that canvas is then clicked at the point its data-pick-x and
+data-pick-y name (what data-pick-grasp says a click there picks); "picked" lists those clicks.
+After the drags and the clicks the check waits for two animation frames of the page (its
+redraws are requested for the next frame). With --screenshot DIR, the page's viewport and its
+#view-3d canvas are saved as PNG files into DIR and "screenshots" gives each one's size and
+number of distinct colours (its pixels decoded with zlib).
+
+WebGL runs in software (SwiftShader), which newer Chromium enables only when asked (CHROME_ARGS).
 
 Exit code 0 when every page got ready without SEVERE or WARNING console entries, 1 otherwise,
 2 for bad usage; when Chromium or chromedriver is missing it prints "SKIPPED: ..." and exits 0.
@@ -27,6 +33,7 @@ Python 3 standard library only.
 """
 
 import argparse
+import base64
 import json
 import os
 import pathlib
@@ -37,6 +44,7 @@ import sys
 import time
 import urllib.error
 import urllib.request
+import zlib
 
 # WebGL through SwiftShader (software), which Chromium 12x and later enable only when asked
 CHROME_ARGS = ["--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--use-angle=swiftshader",
@@ -232,6 +240,102 @@ def click_all(driver, selectors):
     return clicked
 
 
+def click_picks(driver, canvas_ids):
+    """Clicks each canvas at its data-pick-x, data-pick-y (CSS pixels from its top left corner,
+    where the page says a click picks something: data-pick-grasp); returns, per canvas that had
+    such a point, {"id": ..., "x": ..., "y": ..., "pick": data-pick-grasp before the click}."""
+    clicked = []
+    for canvas_id in canvas_ids:
+        where = driver.execute(
+            "var c = document.getElementById('%s');"
+            "if (!c || c.dataset.pickX === undefined) return null;"
+            "c.scrollIntoView({block: 'center'});"
+            "var r = c.getBoundingClientRect();"
+            "return {x: Math.round(r.left + c.clientLeft + Number(c.dataset.pickX)),"
+            "        y: Math.round(r.top + c.clientTop + Number(c.dataset.pickY)),"
+            "        pick: c.dataset.pickGrasp};" % canvas_id)
+        if not where:
+            continue
+        mouse = [
+            {"type": "pointerMove", "duration": 0, "origin": "viewport",
+             "x": where["x"], "y": where["y"]},
+            {"type": "pointerDown", "button": 0},
+            {"type": "pointerUp", "button": 0},
+        ]
+        driver.command("POST", "/actions", {"actions": [
+            {"type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
+             "actions": mouse}]})
+        driver.command("DELETE", "/actions")
+        clicked.append({"id": canvas_id, "x": where["x"], "y": where["y"], "pick": where["pick"]})
+    driver.execute_async(WAIT_FRAMES_SCRIPT)
+    return clicked
+
+
+def png_colors(data):
+    """(width, height, distinct colours) of an 8-bit RGB or RGBA PNG (zlib, no other module)."""
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("not a PNG")
+    pos, idat, header = 8, [], None
+    while pos < len(data):
+        length = int.from_bytes(data[pos:pos + 4], "big")
+        kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = body
+        elif kind == b"IDAT":
+            idat.append(body)
+        pos += 12 + length
+    width, height = int.from_bytes(header[0:4], "big"), int.from_bytes(header[4:8], "big")
+    depth, color_type, interlace = header[8], header[9], header[12]
+    if depth != 8 or color_type not in (2, 6) or interlace:
+        raise ValueError("unsupported PNG (depth %d, colour type %d)" % (depth, color_type))
+    bpp = 3 if color_type == 2 else 4
+    raw = zlib.decompress(b"".join(idat))
+    stride = width * bpp
+    previous = bytearray(stride)
+    colors = set()
+    for y in range(height):
+        start = y * (stride + 1)
+        kind, row = raw[start], bytearray(raw[start + 1:start + 1 + stride])
+        for i in range(stride):
+            a = row[i - bpp] if i >= bpp else 0
+            b = previous[i]
+            c = previous[i - bpp] if i >= bpp else 0
+            if kind == 1:
+                row[i] = (row[i] + a) & 255
+            elif kind == 2:
+                row[i] = (row[i] + b) & 255
+            elif kind == 3:
+                row[i] = (row[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                row[i] = (row[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        colors.update(bytes(row[i:i + 3]) for i in range(0, stride, bpp))
+        previous = row
+    return width, height, len(colors)
+
+
+def screenshot(driver, page, directory):
+    """Saves the page's viewport as DIRECTORY/<page name>.png and, when it has one, its
+    #view-3d canvas as <page name>.view-3d.png; returns {"page": {...}, "view-3d": {...}}, each
+    {"path", "width", "height", "colors": distinct colours of the decoded pixels}."""
+    stem = pathlib.Path(page).stem
+    shots = {}
+    found = driver.command("POST", "/elements", {"using": "css selector", "value": "#view-3d"})
+    targets = [("page", "/screenshot")]
+    if found:
+        driver.execute("document.getElementById('view-3d').scrollIntoView({block: 'center'});")
+        targets.append(("view-3d", "/element/%s/screenshot" % found[0][ELEMENT]))
+    for name, path in targets:
+        png = base64.b64decode(driver.command("GET", path))
+        out = os.path.join(directory, stem + ("" if name == "page" else "." + name) + ".png")
+        with open(out, "wb") as f:
+            f.write(png)
+        width, height, colors = png_colors(png)
+        shots[name] = {"path": out, "width": width, "height": height, "colors": colors}
+    return shots
+
+
 def wait_ready(driver, deadline, timeout, console):
     """Waits until the loaded page sets its ready flag or `deadline` (time.monotonic()) passes;
     returns None when ready, else why not. Console entries read meanwhile go to `console`."""
@@ -247,13 +351,13 @@ def wait_ready(driver, deadline, timeout, console):
     return "not ready within %g s" % timeout
 
 
-def check_page(driver, page, timeout, drag=False, clicks=()):
+def check_page(driver, page, timeout, drag=False, clicks=(), picks=(), shots=None):
     """Loads one page and reports what it drew; "error" says why a page is not ready, and
     "loaded" (not printed) whether it finished loading."""
     url = pathlib.Path(page).resolve().as_uri()
     start = time.monotonic()
     deadline = start + timeout
-    console, clicked, dragged, elements = [], [], [], []
+    console, clicked, dragged, elements, picked, screenshots = [], [], [], [], [], {}
     loaded = True
     try:
         # returns when the page has loaded (its inline scripts have run), or fails with the
@@ -266,12 +370,15 @@ def check_page(driver, page, timeout, drag=False, clicks=()):
                  "not ready within %g s" % timeout if e.code == "script timeout" else str(e))
     if error is None:
         clicked = click_all(driver, clicks) if clicks else []
+        picked = click_picks(driver, picks) if picks else []
         dragged = drag_rotatables(driver) if drag else []
+        screenshots = screenshot(driver, page, shots) if shots else {}
     if loaded:
         console.extend(driver.console())
         elements = driver.execute(COLLECT_SCRIPT)
     return {"page": page, "ready": error is None, "seconds": round(time.monotonic() - start, 2),
             "error": error, "console": console, "dragged": dragged, "clicked": clicked,
+            "picked": picked, "screenshots": screenshots,
             "elements": elements, "loaded": loaded}
 
 
@@ -295,6 +402,11 @@ def main():
                         help="drag the mouse across every rotatable canvas before reporting")
     parser.add_argument("--click", action="append", default=[], metavar="SELECTOR",
                         help="click the first element matching this CSS selector (repeatable)")
+    parser.add_argument("--click-pick", action="append", default=[], metavar="CANVAS_ID",
+                        help="after the --click clicks, click this canvas where its data-pick-x, "
+                        "data-pick-y say (repeatable)")
+    parser.add_argument("--screenshot", metavar="DIR",
+                        help="save PNG screenshots of each page (and its #view-3d) into DIR")
     parser.add_argument("--chromium", default="/usr/bin/chromium")
     parser.add_argument("--chromedriver", default="/usr/bin/chromedriver")
     args = parser.parse_args()
@@ -307,6 +419,9 @@ def main():
             print("browser_check: error: no such page '%s'" % page, file=sys.stderr)
             return 2
 
+    if args.screenshot and not os.path.isdir(args.screenshot):
+        print("browser_check: error: no such directory '%s'" % args.screenshot, file=sys.stderr)
+        return 2
     if not args.timeout > 0:
         print("browser_check: error: --timeout must be > 0", file=sys.stderr)
         return 2
@@ -319,7 +434,8 @@ def main():
     ok = True
     try:
         for page in args.pages:
-            result = check_page(driver, page, args.timeout, args.drag, args.click)
+            result = check_page(driver, page, args.timeout, args.drag, args.click,
+                                args.click_pick, args.screenshot)
             bad = [e for e in result["console"] if e["level"] in ("SEVERE", "WARNING")]
             ok = ok and result["ready"] and not bad
             if result["error"]:
