@@ -95,6 +95,17 @@ int IntOf(const json& element, const char* key) {
   return std::stoi(element[key].get<std::string>());
 }
 
+/// A WebGL view drew: meshes, at least `triangles` triangles by three.js's count, and enough
+/// pixels read back that differ from the white background (2% of the canvas).
+void CheckWebGlDrawn(const json& view, int triangles) {
+  INFO(view.dump());
+  CHECK(IntOf(view, "draws") >= 1);
+  CHECK(IntOf(view, "meshes") > 0);
+  CHECK(IntOf(view, "renderedTriangles") >= triangles);
+  CHECK(IntOf(view, "pixels") > 0);
+  CHECK(IntOf(view, "nonblank") > IntOf(view, "pixels") / 50);
+}
+
 bool BrowserInstalled() {
   return fs::exists(kChromium) && fs::exists(kChromedriver) &&
          std::system("python3 -c '' 2>/dev/null") == 0;
@@ -183,9 +194,12 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   REQUIRE(run.code == 0);
   const std::string index = scratch.out("report/index.html");
   const std::string can = scratch.out("report/can.html");
-  const BrowserRun browser = CheckInBrowser(scratch, {index, can}, "--drag");
-  // the other top grasps on demand: the box clicked
-  const BrowserRun others = CheckInBrowser(scratch, {can}, "--click '#show-others'");
+  fs::create_directories(scratch.out("shots"));
+  const BrowserRun browser =
+      CheckInBrowser(scratch, {index, can}, "--drag --screenshot " + Quote(scratch.out("shots")));
+  // the other top grasps on demand: the box clicked, then one of them clicked in the 3-D view
+  const BrowserRun others =
+      CheckInBrowser(scratch, {can}, "--click '#show-others' --click-pick view-3d");
   REQUIRE(browser.skipped.empty());
   CHECK(browser.code == 0);
   REQUIRE(browser.pages.count(index) == 1);
@@ -217,7 +231,29 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
     CHECK(IntOf(ElementById(others.pages.at(can), id), "grasps") == grasps);
     CHECK(IntOf(view, "contacts") == static_cast<int>(doc["grasps"][0]["contacts"].size()));
     CHECK(IntOf(view, "worst") == 1);
+    CheckWebGlDrawn(view, triangles + 36);
   }
+  // the 3-D view fills the content's width (the browser window is 1200 pixels wide)
+  CHECK(IntOf(ElementById(page, "view-3d"), "pixels") > 1000 * 320);
+  CHECK(IntOf(ElementById(page, "view-front"), "pixels") == 250 * 250);
+  // a click on another grasp's gripper in the 3-D view selects it: the views and the table
+  const json& picked = others.pages.at(can)["picked"];
+  REQUIRE(picked.size() == 1);
+  const int pick = std::stoi(picked[0]["pick"].get<std::string>());
+  CHECK(pick > 0);
+  CHECK(pick < grasps);
+  CHECK(IntOf(ElementById(page, "grasp-table"), "selected") == 0);
+  CHECK(IntOf(ElementById(others.pages.at(can), "grasp-table"), "selected") == pick);
+  CHECK(IntOf(ElementById(others.pages.at(can), "view-top"), "selected") == pick);
+  CHECK(IntOf(ElementById(others.pages.at(can), "view-3d"), "contacts") ==
+        static_cast<int>(doc["grasps"][pick]["contacts"].size()));
+  // screenshots, decoded: the page and its 3-D view show shaded meshes (many colours)
+  const json& shots = page["screenshots"];
+  REQUIRE(shots.contains("view-3d"));
+  CHECK(shots["page"]["colors"].get<int>() > 200);
+  CHECK(shots["view-3d"]["colors"].get<int>() > 200);
+  CHECK(shots["view-3d"]["width"].get<int>() > 1000);
+  CHECK(fs::file_size(shots["view-3d"]["path"].get<std::string>()) > 1000);
   const std::vector<json> sections = ElementsOf(page, "section");
   REQUIRE(sections.size() == 3);
   for (const json& section : sections) {
@@ -226,6 +262,8 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
     CHECK(IntOf(section, "overlaps") == 0);
   }
   CHECK(IntOf(ElementById(page, "surface-3d"), "triangles") > 0);
+  CheckWebGlDrawn(ElementById(page, "surface-3d"),
+                  IntOf(ElementById(page, "surface-3d"), "triangles"));
   const std::vector<json> histograms = ElementsOf(page, "histogram");
   REQUIRE(histograms.size() == 3);
   for (const json& histogram : histograms) CHECK(IntOf(histogram, "bars") > 0);
@@ -235,6 +273,34 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   CHECK(page["dragged"] == json::array({"view-3d", "surface-3d"}));
   CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
   CHECK(IntOf(ElementById(page, "surface-3d"), "draws") > 1);
+  CHECK(IntOf(ElementById(page, "view-front"), "draws") == 1);
+}
+
+TEST_CASE("grasp gripper show: the gripper page draws its meshes with WebGL in headless Chromium",
+          "[apps][report][browser]") {
+  GRASP_REQUIRE_BROWSER();
+  Scratch scratch;
+  const std::string page_path = scratch.out("panda.html");
+  const Run run = RunGrasp(scratch, "gripper show " +
+                                        Quote(grasp::testing::SourceFile("configs/grippers/panda.yaml")) +
+                                        " --out " + Quote(page_path));
+  INFO(run.err);
+  REQUIRE(run.code == 0);
+  const BrowserRun browser = CheckInBrowser(scratch, {page_path}, "--drag");
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 0);
+  const json& page = browser.pages.at(page_path);
+  INFO(page.dump());
+  CHECK(page["ready"] == true);
+  CHECK(page["console"].empty());
+  // the panda's palm and two fingers: three boxes, 12 triangles each
+  for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
+    CHECK(IntOf(ElementById(page, id), "triangles") == 36);
+    CHECK(IntOf(ElementById(page, id), "parts") == 3);
+    CheckWebGlDrawn(ElementById(page, id), 36);
+  }
+  CHECK(page["dragged"] == json::array({"view-3d"}));
+  CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
   CHECK(IntOf(ElementById(page, "view-front"), "draws") == 1);
 }
 
@@ -587,6 +653,8 @@ TEST_CASE("grasp report: a URDF gripper's real meshes at the grasp's joints, in 
     for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
       CHECK(IntOf(ElementById(page, id), "gripperTriangles") > 200);
       CHECK(IntOf(ElementById(page, id), "grasps") == 1);
+      CheckWebGlDrawn(ElementById(page, id), IntOf(ElementById(page, id), "triangles") +
+                                                 IntOf(ElementById(page, id), "gripperTriangles"));
     }
     CHECK(IntOf(ElementById(page, "view-3d"), "draws") > 1);
   }
