@@ -8,7 +8,7 @@ packages=(
   libembree-dev libyaml-cpp-dev libsqlite3-dev liburdfdom-dev libhdf5-dev libmujoco-dev
   catch2 libbenchmark-dev nlohmann-json3-dev libcli11-dev
   clang libclang-rt-14-dev libomp-14-dev
-  chromium chromium-driver python3 mkdocs
+  chromium chromium-driver python3 mkdocs libjs-three
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-h5py
   slurm-wlm munge
   python3-venv python3-setuptools python3-wheel

@@ -165,7 +165,8 @@ var Scene3d = (function () {
   // options.centre and options.extent (a radius) frame it; options.fill makes the canvas as
   // wide as its parent (and follows the window's size). Each render records on the canvas
   // data-draws (renders so far), data-meshes, data-rendered-triangles (three.js's count),
-  // data-pixels and data-nonblank (pixels read back that differ from the background).
+  // data-width (CSS pixels), data-pixels, data-nonblank and data-background (pixels read back
+  // that differ from the white background, and that are that background).
   function View(canvas, s, direction, options) {
     this.canvas = canvas;
     this.scene = s;
@@ -232,7 +233,9 @@ var Scene3d = (function () {
     this.scene.traverseVisible(function (o) { if (o.isMesh) meshes++; });
     d.meshes = meshes;
     var counted = this.nonblank();
-    d.pixels = counted[1];
+    d.background = counted[1];
+    d.pixels = counted[2];
+    d.width = this.canvas.clientWidth;
     d.nonblank = counted[0];
     if (this.onRender) this.onRender();
   };
@@ -243,17 +246,20 @@ var Scene3d = (function () {
     var self = this;
     requestAnimationFrame(function () { self.pending = false; self.render(); });
   };
-  // [pixels that differ from the white background, pixels] of the drawing buffer
+  // [pixels that differ from the white background, pixels of the background colour, pixels]
+  // of the drawing buffer (one never drawn reads back black)
   View.prototype.nonblank = function () {
     var gl = this.renderer.getContext();
     var w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
     var pixels = new Uint8Array(4 * w * h);
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-    var n = 0;
+    var n = 0, background = 0;
     for (var i = 0; i < pixels.length; i += 4) {
-      if (765 - pixels[i] - pixels[i + 1] - pixels[i + 2] > 12) n++;
+      var d = 765 - pixels[i] - pixels[i + 1] - pixels[i + 2];
+      if (d > 12) n++;
+      if (d === 0) background++;
     }
-    return [n, w * h];
+    return [n, background, w * h];
   };
   // a point of the scene in CSS pixels from the canvas's top left corner
   View.prototype.project = function (p) {

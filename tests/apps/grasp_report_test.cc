@@ -95,8 +95,8 @@ int IntOf(const json& element, const char* key) {
   return std::stoi(element[key].get<std::string>());
 }
 
-/// A WebGL view drew: meshes, at least `triangles` triangles by three.js's count, and enough
-/// pixels read back that differ from the white background (2% of the canvas).
+/// A WebGL view drew: meshes, at least `triangles` triangles by three.js's count, and pixels
+/// read back both of the white background and differing from it (2% of the canvas each).
 void CheckWebGlDrawn(const json& view, int triangles) {
   INFO(view.dump());
   CHECK(IntOf(view, "draws") >= 1);
@@ -104,6 +104,7 @@ void CheckWebGlDrawn(const json& view, int triangles) {
   CHECK(IntOf(view, "renderedTriangles") >= triangles);
   CHECK(IntOf(view, "pixels") > 0);
   CHECK(IntOf(view, "nonblank") > IntOf(view, "pixels") / 50);
+  CHECK(IntOf(view, "background") > IntOf(view, "pixels") / 50);
 }
 
 bool BrowserInstalled() {
@@ -234,8 +235,16 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
     CheckWebGlDrawn(view, triangles + 36);
   }
   // the 3-D view fills the content's width (the browser window is 1200 pixels wide)
-  CHECK(IntOf(ElementById(page, "view-3d"), "pixels") > 1000 * 320);
+  CHECK(IntOf(ElementById(page, "view-3d"), "width") > 1000);
+  CHECK(IntOf(ElementById(page, "view-front"), "width") == 250);
   CHECK(IntOf(ElementById(page, "view-front"), "pixels") == 250 * 250);
+  // screenshots, decoded: the page and its 3-D view show shaded meshes (many colours)
+  const json& shots = page["screenshots"];
+  REQUIRE(shots.contains("view-3d"));
+  CHECK(shots["page"]["colors"].get<int>() > 200);
+  CHECK(shots["view-3d"]["colors"].get<int>() > 200);
+  CHECK(shots["view-3d"]["width"].get<int>() > 1000);
+  CHECK(fs::file_size(shots["view-3d"]["path"].get<std::string>()) > 1000);
   // a click on another grasp's gripper in the 3-D view selects it: the views and the table
   const json& picked = others.pages.at(can)["picked"];
   REQUIRE(picked.size() == 1);
@@ -247,13 +256,6 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   CHECK(IntOf(ElementById(others.pages.at(can), "view-top"), "selected") == pick);
   CHECK(IntOf(ElementById(others.pages.at(can), "view-3d"), "contacts") ==
         static_cast<int>(doc["grasps"][pick]["contacts"].size()));
-  // screenshots, decoded: the page and its 3-D view show shaded meshes (many colours)
-  const json& shots = page["screenshots"];
-  REQUIRE(shots.contains("view-3d"));
-  CHECK(shots["page"]["colors"].get<int>() > 200);
-  CHECK(shots["view-3d"]["colors"].get<int>() > 200);
-  CHECK(shots["view-3d"]["width"].get<int>() > 1000);
-  CHECK(fs::file_size(shots["view-3d"]["path"].get<std::string>()) > 1000);
   const std::vector<json> sections = ElementsOf(page, "section");
   REQUIRE(sections.size() == 3);
   for (const json& section : sections) {
