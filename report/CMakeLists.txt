@@ -4,7 +4,7 @@
 find_file(GRASP_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
 find_file(GRASP_THREE_ORBIT_JS OrbitControls.js
           PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH)
-if(NOT GRASP_THREE_JS OR NOT GRASP_THREE_ORBIT_JS)
+if(NOT EXISTS "${GRASP_THREE_JS}" OR NOT EXISTS "${GRASP_THREE_ORBIT_JS}")
   message(FATAL_ERROR "three.js not found (/usr/share/javascript/three/three.min.js and "
                       "examples/js/controls/OrbitControls.js): install the Debian package libjs-three")
 endif()

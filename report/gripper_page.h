@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The page `grasp gripper show --out FILE.html` writes: a gripper drawn at one configuration
-/// in the views of the report's object pages (3-D, drag to rotate; front, side and top), in G.
+/// in the views of the report's object pages (3-D with orbit, zoom and pan; front, side and top), in G.
 
 #include <string>
 
