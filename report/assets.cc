@@ -2,6 +2,8 @@
 
 namespace grasp::report::assets {
 
+const char kThreeRevision[] = GRASP_THREE_REVISION;
+
 std::string Scene3dScripts() {
   std::string html;
   html += "<!-- three.js r" GRASP_THREE_REVISION

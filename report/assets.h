@@ -10,6 +10,8 @@ namespace grasp::report::assets {
 /// non-module builds: they define the globals THREE and THREE.OrbitControls).
 extern const char kThreeScript[];
 extern const char kOrbitControlsScript[];
+/// three.js's revision ("111"), read from three.min.js at configure time.
+extern const char kThreeRevision[];
 
 /// report.css: the style sheet of every page.
 extern const char kReportCss[];

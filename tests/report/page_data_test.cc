@@ -1,6 +1,7 @@
 // Tests of the report page builder's pure parts: file names, cross-section directions, the
 // page data against independent evaluations, newtons, and the staged output directory.
 
+#include "report/assets.h"
 #include "report/pages.h"
 
 #include <cmath>
@@ -220,8 +221,18 @@ TEST_CASE("report: WriteReport writes every page or nothing") {
   const std::string index = io::testing::ReadFile(out + "/index.html");
   CHECK(index.find("href=\"box_a_2.html\"") != std::string::npos);
   CHECK(index.find("box/a") != std::string::npos);
-  // the data is embedded, nothing is fetched
-  const std::string page = io::testing::ReadFile(out + "/box_a.html");
+  // the data is embedded, nothing is fetched; three.js is embedded whole (its loaders, which
+  // the page never calls, name src= and fetch(): the page's own text is checked without it),
+  // after its licence note
+  std::string page = io::testing::ReadFile(out + "/box_a.html");
+  CHECK(std::string(assets::kThreeRevision) == "111");
+  CHECK(page.find("<!-- three.js r111 (https://threejs.org)") != std::string::npos);
+  CHECK(page.find("MIT licence") != std::string::npos);
+  for (const char* script : {assets::kThreeScript, assets::kOrbitControlsScript}) {
+    const std::size_t at = page.find(script);
+    REQUIRE(at != std::string::npos);
+    page.erase(at, std::string(script).size());
+  }
   CHECK(page.find("<script type=\"application/json\" id=\"report-data\">") != std::string::npos);
   CHECK(page.find("src=") == std::string::npos);
   CHECK(page.find("href=\"http") == std::string::npos);
