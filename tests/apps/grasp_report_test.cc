@@ -199,8 +199,8 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   const BrowserRun browser =
       CheckInBrowser(scratch, {index, can}, "--drag --screenshot " + Quote(scratch.out("shots")));
   // the other top grasps on demand: the box clicked, then one of them clicked in the 3-D view
-  const BrowserRun others =
-      CheckInBrowser(scratch, {can}, "--click '#show-others' --click-pick view-3d");
+  const BrowserRun others = CheckInBrowser(
+      scratch, {can}, "--click '#show-others' --click-pick view-3d --resize 700,600");
   REQUIRE(browser.skipped.empty());
   CHECK(browser.code == 0);
   REQUIRE(browser.pages.count(index) == 1);
@@ -237,6 +237,10 @@ TEST_CASE("grasp report: the pages draw in headless Chromium without console err
   // the 3-D view fills the content's width (the browser window is 1200 pixels wide)
   CHECK(IntOf(ElementById(page, "view-3d"), "width") > 1000);
   CHECK(IntOf(ElementById(page, "view-front"), "width") == 250);
+  // and follows the window when it is resized (to 700 pixels: redrawn narrower)
+  CHECK(IntOf(ElementById(others.pages.at(can), "view-3d"), "width") < 700);
+  CHECK(IntOf(ElementById(others.pages.at(can), "view-3d"), "width") > 500);
+  CHECK(IntOf(ElementById(others.pages.at(can), "view-front"), "width") == 250);
   CHECK(IntOf(ElementById(page, "view-front"), "pixels") == 250 * 250);
   // screenshots, decoded: the page and its 3-D view show shaded meshes (many colours)
   const json& shots = page["screenshots"];

@@ -21,7 +21,8 @@ element click) before the report, in order; "clicked" lists the selectors that m
 --click-pick CANVAS_ID (repeatable), that canvas is then clicked at the point its data-pick-x and
 data-pick-y name (what data-pick-grasp says a click there picks); "picked" lists those clicks.
 After the drags and the clicks the check waits for two animation frames of the page (its
-redraws are requested for the next frame). With --screenshot DIR, the page's viewport and its
+redraws are requested for the next frame). With --resize W,H the window is then resized (the
+page's views follow it). With --screenshot DIR, the page's viewport and its
 #view-3d canvas are saved as PNG files into DIR and "screenshots" gives each one's size and
 number of distinct colours (its pixels decoded with zlib).
 
@@ -46,7 +47,8 @@ import urllib.error
 import urllib.request
 import zlib
 
-# WebGL through SwiftShader (software), which Chromium 12x and later enable only when asked
+# WebGL through SwiftShader (software), which Chromium 12x and later enable only when asked;
+# a window 1200 pixels wide (the pages' 3-D views fill its width)
 CHROME_ARGS = ["--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--use-angle=swiftshader",
                "--enable-unsafe-swiftshader", "--window-size=1200,900"]
 
@@ -351,7 +353,13 @@ def wait_ready(driver, deadline, timeout, console):
     return "not ready within %g s" % timeout
 
 
-def check_page(driver, page, timeout, drag=False, clicks=(), picks=(), shots=None):
+def resize_window(driver, size):
+    """Sets the browser window to size (width, height) and waits for the page's redraws."""
+    driver.command("POST", "/window/rect", {"width": size[0], "height": size[1]})
+    driver.execute_async(WAIT_FRAMES_SCRIPT)
+
+
+def check_page(driver, page, timeout, drag=False, clicks=(), picks=(), shots=None, resize=None):
     """Loads one page and reports what it drew; "error" says why a page is not ready, and
     "loaded" (not printed) whether it finished loading."""
     url = pathlib.Path(page).resolve().as_uri()
@@ -372,6 +380,8 @@ def check_page(driver, page, timeout, drag=False, clicks=(), picks=(), shots=Non
         clicked = click_all(driver, clicks) if clicks else []
         picked = click_picks(driver, picks) if picks else []
         dragged = drag_rotatables(driver) if drag else []
+        if resize:
+            resize_window(driver, resize)
         screenshots = screenshot(driver, page, shots) if shots else {}
     if loaded:
         console.extend(driver.console())
@@ -407,6 +417,8 @@ def main():
                         "data-pick-y say (repeatable)")
     parser.add_argument("--screenshot", metavar="DIR",
                         help="save PNG screenshots of each page (and its #view-3d) into DIR")
+    parser.add_argument("--resize", metavar="W,H",
+                        help="after the clicks and drags, resize the window to W x H pixels")
     parser.add_argument("--chromium", default="/usr/bin/chromium")
     parser.add_argument("--chromedriver", default="/usr/bin/chromedriver")
     args = parser.parse_args()
@@ -422,6 +434,16 @@ def main():
     if args.screenshot and not os.path.isdir(args.screenshot):
         print("browser_check: error: no such directory '%s'" % args.screenshot, file=sys.stderr)
         return 2
+    resize = None
+    if args.resize:
+        try:
+            resize = [int(v) for v in args.resize.split(",")]
+            if len(resize) != 2 or min(resize) < 100:
+                raise ValueError
+        except ValueError:
+            print("browser_check: error: --resize must be W,H (pixels, at least 100)",
+                  file=sys.stderr)
+            return 2
     if not args.timeout > 0:
         print("browser_check: error: --timeout must be > 0", file=sys.stderr)
         return 2
@@ -435,7 +457,7 @@ def main():
     try:
         for page in args.pages:
             result = check_page(driver, page, args.timeout, args.drag, args.click,
-                                args.click_pick, args.screenshot)
+                                args.click_pick, args.screenshot, resize)
             bad = [e for e in result["console"] if e["level"] in ("SEVERE", "WARNING")]
             ok = ok and result["ready"] and not bad
             if result["error"]:
