@@ -194,6 +194,7 @@ var Scene3d = (function () {
     if (options.orbit) {
       this.controls = new THREE.OrbitControls(this.camera, canvas);
       this.controls.target.copy(centre);
+      this.controls.enableKeys = false;  // the arrow keys scroll the page (and every view would pan)
       this.controls.update();
       this.controls.addEventListener('change', function () { self.requestRender(); });
     }
