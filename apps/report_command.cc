@@ -96,30 +96,9 @@ void Run(ReportCommandOptions& o) {
     plans.push_back(plan);
   } else {
     // the objects of one run: a page per completed one, the failed ones in the index
-    database::ResultFilter filter;
-    if (o.run != 0) filter.run = o.run;
-    if (!o.object.empty()) filter.object = o.object;
-    if (o.db.empty()) throw InputError("--db: no database file given");
-    const std::vector<database::StoredResult> results =
-        database::GraspDatabase(o.db, database::OpenMode::kReadOnly).ReadResults(filter);
-    std::set<std::int64_t> runs;
-    for (const database::StoredResult& r : results) runs.insert(r.run_id);
-    if (runs.size() > 1) {
-      throw InputError("'" + o.db + "' holds " + std::to_string(runs.size()) +
-                       " runs: pick one with --run ID (see 'grasp db stats')");
-    }
-    for (const database::StoredResult& r : results) {
-      if (r.result.status == database::ResultStatus::kDone) {
-        plans.push_back(io::PlanDocumentOf(r));
-      } else {
-        failures.push_back({r.object.name, r.result.reason});
-      }
-    }
-    if (plans.empty() && failures.empty()) {
-      throw InputError("'" + o.db + "': no completed object" +
-                       (o.object.empty() ? std::string() : " named '" + o.object + "'") +
-                       (o.run ? " in run " + std::to_string(o.run) : std::string()));
-    }
+    report::DatabasePlans stored = report::ReadDatabasePlans(o.db, o.run, o.object);
+    plans = std::move(stored.plans);
+    failures = std::move(stored.failures);
   }
   report::ReportParams params;
   o.report.Apply(&params);

@@ -1,7 +1,7 @@
 # The Python module `grasp`: the package python/grasp/ (pure Python: numpy arrays, warnings,
 # result classes) around the extension grasp._grasp (pybind11), a thin layer over grasp::io.
 pybind11_add_module(grasp_python MODULE grasp_module.cc)
-target_link_libraries(grasp_python PRIVATE grasp::io grasp::batch)
+target_link_libraries(grasp_python PRIVATE grasp::io grasp::batch grasp::report)
 # the commands write the version into their outputs; so does the module
 target_compile_definitions(grasp_python PRIVATE GRASP_VERSION="${PROJECT_VERSION}")
 
@@ -33,8 +33,8 @@ if(GRASP_BUILD_TESTS)
             "tests need: bash scripts/install_deps.sh, or -DGRASP_BUILD_TESTS=OFF or "
             "-DGRASP_BUILD_PYTHON=OFF")
   else()
-    foreach(suite mesh evaluate evaluate_poses plan errors threads database build_database version
-                  hostile fuzz_types)
+    foreach(suite mesh evaluate evaluate_poses plan report errors threads database build_database
+                  version hostile fuzz_types)
       add_test(NAME python_${suite}
                COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                        ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${suite}.py)

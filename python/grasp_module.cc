@@ -40,6 +40,8 @@
 #include "io/threads.h"
 #include "planner/planner_model.h"
 #include "planner/pose_grasps.h"
+#include "report/pages.h"
+#include "report/report_params.h"
 
 #ifndef GRASP_VERSION
 #define GRASP_VERSION "unknown"
@@ -414,6 +416,28 @@ py::tuple EvaluatePosesPy(
   return py::make_tuple(ToPython(document), warnings);
 }
 
+/// `grasp report --plan`'s pages of plan documents (JSON texts).
+void WriteReportPy(const std::vector<std::string>& documents, const std::string& out, int top) {
+  std::vector<io::Json> plans;
+  for (std::size_t i = 0; i < documents.size(); ++i) {
+    plans.push_back(io::ParseJson(documents[i], "plan " + std::to_string(i)));
+  }
+  report::ReportParams params;
+  params.top = top;
+  py::gil_scoped_release release;
+  report::WriteReport(plans, out, params);
+}
+
+/// `grasp report --db`'s pages.
+void WriteDatabaseReportPy(const std::string& db, const std::string& out, std::int64_t run,
+                           const std::string& object, int top) {
+  report::ReportParams params;
+  params.top = top;
+  py::gil_scoped_release release;
+  const report::DatabasePlans stored = report::ReadDatabasePlans(db, run, object);
+  report::WriteReport(stored.plans, out, params, stored.failures);
+}
+
 /// A stored grasp: its columns and its `grasp plan` JSON.
 io::Json StoredGraspJson(const database::GraspRecord& g) {
   io::Json out;
@@ -621,6 +645,10 @@ PYBIND11_MODULE(_grasp, m) {
 
   m.def("evaluate_poses", &EvaluatePosesPy, py::arg("mesh"), py::arg("gripper"), py::arg("poses"),
         py::arg("path"), py::arg("frame"), py::arg("options"));
+
+  m.def("write_report", &WriteReportPy, py::arg("documents"), py::arg("out"), py::arg("top"));
+  m.def("write_database_report", &WriteDatabaseReportPy, py::arg("db"), py::arg("out"),
+        py::arg("run"), py::arg("object"), py::arg("top"));
 
   m.def("builtin_grippers", &gripper::BuiltinGripperNames);
 

@@ -4,7 +4,10 @@
 #include <cctype>
 #include <filesystem>
 #include <set>
+#include <string>
 
+#include "database/grasp_database.h"
+#include "io/database_records.h"
 #include "io/file_names.h"
 #include "io/html.h"
 #include "io/input_error.h"
@@ -155,6 +158,36 @@ void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
   out.Write("index.html", IndexPageHtml(pages, failures));
   out.Write(kReportMarker, "written by grasp report; the directory is replaced by the next one\n");
   out.Commit();
+}
+
+DatabasePlans ReadDatabasePlans(const std::string& db, std::int64_t run,
+                                const std::string& object) {
+  database::ResultFilter filter;
+  if (run != 0) filter.run = run;
+  if (!object.empty()) filter.object = object;
+  if (db.empty()) throw io::InputError("--db: no database file given");
+  const std::vector<database::StoredResult> results =
+      database::GraspDatabase(db, database::OpenMode::kReadOnly).ReadResults(filter);
+  std::set<std::int64_t> runs;
+  for (const database::StoredResult& r : results) runs.insert(r.run_id);
+  if (runs.size() > 1) {
+    throw io::InputError("'" + db + "' holds " + std::to_string(runs.size()) +
+                         " runs: pick one with --run ID (see 'grasp db stats')");
+  }
+  DatabasePlans out;
+  for (const database::StoredResult& r : results) {
+    if (r.result.status == database::ResultStatus::kDone) {
+      out.plans.push_back(io::PlanDocumentOf(r));
+    } else {
+      out.failures.push_back({r.object.name, r.result.reason});
+    }
+  }
+  if (out.plans.empty() && out.failures.empty()) {
+    throw io::InputError("'" + db + "': no completed object" +
+                         (object.empty() ? std::string() : " named '" + object + "'") +
+                         (run ? " in run " + std::to_string(run) : std::string()));
+  }
+  return out;
 }
 
 }  // namespace grasp::report

@@ -3,6 +3,7 @@
 /// `grasp report` pages: self-contained HTML views of `grasp plan` documents (no external
 /// assets: the CSS and script are inline, the data is embedded as JSON).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,19 @@ struct FailedObject {
 ///         as ObjectPageData, or for an output directory that cannot be written.
 void WriteReport(const std::vector<Json>& plans, const std::string& out_dir,
                  const ReportParams& params, const std::vector<FailedObject>& failures = {});
+
+/// What `grasp report --db` draws of a database: the plan documents of one run's completed
+/// objects (io::PlanDocumentOf) and its failed objects.
+struct DatabasePlans {
+  std::vector<Json> plans;
+  std::vector<FailedObject> failures;
+};
+
+/// The objects of `db` in run `run` (0: the only run) named `object` ("" = all).
+/// @throws io::InputError naming the database for one that does not open, several runs when
+///         `run` is 0, or no completed or failed object matching; database::DatabaseError for
+///         a corrupt one.
+DatabasePlans ReadDatabasePlans(const std::string& db, std::int64_t run, const std::string& object);
 
 /// Page file names (without ".html") for object names, io::UniqueFileNames without directories
 /// ("011_banana/textured" -> "011_banana_textured") and with "index" reserved.

@@ -13,6 +13,7 @@ one-line message. Warnings (an open mesh, a contact off the surface, ...) go thr
 """
 
 import collections.abc
+import json
 import math
 import numbers
 import os
@@ -536,6 +537,16 @@ class Plan:
     def __len__(self):
         return len(self.grasps)
 
+    def report(self, path, *, top=10):
+        """Writes ``grasp report --plan``'s pages of this plan into the folder ``path``
+        (``index.html`` and the object's page, self-contained: three.js is embedded). The
+        object's mesh is read again from ``document["object"]["mesh"]["path"]``. Returns the
+        index page's path."""
+        path = _path(path, "path")
+        _grasp.write_report([json.dumps(self.document)], path,
+                            _integer(top, "top", 1, 2**31 - 1))
+        return os.path.join(path, "index.html")
+
     def __getitem__(self, index):
         return self.grasps[index]
 
@@ -627,6 +638,21 @@ class Database:
     def __init__(self, path):
         self.path = _path(path, "database")
         _grasp.db_runs(self.path)  # checks that it opens
+
+    def report(self, path, *, run=None, object=None, top=10):
+        """Writes ``grasp report --db``'s pages into the folder ``path``: a page per completed
+        object of the run (``run``: its id, None for the only one) named ``object`` (None:
+        all), the failed ones listed in the index. Returns the index page's path."""
+        path = _path(path, "path")
+        if run is not None and (isinstance(run, (bool, np.bool_)) or
+                                not isinstance(run, numbers.Integral) or not 0 < run < 2**63):
+            raise ValueError(f"run must be a run id (a positive integer) or None, got "
+                             f"{_shown(run)}")
+        if object is not None:
+            object = _text(object, "object")
+        _grasp.write_database_report(self.path, path, 0 if run is None else int(run),
+                                     object or "", _integer(top, "top", 1, 2**31 - 1))
+        return os.path.join(path, "index.html")
 
     def runs(self):
         """The runs by id: id, config_hash, config (every parameter), version, seed, gripper

@@ -154,6 +154,8 @@ VALID_ARGS = {
     "PlannedGrasp": lambda f: ((f.plan[0].as_dict(),), {}),
     "Plan": lambda f: ((f.plan.document,), {}),
     "Plan.__getitem__": lambda f: ((0,), {}),
+    "Plan.report": lambda f: ((str(f.scratch / "plan_report"),), {}),
+    "Database.report": lambda f: ((str(f.scratch / "db_report"),), {}),
     "GraspWarning": lambda f: (("a warning",), {}),
 }
 
