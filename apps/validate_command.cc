@@ -209,6 +209,10 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
 
   // the plan's settings: gripper, units, friction
   const io::PlanSetup setup = io::PlanSetupFromJson(doc.Get("params").json(), where + ": params");
+  if (doc.Get("params").json().contains("scene")) {
+    warnings->push_back(name + ": the plan's scene (its obstacles and support) is not simulated: "
+                        "the object is held alone");
+  }
   if (setup.params.sampler == planner::SamplerKind::kContactSet) {
     throw InputError(where +
                      ": planned with the contact_set sampler: its grasps are contact "

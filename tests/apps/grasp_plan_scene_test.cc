@@ -65,6 +65,12 @@ TEST_CASE("grasp plan --scene: beside a wall 5 mm away, no gripper reaches into 
   const json doc = PlanScene(scratch, text, 400, &run);
   REQUIRE(!doc["grasps"].empty());
   CHECK(doc["stats"]["rejections"]["collision_obstacle"].get<int>() > 0);
+  // validate holds the object alone, and says so
+  const Run validate = RunGrasp(scratch, "validate --plan " + Quote(scratch.out("plan.json")) +
+                                             " --top 1 --shake-cycles 1 --push-rate 20 --out " +
+                                             Quote(scratch.root("v.json")));
+  CHECK(validate.code == 0);
+  CHECK_THAT(validate.err, Catch::Contains("scene (its obstacles and support) is not simulated"));
   CHECK(doc["scene"]["obstacles"].size() == 1);
   CHECK(doc["scene"]["support"] == json({0.0, 0.0, 1.0, 0.0}));
   // the grippers at their grasps, and along their approach from the standoff (0.05 m back
