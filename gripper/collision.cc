@@ -213,7 +213,8 @@ void NearestBelow(const fcl::BVHModel<fcl::OBBRSSd>& bvh, const geometry::Triang
 struct CollisionMesh::Impl {
   geometry::TriangleMesh mesh;
   fcl::BVHModel<fcl::OBBRSSd> bvh;
-  double touch_distance = 0.0;  // m: centre distances up to this are rounding, i.e. touching
+  double touch_distance = 0.0;   // m: centre distances up to this are rounding, i.e. touching
+  double bounding_radius = 0.0;  // m: the farthest vertex from the origin
   // what inside/outside needs (Contains): set when the mesh is closed
   bool closed = false;   // every edge shared by two triangles, consistently oriented
   double outward = 1.0;  // +1 when the normals point out (positive volume), -1 when in
@@ -311,6 +312,8 @@ CollisionMesh::CollisionMesh(const geometry::TriangleMesh& mesh) : impl_(std::ma
       kTouchTolerance *
       (mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff()).norm();
 
+  impl_->bounding_radius = mesh.vertices.rowwise().norm().maxCoeff();
+
   // the BVH over all vertices and triangles, in the mesh's frame
   std::vector<fcl::Vector3d> vertices(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v) vertices[v] = mesh.vertices.row(v).transpose();
@@ -329,6 +332,8 @@ CollisionMesh::CollisionMesh(const geometry::TriangleMesh& mesh) : impl_(std::ma
 CollisionMesh::~CollisionMesh() = default;
 
 const geometry::TriangleMesh& CollisionMesh::mesh() const { return impl_->mesh; }
+
+double CollisionMesh::bounding_radius() const { return impl_->bounding_radius; }
 
 bool CollisionMesh::closed() const { return impl_->closed; }
 

@@ -27,6 +27,9 @@ class CollisionMesh {
 
   const geometry::TriangleMesh& mesh() const;
 
+  /// The largest distance of a vertex from the mesh frame's origin, m (a bounding sphere).
+  double bounding_radius() const;
+
   /// True when the mesh bounds a solid: every edge is shared by two triangles, each running it
   /// once either way (consistently oriented), with non-zero volume. Inward normals are fine.
   bool closed() const;

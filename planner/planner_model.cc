@@ -14,6 +14,8 @@ PlannerModel::PlannerModel(evaluator::ObjectModel object, gripper::Gripper gripp
       solid_(object_.topology.watertight()) {
   for (const geometry::TriangleMesh& mesh : obstacles_O) {
     obstacles_.push_back(std::make_unique<gripper::ObjectCollider>(mesh));
+    obstacle_boxes_.emplace_back(mesh.vertices.colwise().minCoeff().transpose(),
+                                 mesh.vertices.colwise().maxCoeff().transpose());
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "evaluator/disturbance.h"
@@ -35,6 +36,10 @@ class PlannerModel {
   const std::vector<std::unique_ptr<gripper::ObjectCollider>>& obstacles() const {
     return obstacles_;
   }
+  /// Per obstacle, its axis-aligned box in O (lower, upper corners): the broad phase.
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& obstacle_boxes() const {
+    return obstacle_boxes_;
+  }
   const SurfaceSampler& surface() const { return surface_; }
   /// True when the mesh is closed (inside/outside is defined): the collider then also rejects
   /// gripper parts entirely inside the object (gripper::ObjectCollider::FirstCollision).
@@ -50,6 +55,7 @@ class PlannerModel {
   RayCaster rays_;
   gripper::ObjectCollider collider_;
   std::vector<std::unique_ptr<gripper::ObjectCollider>> obstacles_;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> obstacle_boxes_;
   SurfaceSampler surface_;
   bool solid_ = false;
 };
