@@ -134,19 +134,9 @@ std::string SummaryLine(const evaluator::EvalResult& r, const std::string& direc
   return out.str();
 }
 
-/// The run itself; errors propagate as exceptions, warnings are collected.
-void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
-  // options, then output paths, before any expensive work
-  evaluator::EvalParams params;
-  o.eval.Apply(&params);
-  ValidateFields(params);
-  EvalRunParams run;
-  o.run.Apply(&run);
-  if (!o.poses.empty()) {
-    RunEvalPoses(o, o.run.Given("threads") ? run.threads : -1, warnings);
-    return;
-  }
-  if (o.contacts.empty()) throw InputError("one of --contacts and --poses is required");
+/// The output files of a contacts run: writable, not an input, not named twice.
+/// @throws InputError naming the option.
+void CheckOutputs(const EvalOptions& o) {
   const std::vector<std::pair<std::string, std::string>> inputs = {{o.mesh, "--mesh"},
                                                                    {o.contacts, "--contacts"}};
   const std::pair<const std::string*, const char*> files[] = {
@@ -170,6 +160,22 @@ void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
       outputs.push_back(*path);
     }
   }
+}
+
+/// The run itself; errors propagate as exceptions, warnings are collected.
+void Run(const EvalOptions& o, std::vector<std::string>* warnings) {
+  // options, then output paths, before any expensive work
+  evaluator::EvalParams params;
+  o.eval.Apply(&params);
+  ValidateFields(params);
+  EvalRunParams run;
+  o.run.Apply(&run);
+  if (!o.poses.empty()) {
+    RunEvalPoses(o, o.run.Given("threads") ? run.threads : -1, warnings);
+    return;
+  }
+  if (o.contacts.empty()) throw InputError("one of --contacts and --poses is required");
+  CheckOutputs(o);
   const geometry::DirectionSet directions = geometry::BuildDirectionSet(params.directions);
 
   // inputs

@@ -61,38 +61,46 @@ std::string SummaryLine(const planner::PlanResult& plan, const planner::PlanPara
   return out.str();
 }
 
+/// The setup's scene, if any, applied to it: the object's mesh (into `mesh_path`) and units, and
+/// the support plane as the table.
+/// @throws io::InputError for --mesh beside a scene, units or a table that conflict with the
+///         scene's, or no mesh at all.
+std::optional<io::SceneFile> ApplyScene(const std::string& mesh, io::PlanSetup* setup,
+                                        std::string* mesh_path) {
+  if (setup->scene.empty()) {
+    if (mesh.empty()) throw io::InputError("--mesh is required (or --scene)");
+    return std::nullopt;
+  }
+  io::SceneFile scene = io::ReadSceneFile(setup->scene);
+  if (!mesh.empty()) {
+    throw io::InputError("--mesh and a scene's object are both given: the scene names the mesh");
+  }
+  *mesh_path = scene.object_mesh;
+  if (scene.object_units) {
+    if (setup->units != io::LengthUnit::kAuto && setup->units != *scene.object_units) {
+      throw io::InputError("--units " + std::string(io::ToString(setup->units)) +
+                           " and the scene's object units " + io::ToString(*scene.object_units) +
+                           " differ");
+    }
+    setup->units = *scene.object_units;
+  }
+  if (scene.support_W) {
+    if (setup->params.collision.table) {
+      throw io::InputError("--table and the scene's support are both given: give one");
+    }
+    setup->params.collision.table = io::SupportInO(scene);
+  }
+  return scene;
+}
+
 void Run(PlanCommandOptions& o, std::vector<std::string>* warnings) {
   // options and outputs before any expensive work
   io::PlanSetup setup;
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &setup);
   o.plan.Apply(&setup);
   if (!o.scene.empty()) setup.scene = o.scene;
-  // the scene: the object's mesh and units, the support plane
-  std::optional<io::SceneFile> scene;
   std::string mesh_path = o.mesh;
-  if (!setup.scene.empty()) {
-    scene = io::ReadSceneFile(setup.scene);
-    if (!o.mesh.empty()) {
-      throw io::InputError("--mesh and a scene's object are both given: the scene names the mesh");
-    }
-    mesh_path = scene->object_mesh;
-    if (scene->object_units) {
-      if (setup.units != io::LengthUnit::kAuto && setup.units != *scene->object_units) {
-        throw io::InputError("--units " + std::string(io::ToString(setup.units)) +
-                             " and the scene's object units " + io::ToString(*scene->object_units) +
-                             " differ");
-      }
-      setup.units = *scene->object_units;
-    }
-    if (scene->support_W) {
-      if (setup.params.collision.table) {
-        throw io::InputError("--table and the scene's support are both given: give one");
-      }
-      setup.params.collision.table = io::SupportInO(*scene);
-    }
-  } else if (o.mesh.empty()) {
-    throw io::InputError("--mesh is required (or --scene)");
-  }
+  const std::optional<io::SceneFile> scene = ApplyScene(o.mesh, &setup, &mesh_path);
   const io::PlanSettings settings = io::ResolvePlanSetup(setup);
   for (const std::string& warning : gripper::ModelWarnings(settings.gripper)) {
     warnings->push_back(warning);
