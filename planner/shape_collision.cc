@@ -46,7 +46,9 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
   for (const gripper::CollisionShape& shape : shapes)
     spheres.push_back(BoundingSphere(shape, X_OG));
   for (std::size_t i = 0; i < model.obstacles().size(); ++i) {
-    const auto& [lower, upper] = model.obstacle_boxes()[i];
+    // (named references: a lambda may not capture structured bindings in C++17)
+    const Eigen::Vector3d& lower = model.obstacle_boxes()[i].first;
+    const Eigen::Vector3d& upper = model.obstacle_boxes()[i].second;
     const bool near = std::any_of(spheres.begin(), spheres.end(), [&](const auto& sphere) {
       const Eigen::Vector3d gap =
           (lower - sphere.first).cwiseMax(sphere.first - upper).cwiseMax(0.0);
