@@ -292,6 +292,22 @@ LoadedGripper LoadGripper(const std::string& name_or_yaml) {
   return loaded;
 }
 
+/// What a plan document of `object` says besides its grasps, as `grasp plan` writes it (no
+/// output file). `settings` must outlive the result (it points at the gripper).
+io::PlanDocumentInput DocumentInputOf(const io::LoadedObject& object, const io::PlanSetup& setup,
+                                      const io::PlanSettings& settings) {
+  io::PlanDocumentInput input;
+  input.version = GRASP_VERSION;
+  input.object_name = std::filesystem::path(object.path).stem().string();
+  input.mesh = io::MeshToJson(object);
+  input.gripper_source = setup.gripper;
+  input.gripper = &settings.gripper;
+  input.params = io::PlanParamsToJson(setup, settings);
+  input.params["mesh"] = object.path;
+  input.params["out"] = nullptr;
+  return input;
+}
+
 /// (document, warnings): the `grasp plan` document of a run.
 py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& gripper,
                      const Options& options, bool prune) {
@@ -334,16 +350,7 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
             "no force-closure, collision-free grasp was found (try more samples, another "
             "gripper or a larger mu)");
       }
-      io::PlanDocumentInput input;
-      input.version = GRASP_VERSION;
-      input.object_name = std::filesystem::path(object.path).stem().string();
-      input.mesh = io::MeshToJson(object);
-      input.gripper_source = setup.gripper;
-      input.gripper = &settings.gripper;
-      input.params = io::PlanParamsToJson(setup, settings);
-      input.params["mesh"] = object.path;
-      input.params["out"] = nullptr;
-      document = io::PlanDocument(input, plan);
+      document = io::PlanDocument(DocumentInputOf(object, setup, settings), plan);
     }
   }
   if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt
@@ -402,16 +409,7 @@ py::tuple EvaluatePosesPy(
     request.directions = &settings.directions;
     request.X_OG = std::move(X_OG);
     const planner::PoseResult result = planner::EvaluatePoses(model, request);
-    io::PlanDocumentInput input;
-    input.version = GRASP_VERSION;
-    input.object_name = std::filesystem::path(object.path).stem().string();
-    input.mesh = io::MeshToJson(object);
-    input.gripper_source = setup.gripper;
-    input.gripper = &settings.gripper;
-    input.params = io::PlanParamsToJson(setup, settings);
-    input.params["mesh"] = object.path;
-    input.params["out"] = nullptr;
-    document = io::PoseDocument(input, source, result);
+    document = io::PoseDocument(DocumentInputOf(object, setup, settings), source, result);
   }
   return py::make_tuple(ToPython(document), warnings);
 }

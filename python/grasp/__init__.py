@@ -122,6 +122,16 @@ def _mesh_of(mesh):
     return mesh
 
 
+def _gripper_of(gripper):
+    """A Gripper, or what Gripper.load takes, as a Gripper; ValueError for anything else."""
+    if isinstance(gripper, Gripper):
+        return gripper
+    if not isinstance(gripper, (str, os.PathLike)):
+        raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
+                         f"{type(gripper).__name__}")
+    return Gripper.load(gripper)
+
+
 def _shown(value):
     """``value`` for a one-line message: the repr of a short scalar, else its type."""
     if value is None or isinstance(value, (str, numbers.Number)):
@@ -570,11 +580,7 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
     message (an unknown option lists the allowed ones).
     """
     mesh = _mesh_of(mesh)
-    if not isinstance(gripper, Gripper):
-        if not isinstance(gripper, (str, os.PathLike)):
-            raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
-                             f"{type(gripper).__name__}")
-        gripper = Gripper.load(gripper)
+    gripper = _gripper_of(gripper)
     document, messages = _grasp.plan(
         mesh._mesh, gripper._gripper,
         _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
@@ -597,11 +603,7 @@ def evaluate_poses(mesh, gripper="panda", poses=None, *, frame=None, threads=0, 
     ValueError with the command's message.
     """
     mesh = _mesh_of(mesh)
-    if not isinstance(gripper, Gripper):
-        if not isinstance(gripper, (str, os.PathLike)):
-            raise ValueError(f"gripper must be a grasp.Gripper, a name or a path, got "
-                             f"{type(gripper).__name__}")
-        gripper = Gripper.load(gripper)
+    gripper = _gripper_of(gripper)
     if frame is not None:
         frame = _text(frame, "frame")
     if isinstance(poses, (str, os.PathLike)):
