@@ -76,20 +76,7 @@ std::optional<io::SceneFile> ApplyScene(const std::string& mesh, io::PlanSetup* 
     throw io::InputError("--mesh and a scene's object are both given: the scene names the mesh");
   }
   *mesh_path = scene.object_mesh;
-  if (scene.object_units) {
-    if (setup->units != io::LengthUnit::kAuto && setup->units != *scene.object_units) {
-      throw io::InputError("--units " + std::string(io::ToString(setup->units)) +
-                           " and the scene's object units " + io::ToString(*scene.object_units) +
-                           " differ");
-    }
-    setup->units = *scene.object_units;
-  }
-  if (scene.support_W) {
-    if (setup->params.collision.table) {
-      throw io::InputError("--table and the scene's support are both given: give one");
-    }
-    setup->params.collision.table = io::SupportInO(scene);
-  }
+  io::ApplySceneToSetup(scene, setup);
   return scene;
 }
 

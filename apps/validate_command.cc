@@ -31,6 +31,7 @@
 #include "io/plan_checks.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
+#include "io/scene_file.h"
 #include "io/staged_outputs.h"
 #include "io/text_values.h"
 #include "io/threads.h"
@@ -194,6 +195,28 @@ Json ObjectEntry(const std::string& name, const std::string& mesh_path,
   return out;
 }
 
+/// The surroundings of a scene plan: the scene file read again, its obstacles and support in O,
+/// and up = z of W in O. The file must still be the plan's (its `scene` block).
+validate::SimScene SimSceneOf(const std::string& path, const io::DocumentNode& doc,
+                              const std::string& where) {
+  io::SceneFile scene;
+  validate::SimScene out;
+  try {
+    scene = io::ReadSceneFile(path);
+    out.obstacles = io::ObstaclesInO(scene);
+  } catch (const std::exception& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  if (const auto block = doc.Find("scene"); !block || block->json() != io::SceneToJson(scene)) {
+    throw InputError(where + ": scene '" + path +
+                     "' is not the one the plan was made in (its object pose, obstacles or "
+                     "support differ from the plan's scene block): plan again");
+  }
+  out.support = io::SupportInO(scene);
+  out.up_O = (scene.X_WO.linear().transpose() * Eigen::Vector3d::UnitZ()).normalized();
+  return out;
+}
+
 /// Validates the grasps of one plan document; returns its `objects[]` entry.
 Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOptions& o,
                   const std::vector<std::string>& part_files, const io::MassTable* masses,
@@ -209,10 +232,9 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
 
   // the plan's settings: gripper, units, friction
   const io::PlanSetup setup = io::PlanSetupFromJson(doc.Get("params").json(), where + ": params");
-  if (doc.Get("params").json().contains("scene")) {
-    warnings->push_back(name + ": the plan's scene (its obstacles and support) is not simulated: "
-                        "the object is held alone");
-  }
+  // a scene plan: its obstacles and support, static in the trials
+  const validate::SimScene surroundings =
+      setup.scene.empty() ? validate::SimScene() : SimSceneOf(setup.scene, doc, where);
   if (setup.params.sampler == planner::SamplerKind::kContactSet) {
     throw InputError(where +
                      ": planned with the contact_set sampler: its grasps are contact "
@@ -270,6 +292,7 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   // the grasps
   validate::ValidateRequest request;
   request.object = &sim_object;
+  request.scene = surroundings;
   request.gripper = gripper;
   request.params = params;
   request.params.threads = io::ThreadsToUse(request.params.threads);
@@ -301,8 +324,10 @@ Json ValidatePlan(const Json& plan, const std::string& where, ValidateCommandOpt
   }
   for (const std::string& w : result.warnings) warnings->push_back(name + ": " + w);
 
-  return ObjectEntry(name, mesh_path, part_files, gripper.name(), params, request, result,
-                     push_vertices);
+  Json entry = ObjectEntry(name, mesh_path, part_files, gripper.name(), params, request, result,
+                           push_vertices);
+  entry["scene"] = setup.scene.empty() ? Json(nullptr) : Json(setup.scene);
+  return entry;
 }
 
 /// A plan read from a database: the result it belongs to.

@@ -58,7 +58,7 @@ struct RunRecord {
 /// A grasp's simulation by `grasp validate` (README.md, "grasp validate" output). It belongs
 /// to the grasp: a new result for the object drops it with the grasps.
 struct ValidationRecord {
-  std::string status;                    ///< "ok", "no_grasp", "unstable", "no_prediction"
+  std::string status;                    ///< "ok", "no_grasp", "unstable", "no_prediction", "blocked"
   bool hold_success = false;             ///< the object stayed in the hand through lift and shake
   std::optional<double> breaking_force;  ///< N; nullopt: no slip up to the push limit
   double predicted_force = 0.0;          ///< N

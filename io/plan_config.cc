@@ -75,6 +75,9 @@ PlanSetup PlanSetupFromJson(const Json& params, const std::string& where) {
   if (const auto config = node.Find("config"); config && !config->IsNull()) {
     setup.config = config->String();
   }
+  if (const auto scene = node.Find("scene"); scene && !scene->IsNull()) {
+    setup.scene = scene->String();
+  }
   return setup;
 }
 

@@ -77,7 +77,8 @@ PlanSettings ResolvePlanSetup(const PlanSetup& setup, gripper::Gripper gripper);
 Json PlanParamsToJson(const PlanSetup& setup, const PlanSettings& settings);
 
 /// The setup a `params` block records (the inverse of PlanParamsToJson): option fields by key,
-/// derived and unknown keys ignored, a missing key keeping its default. `where` names the
+/// derived and unknown keys ignored, a missing key keeping its default, `scene` (the scene
+/// file's path) and `config` read back. `where` names the
 /// block in messages (e.g. "plan 'x.json': params").
 /// @throws InputError naming the field for a value of the wrong type or out of range.
 PlanSetup PlanSetupFromJson(const Json& params, const std::string& where);

@@ -269,6 +269,23 @@ void AddSceneToPlan(const SceneFile& scene, const planner::PlannerModel& model,
   }
 }
 
+void ApplySceneToSetup(const SceneFile& scene, PlanSetup* setup) {
+  if (scene.object_units) {
+    if (setup->units != LengthUnit::kAuto && setup->units != *scene.object_units) {
+      throw InputError("--units " + std::string(ToString(setup->units)) +
+                       " and the scene's object units " + ToString(*scene.object_units) +
+                       " differ");
+    }
+    setup->units = *scene.object_units;
+  }
+  if (scene.support_W) {
+    if (setup->params.collision.table) {
+      throw InputError("--table and the scene's support are both given: give one");
+    }
+    setup->params.collision.table = SupportInO(scene);
+  }
+}
+
 Json SceneToJson(const SceneFile& scene) {
   const auto rows = Rows;
   Json out;

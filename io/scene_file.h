@@ -14,6 +14,7 @@
 #include "gripper/collision.h"
 #include "io/json.h"
 #include "io/object_loader.h"
+#include "io/plan_config.h"
 #include "planner/plan.h"
 #include "planner/planner_model.h"
 
@@ -77,6 +78,13 @@ std::vector<std::string> SceneWarnings(const SceneFile& scene, const planner::Pl
 void AddSceneToPlan(const SceneFile& scene, const planner::PlannerModel& model,
                     const planner::CollisionParams& params, const planner::PlanResult& plan,
                     Json* document);
+
+/// The scene's object units and support applied to a planning setup: the units when the scene
+/// gives them, the support as the table.
+/// @throws InputError for units or a table that conflict with the scene's ("--units ... and
+///         the scene's object units ... differ", "--table and the scene's support are both
+///         given").
+void ApplySceneToSetup(const SceneFile& scene, PlanSetup* setup);
 
 /// The `scene` block of a plan document: file, frame, X_WO (4 rows), obstacles (each kind and
 /// pose X_WB), support (plane in W, or null).

@@ -33,7 +33,7 @@ if(GRASP_BUILD_TESTS)
             "tests need: bash scripts/install_deps.sh, or -DGRASP_BUILD_TESTS=OFF or "
             "-DGRASP_BUILD_PYTHON=OFF")
   else()
-    foreach(suite mesh evaluate evaluate_poses plan report errors threads database build_database
+    foreach(suite mesh evaluate evaluate_poses plan scene report errors threads database build_database
                   version hostile fuzz_types)
       add_test(NAME python_${suite}
                COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider

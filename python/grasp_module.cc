@@ -36,6 +36,7 @@
 #include "io/plan_config.h"
 #include "io/plan_document.h"
 #include "io/pose_file.h"
+#include "io/scene_file.h"
 #include "io/scores.h"
 #include "io/threads.h"
 #include "planner/planner_model.h"
@@ -308,13 +309,20 @@ io::PlanDocumentInput DocumentInputOf(const io::LoadedObject& object, const io::
   return input;
 }
 
-/// (document, warnings): the `grasp plan` document of a run.
+/// (document, warnings): the `grasp plan` document of a run; in the scene file `scene_path`
+/// ("" = none) when given, whose object `object` is.
 py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& gripper,
-                     const Options& options, bool prune) {
+                     const Options& options, bool prune, const std::string& scene_path) {
   io::PlanSetup setup;
   setup.gripper = gripper.source;
   setup.units = object.units;
   ApplyOptions(options, &setup.params);
+  std::optional<io::SceneFile> scene;
+  if (!scene_path.empty()) {
+    setup.scene = scene_path;
+    scene = io::ReadSceneFile(scene_path);
+    io::ApplySceneToSetup(*scene, &setup);
+  }
   std::vector<std::string> warnings;
   io::Json document;
   // Ctrl-C: the planner's progress calls (from this thread) check for signals and cancel
@@ -329,7 +337,14 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
     // planning takes lengths as meters, as `grasp plan` loads its mesh
     const std::string meters = io::MetersWarning(object);
     if (!meters.empty()) warnings.push_back(meters);
-    const planner::PlannerModel model(object.model, settings.gripper);
+    const planner::PlannerModel model(
+        object.model, settings.gripper,
+        scene ? io::ObstaclesInO(*scene) : std::vector<geometry::TriangleMesh>());
+    if (scene) {
+      for (std::string& warning : io::SceneWarnings(*scene, model)) {
+        warnings.push_back(std::move(warning));
+      }
+    }
     planner::PlanRequest request;
     request.params = settings.params;
     request.params.threads = io::ThreadsToUse(request.params.threads);
@@ -351,6 +366,9 @@ py::tuple PlanGrasps(const io::LoadedObject& object, const LoadedGripper& grippe
             "gripper or a larger mu)");
       }
       document = io::PlanDocument(DocumentInputOf(object, setup, settings), plan);
+      if (scene) {
+        io::AddSceneToPlan(*scene, model, settings.params.collision, plan, &document);
+      }
     }
   }
   if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt
@@ -639,7 +657,24 @@ PYBIND11_MODULE(_grasp, m) {
                              [](const LoadedGripper& g) { return io::GripperToYaml(g.gripper); });
 
   m.def("plan", &PlanGrasps, py::arg("mesh"), py::arg("gripper"), py::arg("options"),
-        py::arg("prune") = true);
+        py::arg("prune") = true, py::arg("scene") = "");
+
+  // a scene file as read: the plan document's `scene` block, the object's mesh and units
+  m.def(
+      "read_scene",
+      [](const std::string& path) {
+        io::Json out;
+        {
+          py::gil_scoped_release release;
+          const io::SceneFile scene = io::ReadSceneFile(path);
+          out = io::SceneToJson(scene);
+          out["object_mesh"] = scene.object_mesh;
+          out["object_units"] =
+              scene.object_units ? io::Json(io::ToString(*scene.object_units)) : io::Json(nullptr);
+        }
+        return ToPython(out);
+      },
+      py::arg("path"));
 
   m.def("evaluate_poses", &EvaluatePosesPy, py::arg("mesh"), py::arg("gripper"), py::arg("poses"),
         py::arg("path"), py::arg("frame"), py::arg("options"));

@@ -48,16 +48,34 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # grasps (and so which of them hold) depend on the compiler's floating point (the sanitizer
 # build's plan held 1 of 3 where the Release build's holds 2)
 declare -A specs=([apps_tests]="[validate]~[slow]~[.]~[release_only],[hostile]~[slow]~[.]")
-for suite in "${suites[@]}"; do
-  echo "check_sanitizers: $suite"
-  start=$SECONDS
+# one suite: its log in BUILD/SUITE.log, "EXIT SECONDS" in BUILD/SUITE.status
+run_suite() {
+  local suite=$1 start=$SECONDS code=0
   # ~[slow]: the whole-YCB plan stays in the Release suite (minutes under ASan); ~[.]: a test
   # spec would otherwise also run the hidden stress tests
   "$build/tests/$suite" "${specs[$suite]:-~[slow]~[.]}" --reporter compact > "$build/$suite.log" 2>&1 ||
-    { code=$?; [ "$code" = 77 ] ||  # 77: every test case skipped itself (tests/skip.h)
-      { tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed"; exit 1; }; }
+    code=$?
+  [ "$code" = 77 ] && code=0  # 77: every test case skipped itself (tests/skip.h)
+  echo "$code $((SECONDS - start))" > "$build/$suite.status"
+}
+# two lanes, one per core, of about equal length (in s under ASan on the 2-core VM: planner 410,
+# evaluator 320, apps 160, validate 80, the rest 30 together); each suite is single-threaded
+# but for a few thread-count cases
+lane_a=(planner_tests validate_tests common_tests database_tests bench_tests)
+lane_b=(evaluator_tests apps_tests geometry_tests gripper_tests io_tests report_tests)
+in_suites() { local s; for s in "${suites[@]}"; do [ "$s" = "$1" ] && return 0; done; return 1; }
+lane() { local s; for s in "$@"; do in_suites "$s" && run_suite "$s"; done; }
+for suite in "${suites[@]}"; do rm -f "$build/$suite.status"; done
+lane "${lane_a[@]}" & pid_a=$!
+lane "${lane_b[@]}" & pid_b=$!
+wait "$pid_a" "$pid_b" || true
+for suite in "${suites[@]}"; do
+  read -r code seconds < "$build/$suite.status" 2>/dev/null || { code=missing; seconds=0; }
+  if [ "$code" != 0 ]; then
+    tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed (exit $code)"; exit 1
+  fi
   grep -E "^(All tests passed|Passed|test cases)" "$build/$suite.log" | tail -1
-  echo "check_sanitizers: $suite: $((SECONDS - start)) s"
+  echo "check_sanitizers: $suite: $seconds s"
 done
 
 # the fuzz targets, each on its seed corpus (copied: libFuzzer adds what it finds)

@@ -3,6 +3,7 @@ add_library(grasp_validate
   further_pushes.cc
   grasp_trials.cc
   mjcf_scene.cc
+  mjcf_surroundings.cc
   validate.cc
 )
 add_library(grasp::validate ALIAS grasp_validate)

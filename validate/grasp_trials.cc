@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "gripper/kinematic_gripper.h"
+#include "validate/mjcf_surroundings.h"
 
 namespace grasp::validate {
 namespace {
@@ -39,6 +40,11 @@ struct Sim {
   std::vector<int> hand_bodies;  ///< the palm and every body under it
   /// Disturbance trial: push under gravity (the prediction is the margin beyond the weight).
   bool push_under_gravity = false;
+  /// A scene plan's surroundings: the obstacles' geoms and the support's (-1: none).
+  std::vector<int> obstacle_geoms;
+  int support_geom = -1;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();    ///< unit, in O: gravity along -up
+  Eigen::Vector3d lift = Eigen::Vector3d::UnitZ();  ///< unit, in O: the hold trial's lift
   ~Sim() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
@@ -86,6 +92,13 @@ void LoadScene(const Scene& scene, Sim* sim) {
   for (int b = 0; b < sim->m->nbody; ++b) {
     if (sim->m->body_rootid[b] == sim->palm) sim->hand_bodies.push_back(b);
   }
+  for (int k = 0;; ++k) {
+    const std::string name = kObstaclePrefix + std::to_string(k);
+    const int geom = mj_name2id(sim->m, mjOBJ_GEOM, name.c_str());
+    if (geom < 0) break;
+    sim->obstacle_geoms.push_back(geom);
+  }
+  sim->support_geom = mj_name2id(sim->m, mjOBJ_GEOM, kSupportGeom);
   for (const auto& [name, value] : scene.start) {
     const int joint = mj_name2id(sim->m, mjOBJ_JOINT, name.c_str());
     if (joint >= 0) sim->d->qpos[sim->m->jnt_qposadr[joint]] = value;
@@ -138,6 +151,7 @@ ContactSummary Contacts(const Sim& s, bool forces = false) {
     const int b2 = s.m->geom_bodyid[contact.geom2];
     if (b1 != s.object && b2 != s.object) continue;
     const int other = b1 == s.object ? b2 : b1;
+    if (other == 0) continue;  // the scene's obstacles and support (the world's geoms)
     if (s.finger_of_body[other] >= 0) ++c.per_finger[s.finger_of_body[other]];
     c.penetration = std::max(c.penetration, -contact.dist);
     ++c.total;
@@ -168,11 +182,37 @@ bool FingerNear(const Sim& s, int finger, double margin) {
   return false;
 }
 
+/// Gravity along -up, or none.
+void SetGravity(const Sim& s, bool on) {
+  for (int k = 0; k < 3; ++k) s.m->opt.gravity[k] = on ? -kGravity * s.up[k] : 0.0;
+}
+
 /// Holds the hand up against gravity (the arm's job): a force on every body of the hand.
 void CompensateHand(const Sim& s) {
   for (int body : s.hand_bodies) {
-    s.d->xfrc_applied[6 * body + 2] = -s.m->body_mass[body] * s.m->opt.gravity[2];
+    for (int k = 0; k < 3; ++k) {
+      s.d->xfrc_applied[6 * body + k] = -s.m->body_mass[body] * s.m->opt.gravity[k];
+    }
   }
+}
+
+/// True when an obstacle of the scene touches the hand or the object (the support aside).
+bool ObstacleTouches(const Sim& s) {
+  for (int i = 0; i < s.d->ncon; ++i) {
+    const mjContact& contact = s.d->contact[i];
+    for (int obstacle : s.obstacle_geoms) {
+      if (contact.geom1 == obstacle || contact.geom2 == obstacle) return true;
+    }
+  }
+  return false;
+}
+
+/// Takes the scene's obstacles and support out of the collisions: once lifted, the object is
+/// carried clear of them, and the pushes test the grasp alone, as the evaluator predicts it.
+void RemoveSurroundings(const Sim& s) {
+  std::vector<int> geoms = s.obstacle_geoms;
+  if (s.support_geom >= 0) geoms.push_back(s.support_geom);
+  for (int g : geoms) s.m->geom_contype[g] = s.m->geom_conaffinity[g] = 0;
 }
 
 bool Unstable(const Sim& s) {
@@ -198,13 +238,14 @@ void SetTarget(const Sim& s, const Eigen::Isometry3d& X_WG) {
 }
 
 /// The hold trajectory of the hand at time t from the settled pose X_WG0: a smooth lift along
-/// +z, then shake_cycles sine oscillations along x, y, z of the world and about x_G, y_G, z_G.
+/// the unit `up` (in the world), then shake_cycles sine oscillations along x, y, z of the world
+/// and about x_G, y_G, z_G.
 /// @returns false once the trajectory is over.
-bool HoldTarget(const ValidateParams& p, const Eigen::Isometry3d& X_WG0, double t,
-                Eigen::Isometry3d* X_WG) {
+bool HoldTarget(const ValidateParams& p, const Eigen::Isometry3d& X_WG0, const Eigen::Vector3d& up,
+                double t, Eigen::Isometry3d* X_WG) {
   *X_WG = X_WG0;
   const double lift = std::min(t / p.lift_time, 1.0);
-  X_WG->translation().z() += p.lift_height * lift * lift * (3.0 - 2.0 * lift);
+  X_WG->translation() += p.lift_height * lift * lift * (3.0 - 2.0 * lift) * up;
   double tau = t - p.lift_time;
   if (tau < 0.0) return true;
   const double axis_time = p.shake_cycles / p.shake_frequency;
@@ -251,7 +292,7 @@ LoadRun RunLoad(Sim& s, const mjData* settled, const Eigen::Isometry3d& X_WG_set
                 const ValidateParams& p, const Eigen::Vector3d& u_O, const Eigen::Vector3d& p_O,
                 bool couple, const Load& load, double* sim_time, double* max_penetration) {
   LoadRun run;
-  s.m->opt.gravity[2] = s.push_under_gravity ? -kGravity : 0.0;
+  SetGravity(s, s.push_under_gravity);
   mj_copyData(s.d, s.m, settled);
   SetTarget(s, X_WG_settled);
   CompensateHand(s);
@@ -403,21 +444,32 @@ double CloseAndSettle(const Scene& built, const ValidateParams& p, Sim* sim,
 
 /// Trial 2, gravity on: the hand lifts and shakes from where it settled (X_WG_settled) while
 /// the object's motion in the hand (from X_GO_settled) is tracked; stops at the first slip past
-/// hold_distance or hold_angle, or an unstable step. Fills v's hold fields.
-void HoldTrial(const ValidateParams& p, const Eigen::Isometry3d& X_WG_settled,
+/// hold_distance or hold_angle, or an unstable step. Fills v's hold fields. In a scene, an
+/// obstacle touching the hand or the object during the lift stops it (returns true: blocked);
+/// after the lift the obstacles and the support are taken out (RemoveSurroundings).
+bool HoldTrial(const ValidateParams& p, const Eigen::Isometry3d& X_WG_settled,
                const Eigen::Isometry3d& X_GO_settled, const Eigen::Vector3d& p_OCm, Sim* sim,
                GraspValidation* v, double* sim_time) {
   Sim& s = *sim;
-  s.m->opt.gravity[2] = -kGravity;
+  SetGravity(s, true);
   v->hold_success = true;
   const double t0 = s.d->time;
+  bool lifting = true;
   // the target starts where the palm settled (the weld has held it there)
   Eigen::Isometry3d X_WG;
-  while (HoldTarget(p, X_WG_settled, s.d->time - t0, &X_WG)) {
+  while (HoldTarget(p, X_WG_settled, s.lift, s.d->time - t0, &X_WG)) {
     SetTarget(s, X_WG);
     CompensateHand(s);
     Step(s, &v->max_penetration);
     *sim_time += p.timestep;
+    if (lifting && ObstacleTouches(s)) {
+      v->hold_success = false;
+      return true;
+    }
+    if (lifting && s.d->time - t0 >= p.lift_time) {
+      lifting = false;
+      RemoveSurroundings(s);
+    }
     const Motion motion = MotionInHand(s, X_GO_settled, p_OCm);
     v->hold_distance = std::max(v->hold_distance, motion.distance);
     v->hold_angle = std::max(v->hold_angle, motion.angle);
@@ -428,6 +480,8 @@ void HoldTrial(const ValidateParams& p, const Eigen::Isometry3d& X_WG_settled,
       break;
     }
   }
+  RemoveSurroundings(s);
+  return false;
 }
 
 }  // namespace
@@ -450,6 +504,8 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   Sim s;
   const Scene built = BuildScene(scene);
   LoadScene(built, &s);
+  s.up = scene.up_O;
+  s.lift = scene.support ? scene.support->normal.normalized() : scene.up_O;
   SetPadStiffness(built, p, &s);
   const Eigen::Vector3d p_OCm = scene.inertia.p_OCm;
   double sim_time = 0.0;
@@ -489,8 +545,12 @@ GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, do
   std::unique_ptr<mjData, DataDeleter> settled_owner(settled_data);
 
   // trial 2: hold, gravity on, lift and shake
-  HoldTrial(p, X_WG_settled, X_GO_settled, p_OCm, &s, &v, &sim_time);
+  const bool blocked = HoldTrial(p, X_WG_settled, X_GO_settled, p_OCm, &s, &v, &sim_time);
   if (Unstable(s)) return finish(SimStatus::kUnstable, "the simulation became unstable");
+  if (blocked) {
+    return finish(SimStatus::kBlocked, "an obstacle of the scene touched the hand or the object "
+                                       "during the lift");
+  }
 
   // trial 3: from the settled grasp, no gravity (or under gravity, when the prediction is the
   // margin beyond the weight), push at the worst vertex along u (then the further pushes,

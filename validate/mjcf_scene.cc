@@ -10,26 +10,11 @@
 #include "gripper/forward_kinematics.h"
 #include "gripper/kinematic_gripper.h"
 #include "gripper/tree_collision.h"
+#include "validate/mjcf_surroundings.h"
+#include "validate/mjcf_text.h"
 
 namespace grasp::validate {
 namespace {
-
-/// A number with every bit kept.
-std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
-
-std::string Vec(const Eigen::Vector3d& v) {
-  return Num(v.x()) + " " + Num(v.y()) + " " + Num(v.z());
-}
-
-/// MuJoCo's quaternion order: w x y z.
-std::string Quat(const Eigen::Matrix3d& R) {
-  const Eigen::Quaterniond q(R);
-  return Num(q.w()) + " " + Num(q.x()) + " " + Num(q.y()) + " " + Num(q.z());
-}
 
 /// A box geom of full extents `size` centred at `p`, colliding with the object only.
 void Box(std::ostringstream& out, const Eigen::Vector3d& size, const Eigen::Vector3d& p,
@@ -571,6 +556,8 @@ void SceneHeader(std::ostringstream& out, const ValidateParams& p) {
       << "    <default class=\"object\"><geom contype=\"1\" conaffinity=\"2\"/></default>\n"
       << "    <default class=\"pad\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
       << "    <default class=\"hand\"><geom contype=\"2\" conaffinity=\"1\"/></default>\n"
+      << "    <default class=\"" << kObstacleClass
+      << "\"><geom contype=\"4\" conaffinity=\"3\"/></default>\n"
       << "    <default class=\"padcell\"><geom contype=\"2\" conaffinity=\"1\" priority=\"1\" "
          "condim=\"4\" solref=\"-1 -1\" solimp=\""
       << d << " " << d << " 0.001 0.5 2\"/></default>\n"
@@ -614,7 +601,9 @@ Scene BuildScene(const SceneInput& in) {
   if (urdf) UrdfGripper(in, urdf_bodies, out, urdf_equalities, urdf_motors, &scene);
   const bool hand = in.gripper.kind == gripper::GripperKind::kMultiFinger;
   if (!urdf && !hand) JawMeshAssets(out, in);
+  SurroundingsAssets(out, in);
   out << "  </asset>\n  <worldbody>\n";
+  SurroundingsGeoms(out, in);
 
   // the object: a free body whose frame is O
   ObjectBody(out, in);

@@ -4,6 +4,7 @@
 /// gripper's palm as a free body welded to a mocap target at the grasp pose, and its fingers on
 /// slide joints driven by motors. README.md, "Physics validation", documents every constant.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include "evaluator/contact.h"
 #include "geometry/mesh.h"
+#include "gripper/collision.h"
 #include "gripper/gripper.h"
 #include "gripper/kinematic_gripper.h"
 #include "validate/validate_params.h"
@@ -58,6 +60,11 @@ struct SceneInput {
   std::vector<evaluator::Contact> contacts;
   std::vector<int> contact_links;
   double squeeze = 0.0;  ///< N, each finger's closing force (sets the joint damping)
+  /// A scene plan's surroundings (SimScene): the obstacles' convex pieces (points in O), the
+  /// support, and the up direction of gravity.
+  std::vector<Points3> obstacles;
+  std::optional<gripper::Plane> support;
+  Eigen::Vector3d up_O = Eigen::Vector3d::UnitZ();
   ValidateParams params;
 };
 

@@ -35,6 +35,8 @@ const char* ToString(SimStatus status) {
       return "unstable";
     case SimStatus::kNoPrediction:
       return "no_prediction";
+    case SimStatus::kBlocked:
+      return "blocked";
   }
   return "unknown";
 }
@@ -254,6 +256,41 @@ void Summarize(const std::vector<SimGrasp>& grasps, ValidateResult* result) {
   result->spearman_volume = SpearmanCorrelation(volume, breaking);
 }
 
+/// A scene's surroundings for the MuJoCo scene: each obstacle as the points of its convex hull,
+/// the support, and the up direction.
+void AddSurroundings(const SimScene& surroundings, SceneInput* scene, ValidateResult* result) {
+  if (!(std::abs(surroundings.up_O.norm() - 1.0) < 1e-6)) {
+    throw std::invalid_argument("validate: the scene's up direction is not a unit vector");
+  }
+  scene->up_O = surroundings.up_O;
+  scene->support = surroundings.support;
+  for (std::size_t k = 0; k < surroundings.obstacles.size(); ++k) {
+    const geometry::TriangleMesh& obstacle = surroundings.obstacles[k];
+    const std::optional<geometry::ConvexHull3> hull =
+        geometry::ComputeConvexHull(obstacle.vertices);
+    if (!hull || !(hull->volume > 0.0)) {
+      throw std::invalid_argument("obstacle " + std::to_string(k + 1) +
+                                  " is flat (fewer than 4 non-coplanar points): it cannot be "
+                                  "simulated");
+    }
+    Points3 points(hull->vertex_indices.size(), 3);
+    for (std::size_t i = 0; i < hull->vertex_indices.size(); ++i) {
+      points.row(i) = obstacle.vertices.row(hull->vertex_indices[i]);
+    }
+    scene->obstacles.push_back(points);
+    double volume = 0.0;
+    try {
+      volume = ComputeRigidInertia(obstacle, 1.0).volume;
+    } catch (const std::invalid_argument&) {
+      // an open or inside-out obstacle mesh: collided as its hull all the same
+    }
+    if (volume < kConvexSlack * hull->volume) {
+      result->warnings.push_back("obstacle " + std::to_string(k + 1) +
+                                 " is not convex: MuJoCo collides it as its convex hull");
+    }
+  }
+}
+
 }  // namespace
 
 ValidateResult Validate(const ValidateRequest& request) {
@@ -282,6 +319,7 @@ ValidateResult Validate(const ValidateRequest& request) {
   scene.inertia = ComputeRigidInertia(object.mesh, request.params.density, request.params.mass);
   result.mass = scene.inertia.mass;
   AddCollisionPieces(object, &scene, &result);
+  AddSurroundings(request.scene, &scene, &result);
 
   // one model and data per grasp, each grasp on one thread
   const int n = static_cast<int>(request.grasps.size());

@@ -16,6 +16,7 @@
 
 #include "evaluator/contact.h"
 #include "geometry/mesh.h"
+#include "gripper/collision.h"
 #include "gripper/gripper.h"
 #include "planner/plan.h"
 #include "validate/validate_params.h"
@@ -28,6 +29,17 @@ struct SimObject {
   geometry::TriangleMesh mesh;  ///< the object (its volume, centroid and inertia)
   /// Convex collision pieces in O; empty = the convex hull of `mesh`.
   std::vector<geometry::TriangleMesh> parts;
+};
+
+/// What surrounds the object in a scene plan (docs/formats/scene.md): static bodies in O.
+/// Empty (the default): the object alone, gravity along -z of O.
+struct SimScene {
+  /// Obstacles in O, each collided as its convex hull (MuJoCo's mesh collision).
+  std::vector<geometry::TriangleMesh> obstacles;
+  std::optional<gripper::Plane> support;  ///< the plane the object stands on, in O
+  /// Unit, in O: gravity acts along -up_O (a scene's -z of W). The hold trial lifts along the
+  /// support's normal, or along up_O without a support.
+  Eigen::Vector3d up_O = Eigen::Vector3d::UnitZ();
 };
 
 /// A further disturbance push of a grasp: along u at an object point (or a couple about u),
@@ -83,8 +95,11 @@ enum class SimStatus {
   kUnstable,      ///< MuJoCo reported an unstable simulation (bad accelerations)
   /// the grasp has no worst direction: its worst push was skipped (its further pushes ran)
   kNoPrediction,
+  /// a scene's obstacle touched the hand or the object during the lift: the grasp cannot be
+  /// carried away (the hold failed; no push ran)
+  kBlocked,
 };
-/// "ok", "no_grasp", "unstable", "no_prediction".
+/// "ok", "no_grasp", "unstable", "no_prediction", "blocked".
 const char* ToString(SimStatus status);
 
 /// What a further push measured (README.md, "grasp validate" output, `pushes[]`).
@@ -144,6 +159,7 @@ struct ValidateRequest {
   /// a grip force.
   gripper::Gripper gripper;
   std::vector<SimGrasp> grasps;
+  SimScene scene;  ///< what surrounds the object (default: nothing)
   ValidateParams params;
   /// Called from one thread with (grasps done, grasps in all); may be empty.
   std::function<void(int, int)> progress;

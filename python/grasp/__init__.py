@@ -34,6 +34,7 @@ __all__ = [
     "Mesh",
     "Plan",
     "PlannedGrasp",
+    "Scene",
     "Surface",
     "build_database",
     "evaluate",
@@ -526,6 +527,65 @@ class PlannedGrasp:
         return f"grasp.PlannedGrasp(rank={self.rank}, score={self.score!r}, width={self.width!r})"
 
 
+class Scene:
+    """A scene file (``grasp plan --scene``; docs/formats/scene.md): the object placed in the
+    scene frame W, the obstacles around it and an optional support plane. ``Scene.load(path)``
+    reads and checks it as the command does (ValueError naming the field of a bad file).
+
+    ``path``, ``frame`` (the scene frame's name), ``X_WO`` (4, 4), ``object_mesh`` (the object's
+    mesh file, resolved against the scene's folder), ``object_units`` ("m", "cm", "mm" or None),
+    ``obstacles`` (dicts: ``kind`` "mesh", "box", "cylinder" or "sphere", ``X_WB`` (4, 4), and
+    ``mesh`` for a mesh) and ``support`` ((4,) [nx, ny, nz, d] in W, or None). ``mesh()`` loads
+    the object. ``plan(scene=...)`` plans in the scene."""
+
+    __slots__ = ("_fields",)
+
+    def __init__(self, fields):
+        self._fields = fields
+
+    @classmethod
+    def load(cls, path):
+        """Reads the scene file ``path``."""
+        return cls(_grasp.read_scene(_path(path, "path")))
+
+    @property
+    def path(self):
+        return self._fields["file"]
+
+    @property
+    def frame(self):
+        return self._fields["frame"]
+
+    @property
+    def X_WO(self):
+        return _rows(self._fields["X_WO"], 4)
+
+    @property
+    def object_mesh(self):
+        return self._fields["object_mesh"]
+
+    @property
+    def object_units(self):
+        return self._fields["object_units"]
+
+    @property
+    def obstacles(self):
+        return [dict(o, X_WB=_rows(o["X_WB"], 4)) for o in self._fields["obstacles"]]
+
+    @property
+    def support(self):
+        support = self._fields["support"]
+        return None if support is None else _vector(support)
+
+    def mesh(self):
+        """The object's Mesh, in the scene's units."""
+        return Mesh.load(self.object_mesh, units=self.object_units or "auto")
+
+    def __repr__(self):
+        return (f"grasp.Scene({self.path!r}, {len(self._fields['obstacles'])} obstacles, "
+                f"support={self._fields['support'] is not None})")
+
+
 class Plan:
     """The result of ``plan``: ``grasps`` (PlannedGrasps by rank), ``stats`` (the ``stats``
     block: counters, rejections, seconds), ``params`` (every value used) and ``document`` (the
@@ -564,8 +624,8 @@ class Plan:
         return f"grasp.Plan({len(self.grasps)} grasps)"
 
 
-def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed=0, threads=0,
-         prune=True, **options):
+def plan(mesh=None, gripper="panda", *, samples=500, top=20, score="min_radius", seed=0,
+         threads=0, prune=True, scene=None, **options):
     """Plans grasps of a mesh as ``grasp plan`` does: samples candidates, rejects colliding
     gripper poses, scores the rest by disturbance-force rejection, keeps the best ``top``
     distinct ones. The same seed gives the same grasps as ``grasp plan --seed`` for any
@@ -576,15 +636,29 @@ def plan(mesh, gripper="panda", *, samples=500, top=20, score="min_radius", seed
     options with '_' for '-' (``mu=0.5``, ``gravity=(0, 0, -0.1)``, ``sampler="antipodal"``,
     ``table=(0, 0, 1, 0)``, ...). ``prune=False`` is ``grasp plan --no-prune``: every
     collision-free candidate is evaluated (the same grasps; only the search's counters
-    differ). Runs with the GIL released. Returns a Plan. Raises ValueError with the command's
-    message (an unknown option lists the allowed ones).
+    differ). ``scene`` (a Scene or a scene file's path) is ``grasp plan --scene``: the object is
+    the scene's (give no ``mesh``), every gripper configuration is checked against its
+    obstacles and support, and the document adds the ``scene`` block and each grasp's ``X_WG``
+    and ``clearance``. Runs with the GIL released. Returns a Plan. Raises ValueError with the
+    command's message (an unknown option lists the allowed ones).
     """
+    scene_path = ""
+    if scene is not None:
+        if not isinstance(scene, Scene):
+            scene = Scene.load(scene)
+        if mesh is not None:
+            raise ValueError("plan: mesh and a scene's object are both given: the scene names "
+                             "the mesh")
+        mesh = scene.mesh()
+        scene_path = scene.path
+    elif mesh is None:
+        raise ValueError("plan: give a mesh (or a scene)")
     mesh = _mesh_of(mesh)
     gripper = _gripper_of(gripper)
     document, messages = _grasp.plan(
         mesh._mesh, gripper._gripper,
         _options(samples=samples, top=top, score=score, seed=seed, threads=threads, **options),
-        _flag(prune, "prune"))
+        _flag(prune, "prune"), scene_path)
     _emit(messages)
     return Plan(document)
 

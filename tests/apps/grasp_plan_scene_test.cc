@@ -65,12 +65,23 @@ TEST_CASE("grasp plan --scene: beside a wall 5 mm away, no gripper reaches into 
   const json doc = PlanScene(scratch, text, 400, &run);
   REQUIRE(!doc["grasps"].empty());
   CHECK(doc["stats"]["rejections"]["collision_obstacle"].get<int>() > 0);
-  // validate holds the object alone, and says so
+  // validate simulates the scene (the lift goes up along the wall: it is not blocked)
   const Run validate = RunGrasp(scratch, "validate --plan " + Quote(scratch.out("plan.json")) +
                                              " --top 1 --shake-cycles 1 --push-rate 20 --out " +
                                              Quote(scratch.root("v.json")));
+  INFO("validate: " << validate.err);
   CHECK(validate.code == 0);
-  CHECK_THAT(validate.err, Catch::Contains("scene (its obstacles and support) is not simulated"));
+  CHECK(validate.err.find("not simulated") == std::string::npos);
+  const json simulated = json::parse(ReadFile(scratch.root("v.json")));
+  CHECK(simulated["objects"][0]["scene"] == scratch.in("scene.yaml"));
+  CHECK(simulated["objects"][0]["validations"][0]["status"] != "blocked");
+  // a scene changed since the plan is refused
+  scratch.Write("scene.yaml", text + "  # edited\nframe: other\n");
+  const Run changed = RunGrasp(scratch, "validate --plan " + Quote(scratch.out("plan.json")) +
+                                            " --top 1 --out " + Quote(scratch.root("w.json")));
+  grasp::apps::testing::CheckErrorLine(changed, "grasp validate: error: ",
+                                       "is not the one the plan was made in");
+  CHECK_FALSE(fs::exists(scratch.root("w.json")));
   CHECK(doc["scene"]["obstacles"].size() == 1);
   CHECK(doc["scene"]["support"] == json({0.0, 0.0, 1.0, 0.0}));
   // the grippers at their grasps, and along their approach from the standoff (0.05 m back

@@ -79,7 +79,7 @@ TEST_CASE("ReadSceneFile: the object, obstacles of every kind and the support", 
   // the support in O: W's points on the plane z_W = -0.01 satisfy n_O . p_O = d_O
   const std::optional<gripper::Plane> support = SupportInO(scene);
   REQUIRE(support);
-  for (const Eigen::Vector3d p_W : {Eigen::Vector3d(0, 0, -0.01), Eigen::Vector3d(3, -2, -0.01)}) {
+  for (const Eigen::Vector3d& p_W : {Eigen::Vector3d(0, 0, -0.01), Eigen::Vector3d(3, -2, -0.01)}) {
     const Eigen::Vector3d p_O = scene.X_WO.inverse() * p_W;
     CHECK(support->normal.dot(p_O) == Approx(support->offset).margin(1e-12));
   }
