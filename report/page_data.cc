@@ -23,6 +23,7 @@
 #include "io/object_loader.h"
 #include "io/plan_config.h"
 #include "io/plan_document.h"
+#include "io/scene_file.h"
 #include "io/scores.h"
 
 namespace grasp::report {
@@ -435,6 +436,30 @@ Json Sections(const evaluator::ObjectModel& model, int n, double grip_force,
   return sections;
 }
 
+/// A scene plan's surroundings for the page, null without a scene: each obstacle's mesh in O
+/// (MeshData) and the support [nx, ny, nz, d] in O (or null), from the scene file read again.
+Json SceneData(const std::string& scene_path, const std::string& where) {
+  if (scene_path.empty()) return nullptr;
+  Json out;
+  out["file"] = scene_path;
+  Json obstacles = Json::array();
+  std::optional<gripper::Plane> support;
+  try {
+    const io::SceneFile scene = io::ReadSceneFile(scene_path);
+    for (const geometry::TriangleMesh& obstacle : io::ObstaclesInO(scene)) {
+      obstacles.push_back(MeshData(obstacle));
+    }
+    support = io::SupportInO(scene);
+  } catch (const std::exception& e) {
+    throw InputError(where + ": " + e.what());
+  }
+  out["obstacles"] = std::move(obstacles);
+  out["support"] = support ? Json{support->normal.x(), support->normal.y(), support->normal.z(),
+                                  support->offset}
+                           : Json(nullptr);
+  return out;
+}
+
 }  // namespace
 
 Json ObjectPageData(const Json& plan, const std::string& file, const ReportParams& params) {
@@ -487,6 +512,7 @@ Json ObjectPageData(const Json& plan, const std::string& file, const ReportParam
   data["best_score_text"] =
       FormatRadius(NumberOr(best, "score", kInf), min_radius ? grip_force : 0.0);
   data["mesh"] = MeshData(model.mesh);
+  data["scene"] = SceneData(setup.scene, where);
   data["centroid"] = Point(model.p_OR);
   data["r_max"] = Rounded(model.r_max);
 

@@ -53,7 +53,8 @@
   var gripperMeshes = data.gripper_meshes || [];
   var objectTriangles = mesh.triangles.length / 3;
   var COLORS = {object: 0xbec6d7, gripper: 0x606c88, contactLink: 0xee963c, outline: 0xd62728,
-                other: 0x8c8c8c, contact: 0x2ca02c, approach: 0x1f77b4, worst: 0x9467bd};
+                other: 0x8c8c8c, contact: 0x2ca02c, approach: 0x1f77b4, worst: 0x9467bd,
+                obstacle: 0xa0522d, support: 0x8fbc8f};
 
   // a grasp's gripper: its parts' meshes ([mesh, contact, X_OP 3 x 4] each) in O
   function gripperParts(g, faint) {
@@ -98,6 +99,30 @@
   // the scene of the object views: the object, then the grasps (rebuilt on a new choice)
   var objectScene = S3.scene();
   objectScene.add(S3.mesh(mesh.vertices, mesh.triangles, COLORS.object, 1));
+  // a scene plan's obstacles, faded, and its support: a faint square of the plane around the
+  // object's foot on it
+  var sceneCounts = {obstacles: 0, support: 0};
+  if (data.scene) {
+    data.scene.obstacles.forEach(function (o) {
+      objectScene.add(S3.mesh(o.vertices, o.triangles, COLORS.obstacle, 0.25));
+      sceneCounts.obstacles++;
+    });
+    var plane = data.scene.support;
+    if (plane) {
+      var n = [plane[0], plane[1], plane[2]], c = data.centroid;
+      var foot = add(c, n, plane[3] - (n[0] * c[0] + n[1] * c[1] + n[2] * c[2]));
+      var t = new THREE.Vector3(Math.abs(n[0]) < 0.9 ? 1 : 0, Math.abs(n[0]) < 0.9 ? 0 : 1, 0);
+      var u = new THREE.Vector3(n[0], n[1], n[2]).cross(t).normalize();
+      var v = new THREE.Vector3(n[0], n[1], n[2]).cross(u);
+      var r = 3 * extent, square = [];
+      [[-1, -1], [1, -1], [1, 1], [-1, 1]].forEach(function (k) {
+        square.push(foot[0] + r * (k[0] * u.x + k[1] * v.x), foot[1] + r * (k[0] * u.y + k[1] * v.y),
+                    foot[2] + r * (k[0] * u.z + k[1] * v.z));
+      });
+      objectScene.add(S3.mesh(square, [0, 1, 2, 0, 2, 3], COLORS.support, 0.2));
+      sceneCounts.support = 1;
+    }
+  }
   var graspGroup = null, counts = null;
   function buildGrasps() {
     if (graspGroup) {
@@ -106,7 +131,7 @@
     }
     graspGroup = new THREE.Group();
     counts = {grasps: 0, contacts: 0, worst: 0, triangles: objectTriangles, gripperTriangles: 0,
-              selected: selected};
+              selected: selected, obstacles: sceneCounts.obstacles, support: sceneCounts.support};
     // the other top grasps: faint, on demand
     data.grasps.forEach(function (g, i) {
       if (i === selected || !g.outline || !showOthers.checked) return;
@@ -279,7 +304,9 @@
       'Mesh ' + data.mesh_path + ' (' + mesh.num_triangles + ' triangles); gripper ' + data.gripper +
       (gf ? ' (grip force ' + fmt(gf) + ' N)' : ' (grip force not configured)') + '; ' +
       data.num_grasps + ' grasps ranked by ' + data.score + ', the best ' + data.grasps.length +
-      ' drawn' + (data.draw_gripper ? '' : ' (contact sets: no gripper)') + '.';
+      ' drawn' + (data.draw_gripper ? '' : ' (contact sets: no gripper)') +
+      (data.scene ? '; in the scene ' + data.scene.file + ' (' + sceneCounts.obstacles +
+       ' obstacles, faded' + (sceneCounts.support ? '; its support in green' : '') + ')' : '') + '.';
   document.getElementById('worst-text').textContent = data.worst ?
       'Worst-case disturbance of the best grasp: a force of S = ' + data.worst.text +
       ' along ' + fmtVec(data.worst.direction) + ' at mesh vertex ' + data.worst.vertex + ' ' +

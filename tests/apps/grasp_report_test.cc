@@ -618,6 +618,60 @@ TEST_CASE("grasp report: a relative mesh path is also looked up beside the plan 
   CHECK(fs::exists(scratch.out("report/can.html")));
 }
 
+/// Plans the can beside a wall on a table (a scene in in/, naming the shipped can); returns the
+/// plan's path.
+std::string WallPlan(const Scratch& scratch) {
+  const std::string scene = scratch.Write(
+      "wall.yaml", "object: {mesh: " + grasp::testing::SourceFile("data/can.obj") +
+                       ", pose: [0, 0, 0, 1, 0, 0, 0]}\n"
+                       "obstacles:\n  - {box: [0.02, 0.4, 0.3], pose: [0.048, 0, 0.15, 1, 0, 0, 0]}\n"
+                       "support: {plane: [0, 0, 1, 0]}\n");
+  const std::string plan = scratch.in("wall_plan.json");
+  const Run run = RunGrasp(scratch, "plan --quiet --scene " + Quote(scene) +
+                                        " --samples 200 --top 4 --threads 1 --out " + Quote(plan));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  return plan;
+}
+
+TEST_CASE("grasp report: a scene plan's obstacles and support drawn, in headless Chromium",
+          "[apps][report][browser][scene]") {
+  GRASP_REQUIRE_BROWSER();
+  Scratch scratch;
+  const std::string plan = WallPlan(scratch);
+  const json doc = json::parse(ReadFile(plan));
+  const Run run = RunGrasp(
+      scratch, "report --quiet --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
+  INFO("stderr: " << run.err);
+  REQUIRE(run.code == 0);
+  const std::string can = scratch.out("report/can.html");
+  const BrowserRun browser = CheckInBrowser(scratch, {can});
+  REQUIRE(browser.skipped.empty());
+  CHECK(browser.code == 0);
+  REQUIRE(browser.pages.count(can) == 1);
+  const json& page = browser.pages.at(can);
+  INFO(page.dump());
+  const int triangles = doc["object"]["mesh"]["triangles"];
+  for (const char* id : {"view-3d", "view-front", "view-side", "view-top"}) {
+    const json view = ElementById(page, id);
+    CHECK(IntOf(view, "obstacles") == 1);
+    CHECK(IntOf(view, "support") == 1);
+    // the object, the wall's 12 triangles, the support's 2 and the Panda's 36
+    CheckWebGlDrawn(view, triangles + 12 + 2 + 36);
+  }
+}
+
+TEST_CASE("grasp report: a scene plan whose scene file is gone is one line, exit 2",
+          "[apps][report][scene]") {
+  Scratch scratch;
+  const std::string plan = WallPlan(scratch);
+  fs::remove(scratch.in("wall.yaml"));
+  const Run run = RunGrasp(
+      scratch, "report --quiet --plan " + Quote(plan) + " --out " + Quote(scratch.out("report")));
+  grasp::apps::testing::CheckErrorLine(run, "grasp report: error: ", "wall.yaml");
+  CHECK(scratch.OutFiles().empty());
+}
+
 TEST_CASE("grasp report: a URDF gripper's real meshes at the grasp's joints, in headless Chromium",
           "[apps][report][browser][urdf]") {
   GRASP_REQUIRE_SHARED(urdf, "grippers/robotiq_2f85/robotiq_2f85.urdf");
