@@ -73,9 +73,9 @@ void PrintSummary(const std::string& db, const batch::BuildResult& r) {
 void Run(DbBuildOptions& o, int* exit_code) {
   batch::BuildRequest request;
   request.meshes = o.meshes;
+  request.scenes = o.scenes;
   request.db = o.db;
   if (!o.config.empty()) io::ReadPlanConfig(o.config, &request.setup);
-  io::CheckNoScene(request.setup, "grasp db build");
   o.plan.Apply(&request.setup);
   o.build.Apply(&request.params);
   request.version = GRASP_VERSION;
@@ -110,8 +110,15 @@ CLI::App* AddDbBuildCommand(CLI::App* db, DbBuildOptions* o) {
                    "A directory searched recursively for meshes by --ext, or a list file with "
                    "one mesh path per line (relative to the list file; '#' starts a comment). "
                    "Object names are the paths relative to it, without extension.")
-      ->type_name("DIR|LIST")
-      ->required();
+      ->type_name("DIR|LIST");
+  build
+      ->add_option("--scenes", o->scenes,
+                   "Instead of --meshes: a directory searched recursively for scene files "
+                   "(.yaml, .yml; docs/formats/scene.md), or a list file of them. Each scene's "
+                   "object is planned in it, as 'grasp plan --scene' plans it; the object's "
+                   "name is the scene's, its content hash covers the scene file and every mesh "
+                   "it names.")
+      ->type_name("DIR|LIST");
   build
       ->add_option("--db", o->db, "The database file, created if missing; objects are added to it.")
       ->type_name("FILE")

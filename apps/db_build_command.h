@@ -13,6 +13,7 @@ namespace grasp::apps {
 /// The options of `grasp db build`.
 struct DbBuildOptions {
   std::string meshes;  ///< directory or list file
+  std::string scenes;  ///< directory or list file of scene files (instead of meshes)
   std::string db;      ///< database file
   bool quiet = false;
   std::string config;  ///< planning config YAML ("" = none)

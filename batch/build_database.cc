@@ -18,7 +18,9 @@
 #include "io/masses_file.h"
 #include "io/mesh_list.h"
 #include "io/object_loader.h"
+#include "io/params_io.h"
 #include "io/plan_document.h"
+#include "io/scene_file.h"
 #include "io/text_values.h"
 #include "io/threads.h"
 #include "planner/planner_model.h"
@@ -33,7 +35,8 @@ using io::Json;
 
 /// An object to plan: where it is and what identifies it.
 struct Job {
-  io::MeshEntry mesh;
+  io::MeshEntry mesh;  ///< the object's mesh, or its scene file
+  bool scene = false;
   std::string content_hash;
   std::string read_error;  ///< why the file could not be hashed ("" when it could)
 };
@@ -72,11 +75,19 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
   const auto start = Clock::now();
   try {
     if (!job.read_error.empty()) throw InputError(job.read_error);
-    // the object
+    // the object, alone or in its scene (whose units and support apply)
+    std::optional<io::SceneFile> scene;
+    io::PlanSetup setup = *p.setup;
+    std::string mesh_path = job.mesh.path;
+    if (job.scene) {
+      scene = io::ReadSceneFile(job.mesh.path);
+      io::ApplySceneToSetup(*scene, &setup);
+      mesh_path = scene->object_mesh;
+    }
     io::ObjectLoadParams load;
     load.meters = true;
-    load.units = p.setup->units;
-    io::LoadedObject object = io::LoadObject(job.mesh.path, load);
+    load.units = setup.units;
+    io::LoadedObject object = io::LoadObject(mesh_path, load);
     if (p.settings.params.sampler != planner::SamplerKind::kContactSet) {
       io::CheckObjectUnits(object, p.settings.gripper);
     }
@@ -92,13 +103,25 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
     write.object.bbox_min = mesh.vertices.colwise().minCoeff().transpose();
     write.object.bbox_max = mesh.vertices.colwise().maxCoeff().transpose();
     const Json mesh_json = io::MeshToJson(object);
-    const planner::PlannerModel model(std::move(object.model), p.settings.gripper);
+    const planner::PlannerModel model(
+        std::move(object.model), p.settings.gripper,
+        scene ? io::ObstaclesInO(*scene) : std::vector<geometry::TriangleMesh>());
+    if (scene) {
+      for (std::string& warning : io::SceneWarnings(*scene, model)) {
+        warnings->push_back(std::move(warning));
+      }
+    }
 
     // plan
     planner::PlanRequest request;
     request.params = p.settings.params;
     request.params.threads = threads;
     Json params = p.params;
+    if (scene) {
+      request.params.collision.table = setup.params.collision.table;
+      params["table"] = io::ParamsToJson(setup)["table"];
+      params["scene"] = job.mesh.path;
+    }
     if (p.masses) {  // listed: BuildDatabase checked every object
       request.params.mass = p.masses->Find(job.mesh.name, job.mesh.path).value_or(0.0);
       params["mass"] = request.params.mass;
@@ -119,9 +142,10 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
     input.gripper_source = p.setup->gripper;
     input.gripper = &p.settings.gripper;
     input.params = params;
-    input.params["mesh"] = job.mesh.path;
+    input.params["mesh"] = mesh_path;
     input.params["out"] = nullptr;
     Json doc = io::PlanDocument(input, plan);
+    if (scene) io::AddSceneToPlan(*scene, model, request.params.collision, plan, &doc);
     doc.erase("grasps");
     result.plan_json = doc.dump();
     for (const planner::PlannedGrasp& g : plan.grasps) {
@@ -142,15 +166,34 @@ database::ObjectWrite PlanObject(const Job& job, const Planning& p, int threads,
   return write;
 }
 
-/// The objects of the meshes in the shard, by content hash (an unreadable file by its path:
-/// it fails when planned).
-std::vector<Job> ListJobs(const std::vector<io::MeshEntry>& meshes, const database::Shard& shard) {
+/// A scene's content hash: that of its file and of every mesh it names (the object's and the
+/// mesh obstacles'), so that editing any of them makes a new object.
+/// @throws InputError for a scene that does not read, std::runtime_error for a file that does
+///         not hash.
+std::string SceneContentHash(const std::string& path) {
+  const io::SceneFile scene = io::ReadSceneFile(path);
+  std::string hashes = "scene " + database::Sha256FileHex(path) + "\nobject " +
+                       database::Sha256FileHex(scene.object_mesh);
+  for (const io::SceneObstacle& obstacle : scene.obstacles) {
+    if (obstacle.kind == io::SceneObstacle::Kind::kMesh) {
+      hashes += "\nobstacle " + database::Sha256FileHex(obstacle.mesh);
+    }
+  }
+  return database::Sha256Hex(hashes);
+}
+
+/// The objects of the meshes (or scene files) in the shard, by content hash (an unreadable file
+/// by its path: it fails when planned).
+std::vector<Job> ListJobs(const std::vector<io::MeshEntry>& meshes, bool scenes,
+                          const database::Shard& shard) {
   std::vector<Job> jobs;
   for (const io::MeshEntry& mesh : meshes) {
     Job job;
     job.mesh = mesh;
+    job.scene = scenes;
     try {
-      job.content_hash = database::Sha256FileHex(mesh.path);
+      job.content_hash =
+          scenes ? SceneContentHash(mesh.path) : database::Sha256FileHex(mesh.path);
     } catch (const std::exception& e) {
       job.read_error = e.what();
       job.content_hash = database::Sha256Hex("unreadable:" + mesh.path);
@@ -327,8 +370,15 @@ BuildResult BuildDatabase(const BuildRequest& request) {
   if (params.jobs < 1) {
     throw InputError("--jobs " + std::to_string(params.jobs) + ": must be at least 1");
   }
+  if (request.meshes.empty() == request.scenes.empty()) {
+    throw InputError(request.meshes.empty() ? "give --meshes (or --scenes)"
+                                            : "--meshes and --scenes are both given: give one");
+  }
+  const bool scenes = !request.scenes.empty();
+  io::CheckNoScene(request.setup, "grasp db build");
   const std::vector<io::MeshEntry> meshes =
-      io::ListMeshes(request.meshes, io::ParseExtensions(params.ext, "--ext"), "--meshes");
+      scenes ? io::ListMeshes(request.scenes, {"yaml", "yml"}, "--scenes")
+             : io::ListMeshes(request.meshes, io::ParseExtensions(params.ext, "--ext"), "--meshes");
   if (request.db.empty()) throw InputError("--db '': an empty path (give the database file)");
   const fs::path db_dir = fs::absolute(request.db).parent_path();
   std::error_code ec;
@@ -336,7 +386,7 @@ BuildResult BuildDatabase(const BuildRequest& request) {
     throw InputError("--db '" + request.db + "': directory '" + db_dir.string() +
                      "' does not exist");
   }
-  const std::vector<Job> jobs = ListJobs(meshes, result.shard);
+  const std::vector<Job> jobs = ListJobs(meshes, scenes, result.shard);
   if (!params.masses.empty()) {
     planning.masses = io::ReadMassesFile(params.masses);
     CheckMassesList(*planning.masses, jobs);

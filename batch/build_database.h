@@ -101,6 +101,10 @@ struct ObjectProgress {
 /// A build: the meshes, the database, the planning and the schedule.
 struct BuildRequest {
   std::string meshes;   ///< a directory searched recursively by params.ext, or a list file
+  /// Instead of meshes: a directory searched recursively for scene files (.yaml, .yml), or a
+  /// list file of them; one object per scene, planned in it (its name the scene's, its content
+  /// hash that of the scene file and every mesh it names).
+  std::string scenes;
   std::string db;       ///< the database file, created if missing
   io::PlanSetup setup;  ///< the planning (a config file already applied)
   BuildParams params;

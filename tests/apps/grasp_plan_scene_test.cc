@@ -211,3 +211,63 @@ TEST_CASE("grasp plan --scene: bad scenes and conflicts are one line, exit 2, no
   grasp::apps::testing::CheckErrorLine(db, "grasp db build: error: ", "scene");
   CHECK(scratch.OutFiles().empty());
 }
+
+TEST_CASE("grasp db build --scenes: one object per scene, its grasps those of grasp plan --scene, "
+          "its key covering every file the scene names",
+          "[apps][db][scene]") {
+  Scratch scratch;
+  fs::create_directories(scratch.in("scenes"));
+  fs::copy_file(Can(), scratch.in("can.obj"));
+  // the can by a wall, and the can lying on its side on a table (no obstacle)
+  scratch.Write("scenes/wall.yaml",
+                "object: {mesh: ../can.obj, pose: [0, 0, 0, 1, 0, 0, 0]}\n"
+                "obstacles:\n  - {box: [0.02, 0.4, 0.3], pose: [0.048, 0, 0.15, 1, 0, 0, 0]}\n"
+                "support: {plane: [0, 0, 1, 0]}\n");
+  scratch.Write("scenes/lying.yaml",
+                "object: {mesh: ../can.obj, pose: [0, 0, 0.033, 0.7071067811865476, "
+                "0.7071067811865476, 0, 0]}\nsupport: {plane: [0, 0, 1, 0]}\n");
+  const std::string options = " --samples 150 --top 4 --threads 1 ";
+  const std::string db = Quote(scratch.out("db.sqlite"));
+  const Run build =
+      RunGrasp(scratch, "db build --scenes " + Quote(scratch.in("scenes")) + " --db " + db + options);
+  INFO("build: " << build.err << build.out);
+  REQUIRE(build.code == 0);
+  CHECK(build.out.find("2 objects done, 0 failed") != std::string::npos);
+  const Run query = RunGrasp(scratch, "db query --db " + db);
+  REQUIRE(query.code == 0);
+  const json docs = json::parse(query.out);
+  REQUIRE(docs.size() == 2);
+  for (const json& stored : docs) {
+    const std::string name = stored["object"]["name"];
+    INFO("scene " << name);
+    const std::string scene = scratch.in("scenes/" + name + ".yaml");
+    const Run plan = RunGrasp(scratch, "plan --quiet --scene " + Quote(scene) + options +
+                                           "--out " + Quote(scratch.root(name + ".json")));
+    REQUIRE(plan.code == 0);
+    json planned = json::parse(ReadFile(scratch.root(name + ".json")));
+    REQUIRE(!planned["grasps"].empty());
+    // the stored grasps are the planned ones but for the scene's per-grasp fields
+    for (json& g : planned["grasps"]) {
+      g.erase("X_WG");
+      g.erase("clearance");
+    }
+    CHECK(stored["grasps"] == planned["grasps"]);
+    CHECK(stored["scene"] == planned["scene"]);
+    CHECK(stored["params"]["table"] == planned["params"]["table"]);
+    CHECK(stored["params"]["scene"] == fs::absolute(scene).lexically_normal().string());
+  }
+  // resume: nothing to do; the object mesh edited: both scenes planned again
+  const Run again =
+      RunGrasp(scratch, "db build --scenes " + Quote(scratch.in("scenes")) + " --db " + db + options);
+  CHECK(again.out.find("0 objects done, 0 failed, 2 already complete") != std::string::npos);
+  { std::ofstream(scratch.in("can.obj"), std::ios::app) << "# edited\n"; }
+  const Run edited =
+      RunGrasp(scratch, "db build --scenes " + Quote(scratch.in("scenes")) + " --db " + db + options);
+  CHECK(edited.out.find("2 objects done, 0 failed, 0 already complete") != std::string::npos);
+  // --meshes and --scenes: give one
+  const Run both = RunGrasp(scratch, "db build --scenes " + Quote(scratch.in("scenes")) +
+                                         " --meshes " + Quote(scratch.in("scenes")) + " --db " +
+                                         Quote(scratch.out("other.sqlite")));
+  grasp::apps::testing::CheckErrorLine(both, "grasp db build: error: ", "both given");
+  CHECK_FALSE(fs::exists(scratch.out("other.sqlite")));
+}
