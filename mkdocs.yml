@@ -21,6 +21,7 @@ nav:
       - grasp bench: commands/bench.md
       - grasp gripper: commands/gripper.md
       - grasp validate: commands/validate.md
+      - grasp scene: commands/scene.md
   - Grippers: grippers.md
   - Contact model: contact-model.md
   - Scaling out on a cluster: cluster.md

@@ -15,6 +15,7 @@ add_library(grasp_apps STATIC
   interrupt.cc
   plan_command.cc
   report_command.cc
+  scene_command.cc
   validate_command.cc
 )
 add_library(grasp::apps ALIAS grasp_apps)

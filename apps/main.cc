@@ -13,6 +13,7 @@
 #include "apps/db_command.h"
 #include "apps/eval_command.h"
 #include "apps/gripper_command.h"
+#include "apps/scene_command.h"
 #include "apps/help_formatter.h"
 #include "apps/help_markdown.h"
 #include "apps/plan_command.h"
@@ -77,6 +78,8 @@ int main(int argc, char** argv) {
   CLI::App* validate = grasp::apps::AddValidateCommand(app, &validate_options);
   grasp::apps::GripperCommandOptions gripper_options;
   const auto [gripper_check, gripper_show] = grasp::apps::AddGripperCommands(app, &gripper_options);
+  grasp::apps::SceneCommandOptions scene_options;
+  CLI::App* scene_generate = grasp::apps::AddSceneCommand(app, &scene_options);
   grasp::apps::HelpCommandOptions help_options;
   CLI::App* help = grasp::apps::AddHelpCommand(app, &help_options);
 
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
   if (validate->parsed()) return grasp::apps::RunValidate(validate_options);
   if (gripper_check->parsed()) return grasp::apps::RunGripperCheck(gripper_options);
   if (gripper_show->parsed()) return grasp::apps::RunGripperShow(gripper_options);
+  if (scene_generate->parsed()) return grasp::apps::RunSceneGenerate(scene_options);
   if (help->parsed()) return grasp::apps::RunHelp(app, help_options);
   return 2;
 }

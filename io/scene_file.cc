@@ -1,6 +1,7 @@
 #include "io/scene_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -284,6 +285,74 @@ void ApplySceneToSetup(const SceneFile& scene, PlanSetup* setup) {
     }
     setup->params.collision.table = SupportInO(scene);
   }
+}
+
+namespace {
+
+/// A number with every bit kept.
+std::string Exact(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+/// [x, y, z, qw, qx, qy, qz] of X (qw >= 0).
+std::string PoseText(const Eigen::Isometry3d& X) {
+  Eigen::Quaterniond q(X.linear());
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() *= -1.0;
+  const Eigen::Vector3d& p = X.translation();
+  return "[" + Exact(p.x()) + ", " + Exact(p.y()) + ", " + Exact(p.z()) + ", " + Exact(q.w()) +
+         ", " + Exact(q.x()) + ", " + Exact(q.y()) + ", " + Exact(q.z()) + "]";
+}
+
+/// A mesh entry's {mesh: "PATH", units: U} part, the path relative to `folder`.
+std::string MeshText(const std::string& mesh, std::optional<LengthUnit> units,
+                     const std::string& folder) {
+  std::error_code error;
+  const std::filesystem::path relative = std::filesystem::relative(
+      std::filesystem::absolute(mesh), std::filesystem::absolute(folder), error);
+  const std::string path = error || relative.empty() ? mesh : relative.generic_string();
+  std::string text = "mesh: " + Json(path).dump();
+  if (units) text += std::string(", units: ") + ToString(*units);
+  return text;
+}
+
+}  // namespace
+
+std::string SceneToYaml(const SceneFile& scene, const std::string& folder,
+                        const std::string& comment) {
+  std::string out;
+  if (!comment.empty()) out += "# " + comment + "\n";
+  out += "frame: " + Json(scene.frame).dump() + "\n";
+  out += "object: {" + MeshText(scene.object_mesh, scene.object_units, folder) +
+         ", pose: " + PoseText(scene.X_WO) + "}\n";
+  if (!scene.obstacles.empty()) out += "obstacles:\n";
+  for (const SceneObstacle& o : scene.obstacles) {
+    std::string shape;
+    switch (o.kind) {
+      case SceneObstacle::Kind::kMesh:
+        shape = MeshText(o.mesh, o.units, folder);
+        break;
+      case SceneObstacle::Kind::kBox:
+        shape = "box: [" + Exact(o.size.x()) + ", " + Exact(o.size.y()) + ", " +
+                Exact(o.size.z()) + "]";
+        break;
+      case SceneObstacle::Kind::kCylinder:
+        shape = "cylinder: [" + Exact(o.radius) + ", " + Exact(o.length) + "]";
+        break;
+      case SceneObstacle::Kind::kSphere:
+        shape = "sphere: " + Exact(o.radius);
+        break;
+    }
+    out += "  - {" + shape + ", pose: " + PoseText(o.X_WB) + "}\n";
+  }
+  if (scene.support_W) {
+    const Eigen::Vector4d& p = *scene.support_W;
+    out += "support: {plane: [" + Exact(p(0)) + ", " + Exact(p(1)) + ", " + Exact(p(2)) + ", " +
+           Exact(p(3)) + "]}\n";
+  }
+  return out;
 }
 
 Json SceneToJson(const SceneFile& scene) {

@@ -86,6 +86,12 @@ void AddSceneToPlan(const SceneFile& scene, const planner::PlannerModel& model,
 ///         given").
 void ApplySceneToSetup(const SceneFile& scene, PlanSetup* setup);
 
+/// The scene as a scene file (YAML) that ReadSceneFile reads back: mesh paths relative to
+/// `folder` (where the file goes), poses with every bit of their numbers, `comment` (one line,
+/// may be empty) as its first line.
+std::string SceneToYaml(const SceneFile& scene, const std::string& folder,
+                        const std::string& comment);
+
 /// The `scene` block of a plan document: file, frame, X_WO (4 rows), obstacles (each kind and
 /// pose X_WB), support (plane in W, or null).
 Json SceneToJson(const SceneFile& scene);

@@ -149,6 +149,7 @@ grasp_add_suite(validate_tests
   SOURCES
     validate/further_pushes_test.cc
     validate/mjcf_scene_test.cc
+    validate/tabletop_test.cc
     validate/validate_scene_test.cc
     validate/validate_test.cc
     validate/pad_contact_test.cc

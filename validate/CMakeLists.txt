@@ -4,6 +4,9 @@ add_library(grasp_validate
   grasp_trials.cc
   mjcf_scene.cc
   mjcf_surroundings.cc
+  mujoco_model.cc
+  settle.cc
+  tabletop.cc
   validate.cc
 )
 add_library(grasp::validate ALIAS grasp_validate)

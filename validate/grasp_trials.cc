@@ -11,6 +11,7 @@
 
 #include "gripper/kinematic_gripper.h"
 #include "validate/mjcf_surroundings.h"
+#include "validate/mujoco_model.h"
 
 namespace grasp::validate {
 namespace {
@@ -20,15 +21,6 @@ constexpr double kHoldRest = 0.2;     ///< s, still after the shake before the h
 constexpr double kCloseDwell = 0.05;  ///< s, every finger touching before the object is let go
 constexpr double kTouchGap = 0.0005;  ///< m, a settled finger this close touches the object
 constexpr double kDeg = M_PI / 180.0;
-
-// MuJoCo's errors become exceptions (never its printf and exit), its warnings are counted in
-// mjData and otherwise dropped.
-[[noreturn]] void ThrowMujocoError(const char* message) {
-  std::string text = message;
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  throw std::runtime_error("MuJoCo: " + text);
-}
-void IgnoreMujocoWarning(const char*) {}
 
 /// Owns a compiled model and its data.
 struct Sim {
@@ -54,29 +46,7 @@ struct Sim {
 /// Compiles the scene's MJCF through MuJoCo's virtual file system (nothing touches the disk)
 /// and sets its start.
 void LoadScene(const Scene& scene, Sim* sim) {
-  const std::string& xml = scene.mjcf;
-  // mjVFS holds every file name inline (megabytes): on the heap
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "grasp_validate.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error("MuJoCo: cannot make the in-memory scene file");
-  }
-  const int index = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
-  char error[1000] = "";
-  {
-    // the MJCF parser keeps global state
-    static std::mutex parser;
-    std::lock_guard<std::mutex> lock(parser);
-    sim->m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-  }
-  mj_deleteVFS(vfs.get());
-  if (sim->m == nullptr) {
-    std::string text = error;
-    std::replace(text.begin(), text.end(), '\n', ' ');
-    throw std::runtime_error("MuJoCo: cannot compile the scene: " + text);
-  }
+  sim->m = CompileMjcf(scene.mjcf);
   sim->d = mj_makeData(sim->m);
   sim->object = mj_name2id(sim->m, mjOBJ_BODY, kObjectBody);
   sim->palm = mj_name2id(sim->m, mjOBJ_BODY, kPalmBody);
@@ -486,13 +456,6 @@ bool HoldTrial(const ValidateParams& p, const Eigen::Isometry3d& X_WG_settled,
 
 }  // namespace
 
-void InstallMujocoHandlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_error = ThrowMujocoError;
-    mju_user_warning = IgnoreMujocoWarning;
-  });
-}
 
 GraspValidation SimulateGrasp(const SceneInput& scene, const SimGrasp& grasp, double grip_force) {
   const auto start = std::chrono::steady_clock::now();

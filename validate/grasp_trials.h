@@ -11,10 +11,6 @@ namespace grasp::validate {
 /// s, a constant push of the bisection rises smoothly from 0 over this time, then is held.
 constexpr double kPushRise = 0.02;
 
-/// Makes MuJoCo's errors exceptions ("MuJoCo: ...", never its print and exit) and drops its
-/// warnings (they are read from mjData); once per process.
-void InstallMujocoHandlers();
-
 /// The three trials of one grasp on the scene `scene` (the object's pieces and inertia, the
 /// gripper at the grasp), the prediction from `grasp`, pushes limited at max_push x grip_force.
 /// Deterministic. @throws std::runtime_error for a MuJoCo error.

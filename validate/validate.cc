@@ -14,6 +14,7 @@
 #include "geometry/mass_properties.h"
 #include "gripper/kinematic_gripper.h"
 #include "validate/grasp_trials.h"
+#include "validate/mujoco_model.h"
 #include "validate/mjcf_scene.h"
 
 namespace grasp::validate {

@@ -271,3 +271,54 @@ TEST_CASE("grasp db build --scenes: one object per scene, its grasps those of gr
   grasp::apps::testing::CheckErrorLine(both, "grasp db build: error: ", "both given");
   CHECK_FALSE(fs::exists(scratch.out("other.sqlite")));
 }
+
+TEST_CASE("grasp scene generate: settled tabletop scenes, the same for a seed, that grasp plan "
+          "reads",
+          "[apps][scene]") {
+  Scratch scratch;
+  fs::create_directories(scratch.in("objects"));
+  fs::copy_file(Can(), scratch.in("objects/can.obj"));
+  fs::copy_file(grasp::testing::SourceFile("data/bracket.obj"), scratch.in("objects/bracket.obj"));
+  const std::string objects = Quote(scratch.in("objects"));
+  const Run first = RunGrasp(scratch, "scene generate --objects " + objects +
+                                          " --count 2 --seed 5 --out " + Quote(scratch.out("a")));
+  INFO("stderr: " << first.err);
+  REQUIRE(first.code == 0);
+  const Run second = RunGrasp(scratch, "scene generate --objects " + objects +
+                                           " --count 2 --seed 5 --out " + Quote(scratch.out("b")));
+  REQUIRE(second.code == 0);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(scratch.out("a"))) {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  // two arrangements of both objects: a scene per object of each
+  REQUIRE(names == std::vector<std::string>({"scene_0000_bracket.yaml", "scene_0000_can.yaml",
+                                             "scene_0001_bracket.yaml", "scene_0001_can.yaml"}));
+  for (const std::string& name : names) {
+    CHECK(ReadFile(scratch.out("a/" + name)) == ReadFile(scratch.out("b/" + name)));
+  }
+  const Run other = RunGrasp(scratch, "scene generate --objects " + objects +
+                                          " --count 2 --seed 6 --out " + Quote(scratch.out("c")));
+  REQUIRE(other.code == 0);
+  CHECK(ReadFile(scratch.out("c/scene_0000_can.yaml")) !=
+        ReadFile(scratch.out("a/scene_0000_can.yaml")));
+  // each file plans: the other object is the obstacle, the table the support
+  const Run plan = RunGrasp(scratch, "plan --quiet --scene " +
+                                         Quote(scratch.out("a/scene_0000_can.yaml")) +
+                                         " --samples 200 --top 4 --out " + Quote(scratch.root("p.json")));
+  INFO("plan: " << plan.err);
+  REQUIRE(plan.code == 0);
+  const json doc = json::parse(ReadFile(scratch.root("p.json")));
+  CHECK(doc["scene"]["obstacles"].size() == 1);
+  CHECK(doc["scene"]["support"] == json({0.0, 0.0, 1.0, 0.0}));
+  // bad input: one line, exit 2, nothing written
+  const Run bad = RunGrasp(scratch, "scene generate --objects " + objects +
+                                        " --min-objects 3 --max-objects 2 --out " +
+                                        Quote(scratch.out("d")));
+  grasp::apps::testing::CheckErrorLine(bad, "grasp scene generate: error: ", "--max-objects");
+  CHECK_FALSE(fs::exists(scratch.out("d")));
+  const Run none = RunGrasp(scratch, "scene generate --objects " + Quote(scratch.in("nowhere")) +
+                                         " --out " + Quote(scratch.out("e")));
+  grasp::apps::testing::CheckErrorLine(none, "grasp scene generate: error: ", "nowhere");
+}

@@ -200,7 +200,7 @@ TEST_CASE("grasp help --markdown without a command: every command's table", "[ap
       "grasp eval",     "grasp plan",      "grasp db build",      "grasp db merge",
       "grasp db query", "grasp db export", "grasp db stats",      "grasp bench",
       "grasp report",   "grasp validate",  "grasp gripper check", "grasp gripper show",
-      "grasp help"};
+      "grasp scene generate", "grasp help"};
   CHECK(headings == expected);
   // a command with subcommands gives the tables of those below it
   const Run db = RunGrasp(scratch, "help --markdown db");
