@@ -1,6 +1,7 @@
 #include "planner/kinematic_collision.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "common/assert.h"
@@ -15,6 +16,9 @@ namespace {
 constexpr double kPathTolerance = 1e-6;
 /// Conservative-advancement steps of the closing path before it counts as blocked.
 constexpr int kMaxPathSteps = 300;
+/// A hand's closing path is checked against the scene's obstacles at this many configurations
+/// between open and closed (a jaw's every approach_step of pad travel).
+constexpr int kHandPathSamples = 10;
 
 /// The approach of the open gripper (its shapes in scratch): at the grasp pose, then from the
 /// standoff.
@@ -58,6 +62,23 @@ Eigen::VectorXd HandClearJoints(const gripper::KinematicGripper& g, const GraspC
     gripper::SetFingerAlongPath(g, f, s, &q_a);
   }
   return q_a;
+}
+
+/// Whether the gripper meets a scene obstacle at the configurations `at(t)` for t = k / n,
+/// k = 1 .. n - 1, between the open (t = 0) and the closed (t = 1) ones, which are checked
+/// elsewhere. (The object is checked along the path by PathIsFree's conservative advancement;
+/// obstacles are sampled.)
+template <typename Configuration>
+std::optional<Rejection> CheckPathObstacles(const PlannerModel& model,
+                                            const gripper::KinematicGripper& g,
+                                            const Eigen::Isometry3d& X_OG, int n,
+                                            const Configuration& at, KinematicScratch* scratch) {
+  if (model.obstacles().empty()) return std::nullopt;
+  for (int k = 1; k < n; ++k) {
+    PoseGripper(g, at(static_cast<double>(k) / n), scratch);
+    if (auto r = CheckObstacles(model, scratch->shapes_G, X_OG)) return r;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -105,7 +126,13 @@ std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
                     kMaxPathSteps, &scratch)) {
       return Rejection::kCollisionGrasp;
     }
-    return std::nullopt;
+    // the scene's obstacles along the closing motion, every approach_step of pad travel
+    const double travel = 0.5 * std::max(0.0, candidate.opening - candidate.width);
+    const int n = std::max(2, static_cast<int>(std::ceil(travel / params.approach_step)));
+    return CheckPathObstacles(
+        model, g, X_OG, n,
+        [&](double t) { return gripper::ActuatedAlongPath(g, s_open + t * (s_clear - s_open)); },
+        &scratch);
   }
 
   // hands: touching fingers backed off by the clearance along their paths
@@ -115,7 +142,11 @@ std::optional<Rejection> CheckKinematicCollision(const PlannerModel& model,
     return r;
   }
   PoseGripper(g, g.q_open, &scratch);
-  return CheckApproach(model, X_OG, params, scratch.shapes_G);
+  if (auto r = CheckApproach(model, X_OG, params, scratch.shapes_G)) return r;
+  // the scene's obstacles along the straight joint path from open to the grasp
+  return CheckPathObstacles(
+      model, g, X_OG, kHandPathSamples,
+      [&](double t) -> Eigen::VectorXd { return g.q_open + t * (q_a - g.q_open); }, &scratch);
 }
 
 }  // namespace grasp::planner

@@ -40,6 +40,12 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
   }
   // solids: a shape inside the object, or the object inside a closed mesh shape, collides too
   if (model.collider().FirstCollision(shapes, X_OG) >= 0) return reason;
+  return CheckObstacles(model, shapes, X_OG);
+}
+
+std::optional<Rejection> CheckObstacles(const PlannerModel& model,
+                                        const std::vector<gripper::CollisionShape>& shapes,
+                                        const Eigen::Isometry3d& X_OG) {
   if (model.obstacles().empty()) return std::nullopt;
   // broad phase: an obstacle whose box no shape's bounding sphere reaches is not tested
   std::vector<std::pair<Eigen::Vector3d, double>> spheres;

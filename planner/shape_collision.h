@@ -24,6 +24,12 @@ std::optional<Rejection> CheckShapes(const PlannerModel& model,
                                      const Eigen::Isometry3d& X_OG, const CollisionParams& params,
                                      Rejection reason);
 
+/// Whether shapes posed by X_OG meet a scene obstacle (kCollisionObstacle; the broad phase
+/// first); nullopt when free or without obstacles. CheckShapes's last test.
+std::optional<Rejection> CheckObstacles(const PlannerModel& model,
+                                        const std::vector<gripper::CollisionShape>& shapes,
+                                        const Eigen::Isometry3d& X_OG);
+
 /// Approach poses from the standoff to the grasp pose (excluded), every params.approach_step
 /// along -z_G, farthest first.
 std::vector<Eigen::Isometry3d> ApproachPoses(const Eigen::Isometry3d& X_OG,

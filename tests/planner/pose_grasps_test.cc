@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "geometry/mesh.h"
+#include "geometry/shapes.h"
 #include "gripper/kinematic_fixtures.h"
+#include "planner/grasp_collision.h"
 #include "planner/plan.h"
 #include "planner_fixtures.h"
 
@@ -173,6 +175,34 @@ TEST_CASE("poses: the contact-set sampler has no gripper to place") {
   fixture.request.params.distance.symmetry = 1;
   CHECK_THROWS_AS(ScorePoses(*model, fixture, {Eigen::Isometry3d::Identity()}),
                   std::invalid_argument);
+}
+
+TEST_CASE("poses: a URDF jaw's closing motion through a scene obstacle collides with it") {
+  // a 20 mm cube between the slide jaw's fingers (open 80 mm, closing along y); a 6 mm cube
+  // obstacle midway along the left finger's travel: clear of the open and the closed fingers,
+  // swept by the closing
+  const gripper::Gripper jaw = testing::KinematicGripperOf(testing::SlideJawModel(), "jaw");
+  geometry::TriangleMesh cube = geometry::MakeBox({0.006, 0.006, 0.006});
+  cube.vertices.col(1).array() += 0.03;
+  auto model_with = [&](std::vector<geometry::TriangleMesh> obstacles) {
+    return std::make_unique<PlannerModel>(
+        evaluator::BuildObjectModel(geometry::MakeBox({0.02, 0.02, 0.02}), "box"), jaw,
+        std::move(obstacles));
+  };
+  const auto alone = model_with({});
+  const PlanParams params = ResolvePlanParams(PlanParams{}, jaw);
+  const Eigen::Isometry3d X_OG =
+      testing::PoseFrom(Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY());
+  const PoseClosing closing = CloseAtPose(*alone, params, X_OG);
+  REQUIRE(closing.candidate);
+  REQUIRE(closing.candidate->width == Approx(0.02).margin(1e-6));
+  CHECK_FALSE(CheckCollision(*alone, *closing.candidate, params.collision));
+  CHECK(CheckCollision(*model_with({cube}), *closing.candidate, params.collision) ==
+        Rejection::kCollisionObstacle);
+  // the same cube beyond the open finger's reach: free
+  geometry::TriangleMesh far = cube;
+  far.vertices.col(1).array() += 0.05;
+  CHECK_FALSE(CheckCollision(*model_with({far}), *closing.candidate, params.collision));
 }
 
 }  // namespace
