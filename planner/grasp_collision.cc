@@ -10,6 +10,13 @@
 #include "planner/shape_collision.h"
 
 namespace grasp::planner {
+namespace {
+
+/// A built-in hand's closing is checked against the scene's obstacles at this many points of
+/// its fingertips' straight paths (URDF hands: kinematic_collision.cc).
+constexpr int kHandPathSamples = 10;
+
+}  // namespace
 
 std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCandidate& candidate,
                                         const CollisionParams& params) {
@@ -39,6 +46,14 @@ std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCa
         return r;
       }
     }
+    // the closing stroke against the scene's obstacles, every approach_step of pad travel
+    if (model.obstacles().empty()) return std::nullopt;
+    const int n = std::max(2, static_cast<int>(std::ceil(0.5 * (open_width - closed) /
+                                                         params.approach_step)));
+    for (int k = 1; k < n; ++k) {
+      const double width = open_width + (closed - open_width) * k / n;
+      if (auto r = CheckObstacles(model, gripper::JawShapes(gripper, width), X_OG)) return r;
+    }
     return std::nullopt;
   }
   if (gripper.gripper.kind == gripper::GripperKind::kMultiFinger && !candidate.p_GTips.empty()) {
@@ -54,6 +69,16 @@ std::optional<Rejection> CheckCollision(const PlannerModel& model, const GraspCa
       if (auto r = CheckShapes(model, open, X_OGi, params, Rejection::kCollisionApproach)) {
         return r;
       }
+    }
+    // the fingertips' straight closing paths against the scene's obstacles
+    if (model.obstacles().empty()) return std::nullopt;
+    for (int k = 1; k < kHandPathSamples; ++k) {
+      const double t = static_cast<double>(k) / kHandPathSamples;
+      std::vector<Eigen::Vector3d> p_GTips;
+      for (std::size_t f = 0; f < p_GOpen.size(); ++f) {
+        p_GTips.push_back(p_GOpen[f] + t * (candidate.p_GTips[f] - p_GOpen[f]));
+      }
+      if (auto r = CheckObstacles(model, gripper::HandShapes(hand, p_GTips), X_OG)) return r;
     }
   }
   return std::nullopt;

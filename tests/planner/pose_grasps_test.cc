@@ -205,5 +205,29 @@ TEST_CASE("poses: a URDF jaw's closing motion through a scene obstacle collides 
   CHECK_FALSE(CheckCollision(*model_with({far}), *closing.candidate, params.collision));
 }
 
+TEST_CASE("poses: a built-in hand's fingertip path through a scene obstacle collides with it") {
+  const gripper::Gripper hand = gripper::MakeHand(3);
+  auto model_with = [&](std::vector<geometry::TriangleMesh> obstacles) {
+    return std::make_unique<PlannerModel>(
+        evaluator::BuildObjectModel(testing::SmallCylinder(), "cylinder"), hand,
+        std::move(obstacles));
+  };
+  const auto alone = model_with({});
+  testing::PlanFixture fixture(*alone, 150);
+  const PlanResult plan = Plan(*alone, fixture.request);
+  REQUIRE(!plan.grasps.empty());
+  const PlanParams params = ResolvePlanParams(fixture.request.params, hand);
+  const GraspCandidate& c = plan.grasps[0].candidate;
+  const Eigen::Isometry3d& X_OG = c.X_OG;
+  REQUIRE(c.p_GTips.size() == 3);
+  CHECK_FALSE(CheckCollision(*alone, c, params.collision));
+  // a 4 mm cube midway along the first fingertip's path from open to its touch
+  const Eigen::Vector3d p_O = X_OG * (0.5 * (hand.hand.fingers[0].p_GOpen + c.p_GTips[0]));
+  geometry::TriangleMesh cube = geometry::MakeBox({0.004, 0.004, 0.004});
+  cube.vertices.rowwise() += p_O.transpose();
+  INFO("open " << hand.hand.fingers[0].p_GOpen.transpose() << ", touch " << c.p_GTips[0].transpose());
+  CHECK(CheckCollision(*model_with({cube}), c, params.collision) == Rejection::kCollisionObstacle);
+}
+
 }  // namespace
 }  // namespace grasp::planner
