@@ -70,12 +70,12 @@ lane "${lane_a[@]}" & pid_a=$!
 lane "${lane_b[@]}" & pid_b=$!
 wait "$pid_a" "$pid_b" || true
 for suite in "${suites[@]}"; do
-  read -r code seconds < "$build/$suite.status" 2>/dev/null || { code=missing; seconds=0; }
+  read -r code took < "$build/$suite.status" 2>/dev/null || { code=missing; took=0; }
   if [ "$code" != 0 ]; then
     tail -60 "$build/$suite.log"; echo "check_sanitizers: $suite failed (exit $code)"; exit 1
   fi
   grep -E "^(All tests passed|Passed|test cases)" "$build/$suite.log" | tail -1
-  echo "check_sanitizers: $suite: $seconds s"
+  echo "check_sanitizers: $suite: $took s"
 done
 
 # the fuzz targets, each on its seed corpus (copied: libFuzzer adds what it finds)
