@@ -651,8 +651,6 @@ def plan(mesh=None, gripper="panda", *, samples=500, top=20, score="min_radius",
                              "the mesh")
         mesh = scene.mesh()
         scene_path = scene.path
-    elif mesh is None:
-        raise ValueError("plan: give a mesh (or a scene)")
     mesh = _mesh_of(mesh)
     gripper = _gripper_of(gripper)
     document, messages = _grasp.plan(

@@ -38,6 +38,7 @@ ALLOWED = {
     "Contacts": (Exception,),
     "PlannedGrasp": (Exception,),
     "Plan": (Exception,),
+    "Scene": (Exception,),
 }
 
 # keywords tried for a callable's **options (any other callable's: "bogus_option")
@@ -96,6 +97,10 @@ class Fixtures:
     @property
     def can(self):
         return self._once("can", lambda: grasp.Mesh.load(self.data / "can.obj"))
+
+    @property
+    def scene(self):
+        return self._once("scene", lambda: grasp.Scene.load(self.data / "can_by_wall.yaml"))
 
     @property
     def gripper(self):
@@ -157,6 +162,8 @@ VALID_ARGS = {
     "Plan.report": lambda f: ((str(f.scratch / "plan_report"),), {}),
     "Database.report": lambda f: ((str(f.scratch / "db_report"),), {}),
     "GraspWarning": lambda f: (("a warning",), {}),
+    "Scene": lambda f: ((f.scene._fields,), {}),
+    "Scene.load": lambda f: ((f.data / "can_by_wall.yaml",), {}),
 }
 
 # an instance of each class, for its methods and properties
@@ -169,6 +176,7 @@ INSTANCES = {
     "EvalResult": lambda f: f.result,
     "Surface": lambda f: f.result.surface,
     "Database": lambda f: f.database,
+    "Scene": lambda f: f.scene,
 }
 
 

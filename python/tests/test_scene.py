@@ -48,7 +48,7 @@ def test_plan_in_a_scene_as_cli(tmp_path):
 def test_scene_errors(tmp_path):
     with pytest.raises(ValueError, match="both given"):
         grasp.plan(DATA / "can.obj", scene=SCENE, samples=10)
-    with pytest.raises(ValueError, match="give a mesh"):
+    with pytest.raises(ValueError, match="mesh must be a grasp.Mesh or a path, got NoneType"):
         grasp.plan(samples=10)
     with pytest.raises(ValueError, match="both given"):
         grasp.plan(scene=SCENE, samples=10, table=(0, 0, 1, 0))
