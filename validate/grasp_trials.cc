@@ -78,14 +78,6 @@ void LoadScene(const Scene& scene, Sim* sim) {
   }
 }
 
-Eigen::Isometry3d BodyPose(const mjData* d, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() =
-      Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
-  return X;
-}
-
 /// The object in the hand: X_GO from the palm's and the object's poses.
 Eigen::Isometry3d ObjectInHand(const Sim& s) {
   return BodyPose(s.d, s.palm).inverse() * BodyPose(s.d, s.object);

@@ -5,8 +5,12 @@
 
 #include <string>
 
+#include <Eigen/Geometry>
+
 struct mjModel_;
 typedef struct mjModel_ mjModel;
+struct mjData_;
+typedef struct mjData_ mjData;
 
 namespace grasp::validate {
 
@@ -18,5 +22,8 @@ void InstallMujocoHandlers();
 /// owns the model (mj_deleteModel).
 /// @throws std::runtime_error "MuJoCo: cannot compile the scene: ..." (one line).
 mjModel* CompileMjcf(const std::string& xml);
+
+/// Body `body`'s pose in the world, from mjData's positions and rotation matrices.
+Eigen::Isometry3d BodyPose(const mjData* d, int body);
 
 }  // namespace grasp::validate

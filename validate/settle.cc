@@ -67,15 +67,6 @@ std::string SettleMjcf(const SettleRequest& request, const std::vector<RigidIner
   return out.str();
 }
 
-/// Body b's pose in the world.
-Eigen::Isometry3d BodyPose(const mjData* d, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() =
-      Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
-  return X;
-}
-
 }  // namespace
 
 SettleResult Settle(const SettleRequest& request) {
