@@ -3,6 +3,7 @@ add_library(grasp_geometry
   convex_hull.cc
   mass_properties.cc
   mesh_check.cc
+  mesh_edges.cc
   mesh_cleaning.cc
   mesh_file_text.cc
   mesh_header_check.cc

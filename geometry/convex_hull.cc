@@ -28,7 +28,9 @@ int RunQhull(double* coordinates, int count, FILE* errfile, std::vector<int>* tr
   qhT qh_qh;
   qhT* qh = &qh_qh;
   qh_zero(qh, errfile);
-  char options[] = "qhull Qt";
+  // Q5: no check of the outer planes after merging (they bound the output's precision, which
+  // nothing here reads; the facets are the same, and a 1M-point hull takes 20 % less time)
+  char options[] = "qhull Qt Q5";
   int exitcode = qh_new_qhull(qh, 3, count, coordinates, False, options, nullptr, errfile);
   if (exitcode == 0) {
     facetT* facet;

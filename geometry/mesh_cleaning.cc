@@ -7,7 +7,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
+#include <array>
 #include <vector>
 
 #include "geometry/mesh_orientation.h"
@@ -28,17 +28,25 @@ std::vector<int> MergeByPosition(const std::vector<Eigen::Vector3d>& positions, 
   // a cell never smaller than the floating-point resolution keeps the cell indices in range
   const double cell = std::max({tolerance, diagonal * 1e-15, 1e-300});
   using Key = std::array<std::int64_t, 3>;
-  struct KeyHash {
-    std::size_t operator()(const Key& key) const {
-      std::size_t h = 0;
-      for (std::int64_t k : key) {
-        h ^= std::hash<std::int64_t>()(k) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-      }
-      return h;
+  const auto hash = [](const Key& key) {
+    std::uint64_t h = 0;
+    for (std::int64_t k : key) {
+      h ^= std::hash<std::int64_t>()(k) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
     }
+    return h * 0x9e3779b97f4a7c15ULL;  // spread the low bits the mask keeps
   };
-  std::unordered_map<Key, std::vector<int>, KeyHash> grid;
-  grid.reserve(positions.size());
+  // open addressing, linear probing: each occupied slot is a cell and the first representative
+  // in it; later ones follow in `next`, in input order
+  std::size_t slots = 16;
+  while (slots < 2 * static_cast<std::size_t>(n)) slots *= 2;
+  const std::size_t mask = slots - 1;
+  std::vector<Key> slot_key(slots);
+  std::vector<int> slot_first(slots, -1), slot_last(slots, -1), next(n, -1);
+  const auto find = [&](const Key& key) {
+    std::size_t s = hash(key) & mask;
+    while (slot_first[s] >= 0 && slot_key[s] != key) s = (s + 1) & mask;
+    return s;
+  };
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d q = (positions[i] - lower) / cell;
     const Key key = {static_cast<std::int64_t>(std::floor(q.x())),
@@ -49,9 +57,8 @@ std::vector<int> MergeByPosition(const std::vector<Eigen::Vector3d>& positions, 
     for (int dx = -1; dx <= 1 && found < 0; ++dx) {
       for (int dy = -1; dy <= 1 && found < 0; ++dy) {
         for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-          const auto it = grid.find({key[0] + dx, key[1] + dy, key[2] + dz});
-          if (it == grid.end()) continue;
-          for (int r : it->second) {
+          const std::size_t s = find({key[0] + dx, key[1] + dy, key[2] + dz});
+          for (int r = slot_first[s]; r >= 0; r = next[r]) {
             if ((positions[r] - positions[i]).norm() <= tolerance) {
               found = r;
               break;
@@ -62,10 +69,17 @@ std::vector<int> MergeByPosition(const std::vector<Eigen::Vector3d>& positions, 
     }
     if (found >= 0) {
       representative[i] = found;
-    } else {
-      representative[i] = i;
-      grid[key].push_back(i);
+      continue;
     }
+    representative[i] = i;
+    const std::size_t s = find(key);
+    if (slot_first[s] < 0) {
+      slot_key[s] = key;
+      slot_first[s] = i;
+    } else {
+      next[slot_last[s]] = i;
+    }
+    slot_last[s] = i;
   }
   return representative;
 }

@@ -2,38 +2,15 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <queue>
-#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "geometry/mesh_edges.h"
+
 namespace grasp::geometry {
 namespace {
-
-/// The triangles using each undirected edge, as (triangle, +1 if it goes from the lower to the
-/// higher vertex index, else -1).
-using EdgeUses = std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>>;
-
-std::uint64_t EdgeKey(int a, int b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
-}
-
-EdgeUses CollectEdges(const TriangleMesh& mesh) {
-  EdgeUses edges;
-  edges.reserve(3 * static_cast<std::size_t>(mesh.num_triangles()));
-  for (int f = 0; f < mesh.num_triangles(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.triangles(f, k), b = mesh.triangles(f, (k + 1) % 3);
-      if (a == b) continue;
-      edges[EdgeKey(a, b)].push_back({f, a < b ? 1 : -1});
-    }
-  }
-  return edges;
-}
 
 /// Six times the signed volume of the triangles `faces` (winding `flip` applied).
 double SixVolume(const TriangleMesh& mesh, const std::vector<int>& faces,
@@ -56,7 +33,7 @@ double SixVolume(const TriangleMesh& mesh, const std::vector<int>& faces,
 OrientationReport OrientOutward(TriangleMesh* mesh) {
   OrientationReport report;
   const int n = mesh->num_triangles();
-  const EdgeUses edges = CollectEdges(*mesh);
+  const MeshEdges edges = BuildMeshEdges(mesh->triangles);
   std::vector<char> seen(n, 0), flip(n, 0), conflict(n, 0);
 
   for (int start = 0; start < n; ++start) {
@@ -73,11 +50,15 @@ OrientationReport OrientOutward(TriangleMesh* mesh) {
       piece.push_back(f);
       for (int k = 0; k < 3; ++k) {
         const int a = mesh->triangles(f, k), b = mesh->triangles(f, (k + 1) % 3);
-        if (a == b) continue;
-        const auto& uses = edges.at(EdgeKey(a, b));
-        if (uses.size() != 2) closed = false;
-        if (uses.size() != 2) continue;
-        const auto& [g, g_direction] = uses[0].first == f ? uses[1] : uses[0];
+        const int e = edges.edge_of[3 * f + k];
+        if (e < 0) continue;
+        if (edges.uses(e) != 2) closed = false;
+        if (edges.uses(e) != 2) continue;
+        const int first = edges.corners[edges.starts[e]];
+        const int other = first / 3 == f ? edges.corners[edges.starts[e] + 1] : first;
+        const int g = other / 3;
+        const int g_direction =
+            mesh->triangles(g, other % 3) < mesh->triangles(g, (other % 3 + 1) % 3) ? 1 : -1;
         const int f_direction = (a < b ? 1 : -1) * (flip[f] ? -1 : 1);
         // consistent neighbours traverse the shared edge in opposite directions
         const bool g_flip = g_direction == f_direction;
@@ -112,7 +93,7 @@ OrientationReport OrientOutward(TriangleMesh* mesh) {
     std::vector<int> all(n);
     for (int f = 0; f < n; ++f) all[f] = f;
     bool boundary = false;
-    for (const auto& [key, uses] : edges) boundary = boundary || uses.size() == 1;
+    for (int e = 0; e < edges.num_edges(); ++e) boundary = boundary || edges.uses(e) == 1;
     if (!boundary && SixVolume(*mesh, all, flip) < 0.0) {
       for (int f = 0; f < n; ++f) flip[f] = !flip[f];
       ++report.inverted_components;

@@ -16,11 +16,39 @@
 namespace grasp::geometry::internal {
 namespace {
 
+/// A PLY scalar type, resolved once from its name.
+struct PlyType {
+  int size = 0;  ///< bytes; 0 for an unknown type
+  bool is_signed = false, is_float = false;
+};
+
+/// The type named `name` ("uchar", "float32", ...).
+PlyType ResolvePlyType(const std::string& name) {
+  PlyType type;
+  if (name == "char" || name == "uchar" || name == "int8" || name == "uint8") type.size = 1;
+  if (name == "short" || name == "ushort" || name == "int16" || name == "uint16") type.size = 2;
+  if (name == "int" || name == "uint" || name == "int32" || name == "uint32" || name == "float" ||
+      name == "float32") {
+    type.size = 4;
+  }
+  if (name == "double" || name == "float64") type.size = 8;
+  type.is_signed = name == "char" || name == "int8" || name == "short" || name == "int16" ||
+                   name == "int" || name == "int32";
+  type.is_float = name == "float" || name == "float32" || name == "double" || name == "float64";
+  return type;
+}
+
+/// What a property holds for the reader.
+enum class PlyRole { kOther, kX, kY, kZ, kCorners };
+
 /// A PLY property: a scalar, or a list (count type, item type).
 struct PlyProperty {
   std::string name;
   std::string type;        ///< the scalar's or the list items' type
   std::string count_type;  ///< empty for a scalar
+  PlyType item;            ///< `type`, resolved
+  PlyType count;           ///< `count_type`, resolved
+  PlyRole role = PlyRole::kOther;
 };
 
 /// A PLY element and its properties.
@@ -30,18 +58,6 @@ struct PlyElement {
   std::vector<PlyProperty> properties;
 };
 
-/// Bytes of a PLY scalar type (0 for an unknown one).
-int PlyTypeSize(const std::string& type) {
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" ||
-      type == "float32") {
-    return 4;
-  }
-  if (type == "double" || type == "float64") return 8;
-  return 0;
-}
-
 /// Reads PLY values from an ascii or binary body, one at a time.
 class PlyBody {
  public:
@@ -49,19 +65,19 @@ class PlyBody {
       : data_(std::move(data)), at_(start), format_(format) {}
 
   /// The next value of `type`; false at the end of the data or on a malformed ascii number.
-  bool Read(const std::string& type, double* value) {
+  bool Read(const PlyType& type, double* value) {
     if (format_ == 0) {
       while (at_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[at_]))) ++at_;
       if (at_ >= data_.size()) return false;
-      const std::size_t end = data_.find_first_of(" \t\r\n\v\f", at_);
-      const std::string token =
-          data_.substr(at_, end == std::string::npos ? std::string::npos : end - at_);
-      at_ = end == std::string::npos ? data_.size() : end;
+      // strtod stops at the token's end at the latest (the data ends with a NUL)
+      const char* begin = data_.c_str() + at_;
       char* stop = nullptr;
-      *value = std::strtod(token.c_str(), &stop);
-      return *stop == '\0';
+      *value = std::strtod(begin, &stop);
+      const std::size_t end = data_.find_first_of(" \t\r\n\v\f", at_);
+      at_ = end == std::string::npos ? data_.size() : end;
+      return stop == data_.c_str() + at_;
     }
-    const int size = PlyTypeSize(type);
+    const int size = type.size;
     if (size == 0 || data_.size() - at_ < static_cast<std::size_t>(size)) return false;
     unsigned char bytes[8];
     std::memcpy(bytes, data_.data() + at_, static_cast<std::size_t>(size));
@@ -71,16 +87,14 @@ class PlyBody {
     for (int k = 0; k < size; ++k) {
       bits |= static_cast<std::uint64_t>(bytes[little ? k : size - 1 - k]) << (8 * k);
     }
-    const bool is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" ||
-                           type == "int" || type == "int32";
-    if (type == "float" || type == "float32") {
+    if (type.is_float && size == 4) {
       float f;
       const auto b32 = static_cast<std::uint32_t>(bits);
       std::memcpy(&f, &b32, 4);
       *value = f;
-    } else if (type == "double" || type == "float64") {
+    } else if (type.is_float) {
       std::memcpy(value, &bits, 8);
-    } else if (is_signed) {
+    } else if (type.is_signed) {
       const int shift = 64 - 8 * size;
       *value = static_cast<double>(static_cast<std::int64_t>(bits << shift) >> shift);
     } else {
@@ -119,10 +133,21 @@ PlyHeader ParsePlyHeader(const std::string& text) {
     } else if (w[0] == "element" && w.size() == 3) {
       header.elements.push_back({w[1], ParseCount(w[2]).value_or(0), {}});
     } else if (w[0] == "property" && !header.elements.empty()) {
+      PlyElement& element = header.elements.back();
       if (w.size() == 5 && w[1] == "list") {
-        header.elements.back().properties.push_back({w[4], w[3], w[2]});
+        element.properties.push_back({w[4], w[3], w[2], ResolvePlyType(w[3]),
+                                      ResolvePlyType(w[2]), PlyRole::kOther});
+        if (element.name == "face" && (w[4] == "vertex_indices" || w[4] == "vertex_index")) {
+          element.properties.back().role = PlyRole::kCorners;
+        }
       } else if (w.size() == 3) {
-        header.elements.back().properties.push_back({w[2], w[1], ""});
+        element.properties.push_back({w[2], w[1], "", ResolvePlyType(w[1]), {}, PlyRole::kOther});
+        if (element.name == "vertex") {
+          element.properties.back().role = w[2] == "x"   ? PlyRole::kX
+                                           : w[2] == "y" ? PlyRole::kY
+                                           : w[2] == "z" ? PlyRole::kZ
+                                                         : PlyRole::kOther;
+        }
       }
     }
   }
@@ -133,18 +158,17 @@ PlyHeader ParsePlyHeader(const std::string& text) {
 /// line, or a polygon fanned into triangles; other lists skipped).
 bool ReadPlyList(PlyBody* values, const PlyElement& element, std::uint64_t e, const PlyProperty& p,
                  std::uint64_t vertices, const MeshLoadParams& params, RawMesh* raw,
-                 std::string* error) {
+                 std::vector<int>* corner_buffer, std::string* error) {
   auto fail = [&](const std::string& what) {
     *error = "PLY " + what;
     return false;
   };
-  const bool face = element.name == "face";
-  const std::string where = element.name + " " + std::to_string(e) + ": ";
+  const auto where = [&] { return element.name + " " + std::to_string(e) + ": "; };
   double count = 0.0, value = 0.0;
-  if (!values->Read(p.count_type, &count) || !(count >= 0.0) || count != std::floor(count)) {
-    return fail(where + "cannot read the length of " + p.name);
+  if (!values->Read(p.count, &count) || !(count >= 0.0) || count != std::floor(count)) {
+    return fail(where() + "cannot read the length of " + p.name);
   }
-  const bool corners = face && (p.name == "vertex_indices" || p.name == "vertex_index");
+  const bool corners = p.role == PlyRole::kCorners;
   if (corners && count > params.max_polygon_vertices) {
     std::ostringstream shown;
     shown << count;
@@ -154,16 +178,17 @@ bool ReadPlyList(PlyBody* values, const PlyElement& element, std::uint64_t e, co
   }
   // each item takes at least one byte
   if (count > static_cast<double>(values->remaining())) {
-    return fail(where + "the list " + p.name + " is longer than the file");
+    return fail(where() + "the list " + p.name + " is longer than the file");
   }
-  std::vector<int> index;
+  std::vector<int>& index = *corner_buffer;
+  index.clear();
   for (long k = 0; k < static_cast<long>(count); ++k) {
-    if (!values->Read(p.type, &value)) return fail(where + "cannot read " + p.name);
+    if (!values->Read(p.item, &value)) return fail(where() + "cannot read " + p.name);
     if (!corners) continue;
     if (!(value >= 0.0 && value < static_cast<double>(vertices)) || value != std::floor(value)) {
       std::ostringstream shown;
       shown << value;
-      return fail(where + "vertex index " + shown.str() + " out of range for " +
+      return fail(where() + "vertex index " + shown.str() + " out of range for " +
                   std::to_string(vertices) + " vertices");
     }
     index.push_back(static_cast<int>(value));
@@ -208,9 +233,7 @@ bool ReadPly(const std::string& path, const MeshLoadParams& params, RawMesh* raw
     const bool vertex = element.name == "vertex", face = element.name == "face";
     if (vertex) {
       int found = 0;
-      for (const PlyProperty& p : element.properties) {
-        found += p.count_type.empty() && (p.name == "x" || p.name == "y" || p.name == "z");
-      }
+      for (const PlyProperty& p : element.properties) found += p.role != PlyRole::kOther;
       if (found != 3) return fail("vertex element has no x, y and z");
       if (element.count > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) {
         return fail("vertex element has too many vertices");
@@ -224,19 +247,25 @@ bool ReadPly(const std::string& path, const MeshLoadParams& params, RawMesh* raw
           static_cast<int>(std::min<std::uint64_t>(element.count, std::numeric_limits<int>::max()));
     }
     // every element takes at least one byte (CheckHeader compared the counts with the size)
+    if (vertex) raw->positions.reserve(element.count);
+    if (face) raw->triangles.reserve(std::min<std::uint64_t>(element.count, values.remaining()));
+    std::vector<int> corners;
     for (std::uint64_t e = 0; e < element.count; ++e) {
       Eigen::Vector3d position = Eigen::Vector3d::Zero();
       for (const PlyProperty& p : element.properties) {
         double value = 0.0;
-        const std::string where = element.name + " " + std::to_string(e) + ": ";
         if (p.count_type.empty()) {
-          if (!values.Read(p.type, &value)) return fail(where + "cannot read " + p.name);
-          if (vertex && p.name == "x") position.x() = value;
-          if (vertex && p.name == "y") position.y() = value;
-          if (vertex && p.name == "z") position.z() = value;
+          if (!values.Read(p.item, &value)) {
+            return fail(element.name + " " + std::to_string(e) + ": cannot read " + p.name);
+          }
+          if (p.role == PlyRole::kX) position.x() = value;
+          if (p.role == PlyRole::kY) position.y() = value;
+          if (p.role == PlyRole::kZ) position.z() = value;
           continue;
         }
-        if (!ReadPlyList(&values, element, e, p, vertices, params, raw, error)) return false;
+        if (!ReadPlyList(&values, element, e, p, vertices, params, raw, &corners, error)) {
+          return false;
+        }
       }
       if (vertex) raw->positions.push_back(position);
     }

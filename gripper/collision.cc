@@ -8,12 +8,13 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <streambuf>
 #include <string>
 #include <utility>
+
+#include "geometry/mesh_edges.h"
 
 namespace grasp::gripper {
 namespace {
@@ -256,17 +257,20 @@ void PrepareContainment(CollisionMesh::Impl* impl) {
     }
   }
 
-  // closed and consistently oriented: each directed edge once, with its reverse
-  std::map<std::pair<int, int>, int> directed;  // (from, to) -> face
-  for (int f = 0; f < nf; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const std::pair<int, int> edge(mesh.triangles(f, k), mesh.triangles(f, (k + 1) % 3));
-      if (!directed.emplace(edge, f).second) return;
-    }
+  // closed and consistently oriented: each edge in two triangles, once in each direction
+  const geometry::MeshEdges edges = geometry::BuildMeshEdges(mesh.triangles);
+  const auto from = [&](int corner) { return mesh.triangles(corner / 3, corner % 3); };
+  for (int e = 0; e < edges.num_edges(); ++e) {
+    const int* c = &edges.corners[edges.starts[e]];
+    if (edges.uses(e) != 2 || from(c[0]) == from(c[1])) return;
   }
-  for (const auto& [edge, f] : directed) {
-    if (directed.count({edge.second, edge.first}) == 0) return;
+  // a corner whose edge starts and ends at one vertex is its own reverse, once in the mesh
+  std::vector<int> loops;
+  for (int corner = 0; corner < 3 * nf; ++corner) {
+    if (edges.edge_of[corner] < 0) loops.push_back(from(corner));
   }
+  std::sort(loops.begin(), loops.end());
+  if (std::adjacent_find(loops.begin(), loops.end()) != loops.end()) return;
 
   // normals and the signed volume
   impl->face_normals.resize(nf);
@@ -293,8 +297,12 @@ void PrepareContainment(CollisionMesh::Impl* impl) {
   impl->edge_normals.resize(nf);
   for (int f = 0; f < nf; ++f) {
     for (int k = 0; k < 3; ++k) {
-      const int from = mesh.triangles(f, k), to = mesh.triangles(f, (k + 1) % 3);
-      const int other = directed.at({to, from});
+      const int e = edges.edge_of[3 * f + k];
+      int other = f;  // an edge from a vertex to itself
+      if (e >= 0) {
+        const int* c = &edges.corners[edges.starts[e]];
+        other = (c[0] == 3 * f + k ? c[1] : c[0]) / 3;
+      }
       impl->edge_normals[f][k] = impl->face_normals[f] + impl->face_normals[other];
     }
   }

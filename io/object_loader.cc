@@ -4,11 +4,11 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
-#include <tuple>
 #include <sstream>
 
 #include "common/format.h"
 #include "geometry/mesh_check.h"
+#include "geometry/mesh_edges.h"
 #include "io/input_error.h"
 #include "io/input_file.h"
 
@@ -39,23 +39,27 @@ double NarrowestWidthOf(const evaluator::ObjectModel& model) {
   std::vector<int> position(v.rows(), -1);
   for (int i = 0; i < num_hull; ++i) position[model.hull_vertices[i]] = i;
   const int num_faces = static_cast<int>(hull.rows());
-  std::vector<std::tuple<int, int, int>> edges;  // min vertex, max vertex, face
-  edges.reserve(3 * num_faces);
-  for (int f = 0; f < num_faces; ++f) {
-    for (int e = 0; e < 3; ++e) {
-      const int a = hull(f, e), b = hull(f, (e + 1) % 3);
-      edges.emplace_back(std::min(a, b), std::max(a, b), f);
+  // faces sharing an edge, in the order of the edges (lower vertex, higher vertex)
+  const geometry::MeshEdges edges = geometry::BuildMeshEdges(hull);
+  std::vector<int> first(num_faces + 1, 0), adjacent;
+  const auto each_pair = [&](auto&& link) {
+    for (int e = 0; e < edges.num_edges(); ++e) {
+      for (int i = edges.starts[e]; i + 1 < edges.starts[e + 1]; ++i) {
+        link(edges.corners[i] / 3, edges.corners[i + 1] / 3);
+      }
     }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::vector<int>> adjacent(num_faces);
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
-    if (std::get<0>(edges[i]) == std::get<0>(edges[i + 1]) &&
-        std::get<1>(edges[i]) == std::get<1>(edges[i + 1])) {
-      adjacent[std::get<2>(edges[i])].push_back(std::get<2>(edges[i + 1]));
-      adjacent[std::get<2>(edges[i + 1])].push_back(std::get<2>(edges[i]));
-    }
-  }
+  };
+  each_pair([&](int f, int g) {
+    ++first[f + 1];
+    ++first[g + 1];
+  });
+  for (int f = 0; f < num_faces; ++f) first[f + 1] += first[f];
+  adjacent.resize(first[num_faces]);
+  std::vector<int> filled(first.begin(), first.end() - 1);
+  each_pair([&](int f, int g) {
+    adjacent[filled[f]++] = g;
+    adjacent[filled[g]++] = f;
+  });
   double narrowest = std::numeric_limits<double>::infinity();
   std::vector<char> seen(num_faces, 0);
   std::vector<int> queue;
@@ -67,7 +71,8 @@ double NarrowestWidthOf(const evaluator::ObjectModel& model) {
     queue.assign(1, start);
     for (std::size_t next = 0; next < queue.size(); ++next) {
       const int f = queue[next];
-      for (int g : adjacent[f]) {
+      for (int i = first[f]; i < first[f + 1]; ++i) {
+        const int g = adjacent[i];
         if (!seen[g]) {
           seen[g] = 1;
           queue.push_back(g);

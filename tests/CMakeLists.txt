@@ -29,6 +29,7 @@ grasp_add_suite(geometry_tests
     geometry/convex_hull_test.cc
     geometry/mass_properties_test.cc
     geometry/mesh_check_test.cc
+    geometry/mesh_edges_test.cc
     geometry/mesh_io_test.cc
     geometry/mesh_orientation_test.cc
     geometry/shapes_test.cc

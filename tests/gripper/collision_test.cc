@@ -205,6 +205,46 @@ TEST_CASE("solids meet: a shape inside the closed object, or around it, collides
   CHECK_FALSE(Collides(object, shell_shape));
 }
 
+TEST_CASE("CollisionMesh::closed: every edge twice, once each way") {
+  const geometry::TriangleMesh box = geometry::MakeBox(Eigen::Vector3d::Constant(1.0));
+  CHECK(CollisionMesh(box).closed());
+  // one triangle turned: its three edges now run the same way as their neighbours'
+  geometry::TriangleMesh turned = box;
+  std::swap(turned.triangles(0, 1), turned.triangles(0, 2));
+  CHECK_FALSE(CollisionMesh(turned).closed());
+  // a triangle doubled: its edges are used three times
+  geometry::TriangleMesh doubled = box;
+  doubled.triangles.conservativeResize(box.num_triangles() + 1, 3);
+  doubled.triangles.row(box.num_triangles()) = box.triangles.row(0);
+  CHECK_FALSE(CollisionMesh(doubled).closed());
+  // a needle (a triangle with a repeated corner) on a closed box: its edge from the vertex to
+  // itself is its own reverse, and the pair of edges it adds runs both ways
+  geometry::TriangleMesh needle = box;
+  needle.triangles.conservativeResize(box.num_triangles() + 1, 3);
+  const int a = box.triangles(0, 0), b = box.triangles(0, 1);
+  needle.triangles.row(box.num_triangles()) << a, a, b;
+  // (a, b) is now used by the box's two triangles and the needle's b -> a: three times
+  CHECK_FALSE(CollisionMesh(needle).closed());
+  // a needle between two vertices that share no edge adds an edge both ways: still closed
+  int c = -1;
+  for (int v = 0; v < box.num_vertices() && c < 0; ++v) {
+    bool shares = v == a;
+    for (int f = 0; f < box.num_triangles(); ++f) {
+      const auto t = box.triangles.row(f);
+      const bool has_a = t(0) == a || t(1) == a || t(2) == a;
+      const bool has_v = t(0) == v || t(1) == v || t(2) == v;
+      shares = shares || (has_a && has_v);
+    }
+    if (!shares) c = v;
+  }
+  REQUIRE(c >= 0);
+  needle.triangles.row(box.num_triangles()) << a, a, c;
+  CHECK(CollisionMesh(needle).closed());
+  // a triangle that is one vertex: its edge from a to itself, three times
+  needle.triangles.row(box.num_triangles()) << a, a, a;
+  CHECK_FALSE(CollisionMesh(needle).closed());
+}
+
 /// Whether p is inside the closed `mesh`, by the parity of the crossings of a ray from p in a
 /// fixed irrational direction (Moeller-Trumbore for each triangle): independent of the
 /// library's pseudo-normals.
