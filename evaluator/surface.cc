@@ -1,6 +1,7 @@
 #include "evaluator/surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -396,6 +397,100 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
   }
 }
 
+/// The torque-arm bucket of row i for u, as OrderEligible sorts it.
+int ArmBucket(const DisturbanceSet& set, const Eigen::Vector3d& u, int i) {
+  const double arm = u.cross(set.p_RV.row(i).transpose()).norm();
+  return std::min(kArmBuckets - 1, static_cast<int>(arm / set.r_max * kArmBuckets));
+}
+
+/// Fast form with cones on large sets: per direction, branch and bound over the set's ball
+/// tree. A node of centre q and radius rho bounds h_p(u) over its points by
+/// max_k [u . c_k + t_k . (u x q)] + rho max_k |t_k x u| (the first term walked on the dual
+/// graph from the node's last maximiser, as a point's) and is skipped when that is below the
+/// best so far, or when no cone axis of its points comes within atan(mu_d) of u. Ties go to
+/// the point SurfaceFastCones would visit first (longer arm bucket, then lower row).
+void SurfaceTreeCones(const Hyperplanes& planes, const DisturbanceSet& set,
+                      const Eigen::Ref<const Points3>& directions, SurfaceWorkspace& ws,
+                      Surface* surface) {
+  const PointTree& tree = set.tree;
+  const int num_planes = planes.size();
+  ws.q.resize(6 * static_cast<size_t>(num_planes));
+  for (int k = 0; k < num_planes; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      ws.q[6 * k + j] = planes.c(k, j);
+      ws.q[6 * k + 3 + j] = planes.t(k, j);
+    }
+  }
+  const double* q = ws.q.data();
+  ws.point_warm.assign(set.size(), -1);
+  ws.node_warm.assign(tree.nodes.size(), -1);
+  const bool cones = tree.cone_spread.size() == tree.nodes.size();
+  struct Pending {
+    int node;
+    double bound;
+  };
+  std::vector<Pending> stack;
+  for (int d = 0; d < directions.rows(); ++d) {
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    double t_across = 0.0;  // max_k |t_k x u|
+    for (int k = 0; k < num_planes; ++k) {
+      t_across = std::max(t_across, planes.t.row(k).transpose().cross(u).norm());
+    }
+    const auto node_bound = [&](int n) {
+      const PointTree::Node& node = tree.nodes[n];
+      if (cones && tree.cone_spread[n] < M_PI) {
+        const double angle = std::acos(std::clamp(tree.cone_axis[n].dot(u), -1.0, 1.0));
+        if (angle - tree.cone_spread[n] - set.half_angle > 1e-9) return -kInf;
+      }
+      const double value = WalkPointSupport(planes.neighbors, q, num_planes, u,
+                                            u.cross(node.center), &ws.node_warm[n]);
+      const double reach = node.radius * t_across;
+      return value + reach + 1e-12 * (std::abs(value) + reach);
+    };
+    double h = -kInf;
+    int worst = -1, worst_bucket = -1;
+    stack.clear();
+    if (!tree.nodes.empty()) {
+      const double root = node_bound(0);
+      if (root > -kInf) stack.push_back({0, root});
+    }
+    while (!stack.empty()) {
+      const Pending top = stack.back();
+      stack.pop_back();
+      if (worst >= 0 && top.bound < h) continue;
+      const PointTree::Node& node = tree.nodes[top.node];
+      if (node.left < 0) {
+        for (int m = node.begin; m < node.end; ++m) {
+          const int i = set.by_distance[tree.items[m]];
+          if (!set.Eligible(i, u)) continue;
+          const double value = WalkPointSupport(planes.neighbors, q, num_planes, u,
+                                                u.cross(set.p_RV.row(i).transpose()),
+                                                &ws.point_warm[i]);
+          if (worst >= 0 && value < h) continue;
+          const int bucket = ArmBucket(set, u, i);
+          if (worst < 0 || value > h || bucket > worst_bucket ||
+              (bucket == worst_bucket && i < worst)) {
+            h = value;
+            worst = i;
+            worst_bucket = bucket;
+          }
+        }
+        continue;
+      }
+      // the more promising child on top of the stack
+      const double left = node_bound(node.left), right = node_bound(node.right);
+      const bool left_first = left >= right;
+      for (const int child : left_first ? std::array<int, 2>{node.right, node.left}
+                                        : std::array<int, 2>{node.left, node.right}) {
+        const double bound = child == node.left ? left : right;
+        if (bound > -kInf && (worst < 0 || bound >= h)) stack.push_back({child, bound});
+      }
+    }
+    surface->radius(d) = worst < 0 ? kInf : (h > 0.0 ? 1.0 / h : kInf);
+    surface->worst_point[d] = worst;
+  }
+}
+
 }  // namespace
 
 Hyperplanes ShiftHyperplanes(const WrenchHull& hull, const Vector6d& w_RO) {
@@ -429,6 +524,12 @@ double ComputeLambda(const Hyperplanes& planes, const Eigen::Vector3d& u,
     if (denominator > 0.0) best = std::min(best, planes.beta(k) / denominator);
   }
   return best;
+}
+
+bool SurfaceUsesTree(const DisturbanceSet& set, const SurfaceParams& params) {
+  return params.algorithm == SurfaceAlgorithm::kFast && !set.unrestricted &&
+         set.size() >= params.tree_min_points && !set.tree.empty() &&
+         set.tree.items.size() == static_cast<size_t>(set.size()) && set.r_max > 0.0;
 }
 
 DirectionCache BuildDirectionCache(const DisturbanceSet& set,
@@ -509,7 +610,11 @@ Surface ComputeSurface(const Hyperplanes& planes, const DisturbanceSet& set,
       if (set.unrestricted) {
         SurfaceFastUnrestricted(planes, set, directions, workspace, &surface);
       } else {
-        SurfaceFastCones(planes, set, directions, workspace, cache, &surface);
+        if (cache == nullptr && SurfaceUsesTree(set, params)) {
+          SurfaceTreeCones(planes, set, directions, workspace, &surface);
+        } else {
+          SurfaceFastCones(planes, set, directions, workspace, cache, &surface);
+        }
       }
       break;
   }

@@ -51,6 +51,11 @@ constexpr std::array<SurfaceAlgorithm, 3> AllValues(SurfaceAlgorithm) {
 struct SurfaceParams {
   SurfaceAlgorithm algorithm = SurfaceAlgorithm::kFast;
   int buckets = 16;  ///< paper only: number N of hyperplane orderings (0 = no sorting)
+  /// fast with cones: sets of at least this many points find each direction's worst point by
+  /// branch and bound over the set's ball tree (sublinear in the mesh) instead of the
+  /// torque-arm buckets, which scan every point per direction (same results up to rounding;
+  /// ties to the same point). Without a DirectionCache only.
+  int tree_min_points = 65536;
 };
 
 /// S on a direction set.
@@ -76,6 +81,7 @@ struct SurfaceWorkspace {
   std::vector<double> q;                       // fast: rows [c_k, t_k]
   std::vector<int> warm;        // fast: last maximiser per hyperplane (support on the hull)
   std::vector<int> point_warm;  // fast: last maximising hyperplane per point
+  std::vector<int> node_warm;   // fast, tree: last maximising hyperplane per tree node
   std::vector<int> points;      // fast: eligible points of a direction
 };
 
@@ -97,6 +103,10 @@ struct DirectionCache {
 /// then scans, as without it) when every point is eligible, the set is small (at most 64
 /// points: no buckets) or it would hold more than `max_entries` points in all (about 4 bytes
 /// each).
+/// True when the fast algorithm finds the worst points of `set` over its tree
+/// (SurfaceParams::tree_min_points; without a DirectionCache): a cache then only costs.
+bool SurfaceUsesTree(const DisturbanceSet& set, const SurfaceParams& params);
+
 DirectionCache BuildDirectionCache(const DisturbanceSet& set,
                                    const Eigen::Ref<const Points3>& directions,
                                    long max_entries = 64L << 20);

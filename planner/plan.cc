@@ -324,7 +324,8 @@ std::vector<PlannedGrasp> EvaluateBest(const PlannerModel& model,
                                        evaluator::DirectionCache* cache, long* duplicates) {
   const std::vector<const Scored*> kept = SelectDistinct(all, params, duplicates);
   if (cancel != nullptr && cancel->load()) return {};
-  if (cache->empty() && kept.size() > 1 && fast_surface) {
+  if (cache->empty() && kept.size() > 1 && fast_surface &&
+      !evaluator::SurfaceUsesTree(set, params.eval.surface)) {
     *cache = evaluator::BuildDirectionCache(set, directions->directions);
   }
   std::vector<PlannedGrasp> grasps =
@@ -431,7 +432,8 @@ PlanResult Plan(const PlannerModel& model, const PlanRequest& request) {
   // S, else built for the kept grasps
   const bool fast_surface = params.eval.surface.algorithm == evaluator::SurfaceAlgorithm::kFast;
   evaluator::DirectionCache cache;
-  if (rank_params.compute_surface && fast_surface) {
+  if (rank_params.compute_surface && fast_surface &&
+      !evaluator::SurfaceUsesTree(set, params.eval.surface)) {
     cache = evaluator::BuildDirectionCache(set, directions->directions);
   }
 

@@ -143,7 +143,8 @@ PoseResult EvaluatePoses(const PlannerModel& model, const PoseRequest& request) 
   if (directions->size() == 0) throw std::invalid_argument("directions: the set is empty");
   const int count = static_cast<int>(request.X_OG.size());
   evaluator::DirectionCache cache;
-  if (count > 1 && params.eval.surface.algorithm == evaluator::SurfaceAlgorithm::kFast) {
+  if (count > 1 && params.eval.surface.algorithm == evaluator::SurfaceAlgorithm::kFast &&
+      !evaluator::SurfaceUsesTree(set, params.eval.surface)) {
     cache = evaluator::BuildDirectionCache(set, directions->directions);
   }
   RobustRequest robust;

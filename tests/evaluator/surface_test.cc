@@ -18,6 +18,36 @@ namespace {
 
 constexpr double kAgreeTol = 1e-9;
 
+/// The worst points of two runs of the fast algorithm (buckets, tree) are the same, or tie:
+/// the bucket run's point attains the tree run's S(u) too.
+void CheckSameWorstPoints(const ObjectModel& model, const EvalRequest& request,
+                          double torque_scale, const Surface& buckets, const Surface& tree) {
+  REQUIRE(buckets.worst_point.size() == tree.worst_point.size());
+  const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
+  const Points3& directions = request.directions->directions;
+  WrenchHullParams hull_params;
+  hull_params.torque_scale = torque_scale;
+  const WrenchHull hull = ComputeWrenchHull(
+      ComputePrimitiveWrenches(request.contacts, request.params.friction, model.p_OR),
+      hull_params);
+  const Hyperplanes planes = ShiftHyperplanes(hull, request.params.offset_wrench);
+  int ties = 0;
+  for (int d = 0; d < directions.rows(); ++d) {
+    const int a = buckets.worst_point[d], b = tree.worst_point[d];
+    REQUIRE((a < 0) == (b < 0));
+    if (a == b) continue;
+    ++ties;
+    const Eigen::Vector3d u = directions.row(d).transpose();
+    CHECK(set.Eligible(b, u));
+    CHECK(ComputeLambda(planes, u, set.p_RV.row(a).transpose()) ==
+          Approx(tree.radius(d)).epsilon(1e-12));
+    CHECK(ComputeLambda(planes, u, set.p_RV.row(b).transpose()) ==
+          Approx(tree.radius(d)).epsilon(1e-12));
+  }
+  INFO(ties << " ties of " << directions.rows() << " directions");
+  CHECK(ties <= directions.rows() / 4);
+}
+
 /// Evaluates with each algorithm and checks the radii agree direction by direction.
 int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
   EvalWorkspace workspace;
@@ -38,6 +68,13 @@ int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
   const EvalResult fast = Evaluate(model, workspace, request);
   INFO("fast");
   CHECK_ALL_CLOSE(fast.surface.radius, naive.surface.radius, kAgreeTol);
+  // the branch and bound over the set's tree, forced on this small set
+  request.params.surface.tree_min_points = 0;
+  const EvalResult tree = Evaluate(model, workspace, request);
+  request.params.surface.tree_min_points = SurfaceParams().tree_min_points;
+  INFO("fast over the tree");
+  CHECK_ALL_CLOSE(tree.surface.radius, naive.surface.radius, kAgreeTol);
+  CheckSameWorstPoints(model, request, fast.torque_scale, fast.surface, tree.surface);
   // the same, bit for bit, with the object's direction cache
   const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
   const DirectionCache cache = BuildDirectionCache(set, request.directions->directions);
@@ -143,6 +180,35 @@ TEST_CASE("the direction cache gives the scan's S bit for bit on a whole YCB obj
     }
   }
   CHECK(evaluated == 10);
+}
+
+TEST_CASE("fast: the tree and the buckets agree on a sphere of 163842 vertices", "[surface]") {
+  // every vertex on the hull and at one distance from R: the buckets' worst case
+  const geometry::DirectionSet dome = geometry::GeodesicDome(7);
+  geometry::TriangleMesh sphere;
+  sphere.vertices = 0.03 * dome.directions;
+  sphere.triangles = dome.triangles;
+  const ObjectModel model = BuildObjectModel(sphere, "sphere");
+  const geometry::DirectionSet directions = geometry::GeodesicDome(2);
+  std::mt19937_64 rng(5);
+  EvalWorkspace workspace;
+  int evaluated = 0;
+  for (int trial = 0; trial < 12 && evaluated < 3; ++trial) {
+    EvalRequest request =
+        testing::PaperRequest(testing::RandomContacts(model, 4 + trial % 2, rng), directions);
+    request.params.compute_exact = request.params.compute_volume = false;
+    request.params.friction.mu = 0.5;
+    REQUIRE(model.mesh.num_vertices() >= request.params.surface.tree_min_points);
+    const EvalResult tree = Evaluate(model, workspace, request);
+    if (tree.status != EvalStatus::kOk) continue;
+    request.params.surface.tree_min_points = std::numeric_limits<int>::max();
+    const EvalResult buckets = Evaluate(model, workspace, request);
+    REQUIRE(buckets.status == EvalStatus::kOk);
+    CHECK_ALL_CLOSE(tree.surface.radius, buckets.surface.radius, 1e-12);
+    CheckSameWorstPoints(model, request, tree.torque_scale, buckets.surface, tree.surface);
+    ++evaluated;
+  }
+  CHECK(evaluated == 3);
 }
 
 TEST_CASE("a direction cache of other directions or another set is refused", "[surface]") {
