@@ -6,10 +6,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 
 #include "evaluator/exact_scores.h"
+#include "evaluator/surface.h"
 #include "fixtures.h"
 
 namespace grasp::benchmarks {
@@ -99,6 +101,29 @@ void BM_ExactMinBySize(benchmark::State& state) {
 BENCHMARK(BM_ExactMinBySize)
     ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 0}, {1, 0}})
     ->Unit(benchmark::kMicrosecond);
+
+/// S with cones on the 10-degree grid (issue 22, item 2): range(0) the mesh as above;
+/// range(1): 1 the tree search (SurfaceParams::tree_min_points 0), 0 the torque-arm buckets.
+void BM_SurfaceConesBySize(benchmark::State& state) {
+  const PreparedGrasp* grasp = Grasp(static_cast<int>(state.range(0)), true);
+  if (grasp == nullptr) {
+    state.SkipWithError("../shared/meshes/ycb is absent");
+    return;
+  }
+  evaluator::SurfaceParams params;
+  params.tree_min_points = state.range(1) ? 0 : std::numeric_limits<int>::max();
+  evaluator::SurfaceWorkspace workspace;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(evaluator::ComputeSurface(grasp->planes, grasp->set,
+                                                       grasp->grid.directions, params, workspace));
+  }
+  state.counters["triangles"] = grasp->model.mesh.num_triangles();
+  state.counters["points"] = grasp->set.size();
+  state.counters["hyperplanes"] = grasp->planes.size();
+}
+BENCHMARK(BM_SurfaceConesBySize)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7}, {1, 0}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace grasp::benchmarks

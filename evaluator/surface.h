@@ -52,10 +52,11 @@ struct SurfaceParams {
   SurfaceAlgorithm algorithm = SurfaceAlgorithm::kFast;
   int buckets = 16;  ///< paper only: number N of hyperplane orderings (0 = no sorting)
   /// fast with cones: sets of at least this many points find each direction's worst point by
-  /// branch and bound over the set's ball tree (sublinear in the mesh) instead of the
-  /// torque-arm buckets, which scan every point per direction (same results up to rounding;
-  /// ties to the same point). Without a DirectionCache only.
-  int tree_min_points = 65536;
+  /// branch and bound over the set's ball tree, sublinear in the mesh, instead of visiting the
+  /// points by torque-arm bucket, which scans every point per direction; the same S up to
+  /// rounding, ties to the same point. Without a DirectionCache only (a cache holds the
+  /// buckets' order). Smaller sets, a box's 8 corners, visit every point (cheaper than either).
+  int tree_min_points = 65;
 };
 
 /// S on a direction set.

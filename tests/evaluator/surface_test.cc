@@ -2,6 +2,7 @@
 
 #include "evaluator/surface.h"
 
+#include <limits>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -64,17 +65,19 @@ int CheckAgreement(const ObjectModel& model, const EvalRequest& base) {
     INFO("paper, buckets " << buckets);
     CHECK_ALL_CLOSE(paper.surface.radius, naive.surface.radius, kAgreeTol);
   }
+  // fast, visiting the points by torque-arm bucket
   request.params.surface.algorithm = SurfaceAlgorithm::kFast;
+  request.params.surface.tree_min_points = std::numeric_limits<int>::max();
   const EvalResult fast = Evaluate(model, workspace, request);
   INFO("fast");
   CHECK_ALL_CLOSE(fast.surface.radius, naive.surface.radius, kAgreeTol);
-  // the branch and bound over the set's tree, forced on this small set
+  // fast, by branch and bound over the set's tree (the default)
   request.params.surface.tree_min_points = 0;
   const EvalResult tree = Evaluate(model, workspace, request);
-  request.params.surface.tree_min_points = SurfaceParams().tree_min_points;
   INFO("fast over the tree");
   CHECK_ALL_CLOSE(tree.surface.radius, naive.surface.radius, kAgreeTol);
   CheckSameWorstPoints(model, request, fast.torque_scale, fast.surface, tree.surface);
+  request.params.surface.tree_min_points = std::numeric_limits<int>::max();
   // the same, bit for bit, with the object's direction cache
   const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
   const DirectionCache cache = BuildDirectionCache(set, request.directions->directions);
@@ -162,6 +165,8 @@ TEST_CASE("the direction cache gives the scan's S bit for bit on a whole YCB obj
     request.params.disturbance.mu_d = mu_d;
     request.params.compute_exact = request.params.compute_volume = false;
     request.params.friction.mu = 0.5;
+    // the bucket scan, which the cache replaces (the tree needs no cache)
+    request.params.surface.tree_min_points = std::numeric_limits<int>::max();
     const DisturbanceSet set = BuildDisturbanceSet(model, request.params.disturbance);
     const DirectionCache cache = BuildDirectionCache(set, grid.directions);
     REQUIRE(!cache.empty());
@@ -198,7 +203,6 @@ TEST_CASE("fast: the tree and the buckets agree on a sphere of 163842 vertices",
         testing::PaperRequest(testing::RandomContacts(model, 4 + trial % 2, rng), directions);
     request.params.compute_exact = request.params.compute_volume = false;
     request.params.friction.mu = 0.5;
-    REQUIRE(model.mesh.num_vertices() >= request.params.surface.tree_min_points);
     const EvalResult tree = Evaluate(model, workspace, request);
     if (tree.status != EvalStatus::kOk) continue;
     request.params.surface.tree_min_points = std::numeric_limits<int>::max();
