@@ -2,12 +2,13 @@
 add_executable(grasp_benchmarks
   evaluator_benchmark.cc
   hull_benchmark.cc
+  mesh_load_benchmark.cc
   mesh_size_benchmark.cc
   planner_benchmark.cc
   qhull_benchmark.cc
 )
 target_include_directories(grasp_benchmarks PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(grasp_benchmarks PRIVATE grasp::evaluator grasp::planner Qhull::qhull_r
+target_link_libraries(grasp_benchmarks PRIVATE grasp::evaluator grasp::io grasp::planner Qhull::qhull_r
                       benchmark::benchmark benchmark::benchmark_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(grasp_benchmarks PRIVATE GRASP_SHARED_DIR="${GRASP_SHARED_DIR}"
