@@ -424,7 +424,19 @@ void SurfaceTreeCones(const Hyperplanes& planes, const DisturbanceSet& set,
   const double* q = ws.q.data();
   ws.point_warm.assign(set.size(), -1);
   ws.node_warm.assign(tree.nodes.size(), -1);
-  const bool cones = tree.cone_spread.size() == tree.nodes.size();
+  // a node holds no point eligible for u when its cone axis is farther than its spread plus
+  // atan(mu_d) from u: u . axis below the cosine of that angle (-2: never; a margin of 1e-9
+  // rad, and acos below 0.01 rad, where the cosine is too flat to compare)
+  std::vector<double> cos_reach;
+  if (tree.cone_spread.size() == tree.nodes.size()) {
+    cos_reach.resize(tree.nodes.size());
+    for (size_t n = 0; n < tree.nodes.size(); ++n) {
+      const double reach = tree.cone_spread[n] + set.half_angle + 1e-9;
+      cos_reach[n] = tree.cone_spread[n] < M_PI && reach < M_PI ? std::cos(reach) : -2.0;
+    }
+  }
+  ws.t_squared.resize(num_planes);
+  for (int k = 0; k < num_planes; ++k) ws.t_squared[k] = planes.t.row(k).squaredNorm();
   struct Pending {
     int node;
     double bound;
@@ -432,15 +444,22 @@ void SurfaceTreeCones(const Hyperplanes& planes, const DisturbanceSet& set,
   std::vector<Pending> stack;
   for (int d = 0; d < directions.rows(); ++d) {
     const Eigen::Vector3d u = directions.row(d).transpose();
-    double t_across = 0.0;  // max_k |t_k x u|
+    // max_k |t_k x u| = sqrt(max_k |t_k|^2 - (t_k . u)^2), u a unit vector
+    double across_squared = 0.0;
     for (int k = 0; k < num_planes; ++k) {
-      t_across = std::max(t_across, planes.t.row(k).transpose().cross(u).norm());
+      const double along = q[6 * k + 3] * u.x() + q[6 * k + 4] * u.y() + q[6 * k + 5] * u.z();
+      across_squared = std::max(across_squared, ws.t_squared[k] - along * along);
     }
+    const double t_across = std::sqrt(across_squared);
     const auto node_bound = [&](int n) {
       const PointTree::Node& node = tree.nodes[n];
-      if (cones && tree.cone_spread[n] < M_PI) {
-        const double angle = std::acos(std::clamp(tree.cone_axis[n].dot(u), -1.0, 1.0));
-        if (angle - tree.cone_spread[n] - set.half_angle > 1e-9) return -kInf;
+      if (!cos_reach.empty() && cos_reach[n] > -2.0) {
+        const double cosine = tree.cone_axis[n].dot(u);
+        const double reach = tree.cone_spread[n] + set.half_angle + 1e-9;
+        const bool none = reach >= 0.01
+                              ? cosine < cos_reach[n]
+                              : std::acos(std::clamp(cosine, -1.0, 1.0)) > reach;
+        if (none) return -kInf;
       }
       const double value = WalkPointSupport(planes.neighbors, q, num_planes, u,
                                             u.cross(node.center), &ws.node_warm[n]);

@@ -83,6 +83,7 @@ struct SurfaceWorkspace {
   std::vector<int> warm;        // fast: last maximiser per hyperplane (support on the hull)
   std::vector<int> point_warm;  // fast: last maximising hyperplane per point
   std::vector<int> node_warm;   // fast, tree: last maximising hyperplane per tree node
+  std::vector<double> t_squared;  // fast, tree: |t_k|^2 per hyperplane
   std::vector<int> points;      // fast: eligible points of a direction
 };
 
