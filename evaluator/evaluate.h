@@ -105,8 +105,9 @@ struct EvalRequest {
   /// (ComputePrimitiveWrenches), when the caller already has them; computed here when null.
   const Wrenches* wrenches = nullptr;
   /// The direction cache of the object's disturbance set and `directions`
-  /// (BuildDirectionCache), when the caller evaluates many grasps of one object: the same
-  /// results, without scanning every point per direction. Null: scanned.
+  /// (BuildDirectionCache), when the caller evaluates many grasps of one object whose set the
+  /// tree search does not serve (SurfaceUsesTree): the same results, without scanning every
+  /// point per direction. Null: the tree search, or the scan.
   const DirectionCache* direction_cache = nullptr;
   /// With compute_volume and compute_surface under cones: stop after the hull when the
   /// quadrature volume of S over this cache's points (BuildProbeCache of the same set and

@@ -101,14 +101,14 @@ struct DirectionCache {
   bool empty() const { return offsets.empty(); }
 };
 
-/// Builds the cache of `set` and `directions` for the fast algorithm. Empty (ComputeSurface
-/// then scans, as without it) when every point is eligible, the set is small (at most 64
-/// points: no buckets) or it would hold more than `max_entries` points in all (about 4 bytes
-/// each).
 /// True when the fast algorithm finds the worst points of `set` over its tree
 /// (SurfaceParams::tree_min_points; without a DirectionCache): a cache then only costs.
 bool SurfaceUsesTree(const DisturbanceSet& set, const SurfaceParams& params);
 
+/// Builds the cache of `set` and `directions` for the fast algorithm. Empty (ComputeSurface
+/// then scans, as without it) when every point is eligible, the set is small (at most 64
+/// points: no buckets) or it would hold more than `max_entries` points in all (about 4 bytes
+/// each).
 DirectionCache BuildDirectionCache(const DisturbanceSet& set,
                                    const Eigen::Ref<const Points3>& directions,
                                    long max_entries = 64L << 20);

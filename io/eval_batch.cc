@@ -96,7 +96,8 @@ EvalBatchResult EvaluateBatch(const LoadedObject& object, const geometry::Direct
   const std::size_t count = grasps.size();
   const evaluator::DirectionCache cache =
       count > 1 && params.compute_surface &&
-              params.surface.algorithm == evaluator::SurfaceAlgorithm::kFast
+              params.surface.algorithm == evaluator::SurfaceAlgorithm::kFast &&
+              !evaluator::SurfaceUsesTree(set, params.surface)
           ? evaluator::BuildDirectionCache(set, directions.directions)
           : evaluator::DirectionCache{};
   // grasps in parallel, one workspace per thread; results keep the input order
