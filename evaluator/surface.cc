@@ -282,6 +282,19 @@ inline double WalkPointSupport(const std::vector<std::vector<int>>& neighbors, c
   return best;
 }
 
+/// The rows [c_k, t_k] of the hyperplanes in ws.q, so that the walk's objective is one 6-D dot
+/// product.
+const double* WalkRows(const Hyperplanes& planes, SurfaceWorkspace& ws) {
+  ws.q.resize(6 * static_cast<size_t>(planes.size()));
+  for (int k = 0; k < planes.size(); ++k) {
+    for (int j = 0; j < 3; ++j) {
+      ws.q[6 * k + j] = planes.c(k, j);
+      ws.q[6 * k + 3 + j] = planes.t(k, j);
+    }
+  }
+  return ws.q.data();
+}
+
 /// Sets with more points than this visit their eligible points by torque arm with a bound.
 constexpr int kLargeSet = 64;
 /// Torque-arm buckets of large sets.
@@ -329,15 +342,7 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
                       const DirectionCache* cache, Surface* surface) {
   const int num_planes = planes.size();
   const bool large = set.size() > kLargeSet && set.r_max > 0.0;
-  // rows [c_k, t_k]: the objective of the walk is one 6-D dot product
-  ws.q.resize(6 * static_cast<size_t>(num_planes));
-  for (int k = 0; k < num_planes; ++k) {
-    for (int j = 0; j < 3; ++j) {
-      ws.q[6 * k + j] = planes.c(k, j);
-      ws.q[6 * k + 3 + j] = planes.t(k, j);
-    }
-  }
-  const double* q = ws.q.data();
+  const double* q = WalkRows(planes, ws);
   ws.point_warm.assign(set.size(), -1);
   ws.uc.resize(num_planes);
   double* uc = ws.uc.data();
@@ -414,14 +419,7 @@ void SurfaceTreeCones(const Hyperplanes& planes, const DisturbanceSet& set,
                       Surface* surface) {
   const PointTree& tree = set.tree;
   const int num_planes = planes.size();
-  ws.q.resize(6 * static_cast<size_t>(num_planes));
-  for (int k = 0; k < num_planes; ++k) {
-    for (int j = 0; j < 3; ++j) {
-      ws.q[6 * k + j] = planes.c(k, j);
-      ws.q[6 * k + 3 + j] = planes.t(k, j);
-    }
-  }
-  const double* q = ws.q.data();
+  const double* q = WalkRows(planes, ws);
   ws.point_warm.assign(set.size(), -1);
   ws.node_warm.assign(tree.nodes.size(), -1);
   // a node holds no point eligible for u when its cone axis is farther than its spread plus
