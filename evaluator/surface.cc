@@ -300,6 +300,12 @@ constexpr int kLargeSet = 64;
 /// Torque-arm buckets of large sets.
 constexpr int kArmBuckets = 32;
 
+/// The torque-arm bucket of row i for u, |u x p| / r_max in kArmBuckets equal steps.
+int ArmBucket(const DisturbanceSet& set, const Eigen::Vector3d& u, int i) {
+  const double arm = u.cross(set.p_RV.row(i).transpose()).norm();
+  return std::min(kArmBuckets - 1, static_cast<int>(arm / set.r_max * kArmBuckets));
+}
+
 /// The points of `set` eligible for u in the large-set visiting order: by torque-arm bucket
 /// (|u x p| / r_max in 32 equal steps), longest first, by row within a bucket. Appends them to
 /// *points and the end of each bucket (in that order, relative to the start) to ends[0 ..
@@ -311,8 +317,7 @@ void OrderEligible(const DisturbanceSet& set, const Eigen::Vector3d& u, std::vec
   const size_t first = points->size();
   for (int i = 0; i < set.size(); ++i) {
     if (!set.Eligible(i, u)) continue;
-    const Eigen::Vector3d w = u.cross(set.p_RV.row(i).transpose());
-    const int b = std::min(kArmBuckets - 1, static_cast<int>(w.norm() / set.r_max * kArmBuckets));
+    const int b = ArmBucket(set, u, i);
     points->push_back(i);
     bucket_of->push_back(b);
     ++count[b];
@@ -400,12 +405,6 @@ void SurfaceFastCones(const Hyperplanes& planes, const DisturbanceSet& set,
     surface->radius(d) = worst < 0 ? kInf : (h > 0.0 ? 1.0 / h : kInf);
     surface->worst_point[d] = worst;
   }
-}
-
-/// The torque-arm bucket of row i for u, as OrderEligible sorts it.
-int ArmBucket(const DisturbanceSet& set, const Eigen::Vector3d& u, int i) {
-  const double arm = u.cross(set.p_RV.row(i).transpose()).norm();
-  return std::min(kArmBuckets - 1, static_cast<int>(arm / set.r_max * kArmBuckets));
 }
 
 /// Fast form with cones on large sets: per direction, branch and bound over the set's ball
@@ -583,8 +582,7 @@ DirectionCache BuildProbeCache(const DisturbanceSet& set,
     // in the fast algorithm's order: by arm bucket, longest first, by row within a bucket
     std::vector<std::pair<int, int>> by_bucket;  // (kArmBuckets - 1 - bucket, row)
     for (std::size_t j = 0; j < best.size(); ++j) {
-      const double arm = u.cross(set.p_RV.row(best[j]).transpose()).norm();
-      const int b = std::min(kArmBuckets - 1, static_cast<int>(arm / set.r_max * kArmBuckets));
+      const int b = ArmBucket(set, u, best[j]);
       by_bucket.emplace_back(kArmBuckets - 1 - b, best[j]);
     }
     std::sort(by_bucket.begin(), by_bucket.end());
